@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(HBAOPlus VERSION 0.1.0 DESCRIPTION "HBAO+ ambient occlusion for game engines" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HBAO_WARNINGS_AS_ERRORS "Build with -Werror" OFF)
+option(HBAO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HBAO_BUILD_TESTS "Build the tests and the mini-engine" ON)
+
+add_library(hbao_warnings INTERFACE)
+target_compile_options(hbao_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${HBAO_WARNINGS_AS_ERRORS}>:-Werror>)
+if(HBAO_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(ThirdParty/Dependencies.cmake)
+enable_testing()
+
+add_subdirectory(Shaders)
+add_subdirectory(Source)
+add_subdirectory(Plugin)
+if(HBAO_BUILD_TESTS)
+    add_subdirectory(Tests)
+endif()

@@ -1,0 +1,1 @@
+# The engine-facing plugin (see Plugin/README.md).

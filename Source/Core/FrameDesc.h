@@ -1,0 +1,20 @@
+// One RenderAO call as the core sees it: the RHI-independent part of the inputs and output, with
+// the size of each texture as the backend read it from its native handle.
+#pragma once
+
+#include <hbao/HBAO.h>
+
+namespace hbao::core {
+
+struct FrameDesc {
+    DepthDesc depth;
+    TextureInfo depthTexture;
+    bool hasSecondDepth = false;
+    TextureInfo secondDepthTexture;
+    NormalDesc normals;
+    TextureInfo normalTexture;
+    OutputDesc output;
+    TextureInfo outputTexture;
+};
+
+}  // namespace hbao::core

@@ -1,0 +1,62 @@
+// Everything the passes need for one frame, derived once from validated inputs and parameters:
+// sizes, projection, linearisation, radius in pixels, weights, blur constants, the jitter table
+// and the pass plan. In double precision: the CPU reference uses it as it is, and the GPU
+// constants (FrameConstants.h) are these values rounded to float.
+#pragma once
+
+#include <hbao/HBAO.h>
+
+#include <array>
+
+#include "Core/FrameDesc.h"
+#include "Core/Jitter.h"
+#include "Core/PassPlan.h"
+#include "Core/Projection.h"
+
+namespace hbao::core {
+
+struct FrameSetup {
+    // The processed rectangle of the depth texture (and of the output).
+    uint32_t viewportX = 0, viewportY = 0, width = 0, height = 0;
+    uint32_t quarterWidth = 0, quarterHeight = 0;
+
+    ProjectionInfo projection;
+    // Stored depth d -> d' = (d - depthRangeMin) / (depthRangeMax - depthRangeMin).
+    double depthRangeMin = 0.0, depthRangeMax = 1.0;
+
+    double radius = 0.0;          // view-space units: Radius * MetersToViewSpaceUnits
+    double radiusToScreen = 0.0;  // radius in pixels = radiusToScreen / k (k = z or 1)
+    double backgroundRadiusPixels = 0.0;  // radius in pixels at BackgroundViewDepth
+    double foregroundRadiusPixels = 0.0;  // radius in pixels at ForegroundViewDepth
+    double bias = 0.0;
+    double smallScaleWeight = 0.0;  // SmallScaleAO * 2 / (1 - Bias)
+    double largeScaleWeight = 0.0;  // LargeScaleAO / (1 - Bias)
+    uint32_t stepCount = 4;
+    double powerExponent = 1.0;
+    double depthThresholdMax = 0.0, depthThresholdSharpness = 0.0;
+
+    uint32_t blurRadius = 0;
+    double blurFalloff = 0.0;  // 1 / (2 sigma^2), sigma = (radius + 1) / 2
+    double blurSharpness = 0.0;            // Blur.Sharpness / MetersToViewSpaceUnits
+    double blurForegroundSharpness = 0.0;  // with the profile: scale * blurSharpness
+    double blurProfileForegroundDepth = 0.0, blurProfileBackgroundDepth = 0.0;
+
+    // Input normals: canonical view normal = normalize(normalMatrix * (texel * scale + bias)).
+    double normalMatrix[3][3] = {};
+    double normalDecodeScale = 1.0, normalDecodeBias = 0.0;
+
+    const std::array<SliceJitter, kSliceCount>* jitters = nullptr;
+    PassPlan plan;
+};
+
+// Validates the frame and the parameters, then derives the setup. Allocates nothing.
+Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameSetup* setup);
+
+// The view depth that a projected radius in pixels drops to radiusPixels at, used to turn the
+// radius-in-pixels rule into a per-tile test.
+inline double RadiusPixelsAt(const FrameSetup& setup, double viewDepth) {
+    return setup.projection.orthographic ? setup.radiusToScreen
+                                         : setup.radiusToScreen / viewDepth;
+}
+
+}  // namespace hbao::core

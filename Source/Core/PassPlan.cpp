@@ -1,0 +1,64 @@
+#include "Core/PassPlan.h"
+
+namespace hbao::core {
+
+const char* PassName(PassKind kind) {
+    switch (kind) {
+        case PassKind::LinearizeDepth: return "LinearizeDepth";
+        case PassKind::DeinterleaveDepth: return "DeinterleaveDepth";
+        case PassKind::ReconstructNormals: return "ReconstructNormals";
+        case PassKind::DecodeNormals: return "DecodeNormals";
+        case PassKind::CoarseAO: return "CoarseAO";
+        case PassKind::ReinterleaveAO: return "ReinterleaveAO";
+        case PassKind::BlurX: return "BlurX";
+        case PassKind::BlurY: return "BlurY";
+        case PassKind::DebugNormals: return "DebugNormals";
+        case PassKind::Composite: return "Composite";
+    }
+    return "Unknown";
+}
+
+bool PassPlan::Contains(PassKind kind) const { return Find(kind) != nullptr; }
+
+const PlannedPass* PassPlan::Find(PassKind kind) const {
+    for (uint32_t i = 0; i < count; ++i)
+        if (passes[i].kind == kind) return &passes[i];
+    return nullptr;
+}
+
+PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height) {
+    PassPlan plan;
+    plan.features = features;
+    const uint32_t quarterWidth = (width + 3) / 4;
+    const uint32_t quarterHeight = (height + 3) / 4;
+    auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
+        plan.passes[plan.count++] = PlannedPass{kind, w, h, layers, false};
+    };
+
+    add(PassKind::LinearizeDepth, width, height, 1);
+    const PassKind normals =
+        features.inputNormals ? PassKind::DecodeNormals : PassKind::ReconstructNormals;
+    if (features.renderMask != RenderMask::AmbientOcclusion) {
+        // A debug view needs the normals and nothing after them.
+        add(normals, width, height, 1);
+        add(PassKind::DebugNormals, width, height, 1);
+    } else {
+        add(PassKind::DeinterleaveDepth, quarterWidth, quarterHeight, 16);
+        add(normals, width, height, 1);
+        add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
+        add(PassKind::ReinterleaveAO, width, height, 1);
+        if (features.blurRadius > 0) {
+            add(PassKind::BlurX, width, height, 1);
+            add(PassKind::BlurY, width, height, 1);
+        }
+    }
+    // Compute writes single-sample storage images with overwrite or multiply; a graphics pass
+    // does the rest (debug views always overwrite, so only MSAA sends them there).
+    const bool customBlend = features.renderMask == RenderMask::AmbientOcclusion &&
+                             features.blendMode == BlendMode::Custom;
+    if (customBlend || features.outputSampleCount > 1) add(PassKind::Composite, width, height, 1);
+    plan.passes[plan.count - 1].writesOutput = true;
+    return plan;
+}
+
+}  // namespace hbao::core

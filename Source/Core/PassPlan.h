@@ -1,0 +1,65 @@
+// The pass plan: the passes and shader variants one frame needs, and nothing else. Every backend
+// records exactly these passes, so a reader who knows one backend knows them all.
+#pragma once
+
+#include <hbao/HBAO.h>
+
+#include <cstdint>
+
+namespace hbao::core {
+
+enum class PassKind : uint32_t {
+    LinearizeDepth,      // full res: hardware or view depths -> view depths (both layers)
+    DeinterleaveDepth,   // 16 quarter-res slices of view depth, FP16 or FP32
+    ReconstructNormals,  // full res: view-space normals from view depths
+    DecodeNormals,       // full res: view-space normals from the input normal texture
+    CoarseAO,            // per slice: 8 directions x StepCount steps
+    ReinterleaveAO,      // slices -> full res AO (+ view depth for the blur)
+    BlurX,
+    BlurY,
+    DebugNormals,        // writes the normal debug view to the output
+    Composite,           // graphics pass for what compute cannot write: MSAA or custom blend
+};
+const char* PassName(PassKind kind);
+
+// The switches the shaders are specialised on. A switch that is off compiles its logic out.
+struct FeatureSwitches {
+    DepthType depthType = DepthType::HardwareDepths;
+    bool orthographic = false;
+    bool dualLayer = false;
+    bool inputNormals = false;
+    bool fp16Depth = true;
+    bool clampToBorder = false;
+    uint32_t stepCount = 4;
+    bool foregroundAO = false;   // off for orthographic projections, where it has no effect
+    bool backgroundAO = false;   // likewise
+    bool depthThreshold = false;
+    uint32_t blurRadius = 0;     // 0: no blur
+    bool blurSharpnessProfile = false;
+    RenderMask renderMask = RenderMask::AmbientOcclusion;
+    BlendMode blendMode = BlendMode::OverwriteRGB;
+    uint32_t outputSampleCount = 1;
+};
+
+struct PlannedPass {
+    PassKind kind;
+    uint32_t width;   // threads in x and y: texels of the pass's output
+    uint32_t height;
+    uint32_t layers;  // 16 for per-slice passes, else 1
+    bool writesOutput;
+};
+
+struct PassPlan {
+    static constexpr uint32_t kMaxPasses = 10;
+    PlannedPass passes[kMaxPasses];
+    uint32_t count = 0;
+    FeatureSwitches features;
+
+    bool Contains(PassKind kind) const;
+    const PlannedPass* Find(PassKind kind) const;
+};
+
+// `features` must come from validated inputs; width/height are the viewport's.
+PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height);
+
+}  // namespace hbao::core

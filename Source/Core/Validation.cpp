@@ -1,0 +1,277 @@
+#include "Core/Validation.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "Core/ResultBuilder.h"
+
+namespace hbao::core {
+namespace {
+
+// Checks `value` is finite and within [low, high] (or (low, high] when lowOpen).
+Result CheckRange(const char* field, float value, double low, double high, bool lowOpen = false) {
+    if (!std::isfinite(value)) {
+        return Fail(Status::ParameterNotFinite, "%s = %g is not finite", field, value);
+    }
+    const bool belowLow = lowOpen ? !(value > low) : !(value >= low);
+    if (belowLow || value > high) {
+        return Fail(Status::ParameterOutOfRange, "%s = %g is outside %s%g, %g]", field, value,
+                    lowOpen ? "(" : "[", low, high);
+    }
+    return Success();
+}
+
+constexpr double kUnbounded = 3.4e38;
+
+bool IsValidFactor(BlendFactor factor) {
+    return static_cast<uint32_t>(factor) <= static_cast<uint32_t>(BlendFactor::OneMinusConstantColor);
+}
+bool IsValidOp(BlendOp op) { return static_cast<uint32_t>(op) <= static_cast<uint32_t>(BlendOp::Max); }
+
+Result ValidateCustomBlend(const CustomBlendState& blend) {
+    if (!IsValidFactor(blend.srcColorFactor) || !IsValidFactor(blend.dstColorFactor) ||
+        !IsValidFactor(blend.srcAlphaFactor) || !IsValidFactor(blend.dstAlphaFactor)) {
+        return Fail(Status::InvalidCustomBlendState,
+                    "output.customBlend: a blend factor holds a value that names nothing");
+    }
+    if (!IsValidOp(blend.colorOp) || !IsValidOp(blend.alphaOp)) {
+        return Fail(Status::InvalidCustomBlendState,
+                    "output.customBlend: a blend op holds a value that names nothing");
+    }
+    if (blend.writeMask > 0xF) {
+        return Fail(Status::InvalidCustomBlendState,
+                    "output.customBlend.writeMask = 0x%x has bits above the four channels",
+                    blend.writeMask);
+    }
+    for (int i = 0; i < 4; ++i) {
+        if (!std::isfinite(blend.constantColor[i])) {
+            return Fail(Status::InvalidCustomBlendState,
+                        "output.customBlend.constantColor[%d] is not finite", i);
+        }
+    }
+    return Success();
+}
+
+Result ValidateWorldToView(const Matrix4& matrix) {
+    if (matrix.layout != MatrixLayout::RowMajor && matrix.layout != MatrixLayout::ColumnMajor) {
+        return Fail(Status::InvalidEnumValue, "normals.worldToView.layout = %u",
+                    static_cast<unsigned>(matrix.layout));
+    }
+    for (int i = 0; i < 16; ++i) {
+        if (!std::isfinite(matrix.m[i])) {
+            return Fail(Status::InvalidWorldToViewMatrix,
+                        "normals.worldToView.m[%d] is not finite", i);
+        }
+    }
+    const auto& m = matrix.m;
+    auto at = [&](int r, int c) {
+        return static_cast<double>(matrix.layout == MatrixLayout::RowMajor ? m[4 * r + c]
+                                                                            : m[4 * c + r]);
+    };
+    const double det = at(0, 0) * (at(1, 1) * at(2, 2) - at(1, 2) * at(2, 1)) -
+                       at(0, 1) * (at(1, 0) * at(2, 2) - at(1, 2) * at(2, 0)) +
+                       at(0, 2) * (at(1, 0) * at(2, 1) - at(1, 1) * at(2, 0));
+    double scale = 0.0;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(at(r, c)));
+    if (!(std::abs(det) > 1e-9 * scale * scale * scale)) {
+        return Fail(Status::InvalidWorldToViewMatrix,
+                    "normals.worldToView: the upper 3x3 is singular (determinant %g)", det);
+    }
+    return Success();
+}
+
+}  // namespace
+
+bool IsValidSampleCount(uint32_t sampleCount) {
+    return sampleCount >= 1 && sampleCount <= 64 && (sampleCount & (sampleCount - 1)) == 0;
+}
+
+}  // namespace hbao::core
+
+namespace hbao {
+
+Result ValidateParameters(const Parameters& p) {
+    using core::CheckRange;
+    Result r;
+    if (!(r = CheckRange("parameters.radius", p.radius, 0.0, core::kUnbounded, true))) return r;
+    if (!(r = CheckRange("parameters.bias", p.bias, 0.0, 0.5))) return r;
+    if (!(r = CheckRange("parameters.smallScaleAO", p.smallScaleAO, 0.0, 2.0))) return r;
+    if (!(r = CheckRange("parameters.largeScaleAO", p.largeScaleAO, 0.0, 2.0))) return r;
+    if (!(r = CheckRange("parameters.powerExponent", p.powerExponent, 1.0, 4.0))) return r;
+    if (p.foregroundAO.enable &&
+        !(r = CheckRange("parameters.foregroundAO.foregroundViewDepth",
+                         p.foregroundAO.foregroundViewDepth, 0.0, core::kUnbounded, true))) {
+        return r;
+    }
+    if (p.backgroundAO.enable &&
+        !(r = CheckRange("parameters.backgroundAO.backgroundViewDepth",
+                         p.backgroundAO.backgroundViewDepth, 0.0, core::kUnbounded, true))) {
+        return r;
+    }
+    if (p.depthStorage != DepthStorage::FP16 && p.depthStorage != DepthStorage::FP32) {
+        return core::Fail(Status::InvalidEnumValue, "parameters.depthStorage = %u",
+                          static_cast<unsigned>(p.depthStorage));
+    }
+    if (p.depthClampMode != DepthClampMode::ClampToEdge &&
+        p.depthClampMode != DepthClampMode::ClampToBorder) {
+        return core::Fail(Status::InvalidEnumValue, "parameters.depthClampMode = %u",
+                          static_cast<unsigned>(p.depthClampMode));
+    }
+    if (p.depthThreshold.enable) {
+        if (!(r = CheckRange("parameters.depthThreshold.maxViewDepth",
+                             p.depthThreshold.maxViewDepth, 0.0, core::kUnbounded, true))) {
+            return r;
+        }
+        if (!(r = CheckRange("parameters.depthThreshold.sharpness", p.depthThreshold.sharpness,
+                             0.0, core::kUnbounded))) {
+            return r;
+        }
+    }
+    if (p.blur.enable) {
+        if (p.blur.radius != BlurRadius::Two && p.blur.radius != BlurRadius::Four) {
+            return core::Fail(Status::InvalidEnumValue, "parameters.blur.radius = %u (2 or 4)",
+                              static_cast<unsigned>(p.blur.radius));
+        }
+        if (!(r = CheckRange("parameters.blur.sharpness", p.blur.sharpness, 0.0, 16.0))) return r;
+        const BlurSharpnessProfile& profile = p.blur.sharpnessProfile;
+        if (profile.enable) {
+            if (!(r = CheckRange("parameters.blur.sharpnessProfile.foregroundSharpnessScale",
+                                 profile.foregroundSharpnessScale, 0.0, core::kUnbounded))) {
+                return r;
+            }
+            if (!(r = CheckRange("parameters.blur.sharpnessProfile.foregroundViewDepth",
+                                 profile.foregroundViewDepth, 0.0, core::kUnbounded))) {
+                return r;
+            }
+            if (!(r = CheckRange("parameters.blur.sharpnessProfile.backgroundViewDepth",
+                                 profile.backgroundViewDepth, profile.foregroundViewDepth,
+                                 core::kUnbounded, true))) {
+                return r;
+            }
+        }
+    }
+    if (p.stepCount != StepCount::Four && p.stepCount != StepCount::Eight) {
+        return core::Fail(Status::InvalidEnumValue, "parameters.stepCount = %u (4 or 8)",
+                          static_cast<unsigned>(p.stepCount));
+    }
+    return core::Success();
+}
+
+namespace core {
+
+Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters) {
+    const DepthDesc& depth = frame.depth;
+    if (depth.type != DepthType::HardwareDepths && depth.type != DepthType::HardwareDepthsSubRange &&
+        depth.type != DepthType::ViewDepths) {
+        return Fail(Status::InvalidEnumValue, "depth.type = %u",
+                    static_cast<unsigned>(depth.type));
+    }
+    if (!std::isfinite(depth.metersToViewSpaceUnits) || !(depth.metersToViewSpaceUnits > 0.0f)) {
+        return Fail(Status::InvalidMetersToViewSpaceUnits, "depth.metersToViewSpaceUnits = %g",
+                    depth.metersToViewSpaceUnits);
+    }
+    const TextureInfo& tex = frame.depthTexture;
+    if (tex.width == 0 || tex.height == 0) {
+        return Fail(Status::InvalidDepthTextureResolution, "depthTexture is %ux%u", tex.width,
+                    tex.height);
+    }
+    if (!IsValidSampleCount(tex.sampleCount)) {
+        return Fail(Status::InvalidDepthTextureSampleCount,
+                    "depthTexture.sampleCount = %u is not a power of two from 1 to 64",
+                    tex.sampleCount);
+    }
+    if (depth.type == DepthType::ViewDepths && tex.sampleCount != 1) {
+        return Fail(Status::InvalidDepthTextureSampleCount,
+                    "depthTexture.sampleCount = %u: view depths must be single-sample",
+                    tex.sampleCount);
+    }
+    const Viewport& vp = depth.viewport;
+    if (vp.enable) {
+        if (vp.width == 0 || vp.height == 0) {
+            return Fail(Status::InvalidViewportDimensions, "depth.viewport is %ux%u", vp.width,
+                        vp.height);
+        }
+        if (uint64_t{vp.topLeftX} + vp.width > tex.width ||
+            uint64_t{vp.topLeftY} + vp.height > tex.height) {
+            return Fail(Status::InvalidViewportDimensions,
+                        "depth.viewport (%u, %u) %ux%u reaches outside the %ux%u depth texture",
+                        vp.topLeftX, vp.topLeftY, vp.width, vp.height, tex.width, tex.height);
+        }
+    }
+    if (vp.enable || depth.type == DepthType::HardwareDepthsSubRange) {
+        if (!std::isfinite(vp.minDepth) || !std::isfinite(vp.maxDepth) || !(vp.minDepth >= 0.0f) ||
+            !(vp.maxDepth <= 1.0f) || !(vp.minDepth < vp.maxDepth)) {
+            return Fail(Status::InvalidViewportDepthRange,
+                        "depth.viewport minDepth = %g, maxDepth = %g", vp.minDepth, vp.maxDepth);
+        }
+    }
+
+    if (parameters.enableDualLayerAO) {
+        if (!frame.hasSecondDepth) {
+            return Fail(Status::NoSecondLayerProvided,
+                        "parameters.enableDualLayerAO is set but secondDepthTexture is missing");
+        }
+        const TextureInfo& second = frame.secondDepthTexture;
+        if (second.width != tex.width || second.height != tex.height) {
+            return Fail(Status::InvalidSecondDepthTextureResolution,
+                        "secondDepthTexture is %ux%u, depthTexture %ux%u", second.width,
+                        second.height, tex.width, tex.height);
+        }
+        if (second.sampleCount != tex.sampleCount) {
+            return Fail(Status::InvalidSecondDepthTextureSampleCount,
+                        "secondDepthTexture.sampleCount = %u, depthTexture.sampleCount = %u",
+                        second.sampleCount, tex.sampleCount);
+        }
+    }
+
+    const NormalDesc& normals = frame.normals;
+    if (normals.enable) {
+        const TextureInfo& n = frame.normalTexture;
+        if (n.width != tex.width || n.height != tex.height) {
+            return Fail(Status::InvalidNormalTextureResolution,
+                        "normalTexture is %ux%u, depthTexture %ux%u", n.width, n.height, tex.width,
+                        tex.height);
+        }
+        if (n.sampleCount != tex.sampleCount) {
+            return Fail(Status::InvalidNormalTextureSampleCount,
+                        "normalTexture.sampleCount = %u, depthTexture.sampleCount = %u",
+                        n.sampleCount, tex.sampleCount);
+        }
+        if (!std::isfinite(normals.decodeScale) || !std::isfinite(normals.decodeBias)) {
+            return Fail(Status::ParameterNotFinite, "normals.decodeScale = %g, decodeBias = %g",
+                        normals.decodeScale, normals.decodeBias);
+        }
+        Result r = ValidateWorldToView(normals.worldToView);
+        if (!r) return r;
+    }
+
+    const OutputDesc& output = frame.output;
+    if (static_cast<uint32_t>(output.blendMode) > static_cast<uint32_t>(BlendMode::Custom)) {
+        return Fail(Status::InvalidEnumValue, "output.blendMode = %u",
+                    static_cast<unsigned>(output.blendMode));
+    }
+    if (static_cast<uint32_t>(output.renderMask) > static_cast<uint32_t>(RenderMask::DebugNormalZ)) {
+        return Fail(Status::InvalidEnumValue, "output.renderMask = %u",
+                    static_cast<unsigned>(output.renderMask));
+    }
+    if (output.blendMode == BlendMode::Custom) {
+        Result r = ValidateCustomBlend(output.customBlend);
+        if (!r) return r;
+    }
+    const uint32_t needX = vp.enable ? vp.topLeftX + vp.width : tex.width;
+    const uint32_t needY = vp.enable ? vp.topLeftY + vp.height : tex.height;
+    if (frame.outputTexture.width < needX || frame.outputTexture.height < needY) {
+        return Fail(Status::InvalidOutputTextureResolution,
+                    "outputTexture is %ux%u but the viewport reaches %ux%u",
+                    frame.outputTexture.width, frame.outputTexture.height, needX, needY);
+    }
+    if (!IsValidSampleCount(frame.outputTexture.sampleCount)) {
+        return Fail(Status::InvalidOutputTextureSampleCount, "outputTexture.sampleCount = %u",
+                    frame.outputTexture.sampleCount);
+    }
+    return Success();
+}
+
+}  // namespace core
+}  // namespace hbao

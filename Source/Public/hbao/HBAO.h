@@ -1,0 +1,49 @@
+// The common HBAO+ API: everything that is the same for every RHI. Each RHI adds its own header
+// (Vulkan.h, GL.h, D3D11.h, D3D12.h) with its context and its native texture handles.
+#pragma once
+
+#include <hbao/Heap.h>
+#include <hbao/Inputs.h>
+#include <hbao/Output.h>
+#include <hbao/Parameters.h>
+#include <hbao/Status.h>
+#include <hbao/Version.h>
+
+#include <cstdint>
+
+namespace hbao {
+
+// Checks every field of the parameters (finite, in range, valid enum values).
+Result ValidateParameters(const Parameters& parameters);
+
+// What the projection says about depth: the view depths of the near and far planes (far is
+// +infinity for an infinite projection), whether it is reversed or orthographic, and the view
+// depth that a stored depth of 0 and of 1 stands for (reverse-infinite: +inf at 0, near at 1).
+struct ProjectionDepthRange {
+    double nearPlane = 0.0;
+    double farPlane = 0.0;
+    double viewDepthAtDepth0 = 0.0;
+    double viewDepthAtDepth1 = 0.0;
+    bool reversedZ = false;
+    bool orthographic = false;
+};
+Result GetProjectionDepthRange(const Projection& projection, ProjectionDepthRange* range);
+
+// What every RHI context offers besides RenderAO. Contexts are made by the RHI's CreateContext
+// and destroyed by Release (never by delete, so the library frees with the heap it allocated
+// from).
+class ContextBase {
+public:
+    // Creates the size-dependent internal targets now, so that the first RenderAO at this size
+    // allocates nothing.
+    virtual Result PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
+                                    uint32_t viewportHeight) = 0;
+    // GPU memory the context holds, in bytes.
+    virtual uint64_t GetAllocatedGpuMemoryBytes() const = 0;
+    virtual void Release() = 0;
+
+protected:
+    virtual ~ContextBase() = default;
+};
+
+}  // namespace hbao

@@ -1,0 +1,123 @@
+// CoarseAO: the horizon-based estimator on each quarter-resolution slice, and ReinterleaveAO.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+
+#include "Reference/Passes.h"
+
+namespace hbao::reference {
+namespace {
+
+double Saturate(double v) { return std::clamp(v, 0.0, 1.0); }
+
+// Offsets are rounded to whole quarter-resolution texels, half away from zero, so every sample
+// reads one texel of the slice and no filtering mixes depths across an edge.
+int RoundHalfAwayFromZero(double v) { return static_cast<int>(std::round(v)); }
+
+double SampleTerm(const glm::dvec3& centre, const glm::dvec3& normal, const glm::dvec3& sample,
+                  double bias, double invRadius2) {
+    const glm::dvec3 v = sample - centre;
+    const double length2 = glm::dot(v, v);
+    if (!(length2 > 0.0)) return 0.0;
+    const double cosine = glm::dot(normal, v) / std::sqrt(length2);
+    return Saturate(cosine - bias) * Saturate(1.0 - length2 * invRadius2);
+}
+
+}  // namespace
+
+SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<double>& sliceDepth,
+                             const SliceImages<double>* secondLayer,
+                             const Image<glm::dvec3>& normals) {
+    const core::FeatureSwitches& f = setup.plan.features;
+    const int steps = static_cast<int>(setup.stepCount);
+    const int qw = static_cast<int>(sliceDepth.width), qh = static_cast<int>(sliceDepth.height);
+    const int width = static_cast<int>(setup.width), height = static_cast<int>(setup.height);
+    SliceImages<double> out(sliceDepth.width, sliceDepth.height, 1.0);
+
+    for (int slice = 0; slice < 16; ++slice) {
+        const int i = slice % 4, j = slice / 4;
+        const core::SliceJitter& jitter = (*setup.jitters)[slice];
+        for (int qy = 0; qy < qh; ++qy) {
+            for (int qx = 0; qx < qw; ++qx) {
+                const int fx = 4 * qx + i, fy = 4 * qy + j;
+                if (fx >= width || fy >= height) continue;  // never reinterleaved
+                const double z = sliceDepth.At(slice, qx, qy);
+                if (IsSky(z)) continue;  // a sky centre is exactly 1
+
+                const glm::dvec3 centre = ViewPosition(setup, fx, fy, z);
+                const glm::dvec3& normal = normals.At(fx, fy);
+                double radiusPixels = core::RadiusPixelsAt(setup, z);
+                double invRadius2 = 1.0 / (setup.radius * setup.radius);
+                if (f.backgroundAO) {
+                    const double s = std::max(1.0, setup.backgroundRadiusPixels / radiusPixels);
+                    radiusPixels *= s;
+                    invRadius2 /= s * s;
+                }
+                if (f.foregroundAO) {
+                    const double s = std::min(1.0, setup.foregroundRadiusPixels / radiusPixels);
+                    radiusPixels *= s;
+                    invRadius2 /= s * s;
+                }
+                // Under one pixel nothing can be resolved: unoccluded, no samples taken.
+                if (radiusPixels < 1.0) continue;
+
+                const double stepSize = (radiusPixels / 4.0) / (steps + 1);  // quarter-res texels
+                double smallScale = 0.0, largeScale = 0.0;
+                for (int d = 0; d < core::kDirectionCount; ++d) {
+                    const double angle = 2.0 * std::numbers::pi * d / core::kDirectionCount;
+                    const double c = std::cos(angle), s = std::sin(angle);
+                    const double dirX = c * jitter.cosAngle - s * jitter.sinAngle;
+                    const double dirY = s * jitter.cosAngle + c * jitter.sinAngle;
+                    double ray = 1.0 + jitter.startOffset * stepSize;
+                    for (int step = 0; step < steps; ++step, ray += stepSize) {
+                        const int sqx = qx + RoundHalfAwayFromZero(ray * dirX);
+                        const int sqy = qy + RoundHalfAwayFromZero(ray * dirY);
+                        const int sx = 4 * sqx + i, sy = 4 * sqy + j;
+                        const bool offImage = sx < 0 || sy < 0 || sx >= width || sy >= height;
+                        double term = 0.0;
+                        if (!(offImage && f.clampToBorder)) {
+                            const int cx = std::clamp(sqx, 0, qw - 1);
+                            const int cy = std::clamp(sqy, 0, qh - 1);
+                            const double sz = sliceDepth.At(slice, cx, cy);
+                            if (!IsSky(sz)) {
+                                term = SampleTerm(centre, normal, ViewPosition(setup, sx, sy, sz),
+                                                  setup.bias, invRadius2);
+                            }
+                            if (secondLayer != nullptr) {
+                                const double sz2 = secondLayer->At(slice, cx, cy);
+                                if (!IsSky(sz2)) {
+                                    term = std::max(
+                                        term, SampleTerm(centre, normal,
+                                                         ViewPosition(setup, sx, sy, sz2),
+                                                         setup.bias, invRadius2));
+                                }
+                            }
+                        }
+                        (step == 0 ? smallScale : largeScale) += term;
+                    }
+                }
+                double ao = (smallScale * setup.smallScaleWeight +
+                             largeScale * setup.largeScaleWeight) /
+                            (core::kDirectionCount * steps);
+                if (f.depthThreshold) {
+                    ao *= Saturate((1.0 - z / setup.depthThresholdMax) *
+                                   setup.depthThresholdSharpness);
+                }
+                out.At(slice, qx, qy) = Saturate(1.0 - 2.0 * ao);
+            }
+        }
+    }
+    return out;
+}
+
+Image<double> ReinterleaveAO(const core::FrameSetup& setup, const SliceImages<double>& sliceAO) {
+    Image<double> out(setup.width, setup.height);
+    for (uint32_t y = 0; y < setup.height; ++y)
+        for (uint32_t x = 0; x < setup.width; ++x)
+            out.At(x, y) = sliceAO.At((x % 4) + 4 * (y % 4), x / 4, y / 4);
+    return out;
+}
+
+}  // namespace hbao::reference
