@@ -173,15 +173,13 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
         }
     }
 
-    // X grows with u: X = (ndcX - offsetX) / |a| * k with ndcX = 2u - 1.
-    out.uvToViewScale[0] = 2.0 / std::abs(a);
-    out.uvToViewOffset[0] = (-1.0 - offsetX) / std::abs(a);
-    out.axisSign[0] = a > 0.0 ? 1.0 : -1.0;
-    // Y grows upwards, against v: ndcY = rowSign * (1 - 2v), Y = (1 - 2v - rowSign * offsetY) /
-    // |b| * k.
-    out.uvToViewScale[1] = -2.0 / std::abs(b);
-    out.uvToViewOffset[1] = (1.0 - rowSign * offsetY) / std::abs(b);
-    out.axisSign[1] = rowSign * (b > 0.0 ? 1.0 : -1.0);
+    // The application's own x and y (right and up in every usual view matrix), so that normals
+    // and debug views mean the same on every RHI: X = (ndcX - offsetX) / a * k with ndcX = 2u - 1,
+    // Y = (ndcY - offsetY) / b * k with ndcY = rowSign * (1 - 2v).
+    out.uvToViewScale[0] = 2.0 / a;
+    out.uvToViewOffset[0] = (-1.0 - offsetX) / a;
+    out.uvToViewScale[1] = -2.0 * rowSign / b;
+    out.uvToViewOffset[1] = (rowSign - offsetY) / b;
     out.verticalScale = std::abs(b);
 
     *info = out;

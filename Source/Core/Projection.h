@@ -1,11 +1,12 @@
 // Projection analysis: turns the application's projection matrix and conventions into what every
-// pass needs, in the library's canonical view space (+x right, +y up, +z forward, view depth
-// positive in front of the camera).
+// pass needs, in the library's canonical view space: the application's view-space x and y (right
+// and up for every usual view matrix) and z pointing forward, so the view depth is positive in
+// front of the camera.
 //
-// The canonical space differs from the application's view space only by the sign of each axis, so
-// lengths and angles, and so the AO, are the same in both; what it buys is one convention for the
-// debug normal views and for every backend, whatever the handedness, clip-depth range or y
-// direction of the application.
+// The canonical space differs from the application's view space at most by the sign of z, so
+// lengths and angles, and so the AO, are the same in both; what it buys is one convention for
+// every backend and for the debug normal views, whatever the handedness, clip-depth range or
+// texture row order of the application.
 #pragma once
 
 #include <hbao/Inputs.h>
@@ -42,7 +43,7 @@ struct ProjectionInfo {
     // are |P11| * viewportHeight / 2.
     double verticalScale = 0.0;
 
-    // Canonical = diag(axisSign) * application view space.
+    // Canonical = diag(axisSign) * application view space: (1, 1, +-1).
     double axisSign[3] = {1.0, 1.0, 1.0};
 };
 

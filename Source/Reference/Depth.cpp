@@ -45,7 +45,7 @@ Image<double> LinearizeDepth(const core::FrameSetup& setup, DepthType type,
             if (type == DepthType::ViewDepths) {
                 const bool behind = !p.orthographic && !(d > 0.0);
                 if (std::isfinite(d) && !behind && d < p.farPlane) z = d;
-            } else if (!std::isnan(d)) {
+            } else if (std::isfinite(d)) {
                 // Sky is decided on the stored depth, exactly: a cleared buffer holds exactly the
                 // far value, whatever rounding the matrix arithmetic has.
                 const double normalized = (d - setup.depthRangeMin) * rangeScale;
@@ -58,7 +58,7 @@ Image<double> LinearizeDepth(const core::FrameSetup& setup, DepthType type,
                         z = 1.0 / linear;
                     }
                 }
-                if (!std::isfinite(z)) z = kSky;
+                if (!std::isfinite(z) || (!p.orthographic && !(z > 0.0))) z = kSky;
             }
             out.At(x, y) = z;
         }

@@ -1,4 +1,6 @@
 // Render: validation exactly as the backends do it, then the passes of the plan in order.
+#include <chrono>
+
 #include "Core/ResultBuilder.h"
 #include "Reference/Passes.h"
 
@@ -7,6 +9,18 @@ namespace {
 
 TextureInfo InfoOf(const Image<float>& image) {
     return TextureInfo{image.width, image.height, image.sampleCount};
+}
+
+// Runs one pass and records how long it took.
+template <typename Pass>
+void Timed(Intermediates& out, core::PassKind kind, Pass pass) {
+    const auto start = std::chrono::steady_clock::now();
+    pass();
+    const std::chrono::duration<double, std::milli> elapsed =
+        std::chrono::steady_clock::now() - start;
+    if (out.timingCount < core::PassPlan::kMaxPasses) {
+        out.timings[out.timingCount++] = PassTiming{kind, elapsed.count()};
+    }
 }
 
 }  // namespace
@@ -42,30 +56,48 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
     const core::PassPlan& plan = setup.plan;
     const bool dualLayer = plan.features.dualLayer;
 
-    out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
-    if (dualLayer) {
-        out.viewDepth[1] = LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
-    }
-    out.normals = plan.Contains(core::PassKind::DecodeNormals)
-                      ? DecodeNormals(setup, *inputs.normalTexture)
-                      : ReconstructNormals(setup, out.viewDepth[0]);
-    if (plan.Contains(core::PassKind::DebugNormals)) {
-        CompositeDebugNormals(setup, output.desc.renderMask, out.normals, output.target);
+    using core::PassKind;
+    Timed(out, PassKind::LinearizeDepth, [&] {
+        out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
+        if (dualLayer) {
+            out.viewDepth[1] =
+                LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
+        }
+    });
+    const bool decode = plan.Contains(PassKind::DecodeNormals);
+    Timed(out, decode ? PassKind::DecodeNormals : PassKind::ReconstructNormals, [&] {
+        out.normals = decode ? DecodeNormals(setup, *inputs.normalTexture)
+                             : ReconstructNormals(setup, out.viewDepth[0]);
+    });
+    if (plan.Contains(PassKind::DebugNormals)) {
+        Timed(out, PassKind::DebugNormals, [&] {
+            CompositeDebugNormals(setup, output.desc.renderMask, out.normals, output.target);
+        });
         return core::Success();
     }
 
-    out.sliceDepth[0] = DeinterleaveDepth(setup, out.viewDepth[0]);
-    if (dualLayer) out.sliceDepth[1] = DeinterleaveDepth(setup, out.viewDepth[1]);
-    out.sliceAO = CoarseAO(setup, out.sliceDepth[0], dualLayer ? &out.sliceDepth[1] : nullptr,
-                           out.normals);
-    out.ao = ReinterleaveAO(setup, out.sliceAO);
-    if (plan.Contains(core::PassKind::BlurX)) {
-        out.blurX = Blur(setup, out.ao, out.viewDepth[0], 0, false);
-        out.finalAO = Blur(setup, out.blurX, out.viewDepth[0], 1, true);
-    } else {
-        out.finalAO = ApplyPower(setup, out.ao);
+    Timed(out, PassKind::DeinterleaveDepth, [&] {
+        out.sliceDepth[0] = DeinterleaveDepth(setup, out.viewDepth[0]);
+        if (dualLayer) out.sliceDepth[1] = DeinterleaveDepth(setup, out.viewDepth[1]);
+    });
+    Timed(out, PassKind::CoarseAO, [&] {
+        out.sliceAO = CoarseAO(setup, out.sliceDepth[0], dualLayer ? &out.sliceDepth[1] : nullptr,
+                               out.normals);
+    });
+    const bool blur = plan.Contains(PassKind::BlurX);
+    Timed(out, PassKind::ReinterleaveAO, [&] {
+        out.ao = ReinterleaveAO(setup, out.sliceAO);
+        if (!blur) out.finalAO = ApplyPower(setup, out.ao);
+    });
+    if (blur) {
+        Timed(out, PassKind::BlurX,
+              [&] { out.blurX = Blur(setup, out.ao, out.viewDepth[0], 0, false); });
+        Timed(out, PassKind::BlurY,
+              [&] { out.finalAO = Blur(setup, out.blurX, out.viewDepth[0], 1, true); });
     }
-    CompositeAO(setup, output.desc, out.finalAO, output.target);
+    // The reference writes the target on the CPU whatever the plan says about a graphics pass.
+    Timed(out, PassKind::Composite,
+          [&] { CompositeAO(setup, output.desc, out.finalAO, output.target); });
     return core::Success();
 }
 

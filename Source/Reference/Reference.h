@@ -28,6 +28,11 @@ struct Output {
     Image<Float4>* target = nullptr;  // read (for blending) and written inside the viewport
 };
 
+struct PassTiming {
+    core::PassKind kind;
+    double milliseconds;
+};
+
 // Each pass's result, viewport-sized (full resolution) or as 16 slices. Passes the plan skips
 // leave their images empty.
 struct Intermediates {
@@ -39,6 +44,8 @@ struct Intermediates {
     Image<double> ao;                    // ReinterleaveAO, before the power exponent
     Image<double> blurX;                 // BlurX
     Image<double> finalAO;               // after BlurY (or ReinterleaveAO) and the power
+    PassTiming timings[core::PassPlan::kMaxPasses] = {};  // CPU time of each pass run, in order
+    uint32_t timingCount = 0;
 };
 
 // Validates exactly as every backend does, then runs the passes of the plan.

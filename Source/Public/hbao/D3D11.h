@@ -40,6 +40,9 @@ class Context : public ContextBase {
 public:
     virtual Result RenderAO(ID3D11DeviceContext* deviceContext, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
+
+protected:
+    ~Context() override = default;
 };
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context);

@@ -63,6 +63,9 @@ class Context : public ContextBase {
 public:
     virtual Result RenderAO(ID3D12GraphicsCommandList* commandList, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
+
+protected:
+    ~Context() override = default;
 };
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context);

@@ -43,6 +43,9 @@ public:
     // Saves and restores every piece of GL state it touches.
     virtual Result RenderAO(const InputData& input, const Parameters& parameters,
                             const OutputData& output) = 0;
+
+protected:
+    ~Context() override = default;
 };
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context);

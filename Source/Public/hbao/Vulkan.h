@@ -48,6 +48,9 @@ class Context : public ContextBase {
 public:
     virtual Result RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
+
+protected:
+    ~Context() override = default;
 };
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context);

@@ -1,0 +1,351 @@
+// Every status code that bad input can cause, each reached by a real bad input, with the field
+// named in the detail; and every parameter accepted at the ends of its range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <set>
+#include <ostream>
+#include <string>
+
+#include "Core/FrameSetup.h"
+#include "Core/VersionCheck.h"
+#include "ProceduralScene.h"
+
+namespace hbao {
+namespace {
+
+core::FrameDesc ValidFrame() {
+    const scenes::Camera camera =
+        scenes::LookAt(scenes::Convention::D3D, {0, 2, -4}, {0, 0, 2}, 60, 1.5, 0.1, 100);
+    core::FrameDesc f;
+    f.depth.projection = scenes::ToProjection(camera);
+    f.depthTexture = TextureInfo{96, 64, 1};
+    f.secondDepthTexture = TextureInfo{96, 64, 1};
+    f.normalTexture = TextureInfo{96, 64, 1};
+    f.normals.worldToView = scenes::ToMatrix4(camera.view);
+    f.outputTexture = TextureInfo{96, 64, 1};
+    return f;
+}
+
+struct BadInputCase {
+    const char* name;
+    std::function<void(core::FrameDesc&, Parameters&)> mutate;
+    Status status;
+    const char* detail;
+};
+
+// gtest prints parameters in test names; the name is what a reader wants.
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+
+class BadInput : public ::testing::TestWithParam<BadInputCase> {};
+
+TEST_P(BadInput, GetsItsOwnStatusNamingTheField) {
+    const BadInputCase& c = GetParam();
+    core::FrameDesc frame = ValidFrame();
+    Parameters parameters;
+    core::FrameSetup setup;
+    ASSERT_TRUE(core::PrepareFrame(frame, parameters, &setup).Ok()) << "the valid frame";
+    c.mutate(frame, parameters);
+    const Result r = core::PrepareFrame(frame, parameters, &setup);
+    EXPECT_EQ(r.status, c.status) << StatusName(r.status) << ": " << r.detail;
+    EXPECT_NE(std::string(r.detail).find(c.detail), std::string::npos) << r.detail;
+}
+
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+const float kInf = std::numeric_limits<float>::infinity();
+using F = core::FrameDesc;
+using P = Parameters;
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryStatus, BadInput,
+    ::testing::Values(
+        BadInputCase{"RadiusNaN", [](F&, P& p) { p.radius = kNaN; }, Status::ParameterNotFinite,
+                     "parameters.radius"},
+        BadInputCase{"RadiusZero", [](F&, P& p) { p.radius = 0.0f; },
+                     Status::ParameterOutOfRange, "parameters.radius"},
+        BadInputCase{"RadiusNegative", [](F&, P& p) { p.radius = -1.0f; },
+                     Status::ParameterOutOfRange, "parameters.radius"},
+        BadInputCase{"BiasAbove", [](F&, P& p) { p.bias = 0.51f; }, Status::ParameterOutOfRange,
+                     "parameters.bias"},
+        BadInputCase{"BiasNegative", [](F&, P& p) { p.bias = -0.01f; },
+                     Status::ParameterOutOfRange, "parameters.bias"},
+        BadInputCase{"SmallScaleAbove", [](F&, P& p) { p.smallScaleAO = 2.01f; },
+                     Status::ParameterOutOfRange, "smallScaleAO"},
+        BadInputCase{"LargeScaleInf", [](F&, P& p) { p.largeScaleAO = kInf; },
+                     Status::ParameterNotFinite, "largeScaleAO"},
+        BadInputCase{"PowerBelow", [](F&, P& p) { p.powerExponent = 0.99f; },
+                     Status::ParameterOutOfRange, "powerExponent"},
+        BadInputCase{"PowerAbove", [](F&, P& p) { p.powerExponent = 4.01f; },
+                     Status::ParameterOutOfRange, "powerExponent"},
+        BadInputCase{"ForegroundDepthZero",
+                     [](F&, P& p) {
+                         p.foregroundAO.enable = true;
+                         p.foregroundAO.foregroundViewDepth = 0.0f;
+                     },
+                     Status::ParameterOutOfRange, "foregroundViewDepth"},
+        BadInputCase{"BackgroundDepthNaN",
+                     [](F&, P& p) {
+                         p.backgroundAO.enable = true;
+                         p.backgroundAO.backgroundViewDepth = kNaN;
+                     },
+                     Status::ParameterNotFinite, "backgroundViewDepth"},
+        BadInputCase{"DepthStorageEnum",
+                     [](F&, P& p) { p.depthStorage = static_cast<DepthStorage>(5); },
+                     Status::InvalidEnumValue, "depthStorage"},
+        BadInputCase{"ClampModeEnum",
+                     [](F&, P& p) { p.depthClampMode = static_cast<DepthClampMode>(5); },
+                     Status::InvalidEnumValue, "depthClampMode"},
+        BadInputCase{"ThresholdMaxDepthZero",
+                     [](F&, P& p) {
+                         p.depthThreshold.enable = true;
+                         p.depthThreshold.maxViewDepth = 0.0f;
+                     },
+                     Status::ParameterOutOfRange, "maxViewDepth"},
+        BadInputCase{"ThresholdSharpnessNegative",
+                     [](F&, P& p) {
+                         p.depthThreshold.enable = true;
+                         p.depthThreshold.maxViewDepth = 10.0f;
+                         p.depthThreshold.sharpness = -1.0f;
+                     },
+                     Status::ParameterOutOfRange, "depthThreshold.sharpness"},
+        BadInputCase{"BlurRadiusThree",
+                     [](F&, P& p) { p.blur.radius = static_cast<BlurRadius>(3); },
+                     Status::InvalidEnumValue, "blur.radius"},
+        BadInputCase{"BlurSharpnessAbove", [](F&, P& p) { p.blur.sharpness = 16.5f; },
+                     Status::ParameterOutOfRange, "blur.sharpness"},
+        BadInputCase{"ProfileDepthsInverted",
+                     [](F&, P& p) {
+                         p.blur.sharpnessProfile.enable = true;
+                         p.blur.sharpnessProfile.foregroundViewDepth = 5.0f;
+                         p.blur.sharpnessProfile.backgroundViewDepth = 5.0f;
+                     },
+                     Status::ParameterOutOfRange, "sharpnessProfile.backgroundViewDepth"},
+        BadInputCase{"StepCountSix", [](F&, P& p) { p.stepCount = static_cast<StepCount>(6); },
+                     Status::InvalidEnumValue, "stepCount"},
+        BadInputCase{"DepthTypeEnum",
+                     [](F& f, P&) { f.depth.type = static_cast<DepthType>(3); },
+                     Status::InvalidEnumValue, "depth.type"},
+        BadInputCase{"MetersToViewNaN",
+                     [](F& f, P&) { f.depth.metersToViewSpaceUnits = kNaN; },
+                     Status::InvalidMetersToViewSpaceUnits, "metersToViewSpaceUnits"},
+        BadInputCase{"MetersToViewNegative",
+                     [](F& f, P&) { f.depth.metersToViewSpaceUnits = -2.0f; },
+                     Status::InvalidMetersToViewSpaceUnits, "metersToViewSpaceUnits"},
+        BadInputCase{"DepthTextureEmpty", [](F& f, P&) { f.depthTexture.width = 0; },
+                     Status::InvalidDepthTextureResolution, "depthTexture"},
+        BadInputCase{"DepthSamplesThree", [](F& f, P&) { f.depthTexture.sampleCount = 3; },
+                     Status::InvalidDepthTextureSampleCount, "sampleCount = 3"},
+        BadInputCase{"ViewDepthsMultisampled",
+                     [](F& f, P&) {
+                         f.depth.type = DepthType::ViewDepths;
+                         f.depthTexture.sampleCount = 4;
+                     },
+                     Status::InvalidDepthTextureSampleCount, "single-sample"},
+        BadInputCase{"ViewportEmpty",
+                     [](F& f, P&) {
+                         f.depth.viewport.enable = true;
+                         f.depth.viewport.width = 0;
+                         f.depth.viewport.height = 10;
+                     },
+                     Status::InvalidViewportDimensions, "depth.viewport is 0x10"},
+        BadInputCase{"ViewportOutside",
+                     [](F& f, P&) {
+                         f.depth.viewport = Viewport{true, 50, 10, 47, 20, 0.0f, 1.0f};
+                     },
+                     Status::InvalidViewportDimensions, "reaches outside"},
+        BadInputCase{"ViewportOverflows",
+                     [](F& f, P&) {
+                         f.depth.viewport = Viewport{true, 0xFFFFFFF0u, 0, 0x20, 20, 0.0f, 1.0f};
+                     },
+                     Status::InvalidViewportDimensions, "reaches outside"},
+        BadInputCase{"SubRangeInverted",
+                     [](F& f, P&) {
+                         f.depth.type = DepthType::HardwareDepthsSubRange;
+                         f.depth.viewport.minDepth = 0.8f;
+                         f.depth.viewport.maxDepth = 0.2f;
+                     },
+                     Status::InvalidViewportDepthRange, "minDepth = 0.8"},
+        BadInputCase{"SubRangeAboveOne",
+                     [](F& f, P&) {
+                         f.depth.type = DepthType::HardwareDepthsSubRange;
+                         f.depth.viewport.maxDepth = 1.5f;
+                     },
+                     Status::InvalidViewportDepthRange, "maxDepth = 1.5"},
+        BadInputCase{"ProjectionNaN",
+                     [](F& f, P&) { f.depth.projection.matrix.m[5] = kNaN; },
+                     Status::InvalidProjectionMatrix, "m[5]"},
+        BadInputCase{"DualLayerWithoutSecond",
+                     [](F&, P& p) { p.enableDualLayerAO = true; },
+                     Status::NoSecondLayerProvided, "secondDepthTexture is missing"},
+        BadInputCase{"SecondLayerSize",
+                     [](F& f, P& p) {
+                         p.enableDualLayerAO = true;
+                         f.hasSecondDepth = true;
+                         f.secondDepthTexture.height = 63;
+                     },
+                     Status::InvalidSecondDepthTextureResolution, "96x63"},
+        // The original reported this one with the resolution code; ours has its own.
+        BadInputCase{"SecondLayerSamples",
+                     [](F& f, P& p) {
+                         p.enableDualLayerAO = true;
+                         f.hasSecondDepth = true;
+                         f.secondDepthTexture.sampleCount = 2;
+                     },
+                     Status::InvalidSecondDepthTextureSampleCount, "sampleCount = 2"},
+        BadInputCase{"NormalSize",
+                     [](F& f, P&) {
+                         f.normals.enable = true;
+                         f.normalTexture.width = 48;
+                     },
+                     Status::InvalidNormalTextureResolution, "normalTexture is 48x64"},
+        BadInputCase{"NormalSamples",
+                     [](F& f, P&) {
+                         f.normals.enable = true;
+                         f.normalTexture.sampleCount = 4;
+                     },
+                     Status::InvalidNormalTextureSampleCount, "normalTexture.sampleCount = 4"},
+        BadInputCase{"NormalDecodeNaN",
+                     [](F& f, P&) {
+                         f.normals.enable = true;
+                         f.normals.decodeScale = kNaN;
+                     },
+                     Status::ParameterNotFinite, "normals.decodeScale"},
+        BadInputCase{"WorldToViewSingular",
+                     [](F& f, P&) {
+                         f.normals.enable = true;
+                         for (float& v : f.normals.worldToView.m) v = 0.0f;
+                         f.normals.worldToView.m[15] = 1.0f;
+                     },
+                     Status::InvalidWorldToViewMatrix, "singular"},
+        BadInputCase{"WorldToViewInf",
+                     [](F& f, P&) {
+                         f.normals.enable = true;
+                         f.normals.worldToView.m[3] = kInf;
+                     },
+                     Status::InvalidWorldToViewMatrix, "m[3] is not finite"},
+        BadInputCase{"BlendModeEnum",
+                     [](F& f, P&) { f.output.blendMode = static_cast<BlendMode>(8); },
+                     Status::InvalidEnumValue, "output.blendMode"},
+        BadInputCase{"RenderMaskEnum",
+                     [](F& f, P&) { f.output.renderMask = static_cast<RenderMask>(8); },
+                     Status::InvalidEnumValue, "output.renderMask"},
+        BadInputCase{"CustomBlendFactor",
+                     [](F& f, P&) {
+                         f.output.blendMode = BlendMode::Custom;
+                         f.output.customBlend.dstColorFactor = static_cast<BlendFactor>(40);
+                     },
+                     Status::InvalidCustomBlendState, "blend factor"},
+        BadInputCase{"CustomBlendMask",
+                     [](F& f, P&) {
+                         f.output.blendMode = BlendMode::Custom;
+                         f.output.customBlend.writeMask = 0x1F;
+                     },
+                     Status::InvalidCustomBlendState, "writeMask"},
+        BadInputCase{"CustomBlendConstant",
+                     [](F& f, P&) {
+                         f.output.blendMode = BlendMode::Custom;
+                         f.output.customBlend.constantColor[2] = kNaN;
+                     },
+                     Status::InvalidCustomBlendState, "constantColor[2]"},
+        BadInputCase{"OutputTooSmall", [](F& f, P&) { f.outputTexture.width = 95; },
+                     Status::InvalidOutputTextureResolution, "outputTexture is 95x64"},
+        BadInputCase{"OutputSamples", [](F& f, P&) { f.outputTexture.sampleCount = 0; },
+                     Status::InvalidOutputTextureSampleCount, "sampleCount = 0"}),
+    [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+// A disabled feature's fields are not looked at: a half-configured feature that is off must not
+// stop a frame.
+TEST(Validation, DisabledFeaturesAreNotValidated) {
+    core::FrameDesc frame = ValidFrame();
+    frame.normalTexture = TextureInfo{1, 1, 8};      // normals off
+    frame.secondDepthTexture = TextureInfo{1, 1, 8};  // dual layer off
+    Parameters p;
+    p.foregroundAO.foregroundViewDepth = kNaN;
+    p.backgroundAO.backgroundViewDepth = -1.0f;
+    p.depthThreshold.maxViewDepth = kNaN;
+    p.blur.enable = false;
+    p.blur.sharpness = 100.0f;
+    core::FrameSetup setup;
+    const Result r = core::PrepareFrame(frame, p, &setup);
+    EXPECT_TRUE(r.Ok()) << r.detail;
+}
+
+TEST(Validation, RangeEndsAreAccepted) {
+    const core::FrameDesc frame = ValidFrame();
+    core::FrameSetup setup;
+    for (float bias : {0.0f, 0.5f}) {
+        for (float scale : {0.0f, 2.0f}) {
+            for (float power : {1.0f, 4.0f}) {
+                for (float sharpness : {0.0f, 16.0f}) {
+                    Parameters p;
+                    p.bias = bias;
+                    p.smallScaleAO = scale;
+                    p.largeScaleAO = scale;
+                    p.powerExponent = power;
+                    p.blur.sharpness = sharpness;
+                    p.radius = std::numeric_limits<float>::min();
+                    const Result r = core::PrepareFrame(frame, p, &setup);
+                    EXPECT_TRUE(r.Ok()) << r.detail;
+                }
+            }
+        }
+    }
+    Parameters p;
+    p.stepCount = StepCount::Eight;
+    p.blur.radius = BlurRadius::Two;
+    p.depthThreshold = DepthThreshold{true, 1e-3f, 0.0f};
+    p.blur.sharpnessProfile = BlurSharpnessProfile{true, 0.0f, 0.0f, 1e-3f};
+    EXPECT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+}
+
+TEST(Validation, NullSetupIsRefused) {
+    EXPECT_EQ(core::PrepareFrame(ValidFrame(), Parameters{}, nullptr).status,
+              Status::NullArgument);
+}
+
+TEST(Validation, ViewportSubRectangleIsAccepted) {
+    core::FrameDesc frame = ValidFrame();
+    frame.depth.viewport = Viewport{true, 10, 5, 86, 59, 0.25f, 0.75f};
+    frame.depth.type = DepthType::HardwareDepthsSubRange;
+    core::FrameSetup setup;
+    ASSERT_TRUE(core::PrepareFrame(frame, Parameters{}, &setup).Ok());
+    EXPECT_EQ(setup.width, 86u);
+    EXPECT_EQ(setup.height, 59u);
+    EXPECT_EQ(setup.quarterWidth, 22u);
+    EXPECT_EQ(setup.quarterHeight, 15u);
+    EXPECT_DOUBLE_EQ(setup.depthRangeMin, 0.25);
+    EXPECT_DOUBLE_EQ(setup.depthRangeMax, 0.75);
+}
+
+TEST(Status, EveryCodeHasADistinctNameAndAMessage) {
+    std::set<std::string> names;
+    for (int32_t i = 0; i < static_cast<int32_t>(Status::Count); ++i) {
+        const Status s = static_cast<Status>(i);
+        EXPECT_TRUE(names.insert(StatusName(s)).second) << StatusName(s);
+        EXPECT_EQ(std::string(StatusMessage(s)).back(), '.') << "a whole sentence";
+    }
+    EXPECT_STREQ(StatusName(static_cast<Status>(-1)), "UnknownStatus");
+    EXPECT_STREQ(StatusName(Status::Count), "UnknownStatus");
+    EXPECT_STREQ(StatusName(Status::InvalidProjectionMatrix), "InvalidProjectionMatrix");
+}
+
+TEST(Version, LibraryMatchesHeadersAndRefusesOtherMinorVersions) {
+    const Version library = GetLibraryVersion();
+    EXPECT_EQ(library.major, kHeaderVersion.major);
+    EXPECT_EQ(library.minor, kHeaderVersion.minor);
+    EXPECT_EQ(library.patch, kHeaderVersion.patch);
+    EXPECT_TRUE(core::CheckHeaderVersion(kHeaderVersion).Ok());
+    Version patch = kHeaderVersion;
+    patch.patch += 1;
+    EXPECT_TRUE(core::CheckHeaderVersion(patch).Ok());
+    Version minor = kHeaderVersion;
+    minor.minor += 1;
+    const Result r = core::CheckHeaderVersion(minor);
+    EXPECT_EQ(r.status, Status::VersionMismatch);
+    EXPECT_NE(std::string(r.detail).find("headerVersion"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hbao
