@@ -7,8 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
-#include <sstream>
 #include <string>
 
 #include "Core/FrameConstants.h"
@@ -48,7 +46,10 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
                "layout(std430, binding = 1) buffer Out { vec4 result; };\n"
                "layout(local_size_x = 1) in;\nvoid main() {\n  vec4 s = vec4(0);\n";
         // Reflection lists only the members a shader uses: use them all.
-        for (const Member& m : kMembers) out << "  s += vec4(hbao." << m.name << (std::string(m.name) == "sliceJitter" ? "[15]" : "") << ");\n";
+        for (const Member& m : kMembers) {
+            const bool array = std::string(m.name) == "sliceJitter";
+            out << "  s += vec4(hbao." << m.name << (array ? "[15]" : "") << ");\n";
+        }
         out << "  result = s;\n}\n";
     }
     const std::filesystem::path log = dir / "reflection.txt";
@@ -57,22 +58,29 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
                                 shader.string() + " > " + log.string() + " 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << "glslangValidator failed; see " << log;
 
+    // Lines look like "hbao.aoRadius: offset 96, type 8b52, ..." and
+    // "HBAOConstantsBlock: offset -1, type ffffffff, size 528, ...".
     std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
     std::map<std::string, long> offsets;
-    const std::regex member(R"(hbao\.(\w+): offset (\d+))");
-    const std::string reflection = text.str();
-    for (std::sregex_iterator it(reflection.begin(), reflection.end(), member), end; it != end; ++it)
-        offsets[(*it)[1]] = std::stol((*it)[2]);
+    long blockSize = -1;
+    std::string reflection, line;
+    const auto numberAfter = [](const std::string& text, const std::string& key) {
+        const size_t at = text.find(key);
+        return at == std::string::npos ? -1L : std::stol(text.substr(at + key.size()));
+    };
+    while (std::getline(in, line)) {
+        reflection += line + "\n";
+        if (line.rfind("hbao.", 0) == 0) {
+            offsets[line.substr(5, line.find(':') - 5)] = numberAfter(line, "offset ");
+        } else if (line.rfind("HBAOConstantsBlock:", 0) == 0) {
+            blockSize = numberAfter(line, "size ");
+        }
+    }
     for (const Member& m : kMembers) {
         ASSERT_TRUE(offsets.count(m.name)) << m.name << " missing from:\n" << reflection;
         EXPECT_EQ(offsets[m.name], static_cast<long>(m.offset)) << m.name;
     }
-    std::smatch block;
-    ASSERT_TRUE(std::regex_search(reflection, block,
-                                  std::regex(R"(HBAOConstantsBlock: offset -?\d+, type \w+, size (\d+))")));
-    EXPECT_EQ(std::stol(block[1]), static_cast<long>(sizeof(HBAOFrameConstants)));
+    EXPECT_EQ(blockSize, static_cast<long>(sizeof(HBAOFrameConstants))) << reflection;
 }
 
 TEST(Constants, AreFilledFromTheFrameSetup) {

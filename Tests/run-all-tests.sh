@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds and runs every test: the release configuration, then the same tests under
+# AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero if any test fails in either.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+
+jobs=$(nproc 2>/dev/null || echo 2)
+status=0
+for preset in release asan; do
+    echo "=== ${preset}: configure and build"
+    if ! cmake --preset "${preset}" >/dev/null || ! cmake --build --preset "${preset}" -j "${jobs}"; then
+        echo "=== ${preset}: BUILD FAILED"
+        status=1
+        continue
+    fi
+    echo "=== ${preset}: tests"
+    ctest --preset "${preset}" -j "${jobs}" || status=1
+done
+exit ${status}
