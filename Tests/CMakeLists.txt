@@ -11,15 +11,19 @@ add_executable(hbao_unit_tests
     Unit/HeaderTests.cpp
     Unit/JitterTests.cpp
     Unit/PassPlanTests.cpp
+    Unit/PluginSettingsTests.cpp
     Unit/ProjectionTests.cpp
     Unit/ReferenceFeatureTests.cpp
     Unit/ReferenceMathTests.cpp
     Unit/ValidationTests.cpp)
-target_link_libraries(hbao_unit_tests PRIVATE hbao_test_scenes hbao_reference Vulkan::Headers
+target_link_libraries(hbao_unit_tests PRIVATE hbao_test_scenes hbao_reference hbao_plugin
+                      Vulkan::Headers nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_definitions(hbao_unit_tests PRIVATE
     HBAO_SHADERS_DIR="${PROJECT_SOURCE_DIR}/Shaders"
-    HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}")
+    HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}"
+    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(MiniEngine)

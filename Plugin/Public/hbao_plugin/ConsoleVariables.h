@@ -1,0 +1,49 @@
+// The r.HBAO.* console variables: one declaration each, with its type, default, range and help.
+// Every HBAO+ parameter has one; a value outside the range or of the wrong type is refused with a
+// message that gives the range, and the old value is kept.
+#pragma once
+
+#include <hbao_plugin/ViewSettings.h>
+
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace hbao::plugin {
+
+enum class ValueType { Bool, Int, Float, Choice };
+
+struct Choice {
+    const char* text;  // accepted case-insensitively
+    double value;      // also accepted as a number
+};
+
+struct ConsoleVariable {
+    const char* name;
+    ValueType type;
+    const char* help;
+    double minimum;  // Int/Float: the range; Choice: unused
+    double maximum;
+    bool minimumExclusive;
+    std::span<const Choice> choices;
+    double (*get)(const ViewSettings&);
+    void (*set)(ViewSettings&, double);
+};
+
+// Every console variable, in the order the documentation lists them.
+std::span<const ConsoleVariable> ConsoleVariables();
+const ConsoleVariable* FindConsoleVariable(std::string_view name);  // case-insensitive
+
+struct SetResult {
+    bool ok = true;
+    std::string message;  // why a set was refused, naming the variable and the accepted values
+};
+
+// Parses `text` as the variable's type and stores it if it is in range; otherwise leaves the
+// settings untouched.
+SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std::string_view text);
+
+// The current value as a console would print it ("0.1", "true", "FP16").
+std::string FormatValue(const ConsoleVariable& variable, const ViewSettings& settings);
+
+}  // namespace hbao::plugin

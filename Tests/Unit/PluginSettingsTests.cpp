@@ -1,0 +1,204 @@
+// The r.HBAO.* console variables and the ini files of Config/.
+#include <hbao_plugin/ConfigFile.h>
+#include <hbao_plugin/ConsoleVariables.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+namespace hbao::plugin {
+namespace {
+
+const std::string kConfigDir = HBAO_CONFIG_DIR;
+
+TEST(ConsoleVariables, EveryParameterHasOne) {
+    ViewSettings s;
+    const std::pair<const char*, const char*> sets[] = {
+        {"r.HBAO.Enable", "off"},
+        {"r.HBAO.Radius", "2.5"},
+        {"r.HBAO.Bias", "0.3"},
+        {"r.HBAO.SmallScaleAO", "1.5"},
+        {"r.HBAO.LargeScaleAO", "0.5"},
+        {"r.HBAO.PowerExponent", "3"},
+        {"r.HBAO.StepCount", "8"},
+        {"r.HBAO.DepthStorage", "fp32"},
+        {"r.HBAO.DepthClampMode", "Border"},
+        {"r.HBAO.Blur", "false"},
+        {"r.HBAO.BlurRadius", "2"},
+        {"r.HBAO.BlurSharpness", "8"},
+        {"r.HBAO.BlurSharpnessProfile", "1"},
+        {"r.HBAO.BlurSharpnessProfile.ForegroundScale", "2"},
+        {"r.HBAO.BlurSharpnessProfile.ForegroundViewDepth", "3"},
+        {"r.HBAO.BlurSharpnessProfile.BackgroundViewDepth", "30"},
+        {"r.HBAO.ForegroundAO", "on"},
+        {"r.HBAO.ForegroundAO.ViewDepth", "2"},
+        {"r.HBAO.BackgroundAO", "true"},
+        {"r.HBAO.BackgroundAO.ViewDepth", "50"},
+        {"r.HBAO.DepthThreshold", "1"},
+        {"r.HBAO.DepthThreshold.MaxViewDepth", "80"},
+        {"r.HBAO.DepthThreshold.Sharpness", "20"},
+        {"r.HBAO.DualLayer", "1"},
+        {"r.HBAO.DebugView", "NormalY"},
+    };
+    std::set<std::string> covered;
+    for (const auto& [name, value] : sets) {
+        const SetResult r = SetConsoleVariable(s, name, value);
+        EXPECT_TRUE(r.ok) << name << ": " << r.message;
+        covered.insert(name);
+    }
+    for (const ConsoleVariable& v : ConsoleVariables()) EXPECT_TRUE(covered.count(v.name)) << v.name;
+    EXPECT_EQ(covered.size(), ConsoleVariables().size());
+
+    const Parameters& p = s.parameters;
+    EXPECT_FALSE(s.enable);
+    EXPECT_EQ(s.debugView, RenderMask::DebugNormalY);
+    EXPECT_EQ(p.radius, 2.5f);
+    EXPECT_EQ(p.bias, 0.3f);
+    EXPECT_EQ(p.smallScaleAO, 1.5f);
+    EXPECT_EQ(p.largeScaleAO, 0.5f);
+    EXPECT_EQ(p.powerExponent, 3.0f);
+    EXPECT_EQ(p.stepCount, StepCount::Eight);
+    EXPECT_EQ(p.depthStorage, DepthStorage::FP32);
+    EXPECT_EQ(p.depthClampMode, DepthClampMode::ClampToBorder);
+    EXPECT_FALSE(p.blur.enable);
+    EXPECT_EQ(p.blur.radius, BlurRadius::Two);
+    EXPECT_EQ(p.blur.sharpness, 8.0f);
+    EXPECT_TRUE(p.blur.sharpnessProfile.enable);
+    EXPECT_EQ(p.blur.sharpnessProfile.foregroundSharpnessScale, 2.0f);
+    EXPECT_EQ(p.blur.sharpnessProfile.foregroundViewDepth, 3.0f);
+    EXPECT_EQ(p.blur.sharpnessProfile.backgroundViewDepth, 30.0f);
+    EXPECT_TRUE(p.foregroundAO.enable);
+    EXPECT_EQ(p.foregroundAO.foregroundViewDepth, 2.0f);
+    EXPECT_TRUE(p.backgroundAO.enable);
+    EXPECT_EQ(p.backgroundAO.backgroundViewDepth, 50.0f);
+    EXPECT_TRUE(p.depthThreshold.enable);
+    EXPECT_EQ(p.depthThreshold.maxViewDepth, 80.0f);
+    EXPECT_EQ(p.depthThreshold.sharpness, 20.0f);
+    EXPECT_TRUE(p.enableDualLayerAO);
+    EXPECT_TRUE(ValidateParameters(p).Ok());
+}
+
+TEST(ConsoleVariables, RefusedValuesSayTheRangeAndKeepTheOldValue) {
+    ViewSettings s;
+    SetResult r = SetConsoleVariable(s, "r.HBAO.Bias", "0.7");
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(s.parameters.bias, 0.1f);
+    EXPECT_NE(r.message.find("[0, 0.5]"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("kept 0.1"), std::string::npos) << r.message;
+
+    r = SetConsoleVariable(s, "r.HBAO.Radius", "0");
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("(0, inf)"), std::string::npos) << r.message;
+    EXPECT_FALSE(SetConsoleVariable(s, "r.HBAO.Radius", "nan").ok);
+    EXPECT_FALSE(SetConsoleVariable(s, "r.HBAO.Radius", "2m").ok);
+    EXPECT_FALSE(SetConsoleVariable(s, "r.HBAO.Radius", "").ok);
+    EXPECT_EQ(s.parameters.radius, 1.0f);
+
+    r = SetConsoleVariable(s, "r.HBAO.StepCount", "6");
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("one of 4, 8"), std::string::npos) << r.message;
+    EXPECT_FALSE(SetConsoleVariable(s, "r.HBAO.Blur", "yes").ok);
+    EXPECT_TRUE(s.parameters.blur.enable);
+
+    r = SetConsoleVariable(s, "r.HBAO.NoSuchThing", "1");
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("unknown console variable 'r.HBAO.NoSuchThing'"), std::string::npos);
+}
+
+TEST(ConsoleVariables, NamesAreCaseInsensitiveAndValuesPrintBack) {
+    ViewSettings s;
+    ASSERT_TRUE(SetConsoleVariable(s, "R.hbao.depthstorage", "FP32").ok);
+    const ConsoleVariable* v = FindConsoleVariable("r.HBAO.DepthStorage");
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(FormatValue(*v, s), "FP32");
+    EXPECT_EQ(FormatValue(*FindConsoleVariable("r.HBAO.Blur"), s), "true");
+    EXPECT_EQ(FormatValue(*FindConsoleVariable("r.HBAO.Bias"), s), "0.1");
+    for (const ConsoleVariable& each : ConsoleVariables()) {
+        EXPECT_GT(std::string(each.help).size(), 10u) << each.name;
+        // What FormatValue prints is accepted back unchanged.
+        ViewSettings copy;
+        ASSERT_TRUE(SetConsoleVariable(copy, each.name, FormatValue(each, ViewSettings{})).ok)
+            << each.name;
+    }
+}
+
+// The shipped defaults are exactly the library's defaults.
+TEST(ConfigFile, DefaultIniHoldsTheLibraryDefaults) {
+    ViewSettings loaded;
+    loaded.parameters.radius = 7.0f;  // overwritten by the file
+    loaded.enable = false;
+    const LoadResult r = LoadConfigFile(kConfigDir + "/DefaultHBAO.ini", "SystemSettings", loaded);
+    ASSERT_TRUE(r.ok) << r.message;
+    const ViewSettings defaults;
+    std::ifstream in(kConfigDir + "/DefaultHBAO.ini");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const ConsoleVariable& v : ConsoleVariables()) {
+        EXPECT_EQ(v.get(loaded), v.get(defaults)) << v.name;
+        // The file documents every variable, so it is the place to look one up.
+        EXPECT_NE(text.find(std::string("\n") + v.name + " = "), std::string::npos) << v.name;
+    }
+}
+
+TEST(ConfigFile, QualityPresetsLoadAndValidate) {
+    int steps8 = 0;
+    for (const char* preset : {"Low", "Medium", "High", "Ultra"}) {
+        ViewSettings s;
+        const LoadResult r = LoadConfigFile(kConfigDir + "/HBAOQualityPresets.ini", preset, s);
+        ASSERT_TRUE(r.ok) << preset << ": " << r.message;
+        EXPECT_TRUE(ValidateParameters(s.parameters).Ok()) << preset;
+        steps8 += s.parameters.stepCount == StepCount::Eight;
+    }
+    EXPECT_EQ(steps8, 2);
+}
+
+TEST(ConfigFile, BadLinesNameTheFileAndLine) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / "hbao_bad_config_test.ini";
+    {
+        std::ofstream out(path);
+        out << "[SystemSettings]\nr.Other.Thing = 5\nr.HBAO.Radius = 2\nr.HBAO.Bias = 0.9\n";
+    }
+    ViewSettings s;
+    LoadResult r = LoadConfigFile(path.string(), "SystemSettings", s);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find(path.string() + ":4: r.HBAO.Bias"), std::string::npos) << r.message;
+    EXPECT_EQ(s.parameters.radius, 2.0f) << "lines before the bad one stay applied";
+    EXPECT_EQ(s.parameters.bias, 0.1f);
+
+    {
+        std::ofstream out(path);
+        out << "[SystemSettings]\nr.HBAO.Radios = 2\n";
+    }
+    r = LoadConfigFile(path.string(), "SystemSettings", s);
+    EXPECT_NE(r.message.find(":2: unknown console variable 'r.HBAO.Radios'"), std::string::npos)
+        << r.message;
+
+    r = LoadConfigFile("/nonexistent/HBAO.ini", "SystemSettings", s);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find("/nonexistent/HBAO.ini: cannot be opened"), std::string::npos);
+    std::filesystem::remove(path);
+}
+
+// plugin.json names the version the library was built as.
+TEST(PluginDescriptor, VersionMatchesTheLibrary) {
+    std::ifstream in(HBAO_PLUGIN_DESCRIPTOR);
+    ASSERT_TRUE(in.good());
+    const nlohmann::json descriptor = nlohmann::json::parse(in);
+    const Version v = GetLibraryVersion();
+    EXPECT_EQ(descriptor.at("version").get<std::string>(),
+              std::to_string(v.major) + "." + std::to_string(v.minor) + "." +
+                  std::to_string(v.patch));
+    EXPECT_EQ(descriptor.at("consoleVariablePrefix").get<std::string>(), "r.HBAO.");
+    for (const auto& file : descriptor.at("configFiles")) {
+        EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(HBAO_PLUGIN_DESCRIPTOR)
+                                                .parent_path() / file.get<std::string>()))
+            << file;
+    }
+}
+
+}  // namespace
+}  // namespace hbao::plugin
