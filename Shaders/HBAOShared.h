@@ -42,7 +42,7 @@ HBAO_STRUCT(HBAOFrameConstants) {
     vec4 normalMatrix0;      // rows of the world-to-canonical-view 3x3; .w: decode scale
     vec4 normalMatrix1;      // .w: decode bias
     vec4 normalMatrix2;
-    vec4 blendConstant;      // custom blend constant colour
+    vec4 blendConstant;                  // custom blend constant colour
     vec4 sliceJitter[HBAO_SLICE_COUNT];  // cos, sin of the rotation, start offset, 0
 };
 

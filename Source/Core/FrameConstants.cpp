@@ -12,7 +12,9 @@ shader::vec4 Vec4(double x, double y, double z, double w) {
 }
 
 // Infinities are sent as the largest float: some shader compilers assume finite constants.
-double Finite(double value) { return std::isfinite(value) ? value : (value > 0 ? FLT_MAX : -FLT_MAX); }
+double Finite(double value) {
+    return std::isfinite(value) ? value : (value > 0 ? FLT_MAX : -FLT_MAX);
+}
 
 }  // namespace
 
@@ -22,17 +24,17 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
     c->fullResolution = Vec4(s.width, s.height, 1.0 / s.width, 1.0 / s.height);
     c->quarterResolution =
         Vec4(s.quarterWidth, s.quarterHeight, 1.0 / s.quarterWidth, 1.0 / s.quarterHeight);
-    c->viewportOrigin = shader::uvec4{s.viewportX, s.viewportY, s.plan.features.outputSampleCount,
-                                      s.stepCount};
+    c->viewportOrigin =
+        shader::uvec4{s.viewportX, s.viewportY, s.plan.features.outputSampleCount, s.stepCount};
     c->depthLinearize = Vec4(p.depthScale, p.depthOffset, s.depthRangeMin,
                              1.0 / (s.depthRangeMax - s.depthRangeMin));
     // Standard depth: sky when d' >= 1; reversed: when -d' >= -0, i.e. d' <= 0.
     const double skySign = p.reversedZ ? -1.0 : 1.0;
     const double skyDepth = p.reversedZ ? 0.0 : 1.0;
-    c->depthSky = Vec4(skySign, skySign * skyDepth, Finite(p.farPlane),
-                       p.orthographic ? -FLT_MAX : 0.0);
-    c->uvToView = Vec4(p.uvToViewScale[0], p.uvToViewScale[1], p.uvToViewOffset[0],
-                       p.uvToViewOffset[1]);
+    c->depthSky =
+        Vec4(skySign, skySign * skyDepth, Finite(p.farPlane), p.orthographic ? -FLT_MAX : 0.0);
+    c->uvToView =
+        Vec4(p.uvToViewScale[0], p.uvToViewScale[1], p.uvToViewOffset[0], p.uvToViewOffset[1]);
     c->aoRadius = Vec4(s.radius * s.radius, 1.0 / (s.radius * s.radius), s.radiusToScreen, s.bias);
     c->aoWeights = Vec4(s.smallScaleWeight, s.largeScaleWeight, s.powerExponent,
                         1.0 / (kDirectionCount * s.stepCount));
@@ -42,12 +44,11 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
     const double profileSpan = s.blurProfileBackgroundDepth - s.blurProfileForegroundDepth;
     c->blurProfile = Vec4(s.blurProfileForegroundDepth, s.blurProfileBackgroundDepth,
                           profileSpan > 0.0 ? 1.0 / profileSpan : 0.0, 0.0);
-    c->normalMatrix0 = Vec4(s.normalMatrix[0][0], s.normalMatrix[0][1], s.normalMatrix[0][2],
-                            s.normalDecodeScale);
-    c->normalMatrix1 = Vec4(s.normalMatrix[1][0], s.normalMatrix[1][1], s.normalMatrix[1][2],
-                            s.normalDecodeBias);
-    c->normalMatrix2 =
-        Vec4(s.normalMatrix[2][0], s.normalMatrix[2][1], s.normalMatrix[2][2], 0.0);
+    c->normalMatrix0 =
+        Vec4(s.normalMatrix[0][0], s.normalMatrix[0][1], s.normalMatrix[0][2], s.normalDecodeScale);
+    c->normalMatrix1 =
+        Vec4(s.normalMatrix[1][0], s.normalMatrix[1][1], s.normalMatrix[1][2], s.normalDecodeBias);
+    c->normalMatrix2 = Vec4(s.normalMatrix[2][0], s.normalMatrix[2][1], s.normalMatrix[2][2], 0.0);
     const float* k = output.customBlend.constantColor;
     c->blendConstant = Vec4(k[0], k[1], k[2], k[3]);
     for (int i = 0; i < kSliceCount; ++i) {

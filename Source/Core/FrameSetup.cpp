@@ -66,7 +66,8 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     if (frame.normals.enable) {
         const ColumnVectorMatrix m = ReadMatrix(frame.normals.worldToView);
         for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) s.normalMatrix[r][c] = s.projection.axisSign[r] * m.p[r][c];
+            for (int c = 0; c < 3; ++c)
+                s.normalMatrix[r][c] = s.projection.axisSign[r] * m.p[r][c];
         s.normalDecodeScale = frame.normals.decodeScale;
         s.normalDecodeBias = frame.normals.decodeBias;
     }
@@ -84,7 +85,8 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.backgroundAO = parameters.backgroundAO.enable && !ortho;
     features.depthThreshold = parameters.depthThreshold.enable;
     features.blurRadius = s.blurRadius;
-    features.blurSharpnessProfile = parameters.blur.enable && parameters.blur.sharpnessProfile.enable;
+    features.blurSharpnessProfile =
+        parameters.blur.enable && parameters.blur.sharpnessProfile.enable;
     features.renderMask = frame.output.renderMask;
     features.blendMode = frame.output.blendMode;
     features.outputSampleCount = frame.outputTexture.sampleCount;

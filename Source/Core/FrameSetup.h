@@ -24,8 +24,8 @@ struct FrameSetup {
     // Stored depth d -> d' = (d - depthRangeMin) / (depthRangeMax - depthRangeMin).
     double depthRangeMin = 0.0, depthRangeMax = 1.0;
 
-    double radius = 0.0;          // view-space units: Radius * MetersToViewSpaceUnits
-    double radiusToScreen = 0.0;  // radius in pixels = radiusToScreen / k (k = z or 1)
+    double radius = 0.0;                  // view-space units: Radius * MetersToViewSpaceUnits
+    double radiusToScreen = 0.0;          // radius in pixels = radiusToScreen / k (k = z or 1)
     double backgroundRadiusPixels = 0.0;  // radius in pixels at BackgroundViewDepth
     double foregroundRadiusPixels = 0.0;  // radius in pixels at ForegroundViewDepth
     double bias = 0.0;
@@ -36,7 +36,7 @@ struct FrameSetup {
     double depthThresholdMax = 0.0, depthThresholdSharpness = 0.0;
 
     uint32_t blurRadius = 0;
-    double blurFalloff = 0.0;  // 1 / (2 sigma^2), sigma = (radius + 1) / 2
+    double blurFalloff = 0.0;              // 1 / (2 sigma^2), sigma = (radius + 1) / 2
     double blurSharpness = 0.0;            // Blur.Sharpness / MetersToViewSpaceUnits
     double blurForegroundSharpness = 0.0;  // with the profile: scale * blurSharpness
     double blurProfileForegroundDepth = 0.0, blurProfileBackgroundDepth = 0.0;
@@ -55,8 +55,7 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
 // The view depth that a projected radius in pixels drops to radiusPixels at, used to turn the
 // radius-in-pixels rule into a per-tile test.
 inline double RadiusPixelsAt(const FrameSetup& setup, double viewDepth) {
-    return setup.projection.orthographic ? setup.radiusToScreen
-                                         : setup.radiusToScreen / viewDepth;
+    return setup.projection.orthographic ? setup.radiusToScreen : setup.radiusToScreen / viewDepth;
 }
 
 }  // namespace hbao::core

@@ -8,11 +8,11 @@
 
 namespace hbao::core {
 
-inline constexpr int kSliceCount = 16;      // 4 x 4 deinterleaved slices
-inline constexpr int kDirectionCount = 8;   // sampling directions per pixel
+inline constexpr int kSliceCount = 16;     // 4 x 4 deinterleaved slices
+inline constexpr int kDirectionCount = 8;  // sampling directions per pixel
 
 struct SliceJitter {
-    double cosAngle;     // rotation of the 8 directions: angle = 2 pi r1 / 8
+    double cosAngle;  // rotation of the 8 directions: angle = 2 pi r1 / 8
     double sinAngle;
     double startOffset;  // r2 in [0,1): the ray starts at 1 + r2 * stepSize
 };

@@ -4,21 +4,33 @@ namespace hbao::core {
 
 const char* PassName(PassKind kind) {
     switch (kind) {
-        case PassKind::LinearizeDepth: return "LinearizeDepth";
-        case PassKind::DeinterleaveDepth: return "DeinterleaveDepth";
-        case PassKind::ReconstructNormals: return "ReconstructNormals";
-        case PassKind::DecodeNormals: return "DecodeNormals";
-        case PassKind::CoarseAO: return "CoarseAO";
-        case PassKind::ReinterleaveAO: return "ReinterleaveAO";
-        case PassKind::BlurX: return "BlurX";
-        case PassKind::BlurY: return "BlurY";
-        case PassKind::DebugNormals: return "DebugNormals";
-        case PassKind::Composite: return "Composite";
+        case PassKind::LinearizeDepth:
+            return "LinearizeDepth";
+        case PassKind::DeinterleaveDepth:
+            return "DeinterleaveDepth";
+        case PassKind::ReconstructNormals:
+            return "ReconstructNormals";
+        case PassKind::DecodeNormals:
+            return "DecodeNormals";
+        case PassKind::CoarseAO:
+            return "CoarseAO";
+        case PassKind::ReinterleaveAO:
+            return "ReinterleaveAO";
+        case PassKind::BlurX:
+            return "BlurX";
+        case PassKind::BlurY:
+            return "BlurY";
+        case PassKind::DebugNormals:
+            return "DebugNormals";
+        case PassKind::Composite:
+            return "Composite";
     }
     return "Unknown";
 }
 
-bool PassPlan::Contains(PassKind kind) const { return Find(kind) != nullptr; }
+bool PassPlan::Contains(PassKind kind) const {
+    return Find(kind) != nullptr;
+}
 
 const PlannedPass* PassPlan::Find(PassKind kind) const {
     for (uint32_t i = 0; i < count; ++i)

@@ -17,8 +17,8 @@ enum class PassKind : uint32_t {
     ReinterleaveAO,      // slices -> full res AO (+ view depth for the blur)
     BlurX,
     BlurY,
-    DebugNormals,        // writes the normal debug view to the output
-    Composite,           // graphics pass for what compute cannot write: MSAA or custom blend
+    DebugNormals,  // writes the normal debug view to the output
+    Composite,     // graphics pass for what compute cannot write: MSAA or custom blend
 };
 const char* PassName(PassKind kind);
 
@@ -31,10 +31,10 @@ struct FeatureSwitches {
     bool fp16Depth = true;
     bool clampToBorder = false;
     uint32_t stepCount = 4;
-    bool foregroundAO = false;   // off for orthographic projections, where it has no effect
-    bool backgroundAO = false;   // likewise
+    bool foregroundAO = false;  // off for orthographic projections, where it has no effect
+    bool backgroundAO = false;  // likewise
     bool depthThreshold = false;
-    uint32_t blurRadius = 0;     // 0: no blur
+    uint32_t blurRadius = 0;  // 0: no blur
     bool blurSharpnessProfile = false;
     RenderMask renderMask = RenderMask::AmbientOcclusion;
     BlendMode blendMode = BlendMode::OverwriteRGB;
@@ -43,7 +43,7 @@ struct FeatureSwitches {
 
 struct PlannedPass {
     PassKind kind;
-    uint32_t width;   // threads in x and y: texels of the pass's output
+    uint32_t width;  // threads in x and y: texels of the pass's output
     uint32_t height;
     uint32_t layers;  // 16 for per-slice passes, else 1
     bool writesOutput;

@@ -10,7 +10,9 @@
 namespace hbao::core {
 namespace {
 
-bool IsZero(double value, double scale) { return std::abs(value) <= 1e-6 * scale; }
+bool IsZero(double value, double scale) {
+    return std::abs(value) <= 1e-6 * scale;
+}
 
 const char* DirectionName(DepthDirection direction) {
     return direction == DepthDirection::Reversed ? "Reversed" : "Standard";
@@ -61,7 +63,8 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
     ColumnVectorMatrix P = ReadMatrix(matrix);
     double scale = 0.0;
     for (auto& row : P.p)
-        for (double v : row) scale = std::max(scale, std::abs(v));
+        for (double v : row)
+            scale = std::max(scale, std::abs(v));
     if (scale == 0.0) return Fail(Status::InvalidProjectionMatrix, "projection.matrix is zero");
 
     const bool perspective = !IsZero(P.p[3][2], scale) && IsZero(P.p[3][3], scale);
@@ -76,7 +79,8 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
     // 1 (orthographic, where the sign of w cancels in the divide as well).
     const double wScale = perspective ? std::abs(P.p[3][2]) : P.p[3][3];
     for (auto& row : P.p)
-        for (double& v : row) v /= wScale;
+        for (double& v : row)
+            v /= wScale;
     scale /= std::abs(wScale);
 
     const double a = P.p[0][0], b = P.p[1][1], e = P.p[2][2], f = P.p[2][3];
@@ -91,8 +95,8 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
                     P.p[2][0], P.p[2][1]);
     }
     if (IsZero(a, scale) || IsZero(b, scale)) {
-        return Fail(Status::InvalidProjectionMatrix, "projection P00 = %g, P11 = %g: singular",
-                    a, b);
+        return Fail(Status::InvalidProjectionMatrix, "projection P00 = %g, P11 = %g: singular", a,
+                    b);
     }
 
     const double zNdcScale = projection.clipDepthRange == ClipDepthRange::ZeroToOne ? 1.0 : 2.0;

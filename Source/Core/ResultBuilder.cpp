@@ -5,7 +5,9 @@
 
 namespace hbao::core {
 
-Result Success() { return Result{}; }
+Result Success() {
+    return Result{};
+}
 
 Result Fail(Status status, const char* format, ...) {
     Result result;

@@ -10,6 +10,7 @@ Result Success();
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
-Result Fail(Status status, const char* format, ...);
+Result
+Fail(Status status, const char* format, ...);
 
 }  // namespace hbao::core

@@ -24,9 +24,12 @@ Result CheckRange(const char* field, float value, double low, double high, bool 
 constexpr double kUnbounded = 3.4e38;
 
 bool IsValidFactor(BlendFactor factor) {
-    return static_cast<uint32_t>(factor) <= static_cast<uint32_t>(BlendFactor::OneMinusConstantColor);
+    return static_cast<uint32_t>(factor) <=
+           static_cast<uint32_t>(BlendFactor::OneMinusConstantColor);
 }
-bool IsValidOp(BlendOp op) { return static_cast<uint32_t>(op) <= static_cast<uint32_t>(BlendOp::Max); }
+bool IsValidOp(BlendOp op) {
+    return static_cast<uint32_t>(op) <= static_cast<uint32_t>(BlendOp::Max);
+}
 
 Result ValidateCustomBlend(const CustomBlendState& blend) {
     if (!IsValidFactor(blend.srcColorFactor) || !IsValidFactor(blend.dstColorFactor) ||
@@ -59,21 +62,22 @@ Result ValidateWorldToView(const Matrix4& matrix) {
     }
     for (int i = 0; i < 16; ++i) {
         if (!std::isfinite(matrix.m[i])) {
-            return Fail(Status::InvalidWorldToViewMatrix,
-                        "normals.worldToView.m[%d] is not finite", i);
+            return Fail(Status::InvalidWorldToViewMatrix, "normals.worldToView.m[%d] is not finite",
+                        i);
         }
     }
     const auto& m = matrix.m;
     auto at = [&](int r, int c) {
         return static_cast<double>(matrix.layout == MatrixLayout::RowMajor ? m[4 * r + c]
-                                                                            : m[4 * c + r]);
+                                                                           : m[4 * c + r]);
     };
     const double det = at(0, 0) * (at(1, 1) * at(2, 2) - at(1, 2) * at(2, 1)) -
                        at(0, 1) * (at(1, 0) * at(2, 2) - at(1, 2) * at(2, 0)) +
                        at(0, 2) * (at(1, 0) * at(2, 1) - at(1, 1) * at(2, 0));
     double scale = 0.0;
     for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) scale = std::max(scale, std::abs(at(r, c)));
+        for (int c = 0; c < 3; ++c)
+            scale = std::max(scale, std::abs(at(r, c)));
     if (!(std::abs(det) > 1e-9 * scale * scale * scale)) {
         return Fail(Status::InvalidWorldToViewMatrix,
                     "normals.worldToView: the upper 3x3 is singular (determinant %g)", det);
@@ -123,8 +127,8 @@ Result ValidateParameters(const Parameters& p) {
                              p.depthThreshold.maxViewDepth, 0.0, core::kUnbounded, true))) {
             return r;
         }
-        if (!(r = CheckRange("parameters.depthThreshold.sharpness", p.depthThreshold.sharpness,
-                             0.0, core::kUnbounded))) {
+        if (!(r = CheckRange("parameters.depthThreshold.sharpness", p.depthThreshold.sharpness, 0.0,
+                             core::kUnbounded))) {
             return r;
         }
     }
@@ -162,10 +166,9 @@ namespace core {
 
 Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters) {
     const DepthDesc& depth = frame.depth;
-    if (depth.type != DepthType::HardwareDepths && depth.type != DepthType::HardwareDepthsSubRange &&
-        depth.type != DepthType::ViewDepths) {
-        return Fail(Status::InvalidEnumValue, "depth.type = %u",
-                    static_cast<unsigned>(depth.type));
+    if (depth.type != DepthType::HardwareDepths &&
+        depth.type != DepthType::HardwareDepthsSubRange && depth.type != DepthType::ViewDepths) {
+        return Fail(Status::InvalidEnumValue, "depth.type = %u", static_cast<unsigned>(depth.type));
     }
     if (!std::isfinite(depth.metersToViewSpaceUnits) || !(depth.metersToViewSpaceUnits > 0.0f)) {
         return Fail(Status::InvalidMetersToViewSpaceUnits, "depth.metersToViewSpaceUnits = %g",
@@ -251,7 +254,8 @@ Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters) {
         return Fail(Status::InvalidEnumValue, "output.blendMode = %u",
                     static_cast<unsigned>(output.blendMode));
     }
-    if (static_cast<uint32_t>(output.renderMask) > static_cast<uint32_t>(RenderMask::DebugNormalZ)) {
+    if (static_cast<uint32_t>(output.renderMask) >
+        static_cast<uint32_t>(RenderMask::DebugNormalZ)) {
         return Fail(Status::InvalidEnumValue, "output.renderMask = %u",
                     static_cast<unsigned>(output.renderMask));
     }

@@ -15,8 +15,8 @@ Result CheckHeaderVersion(const Version& headerVersion) {
     const Version library = GetLibraryVersion();
     if (headerVersion.major != library.major || headerVersion.minor != library.minor) {
         return Fail(Status::VersionMismatch, "headerVersion %u.%u.%u, library %u.%u.%u",
-                    headerVersion.major, headerVersion.minor, headerVersion.patch,
-                    library.major, library.minor, library.patch);
+                    headerVersion.major, headerVersion.minor, headerVersion.patch, library.major,
+                    library.minor, library.patch);
     }
     return Success();
 }

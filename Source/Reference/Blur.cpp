@@ -21,10 +21,10 @@ Image<double> Blur(const core::FrameSetup& setup, const Image<double>& ao,
             }
             double sharpness = setup.blurSharpness;
             if (profile) {
-                const double t = std::clamp((z0 - setup.blurProfileForegroundDepth) /
-                                                (setup.blurProfileBackgroundDepth -
-                                                 setup.blurProfileForegroundDepth),
-                                            0.0, 1.0);
+                const double t = std::clamp(
+                    (z0 - setup.blurProfileForegroundDepth) /
+                        (setup.blurProfileBackgroundDepth - setup.blurProfileForegroundDepth),
+                    0.0, 1.0);
                 sharpness = setup.blurForegroundSharpness +
                             (setup.blurSharpness - setup.blurForegroundSharpness) * t;
             }
@@ -61,7 +61,8 @@ Image<double> Blur(const core::FrameSetup& setup, const Image<double>& ao,
 
 Image<double> ApplyPower(const core::FrameSetup& setup, const Image<double>& ao) {
     Image<double> out = ao;
-    for (double& v : out.texels) v = std::pow(v, setup.powerExponent);
+    for (double& v : out.texels)
+        v = std::pow(v, setup.powerExponent);
     return out;
 }
 

@@ -10,11 +10,15 @@
 namespace hbao::reference {
 namespace {
 
-double Saturate(double v) { return std::clamp(v, 0.0, 1.0); }
+double Saturate(double v) {
+    return std::clamp(v, 0.0, 1.0);
+}
 
 // Offsets are rounded to whole quarter-resolution texels, half away from zero, so every sample
 // reads one texel of the slice and no filtering mixes depths across an edge.
-int RoundHalfAwayFromZero(double v) { return static_cast<int>(std::round(v)); }
+int RoundHalfAwayFromZero(double v) {
+    return static_cast<int>(std::round(v));
+}
 
 double SampleTerm(const glm::dvec3& centre, const glm::dvec3& normal, const glm::dvec3& sample,
                   double bias, double invRadius2) {
@@ -88,19 +92,19 @@ SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<do
                             if (secondLayer != nullptr) {
                                 const double sz2 = secondLayer->At(slice, cx, cy);
                                 if (!IsSky(sz2)) {
-                                    term = std::max(
-                                        term, SampleTerm(centre, normal,
-                                                         ViewPosition(setup, sx, sy, sz2),
-                                                         setup.bias, invRadius2));
+                                    term =
+                                        std::max(term, SampleTerm(centre, normal,
+                                                                  ViewPosition(setup, sx, sy, sz2),
+                                                                  setup.bias, invRadius2));
                                 }
                             }
                         }
                         (step == 0 ? smallScale : largeScale) += term;
                     }
                 }
-                double ao = (smallScale * setup.smallScaleWeight +
-                             largeScale * setup.largeScaleWeight) /
-                            (core::kDirectionCount * steps);
+                double ao =
+                    (smallScale * setup.smallScaleWeight + largeScale * setup.largeScaleWeight) /
+                    (core::kDirectionCount * steps);
                 if (f.depthThreshold) {
                     ao *= Saturate((1.0 - z / setup.depthThresholdMax) *
                                    setup.depthThresholdSharpness);

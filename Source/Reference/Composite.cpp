@@ -15,29 +15,46 @@ double Factor(BlendFactor factor, const Rgba& src, const Rgba& dst, const double
               int channel) {
     const int alpha = 3;
     switch (factor) {
-        case BlendFactor::Zero: return 0.0;
-        case BlendFactor::One: return 1.0;
-        case BlendFactor::SrcColor: return src.c[channel];
-        case BlendFactor::OneMinusSrcColor: return 1.0 - src.c[channel];
-        case BlendFactor::SrcAlpha: return src.c[alpha];
-        case BlendFactor::OneMinusSrcAlpha: return 1.0 - src.c[alpha];
-        case BlendFactor::DstColor: return dst.c[channel];
-        case BlendFactor::OneMinusDstColor: return 1.0 - dst.c[channel];
-        case BlendFactor::DstAlpha: return dst.c[alpha];
-        case BlendFactor::OneMinusDstAlpha: return 1.0 - dst.c[alpha];
-        case BlendFactor::ConstantColor: return constant[channel];
-        case BlendFactor::OneMinusConstantColor: return 1.0 - constant[channel];
+        case BlendFactor::Zero:
+            return 0.0;
+        case BlendFactor::One:
+            return 1.0;
+        case BlendFactor::SrcColor:
+            return src.c[channel];
+        case BlendFactor::OneMinusSrcColor:
+            return 1.0 - src.c[channel];
+        case BlendFactor::SrcAlpha:
+            return src.c[alpha];
+        case BlendFactor::OneMinusSrcAlpha:
+            return 1.0 - src.c[alpha];
+        case BlendFactor::DstColor:
+            return dst.c[channel];
+        case BlendFactor::OneMinusDstColor:
+            return 1.0 - dst.c[channel];
+        case BlendFactor::DstAlpha:
+            return dst.c[alpha];
+        case BlendFactor::OneMinusDstAlpha:
+            return 1.0 - dst.c[alpha];
+        case BlendFactor::ConstantColor:
+            return constant[channel];
+        case BlendFactor::OneMinusConstantColor:
+            return 1.0 - constant[channel];
     }
     return 0.0;
 }
 
 double Combine(BlendOp op, double s, double d, double sf, double df) {
     switch (op) {
-        case BlendOp::Add: return s * sf + d * df;
-        case BlendOp::Subtract: return s * sf - d * df;
-        case BlendOp::ReverseSubtract: return d * df - s * sf;
-        case BlendOp::Min: return std::min(s, d);
-        case BlendOp::Max: return std::max(s, d);
+        case BlendOp::Add:
+            return s * sf + d * df;
+        case BlendOp::Subtract:
+            return s * sf - d * df;
+        case BlendOp::ReverseSubtract:
+            return d * df - s * sf;
+        case BlendOp::Min:
+            return std::min(s, d);
+        case BlendOp::Max:
+            return std::max(s, d);
     }
     return s;
 }
@@ -45,7 +62,8 @@ double Combine(BlendOp op, double s, double d, double sf, double df) {
 Rgba CustomBlend(const CustomBlendState& state, const Rgba& src, const Rgba& dst) {
     Rgba out = dst;
     double constant[4];
-    for (int i = 0; i < 4; ++i) constant[i] = state.constantColor[i];
+    for (int i = 0; i < 4; ++i)
+        constant[i] = state.constantColor[i];
     for (int ch = 0; ch < 4; ++ch) {
         if (!(state.writeMask & (1u << ch))) continue;
         if (!state.blendEnable) {
@@ -84,10 +102,12 @@ void CompositeAO(const core::FrameSetup& setup, const OutputDesc& desc, const Im
     ForEachOutputSample(setup, target, [&](uint32_t x, uint32_t y, const Rgba& dst) {
         const double v = ao.At(x, y);
         switch (desc.blendMode) {
-            case BlendMode::OverwriteRGB: return Rgba{{v, v, v, dst.c[3]}};
+            case BlendMode::OverwriteRGB:
+                return Rgba{{v, v, v, dst.c[3]}};
             case BlendMode::MultiplyRGB:
                 return Rgba{{dst.c[0] * v, dst.c[1] * v, dst.c[2] * v, dst.c[3]}};
-            case BlendMode::Custom: return CustomBlend(desc.customBlend, Rgba{{v, v, v, v}}, dst);
+            case BlendMode::Custom:
+                return CustomBlend(desc.customBlend, Rgba{{v, v, v, v}}, dst);
         }
         return dst;
     });
@@ -98,10 +118,14 @@ void CompositeDebugNormals(const core::FrameSetup& setup, RenderMask mask,
     ForEachOutputSample(setup, target, [&](uint32_t x, uint32_t y, const Rgba& dst) {
         const glm::dvec3 e = normals.At(x, y) * 0.5 + 0.5;
         switch (mask) {
-            case RenderMask::DebugNormalX: return Rgba{{e.x, e.x, e.x, dst.c[3]}};
-            case RenderMask::DebugNormalY: return Rgba{{e.y, e.y, e.y, dst.c[3]}};
-            case RenderMask::DebugNormalZ: return Rgba{{e.z, e.z, e.z, dst.c[3]}};
-            default: return Rgba{{e.x, e.y, e.z, dst.c[3]}};
+            case RenderMask::DebugNormalX:
+                return Rgba{{e.x, e.x, e.x, dst.c[3]}};
+            case RenderMask::DebugNormalY:
+                return Rgba{{e.y, e.y, e.y, dst.c[3]}};
+            case RenderMask::DebugNormalZ:
+                return Rgba{{e.z, e.z, e.z, dst.c[3]}};
+            default:
+                return Rgba{{e.x, e.y, e.z, dst.c[3]}};
         }
     });
 }

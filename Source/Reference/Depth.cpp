@@ -10,7 +10,9 @@ namespace {
 constexpr double kSky = std::numeric_limits<double>::infinity();
 }
 
-bool IsSky(double viewDepth) { return !(viewDepth < kSky); }
+bool IsSky(double viewDepth) {
+    return !(viewDepth < kSky);
+}
 
 glm::dvec3 ViewPosition(const core::FrameSetup& setup, int x, int y, double z) {
     const core::ProjectionInfo& p = setup.projection;

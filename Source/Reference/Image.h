@@ -16,7 +16,9 @@ struct Image {
 
     Image() = default;
     Image(uint32_t w, uint32_t h, uint32_t samples = 1, T fill = T{})
-        : width(w), height(h), sampleCount(samples),
+        : width(w),
+          height(h),
+          sampleCount(samples),
           texels(static_cast<size_t>(w) * h * samples, fill) {}
 
     T& At(uint32_t x, uint32_t y, uint32_t sample = 0) {

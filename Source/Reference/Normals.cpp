@@ -32,7 +32,8 @@ bool AxisDifference(const core::FrameSetup& setup, const Image<double>& viewDept
         haveBackward = true;
     }
     if (haveForward && haveBackward) {
-        *difference = glm::dot(backward, backward) < glm::dot(forward, forward) ? backward : forward;
+        *difference =
+            glm::dot(backward, backward) < glm::dot(forward, forward) ? backward : forward;
     } else if (haveForward || haveBackward) {
         *difference = haveForward ? forward : backward;
     } else {
@@ -81,7 +82,8 @@ Image<glm::dvec3> DecodeNormals(const core::FrameSetup& setup, const Image<Float
                                   t.b * setup.normalDecodeScale + setup.normalDecodeBias};
             glm::dvec3 n(0.0);
             for (int r = 0; r < 3; ++r)
-                for (int c = 0; c < 3; ++c) n[r] += setup.normalMatrix[r][c] * in[c];
+                for (int c = 0; c < 3; ++c)
+                    n[r] += setup.normalMatrix[r][c] * in[c];
             const double length = glm::length(n);
             if (length > 0.0 && std::isfinite(length)) out.At(x, y) = n / length;
         }

@@ -15,7 +15,8 @@ double RoundToHalf(double value);
 
 Image<double> LinearizeDepth(const core::FrameSetup& setup, DepthType type,
                              const Image<float>& depthTexture);
-SliceImages<double> DeinterleaveDepth(const core::FrameSetup& setup, const Image<double>& viewDepth);
+SliceImages<double> DeinterleaveDepth(const core::FrameSetup& setup,
+                                      const Image<double>& viewDepth);
 Image<glm::dvec3> ReconstructNormals(const core::FrameSetup& setup, const Image<double>& viewDepth);
 Image<glm::dvec3> DecodeNormals(const core::FrameSetup& setup, const Image<Float4>& normalTexture);
 // secondLayer is null without dual layer.

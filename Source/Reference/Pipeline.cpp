@@ -60,8 +60,7 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
     Timed(out, PassKind::LinearizeDepth, [&] {
         out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
         if (dualLayer) {
-            out.viewDepth[1] =
-                LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
+            out.viewDepth[1] = LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
         }
     });
     const bool decode = plan.Contains(PassKind::DecodeNormals);

@@ -20,7 +20,7 @@ struct Inputs {
     const Image<float>* depthTexture = nullptr;        // hardware or view depths, sample 0 read
     const Image<float>* secondDepthTexture = nullptr;  // optional second layer
     NormalDesc normals;
-    const Image<Float4>* normalTexture = nullptr;      // rgb read when normals.enable
+    const Image<Float4>* normalTexture = nullptr;  // rgb read when normals.enable
 };
 
 struct Output {
@@ -37,13 +37,13 @@ struct PassTiming {
 // leave their images empty.
 struct Intermediates {
     core::FrameSetup setup;
-    Image<double> viewDepth[2];          // LinearizeDepth: layer 0, layer 1 (dual layer)
-    SliceImages<double> sliceDepth[2];   // DeinterleaveDepth (FP16-rounded when FP16 storage)
-    Image<glm::dvec3> normals;           // Reconstruct/DecodeNormals, canonical view space
-    SliceImages<double> sliceAO;         // CoarseAO, before the power exponent
-    Image<double> ao;                    // ReinterleaveAO, before the power exponent
-    Image<double> blurX;                 // BlurX
-    Image<double> finalAO;               // after BlurY (or ReinterleaveAO) and the power
+    Image<double> viewDepth[2];         // LinearizeDepth: layer 0, layer 1 (dual layer)
+    SliceImages<double> sliceDepth[2];  // DeinterleaveDepth (FP16-rounded when FP16 storage)
+    Image<glm::dvec3> normals;          // Reconstruct/DecodeNormals, canonical view space
+    SliceImages<double> sliceAO;        // CoarseAO, before the power exponent
+    Image<double> ao;                   // ReinterleaveAO, before the power exponent
+    Image<double> blurX;                // BlurX
+    Image<double> finalAO;              // after BlurY (or ReinterleaveAO) and the power
     PassTiming timings[core::PassPlan::kMaxPasses] = {};  // CPU time of each pass run, in order
     uint32_t timingCount = 0;
 };

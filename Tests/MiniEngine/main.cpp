@@ -121,8 +121,8 @@ int main(int argc, char** argv) {
     // The AO alone, then the AO multiplied over the lit image, then the normals debug view.
     Image<Float4> aoTarget(width, height, 1, Float4{0, 0, 0, 1});
     hbao::reference::Intermediates passes;
-    hbao::Result result = hbao::reference::Render(inputs, parameters,
-                                                  {hbao::OutputDesc{}, &aoTarget}, &passes);
+    hbao::Result result =
+        hbao::reference::Render(inputs, parameters, {hbao::OutputDesc{}, &aoTarget}, &passes);
     if (!result) {
         std::fprintf(stderr, "error: RenderAO: %s: %s\n", hbao::StatusName(result.status),
                      result.detail);
@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
         mean += v;
         darkest = std::min(darkest, v);
     }
-    std::printf("  AO mean %.3f, darkest %.3f\n", mean / static_cast<double>(passes.finalAO.texels.size()), darkest);
+    std::printf("  AO mean %.3f, darkest %.3f\n",
+                mean / static_cast<double>(passes.finalAO.texels.size()), darkest);
 
     Image<Float4> composite = ShadeLit(scene);
     const Image<Float4> lit = composite;

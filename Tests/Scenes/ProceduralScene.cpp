@@ -67,9 +67,15 @@ Hit Trace(const Scene& scene, const glm::dvec3& o, const glm::dvec3& d, bool ski
     for (const Primitive& p : scene.primitives) {
         if (skipForeground && p.foreground) continue;
         switch (p.kind) {
-            case Primitive::Kind::Plane: IntersectPlane(p, o, d, &hit); break;
-            case Primitive::Kind::Sphere: IntersectSphere(p, o, d, &hit); break;
-            case Primitive::Kind::Box: IntersectBox(p, o, d, &hit); break;
+            case Primitive::Kind::Plane:
+                IntersectPlane(p, o, d, &hit);
+                break;
+            case Primitive::Kind::Sphere:
+                IntersectSphere(p, o, d, &hit);
+                break;
+            case Primitive::Kind::Box:
+                IntersectBox(p, o, d, &hit);
+                break;
         }
     }
     return hit;
@@ -148,8 +154,8 @@ RenderedScene Render(const Scene& scene, const Camera& camera, const RenderOptio
         for (uint32_t x = 0; x < w; ++x) {
             const double ndcX = 2.0 * (x + 0.5) / w - 1.0;
             const double v = (y + 0.5) / h;
-            const double ndcY = camera.ndcYAtFirstRow == NdcYAtFirstRow::PlusOne ? 1.0 - 2.0 * v
-                                                                                  : 2.0 * v - 1.0;
+            const double ndcY =
+                camera.ndcYAtFirstRow == NdcYAtFirstRow::PlusOne ? 1.0 - 2.0 * v : 2.0 * v - 1.0;
             glm::dvec3 origin, direction;
             if (camera.orthographic) {
                 const glm::dvec4 a = invProjection * glm::dvec4(ndcX, ndcY, ndcNear, 1.0);
@@ -177,17 +183,16 @@ RenderedScene Render(const Scene& scene, const Camera& camera, const RenderOptio
                     const double normalized = zeroToOne ? zNdc : 0.5 * zNdc + 0.5;
                     const bool beyondFar = reversed ? normalized <= 0.0 : normalized >= 1.0;
                     if (!beyondFar) {
-                        hardware = static_cast<float>(options.depthMin +
-                                                      normalized *
-                                                          (options.depthMax - options.depthMin));
+                        hardware = static_cast<float>(
+                            options.depthMin + normalized * (options.depthMax - options.depthMin));
                         viewDepth = static_cast<float>(camera.orthographic ? viewPos.z : clip.w);
                         if (layer == 0) {
                             out.hit.At(x, y) = 1;
                             const glm::dvec3 e = hit.normal * 0.5 + 0.5;
                             for (uint32_t s = 0; s < samples; ++s) {
-                                out.worldNormals.At(x, y, s) = Float4{
-                                    static_cast<float>(e.x), static_cast<float>(e.y),
-                                    static_cast<float>(e.z), 1.0f};
+                                out.worldNormals.At(x, y, s) =
+                                    Float4{static_cast<float>(e.x), static_cast<float>(e.y),
+                                           static_cast<float>(e.z), 1.0f};
                             }
                         }
                     }
@@ -205,7 +210,9 @@ RenderedScene Render(const Scene& scene, const Camera& camera, const RenderOptio
     return out;
 }
 
-Scene FlatFloor() { return Scene{"flat-floor", {Plane({0, 0, 0}, {0, 1, 0})}}; }
+Scene FlatFloor() {
+    return Scene{"flat-floor", {Plane({0, 0, 0}, {0, 1, 0})}};
+}
 
 Scene Crease(double angleDegrees) {
     const double a = angleDegrees * std::numbers::pi / 180.0;
@@ -222,23 +229,23 @@ Scene FigureBeforeWall() {
 
 Scene Courtyard() {
     Scene s{"courtyard", {}};
-    s.primitives.push_back(Plane({0, 0, 0}, {0, 1, 0}));                  // ground
-    s.primitives.push_back(Box({-8, 0, 8}, {8, 4, 8.6}));                 // back wall
-    s.primitives.push_back(Box({-8.6, 0, -2}, {-8, 4, 8.6}));             // left wall
-    for (int i = 0; i < 4; ++i) {                                         // columns by the wall
+    s.primitives.push_back(Plane({0, 0, 0}, {0, 1, 0}));       // ground
+    s.primitives.push_back(Box({-8, 0, 8}, {8, 4, 8.6}));      // back wall
+    s.primitives.push_back(Box({-8.6, 0, -2}, {-8, 4, 8.6}));  // left wall
+    for (int i = 0; i < 4; ++i) {                              // columns by the wall
         const double x = -6.0 + 4.0 * i;
         s.primitives.push_back(Box({x - 0.3, 0, 6.9}, {x + 0.3, 3.6, 7.5}));
     }
-    for (int i = 0; i < 3; ++i) {                                         // steps
+    for (int i = 0; i < 3; ++i) {  // steps
         s.primitives.push_back(Box({2.0, 0, 3.0 + 0.4 * i}, {6.0, 0.2 * (i + 1), 8.0}));
     }
-    s.primitives.push_back(Box({-8, 0, 7}, {-7, 1, 8}));                  // box in the corner
-    s.primitives.push_back(Box({-5, 0.9, 1.0}, {-1, 0.95, 1.05}));        // railing bar
+    s.primitives.push_back(Box({-8, 0, 7}, {-7, 1, 8}));            // box in the corner
+    s.primitives.push_back(Box({-5, 0.9, 1.0}, {-1, 0.95, 1.05}));  // railing bar
     for (int i = 0; i < 5; ++i) {
         const double x = -5.0 + i;
         s.primitives.push_back(Box({x, 0, 1.0}, {x + 0.05, 0.9, 1.05}));  // railing posts
     }
-    s.primitives.push_back(Sphere({1.0, 1.0, 4.0}, 0.7, true));           // the figure
+    s.primitives.push_back(Sphere({1.0, 1.0, 4.0}, 0.7, true));  // the figure
     return s;
 }
 

@@ -18,8 +18,8 @@ namespace hbao::scenes {
 struct Primitive {
     enum class Kind { Box, Sphere, Plane };
     Kind kind = Kind::Box;
-    glm::dvec3 a{0.0};  // Box: min corner; Sphere: centre; Plane: a point on it
-    glm::dvec3 b{0.0};  // Box: max corner; Plane: normal (towards the side that is seen)
+    glm::dvec3 a{0.0};    // Box: min corner; Sphere: centre; Plane: a point on it
+    glm::dvec3 b{0.0};    // Box: max corner; Plane: normal (towards the side that is seen)
     double radius = 0.0;  // Sphere
     // Foreground primitives are left out of the second depth layer (the halo test of dual layer).
     bool foreground = false;
@@ -51,7 +51,7 @@ struct RenderedScene {
     reference::Image<float> secondHardwareDepth;  // without foreground primitives
     reference::Image<float> secondViewDepth;
     reference::Image<reference::Float4> worldNormals;  // n * 0.5 + 0.5 (decode scale 2, bias -1)
-    reference::Image<uint8_t> hit;  // 1 where there is geometry (not sky)
+    reference::Image<uint8_t> hit;                     // 1 where there is geometry (not sky)
 };
 
 struct RenderOptions {
@@ -72,13 +72,13 @@ Scene FigureBeforeWall();           // a low foreground box before a wall-floor 
 
 // A camera looking from eye at target with a vertical field of view, in the given convention.
 enum class Convention {
-    D3D,             // left-handed, depth [0,1], NDC +y at the first row
-    GL,              // right-handed, depth [-1,1], NDC -y at the first row
-    Vulkan,          // right-handed, depth [0,1], y flipped in the matrix, NDC -y at first row
-    ReversedZ,       // D3D with near and far swapped
-    InfiniteFar,     // GL with an infinite far plane
+    D3D,          // left-handed, depth [0,1], NDC +y at the first row
+    GL,           // right-handed, depth [-1,1], NDC -y at the first row
+    Vulkan,       // right-handed, depth [0,1], y flipped in the matrix, NDC -y at first row
+    ReversedZ,    // D3D with near and far swapped
+    InfiniteFar,  // GL with an infinite far plane
     ReversedInfinite,
-    Orthographic,    // D3D orthographic, standard depth
+    Orthographic,  // D3D orthographic, standard depth
 };
 Camera LookAt(Convention convention, const glm::dvec3& eye, const glm::dvec3& target,
               double fovYDegrees, double aspect, double nearPlane, double farPlane,

@@ -23,7 +23,9 @@ core::FrameSetup BlurSetup(uint32_t width, double sharpness) {
     return s;
 }
 
-double GaussianWeight(int r) { return std::exp2(-r * r * 0.08); }
+double GaussianWeight(int r) {
+    return std::exp2(-r * r * 0.08);
+}
 
 // A depth step at x = 8: AO 0 on the near side (z = 1), 1 on the far side (z = 10).
 struct Step {
@@ -42,7 +44,8 @@ TEST(Blur, SharpEdgeBleedsOnlyThroughTheSlopeTap) {
     // x = 8: the r = 1 tap across the edge sets the slope (-9) and is not depth-tested, so its 0
     // comes in with the Gaussian weight alone; the taps beyond it are rejected by depth.
     double right = 0.0;
-    for (int r = 1; r <= 4; ++r) right += GaussianWeight(r);
+    for (int r = 1; r <= 4; ++r)
+        right += GaussianWeight(r);
     EXPECT_NEAR(out.At(8, 0), (1.0 + right) / (1.0 + right + GaussianWeight(1)), 1e-12);
     // Two pixels in, nothing crosses the edge.
     EXPECT_NEAR(out.At(10, 0), 1.0, 1e-12);
@@ -84,7 +87,8 @@ TEST(Blur, SkyTapsHaveNoWeightAndSkyCentresStayOne) {
     ao.At(2, 0) = 0.0;
     const auto out = reference::Blur(BlurSetup(9, 4.0), ao, depth, 0, false);
     EXPECT_EQ(out.At(6, 0), 1.0);
-    // x = 4: taps at 2 (AO 0), 3, 5, 7, 8 and the edge-clamped 0/1; 6 is sky and counts for nothing.
+    // x = 4: taps at 2 (AO 0), 3, 5, 7, 8 and the edge-clamped 0/1; 6 is sky and counts for
+    // nothing.
     double total = 0.5, weights = 1.0;
     const int taps[] = {3, 2, 1, 0, 5, 6, 7, 8};
     const int distance[] = {1, 2, 3, 4, 1, 2, 3, 4};

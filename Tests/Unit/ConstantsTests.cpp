@@ -22,7 +22,10 @@ struct Member {
     size_t offset;
 };
 
-#define HBAO_MEMBER(name) Member{#name, offsetof(HBAOFrameConstants, name)}
+#define HBAO_MEMBER(name)                         \
+    Member {                                      \
+#name, offsetof(HBAOFrameConstants, name) \
+    }
 const Member kMembers[] = {
     HBAO_MEMBER(fullResolution), HBAO_MEMBER(quarterResolution), HBAO_MEMBER(viewportOrigin),
     HBAO_MEMBER(depthLinearize), HBAO_MEMBER(depthSky),          HBAO_MEMBER(uvToView),

@@ -1,11 +1,11 @@
 // Every public header compiles on its own (the D3D ones without the Windows SDK) and the RHI
 // context interfaces share the common one.
+#include <gtest/gtest.h>
 #include <hbao/D3D11.h>
 #include <hbao/D3D12.h>
 #include <hbao/GL.h>
 #include <hbao/HBAO.h>
 #include <hbao/Vulkan.h>
-#include <gtest/gtest.h>
 
 #include <type_traits>
 

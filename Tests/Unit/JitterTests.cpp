@@ -28,7 +28,8 @@ TEST(Jitter, ValuesAreInRangeDistinctAndStable) {
         EXPECT_NEAR(j.cosAngle * j.cosAngle + j.sinAngle * j.sinAngle, 1.0, 1e-12);
         EXPECT_GE(j.startOffset, 0.0);
         EXPECT_LT(j.startOffset, 1.0);
-        for (size_t k = 0; k < i; ++k) EXPECT_NE(jitters[k].startOffset, j.startOffset);
+        for (size_t k = 0; k < i; ++k)
+            EXPECT_NE(jitters[k].startOffset, j.startOffset);
     }
     EXPECT_EQ(&core::SliceJitters(), &jitters);
 }

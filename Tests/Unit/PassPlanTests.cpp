@@ -12,7 +12,8 @@ using core::PassKind;
 
 std::vector<PassKind> Kinds(const core::PassPlan& plan) {
     std::vector<PassKind> kinds;
-    for (uint32_t i = 0; i < plan.count; ++i) kinds.push_back(plan.passes[i].kind);
+    for (uint32_t i = 0; i < plan.count; ++i)
+        kinds.push_back(plan.passes[i].kind);
     return kinds;
 }
 
@@ -24,17 +25,18 @@ core::FeatureSwitches Defaults() {
 
 TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     const auto plan = core::BuildPassPlan(Defaults(), 641, 359);
-    EXPECT_EQ(Kinds(plan), (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::DeinterleaveDepth,
-                                                  PassKind::ReconstructNormals, PassKind::CoarseAO,
-                                                  PassKind::ReinterleaveAO, PassKind::BlurX,
-                                                  PassKind::BlurY}));
+    EXPECT_EQ(Kinds(plan),
+              (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::DeinterleaveDepth,
+                                     PassKind::ReconstructNormals, PassKind::CoarseAO,
+                                     PassKind::ReinterleaveAO, PassKind::BlurX, PassKind::BlurY}));
     const core::PlannedPass* coarse = plan.Find(PassKind::CoarseAO);
     ASSERT_NE(coarse, nullptr);
     EXPECT_EQ(coarse->width, 161u);
     EXPECT_EQ(coarse->height, 90u);
     EXPECT_EQ(coarse->layers, 16u);
     EXPECT_TRUE(plan.passes[plan.count - 1].writesOutput);
-    for (uint32_t i = 0; i + 1 < plan.count; ++i) EXPECT_FALSE(plan.passes[i].writesOutput);
+    for (uint32_t i = 0; i + 1 < plan.count; ++i)
+        EXPECT_FALSE(plan.passes[i].writesOutput);
 }
 
 TEST(PassPlan, NoBlurPassesWhenBlurIsOff) {
@@ -58,9 +60,9 @@ TEST(PassPlan, DebugViewsStopAfterTheNormals) {
     core::FeatureSwitches f = Defaults();
     f.renderMask = RenderMask::DebugNormalY;
     const auto plan = core::BuildPassPlan(f, 64, 64);
-    EXPECT_EQ(Kinds(plan), (std::vector<PassKind>{PassKind::LinearizeDepth,
-                                                  PassKind::ReconstructNormals,
-                                                  PassKind::DebugNormals}));
+    EXPECT_EQ(Kinds(plan),
+              (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::ReconstructNormals,
+                                     PassKind::DebugNormals}));
     f.blendMode = BlendMode::Custom;  // debug views overwrite: no composite for a custom blend
     EXPECT_FALSE(core::BuildPassPlan(f, 64, 64).Contains(PassKind::Composite));
     f.outputSampleCount = 4;

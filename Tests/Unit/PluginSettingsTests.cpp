@@ -1,7 +1,7 @@
 // The r.HBAO.* console variables and the ini files of Config/.
+#include <gtest/gtest.h>
 #include <hbao_plugin/ConfigFile.h>
 #include <hbao_plugin/ConsoleVariables.h>
-#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -50,7 +50,8 @@ TEST(ConsoleVariables, EveryParameterHasOne) {
         EXPECT_TRUE(r.ok) << name << ": " << r.message;
         covered.insert(name);
     }
-    for (const ConsoleVariable& v : ConsoleVariables()) EXPECT_TRUE(covered.count(v.name)) << v.name;
+    for (const ConsoleVariable& v : ConsoleVariables())
+        EXPECT_TRUE(covered.count(v.name)) << v.name;
     EXPECT_EQ(covered.size(), ConsoleVariables().size());
 
     const Parameters& p = s.parameters;
@@ -189,13 +190,13 @@ TEST(PluginDescriptor, VersionMatchesTheLibrary) {
     ASSERT_TRUE(in.good());
     const nlohmann::json descriptor = nlohmann::json::parse(in);
     const Version v = GetLibraryVersion();
-    EXPECT_EQ(descriptor.at("version").get<std::string>(),
-              std::to_string(v.major) + "." + std::to_string(v.minor) + "." +
-                  std::to_string(v.patch));
+    EXPECT_EQ(
+        descriptor.at("version").get<std::string>(),
+        std::to_string(v.major) + "." + std::to_string(v.minor) + "." + std::to_string(v.patch));
     EXPECT_EQ(descriptor.at("consoleVariablePrefix").get<std::string>(), "r.HBAO.");
     for (const auto& file : descriptor.at("configFiles")) {
-        EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(HBAO_PLUGIN_DESCRIPTOR)
-                                                .parent_path() / file.get<std::string>()))
+        EXPECT_TRUE(std::filesystem::exists(
+            std::filesystem::path(HBAO_PLUGIN_DESCRIPTOR).parent_path() / file.get<std::string>()))
             << file;
     }
 }

@@ -46,7 +46,9 @@ struct ConventionCase {
 };
 
 // gtest prints parameters in test names; the name is what a reader wants.
-void PrintTo(const ConventionCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const ConventionCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 class ProjectionConventions
     : public ::testing::TestWithParam<std::tuple<ConventionCase, MatrixLayout>> {};
@@ -104,7 +106,8 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::Values(MatrixLayout::ColumnMajor, MatrixLayout::RowMajor)),
     [](const auto& testInfo) {
         return std::string(std::get<0>(testInfo.param).name) +
-               (std::get<1>(testInfo.param) == MatrixLayout::RowMajor ? "_RowMajor" : "_ColumnMajor");
+               (std::get<1>(testInfo.param) == MatrixLayout::RowMajor ? "_RowMajor"
+                                                                      : "_ColumnMajor");
     });
 
 // Off-centre and TAA-jittered frusta: the original ignored these terms; positions must still be
@@ -180,7 +183,9 @@ struct BadMatrixCase {
 };
 
 // gtest prints parameters in test names; the name is what a reader wants.
-void PrintTo(const BadMatrixCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadMatrixCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 class BadProjection : public ::testing::TestWithParam<BadMatrixCase> {};
 
@@ -200,13 +205,11 @@ TEST_P(BadProjection, IsRefusedWithItsReason) {
 INSTANTIATE_TEST_SUITE_P(
     EveryReason, BadProjection,
     ::testing::Values(
-        BadMatrixCase{"NaN",
-                      [](glm::dmat4&, Projection& p) { p.matrix.m[0] = std::nanf(""); },
+        BadMatrixCase{"NaN", [](glm::dmat4&, Projection& p) { p.matrix.m[0] = std::nanf(""); },
                       Status::InvalidProjectionMatrix, "m[0] is not finite"},
         BadMatrixCase{"Zero", [](glm::dmat4& m, Projection&) { m = glm::dmat4(0.0); },
                       Status::InvalidProjectionMatrix, "is zero"},
-        BadMatrixCase{"BottomRowNeither",
-                      [](glm::dmat4& m, Projection&) { m[3][3] = 1.0; },
+        BadMatrixCase{"BottomRowNeither", [](glm::dmat4& m, Projection&) { m[3][3] = 1.0; },
                       Status::InvalidProjectionMatrix, "row 3"},
         BadMatrixCase{"BottomRowX", [](glm::dmat4& m, Projection&) { m[0][3] = 0.5; },
                       Status::InvalidProjectionMatrix, "row 3"},
@@ -220,14 +223,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Status::InvalidProjectionMatrix, "singular"},
         BadMatrixCase{"FlatDepth", [](glm::dmat4& m, Projection&) { m[3][2] = 0.0; },
                       Status::InvalidProjectionMatrix, "depth does not vary"},
-        BadMatrixCase{"NearBehindCamera",
-                      [](glm::dmat4& m, Projection&) { m[2][2] = -0.5; },  // NDC z < 0 for all z > 0
-                      Status::InvalidProjectionMatrix, "not in front of the camera"},
-        BadMatrixCase{"DirectionContradicts",
-                      [](glm::dmat4&, Projection& p) {
-                          p.depthDirection = DepthDirection::Reversed;
-                      },
-                      Status::InvalidProjectionMatrix, "depthDirection is Reversed"},
+        BadMatrixCase{
+            "NearBehindCamera",
+            [](glm::dmat4& m, Projection&) { m[2][2] = -0.5; },  // NDC z < 0 for all z > 0
+            Status::InvalidProjectionMatrix, "not in front of the camera"},
+        BadMatrixCase{
+            "DirectionContradicts",
+            [](glm::dmat4&, Projection& p) { p.depthDirection = DepthDirection::Reversed; },
+            Status::InvalidProjectionMatrix, "depthDirection is Reversed"},
         BadMatrixCase{"OrthographicWithoutDirection",
                       [](glm::dmat4& m, Projection&) {
                           m = glm::orthoLH_ZO(-1.0, 1.0, -1.0, 1.0, 0.1, 10.0);
@@ -240,26 +243,22 @@ INSTANTIATE_TEST_SUITE_P(
                           p.depthDirection = DepthDirection::Standard;
                       },
                       Status::InvalidProjectionMatrix, "oblique orthographic"},
-        BadMatrixCase{"BadLayout",
-                      [](glm::dmat4&, Projection& p) {
-                          p.matrix.layout = static_cast<MatrixLayout>(7);
-                      },
-                      Status::InvalidEnumValue, "layout"},
-        BadMatrixCase{"BadClipRange",
-                      [](glm::dmat4&, Projection& p) {
-                          p.clipDepthRange = static_cast<ClipDepthRange>(9);
-                      },
-                      Status::InvalidEnumValue, "clipDepthRange"},
-        BadMatrixCase{"BadNdcY",
-                      [](glm::dmat4&, Projection& p) {
-                          p.ndcYAtFirstRow = static_cast<NdcYAtFirstRow>(9);
-                      },
-                      Status::InvalidEnumValue, "ndcYAtFirstRow"},
-        BadMatrixCase{"BadDirection",
-                      [](glm::dmat4&, Projection& p) {
-                          p.depthDirection = static_cast<DepthDirection>(9);
-                      },
-                      Status::InvalidEnumValue, "depthDirection"}),
+        BadMatrixCase{
+            "BadLayout",
+            [](glm::dmat4&, Projection& p) { p.matrix.layout = static_cast<MatrixLayout>(7); },
+            Status::InvalidEnumValue, "layout"},
+        BadMatrixCase{
+            "BadClipRange",
+            [](glm::dmat4&, Projection& p) { p.clipDepthRange = static_cast<ClipDepthRange>(9); },
+            Status::InvalidEnumValue, "clipDepthRange"},
+        BadMatrixCase{
+            "BadNdcY",
+            [](glm::dmat4&, Projection& p) { p.ndcYAtFirstRow = static_cast<NdcYAtFirstRow>(9); },
+            Status::InvalidEnumValue, "ndcYAtFirstRow"},
+        BadMatrixCase{
+            "BadDirection",
+            [](glm::dmat4&, Projection& p) { p.depthDirection = static_cast<DepthDirection>(9); },
+            Status::InvalidEnumValue, "depthDirection"}),
     [](const auto& testInfo) { return std::string(testInfo.param.name); });
 
 }  // namespace

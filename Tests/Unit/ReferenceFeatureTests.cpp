@@ -69,7 +69,8 @@ TEST(ReferenceFeatures, ViewportSubRectangleEqualsTheWholeImageOfThatSize) {
     // The same depths placed inside a larger texture whose other texels are garbage.
     Image<float> big(96, 64, 1, 0.37f);
     for (uint32_t y = 0; y < h; ++y)
-        for (uint32_t x = 0; x < w; ++x) big.At(x0 + x, y0 + y) = whole.scene.hardwareDepth.At(x, y);
+        for (uint32_t x = 0; x < w; ++x)
+            big.At(x0 + x, y0 + y) = whole.scene.hardwareDepth.At(x, y);
     reference::Inputs inputs;
     inputs.depth.projection = scenes::ToProjection(camera);
     inputs.depth.viewport = Viewport{true, x0, y0, w, h, 0.0f, 1.0f};
@@ -77,7 +78,8 @@ TEST(ReferenceFeatures, ViewportSubRectangleEqualsTheWholeImageOfThatSize) {
     const Float4 clear{0.1f, 0.2f, 0.3f, 0.4f};
     Image<Float4> target(96, 64, 1, clear);
     reference::Intermediates passes;
-    const Result r = reference::Render(inputs, p, reference::Output{OutputDesc{}, &target}, &passes);
+    const Result r =
+        reference::Render(inputs, p, reference::Output{OutputDesc{}, &target}, &passes);
     ASSERT_TRUE(r.Ok()) << r.detail;
     EXPECT_EQ(MaxAbsDifference(passes.finalAO, whole.passes.finalAO), 0.0);
     for (uint32_t y = 0; y < 64; ++y) {
@@ -114,7 +116,8 @@ TEST(ReferenceFeatures, DepthSubRangeAndViewDepthsGiveTheSameAO) {
     EXPECT_LT(MaxAbsDifference(full.passes.finalAO, linear.passes.finalAO), 1.0 / 255.0);
     double worstRelative = 0.0;
     for (size_t i = 0; i < full.passes.viewDepth[0].texels.size(); ++i) {
-        const double a = full.passes.viewDepth[0].texels[i], b = linear.passes.viewDepth[0].texels[i];
+        const double a = full.passes.viewDepth[0].texels[i],
+                     b = linear.passes.viewDepth[0].texels[i];
         ASSERT_EQ(reference::IsSky(a), reference::IsSky(b));
         if (!reference::IsSky(a)) worstRelative = std::max(worstRelative, std::abs(a - b) / b);
     }
@@ -142,7 +145,8 @@ scenes::Scene Mirrored(scenes::Scene scene) {
 TEST(ReferenceFeatures, EveryProjectionConventionGivesTheSameAO) {
     Parameters p = Occluding();
     p.depthStorage = DepthStorage::FP32;
-    const auto d3d = RunReference(scenes::Courtyard(), CourtyardCamera(Convention::D3D), p, Small());
+    const auto d3d =
+        RunReference(scenes::Courtyard(), CourtyardCamera(Convention::D3D), p, Small());
     ASSERT_TRUE(d3d.result.Ok());
     EXPECT_LT(testing::Mean(d3d.passes.finalAO), 0.97) << "the view must show occlusion";
     for (Convention c : {Convention::GL, Convention::Vulkan, Convention::ReversedZ,
@@ -152,17 +156,17 @@ TEST(ReferenceFeatures, EveryProjectionConventionGivesTheSameAO) {
         const glm::dvec3 flip = mirrored || bottomUp ? glm::dvec3(-1, 1, 1) : glm::dvec3(1);
         // Rolled upside down, a right-handed camera sees world +x on its right again.
         const glm::dvec3 up = bottomUp ? glm::dvec3(0, -1, 0) : glm::dvec3(0, 1, 0);
-        const auto camera = scenes::LookAt(c, glm::dvec3(-2, 3, -6) * (mirrored ? flip : glm::dvec3(1)),
-                                           glm::dvec3(0, 1, 4) * (mirrored ? flip : glm::dvec3(1)),
-                                           60, 1.5, 0.1, 100, 10.0, up);
-        const auto run = RunReference(mirrored ? Mirrored(scenes::Courtyard()) : scenes::Courtyard(),
-                                      camera, p, Small());
+        const auto camera = scenes::LookAt(
+            c, glm::dvec3(-2, 3, -6) * (mirrored ? flip : glm::dvec3(1)),
+            glm::dvec3(0, 1, 4) * (mirrored ? flip : glm::dvec3(1)), 60, 1.5, 0.1, 100, 10.0, up);
+        const auto run = RunReference(
+            mirrored ? Mirrored(scenes::Courtyard()) : scenes::Courtyard(), camera, p, Small());
         ASSERT_TRUE(run.result.Ok()) << run.result.detail;
         double worst = 0.0;
         for (size_t i = 0; i < run.passes.finalAO.texels.size(); ++i) {
             if (!(d3d.passes.viewDepth[0].texels[i] < 50.0)) continue;
-            worst = std::max(worst, std::abs(run.passes.finalAO.texels[i] -
-                                             d3d.passes.finalAO.texels[i]));
+            worst = std::max(worst,
+                             std::abs(run.passes.finalAO.texels[i] - d3d.passes.finalAO.texels[i]));
         }
         RecordProperty("max_abs_difference_convention_" + std::to_string(static_cast<int>(c)),
                        std::to_string(worst));
@@ -233,9 +237,14 @@ TEST(ReferenceFeatures, BlendModesWriteWhatTheyPromise) {
     o.output.customBlend.writeMask = 0x1;  // red only, replace
     o.output.customBlend.blendEnable = false;
     const auto redOnly = RunReference(scenes::Courtyard(), CourtyardCamera(), p, o);
-    o.output.customBlend = CustomBlendState{true, BlendFactor::ConstantColor, BlendFactor::One,
-                                            BlendOp::ReverseSubtract, BlendFactor::Zero,
-                                            BlendFactor::One, BlendOp::Max, 0xF,
+    o.output.customBlend = CustomBlendState{true,
+                                            BlendFactor::ConstantColor,
+                                            BlendFactor::One,
+                                            BlendOp::ReverseSubtract,
+                                            BlendFactor::Zero,
+                                            BlendFactor::One,
+                                            BlendOp::Max,
+                                            0xF,
                                             {0.5f, 0.25f, 1.0f, 0.0f}};
     const auto constant = RunReference(scenes::Courtyard(), CourtyardCamera(), p, o);
     for (const auto* run : {&overwrite, &multiply, &custom, &redOnly, &constant})
@@ -299,9 +308,11 @@ TEST(ReferenceFeatures, BadDepthValuesAreSky) {
     Image<Float4> target(8, 8);
     reference::Intermediates passes;
     ASSERT_TRUE(reference::Render(inputs, Parameters{}, {OutputDesc{}, &target}, &passes).Ok());
-    for (uint32_t x = 0; x < 5; ++x) EXPECT_TRUE(reference::IsSky(passes.viewDepth[0].At(x, 0)));
+    for (uint32_t x = 0; x < 5; ++x)
+        EXPECT_TRUE(reference::IsSky(passes.viewDepth[0].At(x, 0)));
     EXPECT_FALSE(reference::IsSky(passes.viewDepth[0].At(5, 0)));
-    for (double v : passes.finalAO.texels) EXPECT_TRUE(v >= 0.0 && v <= 1.0);
+    for (double v : passes.finalAO.texels)
+        EXPECT_TRUE(v >= 0.0 && v <= 1.0);
 
     // View depths: zero, negative and infinite are sky too.
     Image<float> view(4, 1, 1, 3.0f);
@@ -312,7 +323,8 @@ TEST(ReferenceFeatures, BadDepthValuesAreSky) {
     inputs.depthTexture = &view;
     Image<Float4> small(4, 1);
     ASSERT_TRUE(reference::Render(inputs, Parameters{}, {OutputDesc{}, &small}, &passes).Ok());
-    for (uint32_t x = 0; x < 3; ++x) EXPECT_TRUE(reference::IsSky(passes.viewDepth[0].At(x, 0)));
+    for (uint32_t x = 0; x < 3; ++x)
+        EXPECT_TRUE(reference::IsSky(passes.viewDepth[0].At(x, 0)));
     EXPECT_EQ(passes.viewDepth[0].At(3, 0), 3.0);
 }
 
@@ -426,7 +438,8 @@ TEST(ReferenceFeatures, RadiusUnderOnePixelTakesNoSamples) {
     p.radius = 1e-4f;
     const auto run = RunReference(scenes::Courtyard(), CourtyardCamera(), p, Small());
     ASSERT_TRUE(run.result.Ok());
-    for (double v : run.passes.ao.texels) ASSERT_EQ(v, 1.0);
+    for (double v : run.passes.ao.texels)
+        ASSERT_EQ(v, 1.0);
 }
 
 // The clamp mode only matters for samples that fall off the image.
@@ -464,12 +477,13 @@ TEST(ReferenceFeatures, OddAndTinySizesGiveFiniteResultsInRange) {
         for (bool border : {false, true}) {
             Parameters p;
             p.depthClampMode = border ? DepthClampMode::ClampToBorder : DepthClampMode::ClampToEdge;
-            const auto run = RunReference(scenes::Courtyard(),
-                                          CourtyardCamera(Convention::D3D, double(w) / h), p,
-                                          Small(w, h));
+            const auto run =
+                RunReference(scenes::Courtyard(), CourtyardCamera(Convention::D3D, double(w) / h),
+                             p, Small(w, h));
             ASSERT_TRUE(run.result.Ok()) << w << "x" << h;
             ASSERT_EQ(run.passes.finalAO.texels.size(), size_t{w} * h);
-            for (double v : run.passes.finalAO.texels) ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
+            for (double v : run.passes.finalAO.texels)
+                ASSERT_TRUE(v >= 0.0 && v <= 1.0) << v;
         }
     }
 }

@@ -41,8 +41,8 @@ inline ReferenceRun RunReference(const scenes::Scene& scene, const scenes::Camer
     const bool view = options.depthType == DepthType::ViewDepths;
     inputs.depthTexture = view ? &run.scene.viewDepth : &run.scene.hardwareDepth;
     if (options.provideSecondLayer) {
-        inputs.secondDepthTexture = view ? &run.scene.secondViewDepth
-                                         : &run.scene.secondHardwareDepth;
+        inputs.secondDepthTexture =
+            view ? &run.scene.secondViewDepth : &run.scene.secondHardwareDepth;
     }
     if (options.inputNormals) {
         inputs.normals.enable = true;
@@ -51,9 +51,9 @@ inline ReferenceRun RunReference(const scenes::Scene& scene, const scenes::Camer
         inputs.normals.decodeBias = -1.0f;
         inputs.normalTexture = &run.scene.worldNormals;
     }
-    run.output = reference::Image<reference::Float4>(options.render.width, options.render.height,
-                                                     options.outputSampleCount,
-                                                     options.outputClear);
+    run.output =
+        reference::Image<reference::Float4>(options.render.width, options.render.height,
+                                            options.outputSampleCount, options.outputClear);
     reference::Output output{options.output, &run.output};
     run.result = reference::Render(inputs, parameters, output, &run.passes);
     return run;
@@ -64,7 +64,8 @@ inline scenes::Camera DefaultCamera(scenes::Convention convention, double aspect
     return scenes::LookAt(convention, {0.0, 2.0, -4.0}, {0.0, 0.5, 2.0}, 60.0, aspect, 0.1, 100.0);
 }
 
-inline double MaxAbsDifference(const reference::Image<double>& a, const reference::Image<double>& b) {
+inline double MaxAbsDifference(const reference::Image<double>& a,
+                               const reference::Image<double>& b) {
     double worst = 0.0;
     for (size_t i = 0; i < a.texels.size(); ++i)
         worst = std::max(worst, std::abs(a.texels[i] - b.texels[i]));
@@ -73,7 +74,8 @@ inline double MaxAbsDifference(const reference::Image<double>& a, const referenc
 
 inline double Mean(const reference::Image<double>& a) {
     double sum = 0.0;
-    for (double v : a.texels) sum += v;
+    for (double v : a.texels)
+        sum += v;
     return sum / static_cast<double>(a.texels.size());
 }
 

@@ -12,10 +12,10 @@
 namespace hbao {
 namespace {
 
+using scenes::Convention;
 using testing::DefaultCamera;
 using testing::RunOptions;
 using testing::RunReference;
-using scenes::Convention;
 
 Parameters NoBlurLinear() {
     Parameters p;
@@ -38,14 +38,15 @@ TEST(ReferenceMath, FlatPlaneIsUnoccludedInEveryConvention) {
             RunOptions options;
             options.render.width = 64;
             options.render.height = 48;
-            const auto run =
-                RunReference(scenes::FlatFloor(), DefaultCamera(convention, 64.0 / 48.0), p, options);
+            const auto run = RunReference(scenes::FlatFloor(),
+                                          DefaultCamera(convention, 64.0 / 48.0), p, options);
             ASSERT_TRUE(run.result.Ok()) << run.result.detail;
             double lowest = 1.0;
-            for (double v : run.passes.ao.texels) lowest = std::min(lowest, v);
+            for (double v : run.passes.ao.texels)
+                lowest = std::min(lowest, v);
             // Float depth buffers put samples up to ~1e-7 relative off the plane.
-            EXPECT_GT(lowest, 1.0 - 1e-4) << "convention " << static_cast<int>(convention)
-                                          << " bias " << bias;
+            EXPECT_GT(lowest, 1.0 - 1e-4)
+                << "convention " << static_cast<int>(convention) << " bias " << bias;
         }
     }
 }
@@ -70,7 +71,7 @@ double ExpectedCreaseAO(int px, int py, const Parameters& p) {
     const double pixel = CreaseSetup::Pixel();
     const double half = CreaseSetup::kSize / 2.0;
     const double yCentre = (half - py - 0.5) * pixel;  // view Y; the crease is at Y = 0
-    const double t = -std::sqrt(2.0) * yCentre;       // floor distance from the crease
+    const double t = -std::sqrt(2.0) * yCentre;        // floor distance from the crease
     const double radius = p.radius;
     const double radiusPixels = radius / pixel;
     const int steps = static_cast<int>(p.stepCount);
@@ -97,9 +98,9 @@ double ExpectedCreaseAO(int px, int py, const Parameters& p) {
             (s == 0 ? small : large) += term;
         }
     }
-    const double ao = (small * p.smallScaleAO * 2.0 / (1.0 - p.bias) +
-                       large * p.largeScaleAO / (1.0 - p.bias)) /
-                      (8.0 * steps);
+    const double ao =
+        (small * p.smallScaleAO * 2.0 / (1.0 - p.bias) + large * p.largeScaleAO / (1.0 - p.bias)) /
+        (8.0 * steps);
     return std::clamp(1.0 - 2.0 * ao, 0.0, 1.0);
 }
 
@@ -149,7 +150,8 @@ double MeanFloorAO(float radius, float bias) {
     double sum = 0.0;
     int count = 0;
     for (uint32_t y = CreaseSetup::kSize / 2 + 1; y < CreaseSetup::kSize - 8; ++y)
-        for (uint32_t x = 8; x < CreaseSetup::kSize - 8; ++x, ++count) sum += run.passes.ao.At(x, y);
+        for (uint32_t x = 8; x < CreaseSetup::kSize - 8; ++x, ++count)
+            sum += run.passes.ao.At(x, y);
     return sum / count;
 }
 
@@ -200,9 +202,9 @@ TEST(ReferenceMath, SceneScaleWithMetersToViewSpaceUnitsLeavesAOUnchanged) {
     options.render.width = 96;
     options.render.height = 64;
     const glm::dvec3 eye(-2, 3, -6), target(0, 1, 4);
-    const auto base = RunReference(
-        scenes::Courtyard(),
-        scenes::LookAt(Convention::D3D, eye, target, 60, 1.5, 0.1, 100), p, options);
+    const auto base =
+        RunReference(scenes::Courtyard(),
+                     scenes::LookAt(Convention::D3D, eye, target, 60, 1.5, 0.1, 100), p, options);
     ASSERT_TRUE(base.result.Ok());
     for (double k : {0.01, 100.0}) {
         RunOptions scaled = options;
@@ -225,8 +227,7 @@ TEST(ReferenceMath, FP16AndFP32StorageAgreeOnOrdinaryScenes) {
     RunOptions options;
     options.render.width = 96;
     options.render.height = 64;
-    const auto camera =
-        scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60, 1.5, 0.1, 100);
+    const auto camera = scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60, 1.5, 0.1, 100);
     Parameters fp16;
     fp16.depthStorage = DepthStorage::FP16;
     Parameters fp32 = fp16;
@@ -248,7 +249,7 @@ TEST(ReferenceMath, RoundToHalfFollowsIEEEBinary16) {
     EXPECT_TRUE(std::isinf(RoundToHalf(65520.0)));
     EXPECT_EQ(RoundToHalf(1.0 + std::ldexp(1.0, -11)), 1.0);  // a tie goes to even
     EXPECT_EQ(RoundToHalf(1.0 + 3 * std::ldexp(1.0, -11)), 1.0 + std::ldexp(1.0, -9));
-    EXPECT_EQ(RoundToHalf(std::ldexp(1.0, -25)), 0.0);               // half the smallest step
+    EXPECT_EQ(RoundToHalf(std::ldexp(1.0, -25)), 0.0);  // half the smallest step
     EXPECT_EQ(RoundToHalf(3 * std::ldexp(1.0, -25)), std::ldexp(1.0, -23));
     EXPECT_EQ(RoundToHalf(-2.5), -2.5);
     EXPECT_EQ(RoundToHalf(1000.3), 1000.5);  // halves in [512, 1024) are 0.5 apart

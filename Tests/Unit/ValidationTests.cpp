@@ -5,8 +5,8 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <set>
 #include <ostream>
+#include <set>
 #include <string>
 
 #include "Core/FrameSetup.h"
@@ -37,7 +37,9 @@ struct BadInputCase {
 };
 
 // gtest prints parameters in test names; the name is what a reader wants.
-void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadInputCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 class BadInput : public ::testing::TestWithParam<BadInputCase> {};
 
@@ -259,7 +261,7 @@ INSTANTIATE_TEST_SUITE_P(
 // stop a frame.
 TEST(Validation, DisabledFeaturesAreNotValidated) {
     core::FrameDesc frame = ValidFrame();
-    frame.normalTexture = TextureInfo{1, 1, 8};      // normals off
+    frame.normalTexture = TextureInfo{1, 1, 8};       // normals off
     frame.secondDepthTexture = TextureInfo{1, 1, 8};  // dual layer off
     Parameters p;
     p.foregroundAO.foregroundViewDepth = kNaN;
@@ -301,8 +303,7 @@ TEST(Validation, RangeEndsAreAccepted) {
 }
 
 TEST(Validation, NullSetupIsRefused) {
-    EXPECT_EQ(core::PrepareFrame(ValidFrame(), Parameters{}, nullptr).status,
-              Status::NullArgument);
+    EXPECT_EQ(core::PrepareFrame(ValidFrame(), Parameters{}, nullptr).status, Status::NullArgument);
 }
 
 TEST(Validation, ViewportSubRectangleIsAccepted) {

@@ -7,10 +7,10 @@
 
 namespace hbao {
 
-enum class DepthStorage : uint32_t { FP16, FP32 };          // precision of the sampled view depths
+enum class DepthStorage : uint32_t { FP16, FP32 };  // precision of the sampled view depths
 enum class DepthClampMode : uint32_t { ClampToEdge, ClampToBorder };  // off-screen samples
-enum class StepCount : uint32_t { Four = 4, Eight = 8 };     // steps per direction
-enum class BlurRadius : uint32_t { Two = 2, Four = 4 };      // taps on each side
+enum class StepCount : uint32_t { Four = 4, Eight = 8 };              // steps per direction
+enum class BlurRadius : uint32_t { Two = 2, Four = 4 };               // taps on each side
 
 // Scales the projected radius up so distant geometry keeps a minimum kernel size.
 struct BackgroundAO {

@@ -34,10 +34,10 @@ enum class Status : int32_t {
     GLResourceCreationFailed,
     GLNullFunctionPointer,
     // Ours.
-    ParameterNotFinite,            // a float parameter or input field is NaN or infinite
-    ParameterOutOfRange,           // a parameter lies outside its documented range
-    InvalidEnumValue,              // an enum field holds a value that names nothing
-    InvalidMetersToViewSpaceUnits, // not finite or not > 0
+    ParameterNotFinite,             // a float parameter or input field is NaN or infinite
+    ParameterOutOfRange,            // a parameter lies outside its documented range
+    InvalidEnumValue,               // an enum field holds a value that names nothing
+    InvalidMetersToViewSpaceUnits,  // not finite or not > 0
     InvalidOutputTextureResolution,
     InvalidOutputTextureSampleCount,
     InvalidCustomBlendState,

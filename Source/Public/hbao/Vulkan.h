@@ -36,7 +36,7 @@ struct InputData {
     Texture depthTexture;
     Texture secondDepthTexture;  // image VK_NULL_HANDLE: no second layer
     NormalDesc normals;
-    Texture normalTexture;       // read when normals.enable
+    Texture normalTexture;  // read when normals.enable
 };
 
 struct OutputData {
