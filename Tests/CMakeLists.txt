@@ -23,7 +23,8 @@ target_compile_definitions(hbao_unit_tests PRIVATE
     HBAO_SHADERS_DIR="${PROJECT_SOURCE_DIR}/Shaders"
     HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}"
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
-    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
+    HBAO_README="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(MiniEngine)

@@ -184,6 +184,15 @@ TEST(ConfigFile, BadLinesNameTheFileAndLine) {
     std::filesystem::remove(path);
 }
 
+// The README's table is where a technical artist looks variables up: it must list every one.
+TEST(ConsoleVariables, ReadmeListsEveryVariable) {
+    std::ifstream in(HBAO_README);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(text.empty());
+    for (const ConsoleVariable& v : ConsoleVariables())
+        EXPECT_NE(text.find(std::string("| `") + v.name + "` |"), std::string::npos) << v.name;
+}
+
 // plugin.json names the version the library was built as.
 TEST(PluginDescriptor, VersionMatchesTheLibrary) {
     std::ifstream in(HBAO_PLUGIN_DESCRIPTOR);
