@@ -12,6 +12,7 @@ add_executable(hbao_unit_tests
     Unit/JitterTests.cpp
     Unit/PassPlanTests.cpp
     Unit/PluginSettingsTests.cpp
+    Unit/TargetLayoutTests.cpp
     Unit/ProjectionTests.cpp
     Unit/ReferenceFeatureTests.cpp
     Unit/ReferenceMathTests.cpp

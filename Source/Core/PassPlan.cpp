@@ -10,8 +10,6 @@ const char* PassName(PassKind kind) {
             return "DeinterleaveDepth";
         case PassKind::ReconstructNormals:
             return "ReconstructNormals";
-        case PassKind::DecodeNormals:
-            return "DecodeNormals";
         case PassKind::CoarseAO:
             return "CoarseAO";
         case PassKind::ReinterleaveAO:
@@ -41,22 +39,26 @@ const PlannedPass* PassPlan::Find(PassKind kind) const {
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height) {
     PassPlan plan;
     plan.features = features;
+    plan.width = width;
+    plan.height = height;
     const uint32_t quarterWidth = (width + 3) / 4;
     const uint32_t quarterHeight = (height + 3) / 4;
     auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
         plan.passes[plan.count++] = PlannedPass{kind, w, h, layers, false};
     };
 
-    add(PassKind::LinearizeDepth, width, height, 1);
-    const PassKind normals =
-        features.inputNormals ? PassKind::DecodeNormals : PassKind::ReconstructNormals;
+    const bool reconstruct = !features.inputNormals;
     if (features.renderMask != RenderMask::AmbientOcclusion) {
-        // A debug view needs the normals and nothing after them.
-        add(normals, width, height, 1);
+        // A debug view needs the normals and nothing after them; given normals need no depth.
+        if (reconstruct) {
+            add(PassKind::LinearizeDepth, width, height, 1);
+            add(PassKind::ReconstructNormals, width, height, 1);
+        }
         add(PassKind::DebugNormals, width, height, 1);
     } else {
+        add(PassKind::LinearizeDepth, width, height, 1);
         add(PassKind::DeinterleaveDepth, quarterWidth, quarterHeight, 16);
-        add(normals, width, height, 1);
+        if (reconstruct) add(PassKind::ReconstructNormals, width, height, 1);
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
         add(PassKind::ReinterleaveAO, width, height, 1);
         if (features.blurRadius > 0) {

@@ -9,12 +9,14 @@
 namespace hbao::core {
 
 enum class PassKind : uint32_t {
-    LinearizeDepth,      // full res: hardware or view depths -> view depths (both layers)
-    DeinterleaveDepth,   // 16 quarter-res slices of view depth, FP16 or FP32
-    ReconstructNormals,  // full res: view-space normals from view depths
-    DecodeNormals,       // full res: view-space normals from the input normal texture
-    CoarseAO,            // per slice: 8 directions x StepCount steps
-    ReinterleaveAO,      // slices -> full res AO (+ view depth for the blur)
+    LinearizeDepth,     // full res: hardware or view depths -> view depths (both layers)
+    DeinterleaveDepth,  // 16 quarter-res slices of view depth, FP16 or FP32
+    // Full res: view-space normals from view depths, only when no normals are given. Given
+    // normals are decoded inline by the passes that read them: no pass, no normal target (the
+    // original allocated one anyway).
+    ReconstructNormals,
+    CoarseAO,        // per slice: 8 directions x StepCount steps
+    ReinterleaveAO,  // slices -> full res AO (+ view depth for the blur)
     BlurX,
     BlurY,
     DebugNormals,  // writes the normal debug view to the output
@@ -54,6 +56,7 @@ struct PassPlan {
     PlannedPass passes[kMaxPasses];
     uint32_t count = 0;
     FeatureSwitches features;
+    uint32_t width = 0, height = 0;  // the viewport's
 
     bool Contains(PassKind kind) const;
     const PlannedPass* Find(PassKind kind) const;

@@ -87,6 +87,15 @@ Result ValidateWorldToView(const Matrix4& matrix) {
 
 }  // namespace
 
+Result ValidateCustomHeap(const CustomHeap& heap) {
+    if ((heap.allocate == nullptr) != (heap.deallocate == nullptr)) {
+        return Fail(Status::NullArgument, "heap.%s is null but heap.%s is set",
+                    heap.allocate == nullptr ? "allocate" : "deallocate",
+                    heap.allocate == nullptr ? "deallocate" : "allocate");
+    }
+    return Success();
+}
+
 bool IsValidSampleCount(uint32_t sampleCount) {
     return sampleCount >= 1 && sampleCount <= 64 && (sampleCount & (sampleCount - 1)) == 0;
 }

@@ -14,4 +14,8 @@ Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters);
 
 bool IsValidSampleCount(uint32_t sampleCount);
 
+// Both heap functions or neither: a heap that can allocate but not free (or the reverse) would
+// leak or crash at release, so CreateContext refuses it.
+Result ValidateCustomHeap(const CustomHeap& heap);
+
 }  // namespace hbao::core

@@ -57,19 +57,25 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
     const bool dualLayer = plan.features.dualLayer;
 
     using core::PassKind;
-    Timed(out, PassKind::LinearizeDepth, [&] {
-        out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
-        if (dualLayer) {
-            out.viewDepth[1] = LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
-        }
-    });
-    const bool decode = plan.Contains(PassKind::DecodeNormals);
-    Timed(out, decode ? PassKind::DecodeNormals : PassKind::ReconstructNormals, [&] {
-        out.normals = decode ? DecodeNormals(setup, *inputs.normalTexture)
-                             : ReconstructNormals(setup, out.viewDepth[0]);
-    });
+    if (plan.Contains(PassKind::LinearizeDepth)) {
+        Timed(out, PassKind::LinearizeDepth, [&] {
+            out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
+            if (dualLayer) {
+                out.viewDepth[1] =
+                    LinearizeDepth(setup, inputs.depth.type, *inputs.secondDepthTexture);
+            }
+        });
+    }
+    // Given normals are decoded by the pass that reads them, as on the GPU: the decode is timed
+    // with that pass.
+    const bool reconstruct = plan.Contains(PassKind::ReconstructNormals);
+    if (reconstruct) {
+        Timed(out, PassKind::ReconstructNormals,
+              [&] { out.normals = ReconstructNormals(setup, out.viewDepth[0]); });
+    }
     if (plan.Contains(PassKind::DebugNormals)) {
         Timed(out, PassKind::DebugNormals, [&] {
+            if (!reconstruct) out.normals = DecodeNormals(setup, *inputs.normalTexture);
             CompositeDebugNormals(setup, output.desc.renderMask, out.normals, output.target);
         });
         return core::Success();
@@ -80,6 +86,7 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
         if (dualLayer) out.sliceDepth[1] = DeinterleaveDepth(setup, out.viewDepth[1]);
     });
     Timed(out, PassKind::CoarseAO, [&] {
+        if (!reconstruct) out.normals = DecodeNormals(setup, *inputs.normalTexture);
         out.sliceAO = CoarseAO(setup, out.sliceDepth[0], dualLayer ? &out.sliceDepth[1] : nullptr,
                                out.normals);
     });

@@ -39,7 +39,7 @@ struct Intermediates {
     core::FrameSetup setup;
     Image<double> viewDepth[2];         // LinearizeDepth: layer 0, layer 1 (dual layer)
     SliceImages<double> sliceDepth[2];  // DeinterleaveDepth (FP16-rounded when FP16 storage)
-    Image<glm::dvec3> normals;          // Reconstruct/DecodeNormals, canonical view space
+    Image<glm::dvec3> normals;          // reconstructed or decoded, canonical view space
     SliceImages<double> sliceAO;        // CoarseAO, before the power exponent
     Image<double> ao;                   // ReinterleaveAO, before the power exponent
     Image<double> blurX;                // BlurX

@@ -48,12 +48,16 @@ TEST(PassPlan, NoBlurPassesWhenBlurIsOff) {
     EXPECT_TRUE(plan.Find(PassKind::ReinterleaveAO)->writesOutput);
 }
 
-TEST(PassPlan, InputNormalsReplaceReconstruction) {
+// Given normals are decoded inline by the passes that read them: no normal pass, no target.
+TEST(PassPlan, InputNormalsNeedNoNormalPass) {
     core::FeatureSwitches f = Defaults();
     f.inputNormals = true;
     const auto plan = core::BuildPassPlan(f, 64, 64);
-    EXPECT_TRUE(plan.Contains(PassKind::DecodeNormals));
     EXPECT_FALSE(plan.Contains(PassKind::ReconstructNormals));
+    EXPECT_EQ(plan.count, 6u);
+    f.renderMask = RenderMask::DebugNormals;
+    EXPECT_EQ(Kinds(core::BuildPassPlan(f, 64, 64)),
+              (std::vector<PassKind>{PassKind::DebugNormals}));
 }
 
 TEST(PassPlan, DebugViewsStopAfterTheNormals) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "Core/FrameSetup.h"
+#include "Core/Validation.h"
 #include "Core/VersionCheck.h"
 #include "ProceduralScene.h"
 
@@ -300,6 +301,58 @@ TEST(Validation, RangeEndsAreAccepted) {
     p.depthThreshold = DepthThreshold{true, 1e-3f, 0.0f};
     p.blur.sharpnessProfile = BlurSharpnessProfile{true, 0.0f, 0.0f, 1e-3f};
     EXPECT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+}
+
+TEST(Validation, CustomHeapNeedsBothFunctions) {
+    CustomHeap heap;
+    EXPECT_TRUE(core::ValidateCustomHeap(heap).Ok()) << "no heap: operator new and delete";
+    heap.allocate = [](size_t bytes, size_t, void*) -> void* { return ::operator new(bytes); };
+    Result r = core::ValidateCustomHeap(heap);
+    EXPECT_EQ(r.status, Status::NullArgument);
+    EXPECT_NE(std::string(r.detail).find("heap.deallocate is null"), std::string::npos);
+    heap.deallocate = [](void* p, void*) { ::operator delete(p); };
+    EXPECT_TRUE(core::ValidateCustomHeap(heap).Ok());
+    heap.allocate = nullptr;
+    r = core::ValidateCustomHeap(heap);
+    EXPECT_NE(std::string(r.detail).find("heap.allocate is null"), std::string::npos);
+}
+
+// The shader variants follow the inputs and parameters, and features without effect are off.
+TEST(Validation, FeatureSwitchesFollowTheFrame) {
+    core::FrameDesc frame = ValidFrame();
+    Parameters p;
+    p.foregroundAO = ForegroundAO{true, 2.0f};
+    p.backgroundAO = BackgroundAO{true, 50.0f};
+    p.depthThreshold = DepthThreshold{true, 80.0f, 10.0f};
+    p.depthStorage = DepthStorage::FP32;
+    p.depthClampMode = DepthClampMode::ClampToBorder;
+    p.stepCount = StepCount::Eight;
+    p.blur.radius = BlurRadius::Two;
+    p.enableDualLayerAO = true;
+    frame.hasSecondDepth = true;
+    frame.normals.enable = true;
+    core::FrameSetup setup;
+    ASSERT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+    const core::FeatureSwitches& f = setup.plan.features;
+    EXPECT_TRUE(f.foregroundAO && f.backgroundAO && f.depthThreshold && f.dualLayer &&
+                f.inputNormals && f.clampToBorder);
+    EXPECT_FALSE(f.fp16Depth);
+    EXPECT_FALSE(f.orthographic);
+    EXPECT_EQ(f.stepCount, 8u);
+    EXPECT_EQ(f.blurRadius, 2u);
+    EXPECT_GT(setup.foregroundRadiusPixels, setup.backgroundRadiusPixels);
+
+    // Orthographic projections do not shrink with distance: foreground/background have no effect.
+    const auto ortho =
+        scenes::LookAt(scenes::Convention::Orthographic, {0, 5, -5}, {0, 0, 0}, 0, 1.5, 0.1, 20);
+    frame.depth.projection = scenes::ToProjection(ortho);
+    ASSERT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+    EXPECT_TRUE(setup.plan.features.orthographic);
+    EXPECT_FALSE(setup.plan.features.foregroundAO);
+    EXPECT_FALSE(setup.plan.features.backgroundAO);
+    p.blur.enable = false;
+    ASSERT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+    EXPECT_EQ(setup.plan.features.blurRadius, 0u);
 }
 
 TEST(Validation, NullSetupIsRefused) {

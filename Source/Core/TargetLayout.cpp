@@ -1,0 +1,80 @@
+#include "Core/TargetLayout.h"
+
+namespace hbao::core {
+
+uint32_t BytesPerTexel(TargetFormat format) {
+    switch (format) {
+        case TargetFormat::R16F:
+            return 2;
+        case TargetFormat::R32F:
+            return 4;
+        case TargetFormat::RGBA16F:
+            return 8;
+    }
+    return 0;
+}
+
+const char* TargetName(TargetId id) {
+    switch (id) {
+        case TargetId::ViewDepth:
+            return "ViewDepth";
+        case TargetId::SliceDepth:
+            return "SliceDepth";
+        case TargetId::Normals:
+            return "Normals";
+        case TargetId::SliceAO:
+            return "SliceAO";
+        case TargetId::AO:
+            return "AO";
+        case TargetId::BlurredX:
+            return "BlurredX";
+        case TargetId::FinalAO:
+            return "FinalAO";
+    }
+    return "Unknown";
+}
+
+const InternalTarget* TargetLayout::Find(TargetId id) const {
+    for (uint32_t i = 0; i < count; ++i)
+        if (targets[i].id == id) return &targets[i];
+    return nullptr;
+}
+
+TargetLayout BuildTargetLayout(const PassPlan& plan) {
+    TargetLayout layout;
+    const FeatureSwitches& f = plan.features;
+    const uint32_t w = plan.width, h = plan.height;
+    const uint32_t qw = (w + 3) / 4, qh = (h + 3) / 4;
+    const uint32_t depthLayers = f.dualLayer ? 2 : 1;
+    auto add = [&layout](TargetId id, TargetFormat format, uint32_t tw, uint32_t th,
+                         uint32_t layers) {
+        layout.targets[layout.count++] = InternalTarget{id, format, tw, th, layers};
+        layout.totalBytes += layout.targets[layout.count - 1].Bytes();
+    };
+    // Who writes the output decides which intermediate results need a target of their own.
+    const bool composite = plan.Contains(PassKind::Composite);
+    if (plan.Contains(PassKind::LinearizeDepth)) {
+        const bool debug = plan.Contains(PassKind::DebugNormals);
+        add(TargetId::ViewDepth, TargetFormat::R32F, w, h, debug ? 1 : depthLayers);
+    }
+    if (plan.Contains(PassKind::DeinterleaveDepth)) {
+        add(TargetId::SliceDepth, f.fp16Depth ? TargetFormat::R16F : TargetFormat::R32F, qw, qh,
+            16 * depthLayers);
+    }
+    if (plan.Contains(PassKind::ReconstructNormals)) {
+        add(TargetId::Normals, TargetFormat::RGBA16F, w, h, 1);
+    }
+    if (plan.Contains(PassKind::CoarseAO)) add(TargetId::SliceAO, TargetFormat::R16F, qw, qh, 16);
+    const bool blur = plan.Contains(PassKind::BlurX);
+    if (plan.Contains(PassKind::ReinterleaveAO) && (blur || composite)) {
+        add(TargetId::AO, TargetFormat::R16F, w, h, 1);
+    }
+    if (blur) add(TargetId::BlurredX, TargetFormat::R16F, w, h, 1);
+    if (blur && composite) add(TargetId::FinalAO, TargetFormat::R16F, w, h, 1);
+    if (plan.Contains(PassKind::DebugNormals) && composite) {
+        add(TargetId::FinalAO, TargetFormat::RGBA16F, w, h, 1);  // the debug colours
+    }
+    return layout;
+}
+
+}  // namespace hbao::core

@@ -1,0 +1,51 @@
+// The internal render targets a pass plan needs: formats and sizes, and nothing the plan does not
+// read. Every backend allocates exactly these (once per viewport size and feature set), so the
+// GPU memory a context reports is the same on every RHI.
+#pragma once
+
+#include <cstdint>
+
+#include "Core/PassPlan.h"
+
+namespace hbao::core {
+
+enum class TargetFormat : uint32_t {
+    R16F,
+    R32F,
+    RGBA16F,
+};
+uint32_t BytesPerTexel(TargetFormat format);
+
+enum class TargetId : uint32_t {
+    ViewDepth,   // LinearizeDepth -> everything after; one layer per depth layer
+    SliceDepth,  // DeinterleaveDepth -> CoarseAO; 16 slices per depth layer
+    Normals,     // ReconstructNormals -> CoarseAO, DebugNormals
+    SliceAO,     // CoarseAO -> ReinterleaveAO
+    AO,          // ReinterleaveAO -> BlurX or Composite
+    BlurredX,    // BlurX -> BlurY
+    FinalAO,     // BlurY -> Composite
+};
+const char* TargetName(TargetId id);
+
+struct InternalTarget {
+    TargetId id;
+    TargetFormat format;
+    uint32_t width, height, layers;
+    uint64_t Bytes() const { return uint64_t{width} * height * layers * BytesPerTexel(format); }
+};
+
+struct TargetLayout {
+    static constexpr uint32_t kMaxTargets = 8;
+    InternalTarget targets[kMaxTargets];
+    uint32_t count = 0;
+    uint64_t totalBytes = 0;
+
+    const InternalTarget* Find(TargetId id) const;
+};
+
+// View depths are FP32 (normal reconstruction and the blur read them at full precision); the
+// sampled slice depths follow DepthStorage; normals are RGBA16F and AO R16F, both well inside the
+// 1/255 the backends must match the reference to.
+TargetLayout BuildTargetLayout(const PassPlan& plan);
+
+}  // namespace hbao::core
