@@ -28,7 +28,8 @@ HBAO_STRUCT(HBAOFrameConstants) {
     vec4 fullResolution;     // width, height, 1/width, 1/height of the viewport
     vec4 quarterResolution;  // ceil(width/4), ceil(height/4) and their inverses
     uvec4 viewportOrigin;    // x, y of the viewport in the textures; output sample count; steps
-    vec4 depthLinearize;     // scale, offset (see ProjectionInfo), range min, 1/(max - min)
+    vec4 depthLinearize;     // scale, value at d' = skyDepth (see ProjectionInfo), range min,
+                             // 1/(max - min)
     vec4 depthSky;           // skySign, skySign * skyDepth: sky when skySign * d' >= .y;
                              // far-plane view depth; smallest valid view depth
     vec4 uvToView;           // scale x, scale y, offset x, offset y

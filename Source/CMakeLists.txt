@@ -26,3 +26,10 @@ add_library(hbao_reference STATIC
     Reference/Normals.cpp
     Reference/Pipeline.cpp)
 target_link_libraries(hbao_reference PUBLIC hbao_core glm::glm PRIVATE hbao_warnings)
+
+# The Vulkan backend: the pass plan as compute dispatches.
+add_library(hbao_vulkan STATIC RHI/Vulkan/VulkanContext.cpp RHI/Vulkan/VulkanShaders.cpp)
+target_link_libraries(hbao_vulkan PUBLIC hbao_core Vulkan::Vulkan
+                      PRIVATE hbao_spirv_headers hbao_warnings)
+# `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-fills the rest on purpose.
+target_compile_options(hbao_vulkan PRIVATE -Wno-missing-field-initializers)

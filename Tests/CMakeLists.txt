@@ -29,3 +29,10 @@ target_compile_definitions(hbao_unit_tests PRIVATE
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(MiniEngine)
+
+# The Vulkan backend's conformance tests: lavapipe (or the GPU present) with the validation layer.
+add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp Vulkan/VulkanTestDevice.cpp)
+target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_test_scenes hbao_reference
+                      GTest::gtest GTest::gtest_main hbao_warnings)
+target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
+gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

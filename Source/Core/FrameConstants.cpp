@@ -26,11 +26,14 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
         Vec4(s.quarterWidth, s.quarterHeight, 1.0 / s.quarterWidth, 1.0 / s.quarterHeight);
     c->viewportOrigin =
         shader::uvec4{s.viewportX, s.viewportY, s.plan.features.outputSampleCount, s.stepCount};
-    c->depthLinearize = Vec4(p.depthScale, p.depthOffset, s.depthRangeMin,
-                             1.0 / (s.depthRangeMax - s.depthRangeMin));
     // Standard depth: sky when d' >= 1; reversed: when -d' >= -0, i.e. d' <= 0.
     const double skySign = p.reversedZ ? -1.0 : 1.0;
     const double skyDepth = p.reversedZ ? 0.0 : 1.0;
+    // The linearisation is expanded around the far end (d' = skyDepth): scale * (d' - skyDepth)
+    // + value there. Near the far plane the plain scale * d' + offset cancels two large terms in
+    // float; this form keeps the far-away depths, where it matters most, to an ulp or two.
+    c->depthLinearize = Vec4(p.depthScale, p.depthScale * skyDepth + p.depthOffset, s.depthRangeMin,
+                             1.0 / (s.depthRangeMax - s.depthRangeMin));
     c->depthSky =
         Vec4(skySign, skySign * skyDepth, Finite(p.farPlane), p.orthographic ? -FLT_MAX : 0.0);
     c->uvToView =

@@ -39,6 +39,8 @@ const PlannedPass* PassPlan::Find(PassKind kind) const {
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height) {
     PassPlan plan;
     plan.features = features;
+    // A debug view reads no second layer.
+    if (features.renderMask != RenderMask::AmbientOcclusion) plan.features.dualLayer = false;
     plan.width = width;
     plan.height = height;
     const uint32_t quarterWidth = (width + 3) / 4;

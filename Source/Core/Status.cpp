@@ -70,6 +70,9 @@ constexpr StatusText kStatusTexts[] = {
      "The output texture's sample count is not a power of "
      "two from 1 to 64."},
     {"InvalidCustomBlendState", "The custom blend state holds an invalid field."},
+    {"UnsupportedTextureFormat", "A texture's format is not one the library can use there."},
+    {"InvalidImageLayout", "An image is not in a layout the library can use it in."},
+    {"MissingDeviceFeature", "The device lacks a feature or extension the backend needs."},
     {"VulkanCallFailed", "A Vulkan call failed."},
     {"GLCallFailed", "A GL call raised an error."},
     {"D3DCallFailed", "A D3D call failed."},

@@ -54,8 +54,7 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     // Who writes the output decides which intermediate results need a target of their own.
     const bool composite = plan.Contains(PassKind::Composite);
     if (plan.Contains(PassKind::LinearizeDepth)) {
-        const bool debug = plan.Contains(PassKind::DebugNormals);
-        add(TargetId::ViewDepth, TargetFormat::R32F, w, h, debug ? 1 : depthLayers);
+        add(TargetId::ViewDepth, TargetFormat::R32F, w, h, depthLayers);
     }
     if (plan.Contains(PassKind::DeinterleaveDepth)) {
         add(TargetId::SliceDepth, f.fp16Depth ? TargetFormat::R16F : TargetFormat::R32F, qw, qh,

@@ -1,4 +1,5 @@
 // ReconstructNormals and DecodeNormals: view-space normals in the canonical space.
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -13,7 +14,8 @@ namespace {
 const glm::dvec3 kFallbackNormal(0.0, 0.0, -1.0);
 
 // The difference along one axis: the shorter of the two one-sided differences (so a depth
-// discontinuity on one side does not bend the normal), or the only usable one.
+// discontinuity on one side does not bend the normal), or the only usable one. The backward one
+constexpr double kEdgeOn = 1e-4;  // |cos| between the normal and the view ray
 bool AxisDifference(const core::FrameSetup& setup, const Image<double>& viewDepth, int x, int y,
                     int dx, int dy, const glm::dvec3& centre, glm::dvec3* difference) {
     bool haveForward = false, haveBackward = false;
@@ -63,9 +65,16 @@ Image<glm::dvec3> ReconstructNormals(const core::FrameSetup& setup,
             n /= length;
             // Face the camera: against the view ray (perspective) or the view axis
             // (orthographic). The canonical frame may be mirrored, so no fixed winding works.
+            // A surface seen edge-on has no front: there (within kEdgeOn) the normal points up,
+            // or right when horizontal, so that float and double agree.
             const glm::dvec3 viewRay =
                 setup.projection.orthographic ? glm::dvec3(0.0, 0.0, 1.0) : centre;
-            if (glm::dot(n, viewRay) > 0.0) n = -n;
+            const double facing = glm::dot(n, viewRay);
+            if (std::abs(facing) <= kEdgeOn * glm::length(viewRay)) {
+                if (n.y < 0.0 || (n.y == 0.0 && n.x < 0.0)) n = -n;
+            } else if (facing > 0.0) {
+                n = -n;
+            }
             out.At(x, y) = n;
         }
     }

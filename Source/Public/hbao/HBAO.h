@@ -29,6 +29,14 @@ struct ProjectionDepthRange {
 };
 Result GetProjectionDepthRange(const Projection& projection, ProjectionDepthRange* range);
 
+// What a context has created since it was made: in steady state RenderAO adds nothing here.
+struct ContextStatistics {
+    uint64_t pipelinesCreated = 0;
+    uint64_t imagesCreated = 0;
+    uint64_t memoryAllocations = 0;
+    uint64_t renderCalls = 0;
+};
+
 // What every RHI context offers besides RenderAO. Contexts are made by the RHI's CreateContext
 // and destroyed by Release (never by delete, so the library frees with the heap it allocated
 // from).
@@ -40,6 +48,7 @@ public:
                                     uint32_t viewportHeight) = 0;
     // GPU memory the context holds, in bytes.
     virtual uint64_t GetAllocatedGpuMemoryBytes() const = 0;
+    virtual ContextStatistics GetStatistics() const = 0;
     virtual void Release() = 0;
 
 protected:

@@ -41,6 +41,9 @@ enum class Status : int32_t {
     InvalidOutputTextureResolution,
     InvalidOutputTextureSampleCount,
     InvalidCustomBlendState,
+    UnsupportedTextureFormat,  // a view's format cannot be read or written as the library needs
+    InvalidImageLayout,        // an image is not in a layout the library can use it in
+    MissingDeviceFeature,      // the device lacks a feature or extension the backend needs
     VulkanCallFailed,
     GLCallFailed,
     D3DCallFailed,

@@ -1,0 +1,47 @@
+// BlurX / BlurY: the cross-bilateral blur along HBAO_BLUR_AXIS. The r = 1 tap on each side gives
+// the depth slope there, so sloped surfaces are not treated as edges; sky taps get no weight.
+// The second axis applies the power exponent and writes the output.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "HBAOOutput.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 4) uniform sampler2D aoInput;
+layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;
+layout(set = 0, binding = 6) uniform writeonly image2D aoOutput;
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 size = hbaoFullSize();
+    if (any(greaterThanEqual(p, size))) return;
+    float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
+    float result = 1.0;
+    if (!hbaoIsSky(z0)) {
+        float sharpness = hbao.blur.y;
+        if (HBAO_SHARPNESS_PROFILE) {
+            float t = clamp((z0 - hbao.blurProfile.x) * hbao.blurProfile.z, 0.0, 1.0);
+            sharpness = mix(hbao.blur.z, hbao.blur.y, t);
+        }
+        ivec2 axis = HBAO_BLUR_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
+        float total = texelFetch(aoInput, p, 0).r, weights = 1.0;
+        for (int side = -1; side <= 1; side += 2) {
+            float z1 = texelFetch(viewDepth, ivec3(clamp(p + side * axis, ivec2(0), size - 1), 0), 0).r;
+            float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
+            for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
+                ivec2 t = clamp(p + side * r * axis, ivec2(0), size - 1);
+                float z = texelFetch(viewDepth, ivec3(t, 0), 0).r;
+                if (hbaoIsSky(z)) continue;
+                float delta = (z - slope * float(r) - z0) * sharpness;
+                float w = exp2(-float(r * r) * hbao.blur.x - delta * delta);
+                total += w * texelFetch(aoInput, t, 0).r;
+                weights += w;
+            }
+        }
+        result = total / weights;
+    }
+    if (HBAO_WRITE_OUTPUT) {
+        hbaoWriteOutput(p, vec3(pow(result, hbao.aoWeights.z)), false);
+    } else {
+        imageStore(aoOutput, p, vec4(result));
+    }
+}

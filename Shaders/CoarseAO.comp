@@ -1,0 +1,95 @@
+// CoarseAO: the horizon-based estimator on one quarter-resolution slice per z, with that slice's
+// jitter: 8 directions x StepCount steps, offsets rounded to whole slice texels.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "HBAOCommon.glsl"
+#include "HBAOInputs.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(set = 0, binding = 4) uniform sampler2DArray sliceDepth;
+layout(set = 0, binding = 5) uniform sampler2D reconstructedNormals;
+layout(set = 0, binding = 6) uniform writeonly image2DArray sliceAO;
+
+// Rounds half away from zero, like the reference (GLSL's round() leaves halves open).
+ivec2 hbaoRoundOffset(vec2 v) { return ivec2(trunc(v + sign(v) * 0.5)); }
+
+float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRadius2) {
+    vec3 v = samplePosition - centre;
+    float length2 = dot(v, v);
+    if (!(length2 > 0.0)) return 0.0;
+    float cosine = dot(normal, v) * inversesqrt(length2);
+    return clamp(cosine - hbao.aoRadius.w, 0.0, 1.0) * clamp(1.0 - length2 * invRadius2, 0.0, 1.0);
+}
+
+float hbaoCoarseAO(ivec2 q, int slice) {
+    ivec2 ij = ivec2(slice & 3, slice >> 2);
+    ivec2 full = 4 * q + ij;
+    float z = texelFetch(sliceDepth, ivec3(q, slice), 0).r;
+    if (hbaoIsSky(z)) return 1.0;
+
+    vec3 centre = hbaoViewPosition(full, z);
+    vec3 normal = HBAO_INPUT_NORMALS
+                      ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
+                      : texelFetch(reconstructedNormals, full, 0).xyz;
+    float radiusPixels = hbao.aoRadius.z / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
+    float invRadius2 = hbao.aoRadius.y;
+    if (HBAO_BACKGROUND_AO) {
+        float s = max(1.0, hbao.aoDepthScaling.x / radiusPixels);
+        radiusPixels *= s;
+        invRadius2 /= s * s;
+    }
+    if (HBAO_FOREGROUND_AO) {
+        float s = min(1.0, hbao.aoDepthScaling.y / radiusPixels);
+        radiusPixels *= s;
+        invRadius2 /= s * s;
+    }
+    if (radiusPixels < 1.0) return 1.0;  // nothing resolvable: no samples
+
+    vec4 jitter = hbao.sliceJitter[slice];
+    float stepSize = (radiusPixels * 0.25) / float(HBAO_STEP_COUNT + 1);
+    ivec2 quarter = hbaoQuarterSize(), fullSize = hbaoFullSize();
+    float smallScale = 0.0, largeScale = 0.0;
+    for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
+        float angle = 6.28318530717958647692 * float(d) / float(HBAO_DIRECTION_COUNT);
+        float c = cos(angle), s = sin(angle);
+        vec2 direction = vec2(c * jitter.x - s * jitter.y, s * jitter.x + c * jitter.y);
+        float ray = 1.0 + jitter.z * stepSize;
+        for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
+            ivec2 sq = q + hbaoRoundOffset(ray * direction);
+            ivec2 sp = 4 * sq + ij;
+            bool offImage = any(lessThan(sp, ivec2(0))) || any(greaterThanEqual(sp, fullSize));
+            float term = 0.0;
+            if (!(offImage && HBAO_CLAMP_TO_BORDER)) {
+                ivec2 cq = clamp(sq, ivec2(0), quarter - 1);
+                float sz = texelFetch(sliceDepth, ivec3(cq, slice), 0).r;
+                if (!hbaoIsSky(sz))
+                    term = hbaoSampleTerm(centre, normal, hbaoViewPosition(sp, sz), invRadius2);
+                if (HBAO_DUAL_LAYER) {
+                    float sz2 = texelFetch(sliceDepth, ivec3(cq, slice + 16), 0).r;
+                    if (!hbaoIsSky(sz2)) {
+                        term = max(term, hbaoSampleTerm(centre, normal, hbaoViewPosition(sp, sz2),
+                                                        invRadius2));
+                    }
+                }
+            }
+            if (step == 0) {
+                smallScale += term;
+            } else {
+                largeScale += term;
+            }
+        }
+    }
+    float ao = (smallScale * hbao.aoWeights.x + largeScale * hbao.aoWeights.y) * hbao.aoWeights.w;
+    if (HBAO_DEPTH_THRESHOLD) ao *= clamp((1.0 - z / hbao.aoDepthScaling.z) * hbao.aoDepthScaling.w, 0.0, 1.0);
+    return clamp(1.0 - 2.0 * ao, 0.0, 1.0);
+}
+
+void main() {
+    ivec3 id = ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
+    ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
+    // Slice texels past the image edge are never reinterleaved.
+    float ao = any(greaterThanEqual(full, hbaoFullSize())) ? 1.0 : hbaoCoarseAO(id.xy, id.z);
+    imageStore(sliceAO, id, vec4(ao));
+}

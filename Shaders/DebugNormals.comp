@@ -1,0 +1,22 @@
+// DebugNormals: the view-space normals the AO pass uses, as n * 0.5 + 0.5 or one component.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "HBAOInputs.glsl"
+#include "HBAOOutput.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(set = 0, binding = 5) uniform sampler2D reconstructedNormals;
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, hbaoFullSize()))) return;
+    vec3 n = HBAO_INPUT_NORMALS
+                 ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, p + hbaoViewportOrigin()).rgb)
+                 : texelFetch(reconstructedNormals, p, 0).xyz;
+    vec3 e = n * 0.5 + 0.5;
+    vec3 colour = HBAO_RENDER_MASK == 2 ? e.xxx
+                : HBAO_RENDER_MASK == 3 ? e.yyy
+                : HBAO_RENDER_MASK == 4 ? e.zzz : e;
+    hbaoWriteOutput(p, colour, true);
+}

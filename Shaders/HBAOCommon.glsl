@@ -1,0 +1,54 @@
+// Shared by every HBAO+ compute shader: the constant block, the specialisation constants and the
+// helpers every pass uses. Functions take their resources as arguments; the only global is the
+// constant block.
+#ifndef HBAO_COMMON_GLSL
+#define HBAO_COMMON_GLSL
+
+#include "HBAOShared.h"
+
+layout(std140, set = 0, binding = 0) uniform HBAOConstantsBlock { HBAOFrameConstants hbao; };
+
+// Specialisation constants: one pipeline per combination that a frame uses, each with the logic
+// of the switches that are off compiled out. Ids match Source/RHI/Vulkan/VulkanPipelines.cpp.
+layout(constant_id = 0) const int HBAO_DEPTH_TYPE = 0;  // 0 hardware, 1 sub-range, 2 view depths
+layout(constant_id = 1) const bool HBAO_ORTHOGRAPHIC = false;
+layout(constant_id = 2) const bool HBAO_DUAL_LAYER = false;
+layout(constant_id = 3) const bool HBAO_CLAMP_TO_BORDER = false;
+layout(constant_id = 4) const int HBAO_STEP_COUNT = 4;
+layout(constant_id = 5) const bool HBAO_FOREGROUND_AO = false;
+layout(constant_id = 6) const bool HBAO_BACKGROUND_AO = false;
+layout(constant_id = 7) const bool HBAO_DEPTH_THRESHOLD = false;
+layout(constant_id = 8) const int HBAO_BLUR_RADIUS = 4;
+layout(constant_id = 9) const bool HBAO_SHARPNESS_PROFILE = false;
+layout(constant_id = 10) const bool HBAO_INPUT_NORMALS = false;
+layout(constant_id = 11) const int HBAO_BLEND_MODE = 0;   // 0 overwrite RGB, 1 multiply RGB
+layout(constant_id = 12) const int HBAO_RENDER_MASK = 0;  // RenderMask
+layout(constant_id = 13) const bool HBAO_WRITE_OUTPUT = false;
+layout(constant_id = 14) const int HBAO_BLUR_AXIS = 0;
+layout(constant_id = 15) const int HBAO_OUTPUT_SAMPLES = 1;
+
+// Sky and every pixel without geometry is stored as +infinity; the test also catches NaN.
+#define HBAO_SKY uintBitsToFloat(0x7f800000u)
+bool hbaoIsSky(float z) { return !(z < 1.0e30); }
+
+// The canonical view-space position of a viewport pixel (possibly off-screen) at view depth z.
+vec3 hbaoViewPosition(ivec2 pixel, float z) {
+    vec2 uv = (vec2(pixel) + 0.5) * hbao.fullResolution.zw;
+    float k = HBAO_ORTHOGRAPHIC ? 1.0 : z;
+    return vec3((uv * hbao.uvToView.xy + hbao.uvToView.zw) * k, z);
+}
+
+ivec2 hbaoViewportOrigin() { return ivec2(hbao.viewportOrigin.xy); }
+ivec2 hbaoFullSize() { return ivec2(hbao.fullResolution.xy); }
+ivec2 hbaoQuarterSize() { return ivec2(hbao.quarterResolution.xy); }
+
+// Input normals: canonical view normal from the texel; a zero normal faces the camera.
+vec3 hbaoDecodeNormal(vec3 texel) {
+    vec3 n = texel * hbao.normalMatrix0.w + hbao.normalMatrix1.w;
+    vec3 v = vec3(dot(hbao.normalMatrix0.xyz, n), dot(hbao.normalMatrix1.xyz, n),
+                  dot(hbao.normalMatrix2.xyz, n));
+    float len = length(v);
+    return len > 0.0 ? v / len : vec3(0.0, 0.0, -1.0);
+}
+
+#endif

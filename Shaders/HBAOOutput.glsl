@@ -1,0 +1,35 @@
+// Writing the result to the application's output image with the blend mode. The image format is
+// a compile-time qualifier (HBAO_OUTPUT_FORMAT), since overwriting RGB keeps alpha and so reads
+// the destination; HBAO_OUTPUT_MS selects a multisampled output, written in every sample.
+#ifndef HBAO_OUTPUT_GLSL
+#define HBAO_OUTPUT_GLSL
+
+#include "HBAOCommon.glsl"
+
+#ifndef HBAO_OUTPUT_FORMAT
+#define HBAO_OUTPUT_FORMAT rgba8
+#endif
+
+#ifdef HBAO_OUTPUT_MS
+layout(set = 0, binding = 7, HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
+#else
+layout(set = 0, binding = 7, HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
+#endif
+
+vec4 hbaoBlend(vec4 destination, vec3 colour, bool debugView) {
+    if (debugView || HBAO_BLEND_MODE == 0) return vec4(colour, destination.a);
+    return vec4(destination.rgb * colour, destination.a);
+}
+
+// pixel is viewport-relative.
+void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
+    ivec2 p = pixel + hbaoViewportOrigin();
+#ifdef HBAO_OUTPUT_MS
+    for (int s = 0; s < HBAO_OUTPUT_SAMPLES; ++s)
+        imageStore(hbaoOutput, p, s, hbaoBlend(imageLoad(hbaoOutput, p, s), colour, debugView));
+#else
+    imageStore(hbaoOutput, p, hbaoBlend(imageLoad(hbaoOutput, p), colour, debugView));
+#endif
+}
+
+#endif

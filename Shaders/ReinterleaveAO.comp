@@ -1,0 +1,20 @@
+// ReinterleaveAO: the 16 slices back to full resolution. Without blur it writes the output with
+// the power exponent and the blend mode.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "HBAOOutput.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 4) uniform sampler2DArray sliceAO;
+layout(set = 0, binding = 6) uniform writeonly image2D ao;
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, hbaoFullSize()))) return;
+    float value = texelFetch(sliceAO, ivec3(p >> 2, (p.x & 3) + 4 * (p.y & 3)), 0).r;
+    if (HBAO_WRITE_OUTPUT) {
+        hbaoWriteOutput(p, vec3(pow(value, hbao.aoWeights.z)), false);
+    } else {
+        imageStore(ao, p, vec4(value));
+    }
+}

@@ -1,0 +1,830 @@
+// The Vulkan context: records the core's pass plan as compute dispatches into the application's
+// command buffer. Descriptors are pushed (VK_KHR_push_descriptor), so recording allocates no
+// descriptor sets; per-call constants live in a ring of uniform-buffer slots, one per call in
+// flight, so several views per frame and several frames in flight never overwrite each other.
+#include "RHI/Vulkan/VulkanContext.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <new>
+
+#include "Core/FrameConstants.h"
+#include "Core/FrameSetup.h"
+#include "Core/ResultBuilder.h"
+#include "Core/Validation.h"
+#include "Core/VersionCheck.h"
+#include "RHI/Vulkan/VulkanShaders.h"
+
+namespace hbao::vk {
+namespace {
+
+using core::Fail;
+using core::PassKind;
+using core::Success;
+using core::TargetId;
+
+constexpr uint32_t kWorkgroupSize = 8;
+constexpr size_t kMaxTargetSets = 4;
+constexpr int kSpecCount = 16;
+
+// Binding numbers of the one push-descriptor set every pass uses (see Shaders/*.comp).
+enum Binding : uint32_t {
+    kConstants = 0,
+    kInputDepth = 1,
+    kInputSecondDepth = 2,
+    kInputNormals = 3,
+    kSampledA = 4,
+    kSampledB = 5,
+    kStorage = 6,
+    kOutput = 7,
+    kBindingCount = 8,
+};
+
+Result VkFail(const char* call, VkResult result) {
+    return Fail(Status::VulkanCallFailed, "%s returned VkResult %d", call,
+                static_cast<int>(result));
+}
+
+const char* OutputQualifier(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R8G8B8A8_UNORM:
+            return "rgba8";
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            return "rgba16f";
+        case VK_FORMAT_R32G32B32A32_SFLOAT:
+            return "rgba32f";
+        default:
+            return nullptr;
+    }
+}
+
+VkFormat ToVkFormat(core::TargetFormat format) {
+    switch (format) {
+        case core::TargetFormat::R16F:
+            return VK_FORMAT_R16_SFLOAT;
+        case core::TargetFormat::R32F:
+            return VK_FORMAT_R32_SFLOAT;
+        case core::TargetFormat::RGBA16F:
+            return VK_FORMAT_R16G16B16A16_SFLOAT;
+    }
+    return VK_FORMAT_UNDEFINED;
+}
+
+bool IsReadableLayout(VkImageLayout layout) {
+    return layout == VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_OPTIMAL ||
+           layout == VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL || layout == VK_IMAGE_LAYOUT_GENERAL;
+}
+
+// A pipeline is one shader variant with one set of specialisation constants.
+struct PipelineKey {
+    char shader[48] = {};
+    int32_t spec[kSpecCount] = {};
+    bool operator==(const PipelineKey& o) const {
+        return std::memcmp(shader, o.shader, sizeof(shader)) == 0 &&
+               std::memcmp(spec, o.spec, sizeof(spec)) == 0;
+    }
+};
+
+struct CachedPipeline {
+    PipelineKey key;
+    VkPipeline pipeline;
+};
+
+struct CachedModule {
+    const ShaderCode* code;
+    VkShaderModule module;
+};
+
+struct RetiredSet {
+    TargetSet set;
+    uint64_t retiredAtCall;
+};
+
+}  // namespace
+
+const TargetImage* TargetSet::Find(TargetId id) const {
+    for (const TargetImage& image : images)
+        if (image.desc.id == id) return &image;
+    return nullptr;
+}
+
+class ContextImpl final : public Context {
+public:
+    Result Init(const ContextCreateInfo& info);
+    Result RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
+                    const Parameters& parameters, const OutputData& output) override;
+    Result PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
+                            uint32_t viewportHeight) override;
+    uint64_t GetAllocatedGpuMemoryBytes() const override;
+    ContextStatistics GetStatistics() const override { return statistics_; }
+    void Release() override;
+
+    const TargetSet* lastTargets() const { return lastTargets_; }
+
+private:
+    Result FindOrCreateTargets(const core::TargetLayout& layout, TargetSet** set);
+    Result CreateTarget(const core::InternalTarget& desc, TargetImage* image);
+    void DestroyTargets(TargetSet& set);
+    void CollectRetired(bool all);
+    Result GetPipeline(const char* shader, const int32_t (&spec)[kSpecCount], VkPipeline* out);
+    Result FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags, uint32_t* index) const;
+    void DestroyAll();
+
+    ContextCreateInfo info_{};
+    VkPhysicalDeviceProperties properties_{};
+    VkPhysicalDeviceMemoryProperties memory_{};
+    PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
+    VkSampler sampler_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
+    VkBuffer constants_ = VK_NULL_HANDLE;
+    VkDeviceMemory constantsMemory_ = VK_NULL_HANDLE;
+    VkDeviceSize constantsStride_ = 0;
+    VkDeviceSize constantsBytes_ = 0;
+    uint8_t* constantsMapped_ = nullptr;
+    // A 1x1 image bound where a shader declares a 2D resource its variant does not touch.
+    TargetImage dummy2D_;
+    bool dummiesInitialised_ = false;
+    std::vector<TargetSet> targetSets_;
+    std::vector<RetiredSet> retired_;
+    std::vector<CachedPipeline> pipelines_;
+    std::vector<CachedModule> modules_;
+    const TargetSet* lastTargets_ = nullptr;
+    ContextStatistics statistics_{};
+};
+
+Result ContextImpl::Init(const ContextCreateInfo& info) {
+    info_ = info;
+    if (info.instance == VK_NULL_HANDLE || info.physicalDevice == VK_NULL_HANDLE ||
+        info.device == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument, "createInfo.%s is VK_NULL_HANDLE",
+                    info.instance == VK_NULL_HANDLE         ? "instance"
+                    : info.physicalDevice == VK_NULL_HANDLE ? "physicalDevice"
+                                                            : "device");
+    }
+    if (info.maxCallsInFlight == 0) {
+        return Fail(Status::ParameterOutOfRange, "createInfo.maxCallsInFlight is 0");
+    }
+    vkGetPhysicalDeviceProperties(info.physicalDevice, &properties_);
+    vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &memory_);
+    if (VK_API_VERSION_MINOR(properties_.apiVersion) < 1 &&
+        VK_API_VERSION_MAJOR(properties_.apiVersion) == 1) {
+        return Fail(Status::MissingDeviceFeature, "the device supports Vulkan 1.%u; 1.1 is needed",
+                    VK_API_VERSION_MINOR(properties_.apiVersion));
+    }
+    VkPhysicalDeviceFeatures features{};
+    vkGetPhysicalDeviceFeatures(info.physicalDevice, &features);
+    if (!features.shaderStorageImageWriteWithoutFormat) {
+        return Fail(Status::MissingDeviceFeature,
+                    "shaderStorageImageWriteWithoutFormat is not supported by the device");
+    }
+    pushDescriptorSet_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(info.device, "vkCmdPushDescriptorSetKHR"));
+    if (pushDescriptorSet_ == nullptr) {
+        return Fail(Status::MissingDeviceFeature,
+                    "vkCmdPushDescriptorSetKHR not found: enable VK_KHR_push_descriptor on the "
+                    "device");
+    }
+
+    const VkAllocationCallbacks* alloc = info.allocationCallbacks;
+    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    samplerInfo.magFilter = samplerInfo.minFilter = VK_FILTER_NEAREST;
+    samplerInfo.addressModeU = samplerInfo.addressModeV = samplerInfo.addressModeW =
+        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkResult r = vkCreateSampler(info.device, &samplerInfo, alloc, &sampler_);
+    if (r != VK_SUCCESS) return VkFail("vkCreateSampler", r);
+
+    VkDescriptorSetLayoutBinding bindings[kBindingCount]{};
+    for (uint32_t b = 0; b < kBindingCount; ++b) {
+        bindings[b].binding = b;
+        bindings[b].descriptorCount = 1;
+        bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
+        bindings[b].descriptorType = b == kConstants ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                     : b >= kStorage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                                     : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    setInfo.bindingCount = kBindingCount;
+    setInfo.pBindings = bindings;
+    r = vkCreateDescriptorSetLayout(info.device, &setInfo, alloc, &setLayout_);
+    if (r != VK_SUCCESS) return VkFail("vkCreateDescriptorSetLayout", r);
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout_;
+    r = vkCreatePipelineLayout(info.device, &layoutInfo, alloc, &pipelineLayout_);
+    if (r != VK_SUCCESS) return VkFail("vkCreatePipelineLayout", r);
+
+    // The constant ring: one aligned slot per call in flight, persistently mapped.
+    const VkDeviceSize align =
+        std::max<VkDeviceSize>(properties_.limits.minUniformBufferOffsetAlignment, 16);
+    constantsStride_ = (sizeof(shader::HBAOFrameConstants) + align - 1) / align * align;
+    VkBufferCreateInfo bufferInfo{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bufferInfo.size = constantsStride_ * info.maxCallsInFlight;
+    bufferInfo.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+    r = vkCreateBuffer(info.device, &bufferInfo, alloc, &constants_);
+    if (r != VK_SUCCESS) return VkFail("vkCreateBuffer", r);
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(info.device, constants_, &requirements);
+    VkMemoryAllocateInfo allocInfo{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocInfo.allocationSize = requirements.size;
+    Result found =
+        FindMemoryType(requirements.memoryTypeBits,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
+                       &allocInfo.memoryTypeIndex);
+    if (!found) return found;
+    r = vkAllocateMemory(info.device, &allocInfo, alloc, &constantsMemory_);
+    if (r != VK_SUCCESS) return VkFail("vkAllocateMemory", r);
+    ++statistics_.memoryAllocations;
+    constantsBytes_ = requirements.size;
+    r = vkBindBufferMemory(info.device, constants_, constantsMemory_, 0);
+    if (r != VK_SUCCESS) return VkFail("vkBindBufferMemory", r);
+    void* mapped = nullptr;
+    r = vkMapMemory(info.device, constantsMemory_, 0, VK_WHOLE_SIZE, 0, &mapped);
+    if (r != VK_SUCCESS) return VkFail("vkMapMemory", r);
+    constantsMapped_ = static_cast<uint8_t*>(mapped);
+
+    return CreateTarget({TargetId::Normals, core::TargetFormat::RGBA16F, 1, 1, 1}, &dummy2D_);
+}
+
+Result ContextImpl::FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags,
+                                   uint32_t* index) const {
+    for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i) {
+        if ((bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) {
+            *index = i;
+            return Success();
+        }
+    }
+    return Fail(Status::MemoryAllocationFailed, "no memory type with properties 0x%x for bits 0x%x",
+                flags, bits);
+}
+
+Result ContextImpl::CreateTarget(const core::InternalTarget& desc, TargetImage* image) {
+    const VkAllocationCallbacks* alloc = info_.allocationCallbacks;
+    image->desc = desc;
+    VkImageCreateInfo imageInfo{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    imageInfo.imageType = VK_IMAGE_TYPE_2D;
+    imageInfo.format = ToVkFormat(desc.format);
+    imageInfo.extent = {desc.width, desc.height, 1};
+    imageInfo.mipLevels = 1;
+    imageInfo.arrayLayers = desc.layers;
+    imageInfo.samples = VK_SAMPLE_COUNT_1_BIT;
+    imageInfo.tiling = VK_IMAGE_TILING_OPTIMAL;
+    // Transfer source so that the conformance tests can read every pass back.
+    imageInfo.usage =
+        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+    imageInfo.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkResult r = vkCreateImage(info_.device, &imageInfo, alloc, &image->image);
+    if (r != VK_SUCCESS) return VkFail("vkCreateImage", r);
+    ++statistics_.imagesCreated;
+    VkMemoryRequirements requirements;
+    vkGetImageMemoryRequirements(info_.device, image->image, &requirements);
+    VkMemoryAllocateInfo allocInfo{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocInfo.allocationSize = requirements.size;
+    Result found = FindMemoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                                  &allocInfo.memoryTypeIndex);
+    if (!found) found = FindMemoryType(requirements.memoryTypeBits, 0, &allocInfo.memoryTypeIndex);
+    if (!found) return found;
+    r = vkAllocateMemory(info_.device, &allocInfo, alloc, &image->memory);
+    if (r != VK_SUCCESS) {
+        return Fail(Status::MemoryAllocationFailed,
+                    "vkAllocateMemory(%llu bytes for %s) returned %d",
+                    static_cast<unsigned long long>(requirements.size), core::TargetName(desc.id),
+                    static_cast<int>(r));
+    }
+    ++statistics_.memoryAllocations;
+    image->bytes = requirements.size;
+    r = vkBindImageMemory(info_.device, image->image, image->memory, 0);
+    if (r != VK_SUCCESS) return VkFail("vkBindImageMemory", r);
+    const bool array = desc.id == TargetId::ViewDepth || desc.id == TargetId::SliceDepth ||
+                       desc.id == TargetId::SliceAO;
+    VkImageViewCreateInfo viewInfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    viewInfo.image = image->image;
+    viewInfo.viewType = array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
+    viewInfo.format = imageInfo.format;
+    viewInfo.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, array ? desc.layers : 1};
+    r = vkCreateImageView(info_.device, &viewInfo, alloc, &image->view);
+    if (r != VK_SUCCESS) return VkFail("vkCreateImageView", r);
+    return Success();
+}
+
+void ContextImpl::DestroyTargets(TargetSet& set) {
+    for (TargetImage& image : set.images) {
+        vkDestroyImageView(info_.device, image.view, info_.allocationCallbacks);
+        vkDestroyImage(info_.device, image.image, info_.allocationCallbacks);
+        vkFreeMemory(info_.device, image.memory, info_.allocationCallbacks);
+    }
+    set.images.clear();
+}
+
+// Targets of a size no longer used may still be read by command buffers in flight: they are
+// destroyed only after maxCallsInFlight more calls.
+void ContextImpl::CollectRetired(bool all) {
+    for (size_t i = 0; i < retired_.size();) {
+        if (all || statistics_.renderCalls - retired_[i].retiredAtCall >= info_.maxCallsInFlight) {
+            DestroyTargets(retired_[i].set);
+            retired_.erase(retired_.begin() + static_cast<std::ptrdiff_t>(i));
+        } else {
+            ++i;
+        }
+    }
+}
+
+bool SameLayout(const core::TargetLayout& a, const core::TargetLayout& b) {
+    if (a.count != b.count) return false;
+    for (uint32_t i = 0; i < a.count; ++i) {
+        const core::InternalTarget &x = a.targets[i], &y = b.targets[i];
+        if (x.id != y.id || x.format != y.format || x.width != y.width || x.height != y.height ||
+            x.layers != y.layers) {
+            return false;
+        }
+    }
+    return true;
+}
+
+Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, TargetSet** out) {
+    for (TargetSet& set : targetSets_) {
+        if (SameLayout(set.layout, layout)) {
+            *out = &set;
+            return Success();
+        }
+    }
+    if (targetSets_.size() >= kMaxTargetSets) {
+        auto oldest = std::min_element(
+            targetSets_.begin(), targetSets_.end(),
+            [](const TargetSet& a, const TargetSet& b) { return a.lastUsedCall < b.lastUsedCall; });
+        retired_.push_back(RetiredSet{std::move(*oldest), statistics_.renderCalls});
+        targetSets_.erase(oldest);
+    }
+    TargetSet set;
+    set.layout = layout;
+    for (uint32_t i = 0; i < layout.count; ++i) {
+        TargetImage image;
+        Result r = CreateTarget(layout.targets[i], &image);
+        set.images.push_back(image);
+        if (!r) {
+            DestroyTargets(set);
+            return r;
+        }
+    }
+    targetSets_.push_back(std::move(set));
+    lastTargets_ = nullptr;  // the vector may have moved
+    *out = &targetSets_.back();
+    return Success();
+}
+
+Result ContextImpl::GetPipeline(const char* shader, const int32_t (&spec)[kSpecCount],
+                                VkPipeline* out) {
+    PipelineKey key;
+    std::snprintf(key.shader, sizeof(key.shader), "%s", shader);
+    std::memcpy(key.spec, spec, sizeof(spec));
+    for (const CachedPipeline& cached : pipelines_) {
+        if (cached.key == key) {
+            *out = cached.pipeline;
+            return Success();
+        }
+    }
+    VkShaderModule module = VK_NULL_HANDLE;
+    for (const CachedModule& m : modules_)
+        if (std::strcmp(m.code->name, key.shader) == 0) module = m.module;
+    if (module == VK_NULL_HANDLE) {
+        const ShaderCode* code = FindShader(key.shader);
+        if (code == nullptr) return Fail(Status::UnsupportedTextureFormat, "no shader %s", shader);
+        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        moduleInfo.codeSize = code->bytes;
+        moduleInfo.pCode = code->words;
+        VkResult r =
+            vkCreateShaderModule(info_.device, &moduleInfo, info_.allocationCallbacks, &module);
+        if (r != VK_SUCCESS) return VkFail("vkCreateShaderModule", r);
+        modules_.push_back({code, module});
+    }
+    VkSpecializationMapEntry entries[kSpecCount];
+    for (int i = 0; i < kSpecCount; ++i)
+        entries[i] = {static_cast<uint32_t>(i), static_cast<uint32_t>(i * sizeof(int32_t)),
+                      sizeof(int32_t)};
+    // Boolean specialisation constants are 32-bit in SPIR-V: 0 or 1 works for both kinds.
+    VkSpecializationInfo specInfo{kSpecCount, entries, sizeof(key.spec), key.spec};
+    VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    pipelineInfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    pipelineInfo.stage.module = module;
+    pipelineInfo.stage.pName = "main";
+    pipelineInfo.stage.pSpecializationInfo = &specInfo;
+    pipelineInfo.layout = pipelineLayout_;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkResult r = vkCreateComputePipelines(info_.device, info_.pipelineCache, 1, &pipelineInfo,
+                                          info_.allocationCallbacks, &pipeline);
+    if (r != VK_SUCCESS) return VkFail("vkCreateComputePipelines", r);
+    ++statistics_.pipelinesCreated;
+    pipelines_.push_back({key, pipeline});
+    *out = pipeline;
+    return Success();
+}
+
+namespace {
+
+core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output) {
+    core::FrameDesc frame;
+    frame.depth = input.depth;
+    frame.depthTexture = input.depthTexture.info;
+    frame.hasSecondDepth = input.secondDepthTexture.view != VK_NULL_HANDLE;
+    frame.secondDepthTexture = input.secondDepthTexture.info;
+    frame.normals = input.normals;
+    frame.normalTexture = input.normalTexture.info;
+    frame.output = output.desc;
+    frame.outputTexture = output.target.info;
+    return frame;
+}
+
+// The specialisation constants of Shaders/HBAOCommon.glsl, in constant_id order.
+void FillSpec(const core::FeatureSwitches& f, int32_t (&spec)[kSpecCount]) {
+    spec[0] = static_cast<int32_t>(f.depthType);
+    spec[1] = f.orthographic;
+    spec[2] = f.dualLayer;
+    spec[3] = f.clampToBorder;
+    spec[4] = static_cast<int32_t>(f.stepCount);
+    spec[5] = f.foregroundAO;
+    spec[6] = f.backgroundAO;
+    spec[7] = f.depthThreshold;
+    spec[8] = static_cast<int32_t>(f.blurRadius);
+    spec[9] = f.blurSharpnessProfile;
+    spec[10] = f.inputNormals;
+    spec[11] = static_cast<int32_t>(f.blendMode);
+    spec[12] = static_cast<int32_t>(f.renderMask);
+    spec[13] = 0;  // write output: set per pass
+    spec[14] = 0;  // blur axis: set per pass
+    spec[15] = static_cast<int32_t>(f.outputSampleCount);
+}
+
+struct PassRecording {
+    const char* shaderBase;
+    bool outputVariant;  // compiled per output format / sample count
+    bool inputVariant;   // compiled for multisampled inputs
+};
+
+PassRecording ShaderFor(PassKind kind) {
+    switch (kind) {
+        case PassKind::LinearizeDepth:
+            return {"LinearizeDepth", false, true};
+        case PassKind::DeinterleaveDepth:
+            return {"DeinterleaveDepth", false, false};
+        case PassKind::ReconstructNormals:
+            return {"ReconstructNormals", false, false};
+        case PassKind::CoarseAO:
+            return {"CoarseAO", false, true};
+        case PassKind::ReinterleaveAO:
+            return {"ReinterleaveAO", true, false};
+        case PassKind::BlurX:
+        case PassKind::BlurY:
+            return {"BlurAO", true, false};
+        case PassKind::DebugNormals:
+            return {"DebugNormals", true, true};
+        case PassKind::Composite:
+            return {nullptr, false, false};
+    }
+    return {nullptr, false, false};
+}
+
+}  // namespace
+
+Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
+                             const Parameters& parameters, const OutputData& output) {
+    // Everything is checked and created before the first command is recorded, so a failure
+    // leaves the command buffer as it was.
+    if (commandBuffer == VK_NULL_HANDLE) return Fail(Status::NullArgument, "commandBuffer");
+    if (input.depthTexture.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument, "input.depthTexture.view is VK_NULL_HANDLE");
+    }
+    if (output.target.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument, "output.target.view is VK_NULL_HANDLE");
+    }
+    if (input.normals.enable && input.normalTexture.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument,
+                    "input.normalTexture.view is VK_NULL_HANDLE but "
+                    "input.normals.enable is set");
+    }
+    const Texture* inputs[] = {&input.depthTexture, &input.secondDepthTexture,
+                               &input.normalTexture};
+    const char* inputNames[] = {"depthTexture", "secondDepthTexture", "normalTexture"};
+    for (int i = 0; i < 3; ++i) {
+        if (inputs[i]->view != VK_NULL_HANDLE && !IsReadableLayout(inputs[i]->layout)) {
+            return Fail(Status::InvalidImageLayout,
+                        "input.%s.layout = %d: expected a shader-readable layout "
+                        "(SHADER_READ_ONLY_OPTIMAL, DEPTH_(STENCIL_)READ_ONLY_OPTIMAL or GENERAL)",
+                        inputNames[i], static_cast<int>(inputs[i]->layout));
+        }
+    }
+    if (output.target.layout != VK_IMAGE_LAYOUT_GENERAL) {
+        return Fail(Status::InvalidImageLayout,
+                    "output.target.layout = %d: the output is a storage image and must be in "
+                    "VK_IMAGE_LAYOUT_GENERAL",
+                    static_cast<int>(output.target.layout));
+    }
+    const char* qualifier = OutputQualifier(output.target.format);
+    if (qualifier == nullptr) {
+        return Fail(Status::UnsupportedTextureFormat,
+                    "output.target.format = %d: the compute path writes R8G8B8A8_UNORM, "
+                    "R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT",
+                    static_cast<int>(output.target.format));
+    }
+    const core::FrameDesc frame = ToFrameDesc(input, output);
+    core::FrameSetup setup;
+    Result result = core::PrepareFrame(frame, parameters, &setup);
+    if (!result) return result;
+    const core::PassPlan& plan = setup.plan;
+    if (plan.Contains(PassKind::Composite) && output.desc.blendMode == BlendMode::Custom) {
+        return Fail(Status::InvalidCustomBlendState,
+                    "output.desc.blendMode = Custom: the Vulkan backend has no graphics "
+                    "composite pass yet; use OverwriteRGB or MultiplyRGB");
+    }
+
+    const core::TargetLayout layout = core::BuildTargetLayout(plan);
+    TargetSet* targets = nullptr;
+    result = FindOrCreateTargets(layout, &targets);
+    if (!result) return result;
+
+    // Pipelines for every pass, before recording.
+    const bool msaaInput = input.depthTexture.info.sampleCount > 1;
+    const bool msaaOutput = output.target.info.sampleCount > 1;
+    int32_t spec[kSpecCount];
+    FillSpec(plan.features, spec);
+    VkPipeline pipelines[core::PassPlan::kMaxPasses] = {};
+    for (uint32_t i = 0; i < plan.count; ++i) {
+        const core::PlannedPass& pass = plan.passes[i];
+        const PassRecording shader = ShaderFor(pass.kind);
+        if (shader.shaderBase == nullptr) continue;
+        char name[48];
+        std::snprintf(name, sizeof(name), "%s%s%s%s%s", shader.shaderBase,
+                      shader.outputVariant ? "_" : "", shader.outputVariant ? qualifier : "",
+                      shader.inputVariant && msaaInput ? "_msin" : "",
+                      shader.outputVariant && msaaOutput ? "_msout" : "");
+        int32_t passSpec[kSpecCount];
+        std::memcpy(passSpec, spec, sizeof(spec));
+        passSpec[13] = pass.writesOutput;
+        passSpec[14] = pass.kind == PassKind::BlurY ? 1 : 0;
+        result = GetPipeline(name, passSpec, &pipelines[i]);
+        if (!result) return result;
+    }
+
+    // Constants into this call's ring slot.
+    const uint64_t call = statistics_.renderCalls++;
+    const VkDeviceSize slot = (call % info_.maxCallsInFlight) * constantsStride_;
+    core::BuildFrameConstants(
+        setup, output.desc, reinterpret_cast<shader::HBAOFrameConstants*>(constantsMapped_ + slot));
+    CollectRetired(false);
+    targets->lastUsedCall = call;
+    lastTargets_ = targets;
+
+    // Entry: the application's writes to the inputs (and output) become visible to compute; new
+    // targets and the dummies move to GENERAL, where they stay.
+    VkImageMemoryBarrier transitions[core::TargetLayout::kMaxTargets + 1];
+    uint32_t transitionCount = 0;
+    auto toGeneral = [&](const TargetImage& image) {
+        VkImageMemoryBarrier& b = transitions[transitionCount++];
+        b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+        b.srcAccessMask = 0;
+        b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = image.image;
+        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, image.desc.layers};
+    };
+    if (!targets->initialised) {
+        for (const TargetImage& image : targets->images)
+            toGeneral(image);
+        targets->initialised = true;
+    }
+    if (!dummiesInitialised_) {
+        toGeneral(dummy2D_);
+        dummiesInitialised_ = true;
+    }
+    VkMemoryBarrier entry{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    entry.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+    entry.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &entry, 0, nullptr,
+                         transitionCount, transitions);
+
+    const auto sampled = [this](VkImageView view, VkImageLayout imageLayout) {
+        return VkDescriptorImageInfo{sampler_, view, imageLayout};
+    };
+    const VkDescriptorImageInfo dummy2D = sampled(dummy2D_.view, VK_IMAGE_LAYOUT_GENERAL);
+    const VkDescriptorImageInfo depthInput =
+        sampled(input.depthTexture.view, input.depthTexture.layout);
+    const VkDescriptorImageInfo secondInput =
+        input.secondDepthTexture.view != VK_NULL_HANDLE && plan.features.dualLayer
+            ? sampled(input.secondDepthTexture.view, input.secondDepthTexture.layout)
+            : depthInput;
+    // An unread normal input still needs a descriptor of the shader's sampler type: the depth
+    // input has it.
+    const VkDescriptorImageInfo normalInput =
+        input.normals.enable ? sampled(input.normalTexture.view, input.normalTexture.layout)
+                             : depthInput;
+    const VkDescriptorImageInfo outputImage{VK_NULL_HANDLE, output.target.view,
+                                            VK_IMAGE_LAYOUT_GENERAL};
+    const VkDescriptorBufferInfo constantsInfo{constants_, slot,
+                                               sizeof(shader::HBAOFrameConstants)};
+    const auto view = [&](TargetId id) {
+        const TargetImage* t = targets->Find(id);
+        return t ? t->view : VK_NULL_HANDLE;
+    };
+
+    for (uint32_t i = 0; i < plan.count; ++i) {
+        const core::PlannedPass& pass = plan.passes[i];
+        if (pipelines[i] == VK_NULL_HANDLE) continue;
+        VkDescriptorImageInfo images[kBindingCount] = {};
+        bool used[kBindingCount] = {};
+        auto bind = [&](Binding b, VkDescriptorImageInfo info) {
+            images[b] = info;
+            used[b] = true;
+        };
+        const VkDescriptorImageInfo viewDepth =
+            sampled(view(TargetId::ViewDepth), VK_IMAGE_LAYOUT_GENERAL);
+        // A pass that writes the output still declares its 2D storage target: the dummy.
+        const auto storage = [&](TargetId id) {
+            const VkImageView v = view(id);
+            return VkDescriptorImageInfo{VK_NULL_HANDLE, v != VK_NULL_HANDLE ? v : dummy2D_.view,
+                                         VK_IMAGE_LAYOUT_GENERAL};
+        };
+        const VkImageView normalsView = view(TargetId::Normals);
+        const VkDescriptorImageInfo normals =
+            normalsView != VK_NULL_HANDLE ? sampled(normalsView, VK_IMAGE_LAYOUT_GENERAL) : dummy2D;
+        switch (pass.kind) {
+            case PassKind::LinearizeDepth:
+                bind(kInputDepth, depthInput);
+                bind(kInputSecondDepth, secondInput);
+                bind(kStorage, storage(TargetId::ViewDepth));
+                break;
+            case PassKind::DeinterleaveDepth:
+                bind(kSampledA, viewDepth);
+                bind(kStorage, storage(TargetId::SliceDepth));
+                break;
+            case PassKind::ReconstructNormals:
+                bind(kSampledA, viewDepth);
+                bind(kStorage, storage(TargetId::Normals));
+                break;
+            case PassKind::CoarseAO:
+                bind(kInputNormals, normalInput);
+                bind(kSampledA, sampled(view(TargetId::SliceDepth), VK_IMAGE_LAYOUT_GENERAL));
+                bind(kSampledB, normals);
+                bind(kStorage, storage(TargetId::SliceAO));
+                break;
+            case PassKind::ReinterleaveAO:
+                bind(kSampledA, sampled(view(TargetId::SliceAO), VK_IMAGE_LAYOUT_GENERAL));
+                bind(kStorage, storage(TargetId::AO));
+                bind(kOutput, outputImage);
+                break;
+            case PassKind::BlurX:
+            case PassKind::BlurY: {
+                const TargetId source =
+                    pass.kind == PassKind::BlurX ? TargetId::AO : TargetId::BlurredX;
+                bind(kSampledA, sampled(view(source), VK_IMAGE_LAYOUT_GENERAL));
+                bind(kSampledB, viewDepth);
+                const TargetId destination =
+                    pass.kind == PassKind::BlurX ? TargetId::BlurredX : TargetId::FinalAO;
+                bind(kStorage, storage(destination));
+                bind(kOutput, outputImage);
+                break;
+            }
+            case PassKind::DebugNormals:
+                bind(kInputNormals, normalInput);
+                bind(kSampledB, normals);
+                bind(kOutput, outputImage);
+                break;
+            case PassKind::Composite:
+                break;
+        }
+        VkWriteDescriptorSet writes[kBindingCount];
+        uint32_t writeCount = 0;
+        writes[writeCount++] = {
+            VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kConstants, 0, 1,
+            VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,      nullptr, &constantsInfo, nullptr};
+        for (uint32_t b = 1; b < kBindingCount; ++b) {
+            if (!used[b]) continue;
+            writes[writeCount++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                                    nullptr,
+                                    VK_NULL_HANDLE,
+                                    b,
+                                    0,
+                                    1,
+                                    b >= kStorage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                                  : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                    &images[b],
+                                    nullptr,
+                                    nullptr};
+        }
+        vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[i]);
+        pushDescriptorSet_(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0,
+                           writeCount, writes);
+        vkCmdDispatch(commandBuffer, (pass.width + kWorkgroupSize - 1) / kWorkgroupSize,
+                      (pass.height + kWorkgroupSize - 1) / kWorkgroupSize, pass.layers);
+        // Each pass reads what the one before wrote.
+        VkMemoryBarrier between{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        between.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        between.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        const bool last = i + 1 == plan.count;
+        if (last) between.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+        vkCmdPipelineBarrier(
+            commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+            last ? VK_PIPELINE_STAGE_ALL_COMMANDS_BIT : VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+            &between, 0, nullptr, 0, nullptr);
+    }
+    return Success();
+}
+
+Result ContextImpl::PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
+                                     uint32_t viewportHeight) {
+    Result r = ValidateParameters(parameters);
+    if (!r) return r;
+    if (viewportWidth == 0 || viewportHeight == 0) {
+        return Fail(Status::InvalidViewportDimensions, "viewport %ux%u", viewportWidth,
+                    viewportHeight);
+    }
+    core::FeatureSwitches f;
+    f.dualLayer = parameters.enableDualLayerAO;
+    f.fp16Depth = parameters.depthStorage == DepthStorage::FP16;
+    f.blurRadius = parameters.blur.enable ? static_cast<uint32_t>(parameters.blur.radius) : 0;
+    f.stepCount = static_cast<uint32_t>(parameters.stepCount);
+    TargetSet* set = nullptr;
+    return FindOrCreateTargets(
+        core::BuildTargetLayout(core::BuildPassPlan(f, viewportWidth, viewportHeight)), &set);
+}
+
+uint64_t ContextImpl::GetAllocatedGpuMemoryBytes() const {
+    uint64_t bytes = constantsBytes_ + dummy2D_.bytes;
+    for (const TargetSet& set : targetSets_)
+        for (const TargetImage& image : set.images)
+            bytes += image.bytes;
+    for (const RetiredSet& retired : retired_)
+        for (const TargetImage& image : retired.set.images)
+            bytes += image.bytes;
+    return bytes;
+}
+
+void ContextImpl::DestroyAll() {
+    const VkDevice device = info_.device;
+    if (device == VK_NULL_HANDLE) return;
+    const VkAllocationCallbacks* alloc = info_.allocationCallbacks;
+    for (TargetSet& set : targetSets_)
+        DestroyTargets(set);
+    targetSets_.clear();
+    CollectRetired(true);
+    vkDestroyImageView(device, dummy2D_.view, alloc);
+    vkDestroyImage(device, dummy2D_.image, alloc);
+    vkFreeMemory(device, dummy2D_.memory, alloc);
+    for (const CachedPipeline& p : pipelines_)
+        vkDestroyPipeline(device, p.pipeline, alloc);
+    for (const CachedModule& m : modules_)
+        vkDestroyShaderModule(device, m.module, alloc);
+    pipelines_.clear();
+    modules_.clear();
+    if (constantsMapped_ != nullptr) vkUnmapMemory(device, constantsMemory_);
+    vkDestroyBuffer(device, constants_, alloc);
+    vkFreeMemory(device, constantsMemory_, alloc);
+    vkDestroyPipelineLayout(device, pipelineLayout_, alloc);
+    vkDestroyDescriptorSetLayout(device, setLayout_, alloc);
+    vkDestroySampler(device, sampler_, alloc);
+}
+
+void ContextImpl::Release() {
+    DestroyAll();
+    const CustomHeap heap = info_.heap;
+    this->~ContextImpl();
+    if (heap.deallocate != nullptr) {
+        heap.deallocate(this, heap.user);
+    } else {
+        ::operator delete(this);
+    }
+}
+
+const TargetSet* LastTargetSet(const Context* context) {
+    return static_cast<const ContextImpl*>(context)->lastTargets();
+}
+
+Result CreateContext(const ContextCreateInfo& createInfo, Context** context) {
+    if (context == nullptr) return Fail(Status::NullArgument, "context is null");
+    *context = nullptr;
+    Result r = core::CheckHeaderVersion(createInfo.headerVersion);
+    if (!r) return r;
+    r = core::ValidateCustomHeap(createInfo.heap);
+    if (!r) return r;
+    void* memory = createInfo.heap.allocate != nullptr
+                       ? createInfo.heap.allocate(sizeof(ContextImpl), alignof(ContextImpl),
+                                                  createInfo.heap.user)
+                       : ::operator new(sizeof(ContextImpl), std::nothrow);
+    if (memory == nullptr) return Fail(Status::MemoryAllocationFailed, "the context object");
+    auto* impl = new (memory) ContextImpl();
+    r = impl->Init(createInfo);
+    if (!r) {
+        impl->Release();
+        return r;
+    }
+    *context = impl;
+    return Success();
+}
+
+}  // namespace hbao::vk

@@ -1,0 +1,35 @@
+// The Vulkan context's implementation, visible to the backend's tests (which read the internal
+// targets back to compare each pass with the CPU reference).
+#pragma once
+
+#include <hbao/Vulkan.h>
+
+#include <vector>
+
+#include "Core/TargetLayout.h"
+
+namespace hbao::vk {
+
+struct TargetImage {
+    core::InternalTarget desc;
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;  // 2D array for layered targets and depth, else 2D
+    VkDeviceSize bytes = 0;
+};
+
+// The size-dependent targets of one viewport size and feature set.
+struct TargetSet {
+    core::TargetLayout layout;
+    std::vector<TargetImage> images;
+    bool initialised = false;  // moved from UNDEFINED to GENERAL by a recorded barrier
+    uint64_t lastUsedCall = 0;
+    const TargetImage* Find(core::TargetId id) const;
+};
+
+class ContextImpl;
+
+// The targets the last RenderAO recorded into, for tests; null when none.
+const TargetSet* LastTargetSet(const Context* context);
+
+}  // namespace hbao::vk

@@ -1,0 +1,450 @@
+// The Vulkan backend against the CPU reference, pass by pass and end to end, on lavapipe (or the
+// GPU present) with the Khronos validation layer: any validation message fails the test.
+// Tolerance with FP32 depth storage (the issue's): |GPU - reference| <= 1/255 on at least 99.9 %
+// of pixels and <= 4/255 everywhere. Each case prints its figures.
+#include <gtest/gtest.h>
+#include <hbao/Vulkan.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "../Unit/ReferenceHarness.h"
+#include "RHI/Vulkan/VulkanContext.h"
+#include "VulkanTestDevice.h"
+
+namespace hbao::testing {
+namespace {
+
+using core::TargetId;
+using reference::Float4;
+using scenes::Convention;
+
+VulkanTestDevice& Device() {
+    static VulkanTestDevice device;
+    return device;
+}
+
+struct Figures {
+    double worst = 0.0;
+    double withinOne = 1.0;  // fraction of values within 1/255
+    size_t count = 0;
+};
+
+Figures Compare(const std::vector<double>& gpu, const std::vector<double>& cpu) {
+    Figures f;
+    size_t within = 0;
+    for (size_t i = 0; i < gpu.size(); ++i) {
+        const double d = std::abs(gpu[i] - cpu[i]);
+        f.worst = std::max(f.worst, std::isnan(d) ? 1.0 : d);
+        within += d <= 1.0 / 255.0;
+    }
+    f.count = gpu.size();
+    f.withinOne = gpu.empty() ? 1.0 : double(within) / double(gpu.size());
+    return f;
+}
+
+void Report(const char* what, const Figures& f) {
+    std::printf("    %-12s max |diff| %.6f (%.2f/255), within 1/255: %.4f%% of %zu\n", what,
+                f.worst, f.worst * 255.0, 100.0 * f.withinOne, f.count);
+}
+
+void ExpectConforms(const char* what, const Figures& f) {
+    Report(what, f);
+    EXPECT_LE(f.worst, 4.0 / 255.0) << what;
+    EXPECT_GE(f.withinOne, 0.999) << what;
+}
+
+// View depths: relative agreement, and sky in exactly the same places.
+void ExpectSameDepths(const char* what, const std::vector<float>& gpu,
+                      const std::vector<double>& cpu) {
+    double worst = 0.0;
+    size_t skyMismatch = 0;
+    for (size_t i = 0; i < gpu.size(); ++i) {
+        const bool gpuSky = !(gpu[i] < 1e30f), cpuSky = reference::IsSky(cpu[i]);
+        if (gpuSky != cpuSky) {
+            ++skyMismatch;
+            continue;
+        }
+        if (!cpuSky) worst = std::max(worst, std::abs(gpu[i] - cpu[i]) / cpu[i]);
+    }
+    std::printf("    %-12s max relative diff %.2e, sky mismatches %zu\n", what, worst, skyMismatch);
+    EXPECT_EQ(skyMismatch, 0u) << what;
+    EXPECT_LT(worst, 2e-4) << what;
+}
+
+struct Case {
+    std::string name;
+    scenes::Scene scene = scenes::Courtyard();
+    scenes::Camera camera;
+    uint32_t width = 96, height = 64;
+    Parameters parameters;
+    RunOptions options;
+    VkFormat outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+};
+
+scenes::Camera Courtyard(Convention c, double aspect) {
+    return scenes::LookAt(c, {-2, 3, -6}, {0, 1, 4}, 60, aspect, 0.1, 100);
+}
+
+Parameters Fp32() {
+    Parameters p;
+    p.radius = 2.5f;
+    p.depthStorage = DepthStorage::FP32;
+    return p;
+}
+
+class VulkanConformance : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(Device().ok()) << Device().error();
+        Device().ClearValidationMessages();
+        vk::ContextCreateInfo info;
+        info.instance = Device().instance();
+        info.physicalDevice = Device().physicalDevice();
+        info.device = Device().device();
+        info.queueFamilyIndex = Device().queueFamily();
+        const Result r = vk::CreateContext(info, &context_);
+        ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    }
+    void TearDown() override {
+        if (context_ != nullptr) context_->Release();
+        std::string messages;
+        for (const std::string& m : Device().validationMessages())
+            messages += m + "\n";
+        EXPECT_TRUE(Device().validationMessages().empty()) << messages;
+    }
+
+    // Runs the case on the GPU and the reference; compares every pass the plan ran.
+    void Run(const Case& c) {
+        std::printf("  case %s (%ux%u) on %s\n", c.name.c_str(), c.width, c.height,
+                    Device().deviceName().c_str());
+        RunOptions options = c.options;
+        options.render.width = c.width;
+        options.render.height = c.height;
+        const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+        ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
+        VulkanTestDevice& d = Device();
+        const bool view = options.depthType == DepthType::ViewDepths;
+        const VkFormat depthFormat = view ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_D32_SFLOAT;
+        const VkImageLayout depthLayout = view ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                               : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+        const auto& depthData = view ? ref.scene.viewDepth : ref.scene.hardwareDepth;
+        TestImage depth = d.CreateImage(depthFormat, c.width, c.height, VK_IMAGE_USAGE_SAMPLED_BIT);
+        d.Upload(depth, depthData.texels.data(), depthData.texels.size() * 4, depthLayout);
+        TestImage second, normals;
+        vk::InputData input;
+        input.depth.type = options.depthType;
+        input.depth.projection = scenes::ToProjection(c.camera);
+        input.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
+        input.depth.viewport = options.viewport;
+        input.depthTexture = {
+            depth.image, depth.view, depthFormat, depthLayout, {c.width, c.height, 1}};
+        if (options.provideSecondLayer) {
+            const auto& data = view ? ref.scene.secondViewDepth : ref.scene.secondHardwareDepth;
+            second = d.CreateImage(depthFormat, c.width, c.height, VK_IMAGE_USAGE_SAMPLED_BIT);
+            d.Upload(second, data.texels.data(), data.texels.size() * 4, depthLayout);
+            input.secondDepthTexture = {
+                second.image, second.view, depthFormat, depthLayout, {c.width, c.height, 1}};
+        }
+        if (options.inputNormals) {
+            normals = d.CreateImage(VK_FORMAT_R32G32B32A32_SFLOAT, c.width, c.height,
+                                    VK_IMAGE_USAGE_SAMPLED_BIT);
+            d.Upload(normals, ref.scene.worldNormals.texels.data(),
+                     ref.scene.worldNormals.texels.size() * 16,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            input.normals.enable = true;
+            input.normals.worldToView = scenes::ToMatrix4(c.camera.view);
+            input.normals.decodeScale = 2.0f;
+            input.normals.decodeBias = -1.0f;
+            input.normalTexture = {normals.image,
+                                   normals.view,
+                                   VK_FORMAT_R32G32B32A32_SFLOAT,
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                   {c.width, c.height, 1}};
+        }
+        TestImage out =
+            d.CreateImage(c.outputFormat, c.width, c.height, VK_IMAGE_USAGE_STORAGE_BIT);
+        const float clear[4] = {options.outputClear.r, options.outputClear.g, options.outputClear.b,
+                                options.outputClear.a};
+        d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
+        vk::OutputData output;
+        output.desc = options.output;
+        output.target = {
+            out.image, out.view, c.outputFormat, VK_IMAGE_LAYOUT_GENERAL, {c.width, c.height, 1}};
+
+        Result result;
+        d.Submit([&](VkCommandBuffer cb) {
+            result = context_->RenderAO(cb, input, c.parameters, output);
+        });
+        ASSERT_TRUE(result.Ok()) << StatusName(result.status) << ": " << result.detail;
+        CompareAll(ref, c);
+
+        // The output: every pixel of the viewport against the reference's output.
+        const std::vector<float> gpuOut =
+            d.Download(out.image, c.outputFormat, c.width, c.height, 0, VK_IMAGE_LAYOUT_GENERAL);
+        std::vector<double> gpuValues, cpuValues;
+        for (uint32_t y = 0; y < c.height; ++y) {
+            for (uint32_t x = 0; x < c.width; ++x) {
+                const Float4& t = ref.output.At(x, y);
+                const float* g = &gpuOut[(size_t{y} * c.width + x) * 4];
+                for (int ch = 0; ch < 4; ++ch) {
+                    gpuValues.push_back(g[ch]);
+                    cpuValues.push_back(ch == 0 ? t.r : ch == 1 ? t.g : ch == 2 ? t.b : t.a);
+                }
+            }
+        }
+        const Figures figures = Compare(gpuValues, cpuValues);
+        if (c.parameters.depthStorage == DepthStorage::FP32) {
+            ExpectConforms("output", figures);
+        } else {
+            // FP16 storage: the GPU rounds its float depths to half, the reference its double
+            // ones; where the two straddle a rounding boundary a sample moves by half an FP16
+            // step, which at grazing angles moves that pixel's coarse AO by several /255. The
+            // issue's tolerance is for FP32 storage; here the blurred output is held to 4/255
+            // everywhere and 1/255 on 99.5 % of values.
+            Report("output", figures);
+            EXPECT_LE(figures.worst, 4.0 / 255.0);
+            EXPECT_GE(figures.withinOne, 0.995);
+        }
+        for (TestImage* image : {&depth, &second, &normals, &out})
+            if (image->image != VK_NULL_HANDLE) d.Destroy(*image);
+    }
+
+    void CompareAll(const ReferenceRun& ref, const Case& c) {
+        // With FP16 storage the passes after the deinterleave are only reported (see Run).
+        const auto check = [&c](const char* what, const Figures& f) {
+            if (c.parameters.depthStorage == DepthStorage::FP32) {
+                ExpectConforms(what, f);
+            } else {
+                Report(what, f);
+            }
+        };
+        const vk::TargetSet* targets = vk::LastTargetSet(context_);
+        ASSERT_NE(targets, nullptr);
+        VulkanTestDevice& d = Device();
+        const auto download = [&](const vk::TargetImage& t, uint32_t layer) {
+            return d.Download(
+                t.image,
+                [&] {
+                    switch (t.desc.format) {
+                        case core::TargetFormat::R16F:
+                            return VK_FORMAT_R16_SFLOAT;
+                        case core::TargetFormat::R32F:
+                            return VK_FORMAT_R32_SFLOAT;
+                        default:
+                            return VK_FORMAT_R16G16B16A16_SFLOAT;
+                    }
+                }(),
+                t.desc.width, t.desc.height, layer, VK_IMAGE_LAYOUT_GENERAL);
+        };
+        const reference::Intermediates& p = ref.passes;
+        if (const vk::TargetImage* t = targets->Find(TargetId::ViewDepth)) {
+            for (uint32_t layer = 0; layer < t->desc.layers; ++layer)
+                ExpectSameDepths("ViewDepth", download(*t, layer), p.viewDepth[layer].texels);
+        }
+        if (const vk::TargetImage* t = targets->Find(TargetId::SliceDepth);
+            t && c.parameters.depthStorage == DepthStorage::FP32) {
+            for (uint32_t layer = 0; layer < t->desc.layers; ++layer) {
+                const std::vector<float> gpu = download(*t, layer);
+                std::vector<double> cpu(gpu.size());
+                const auto& slices = p.sliceDepth[layer / 16];
+                for (uint32_t y = 0; y < t->desc.height; ++y)
+                    for (uint32_t x = 0; x < t->desc.width; ++x)
+                        cpu[size_t{y} * t->desc.width + x] = slices.At(layer % 16, x, y);
+                if (layer % 16 == 0 || layer == t->desc.layers - 1)
+                    ExpectSameDepths("SliceDepth", gpu, cpu);
+            }
+        }
+        if (const vk::TargetImage* t = targets->Find(TargetId::Normals)) {
+            const std::vector<float> gpu = download(*t, 0);
+            double worst = 0.0;
+            size_t off = 0, count = 0;
+            for (uint32_t i = 0; i < t->desc.width * t->desc.height; ++i) {
+                if (reference::IsSky(p.viewDepth[0].texels[i])) continue;
+                double diff = 0.0;
+                for (int ch = 0; ch < 3; ++ch)
+                    diff =
+                        std::max(diff, double(std::abs(gpu[4 * i + ch] - p.normals.texels[i][ch])));
+                worst = std::max(worst, diff);
+                if (diff > 2e-3 && off < 4 && std::getenv("HBAO_TEST_VERBOSE")) {
+                    std::printf("      (%u,%u) z %.4f gpu (%.4f %.4f %.4f) cpu (%.4f %.4f %.4f)\n",
+                                i % t->desc.width, i / t->desc.width, p.viewDepth[0].texels[i],
+                                gpu[4 * i], gpu[4 * i + 1], gpu[4 * i + 2], p.normals.texels[i].x,
+                                p.normals.texels[i].y, p.normals.texels[i].z);
+                }
+                off += diff > 2e-3;
+                ++count;
+            }
+            std::printf("    %-12s max |diff| %.2e, %zu of %zu beyond 2e-3\n", "Normals", worst,
+                        off, count);
+            // RGBA16F storage keeps 2e-3. At a depth edge whose two one-sided differences are
+            // almost equally short, float and double may pick different sides (0.10 % of the
+            // pixels at 641x359, measured); the AO passes' tolerance is what counts, and this
+            // bounds how often the choice differs: 0.2 %.
+            EXPECT_LE(off, count / 500);
+        }
+        if (const vk::TargetImage* t = targets->Find(TargetId::SliceAO)) {
+            std::vector<double> gpuAll, cpuAll;
+            for (uint32_t slice = 0; slice < 16; ++slice) {
+                const std::vector<float> gpu = download(*t, slice);
+                for (uint32_t y = 0; y < t->desc.height; ++y) {
+                    for (uint32_t x = 0; x < t->desc.width; ++x) {
+                        const uint32_t fx = 4 * x + slice % 4, fy = 4 * y + slice / 4;
+                        if (fx >= c.width || fy >= c.height) continue;
+                        gpuAll.push_back(gpu[size_t{y} * t->desc.width + x]);
+                        cpuAll.push_back(p.sliceAO.At(slice, x, y));
+                    }
+                }
+            }
+            check("CoarseAO", Compare(gpuAll, cpuAll));
+        }
+        if (const vk::TargetImage* t = targets->Find(TargetId::AO)) {
+            const std::vector<float> gpu = download(*t, 0);
+            check("Reinterleave", Compare({gpu.begin(), gpu.end()}, p.ao.texels));
+        }
+        if (const vk::TargetImage* t = targets->Find(TargetId::BlurredX)) {
+            const std::vector<float> gpu = download(*t, 0);
+            check("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
+        }
+    }
+
+    vk::Context* context_ = nullptr;
+};
+
+TEST_F(VulkanConformance, DefaultsWithFp32Storage) {
+    Case c;
+    c.name = "defaults-fp32";
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    c.parameters = Fp32();
+    Run(c);
+}
+
+TEST_F(VulkanConformance, EightStepsBlurTwoSharpnessProfile) {
+    Case c;
+    c.name = "steps8-blur2-profile";
+    c.camera = Courtyard(Convention::Vulkan, 1.5);
+    c.parameters = Fp32();
+    c.parameters.stepCount = StepCount::Eight;
+    c.parameters.blur.radius = BlurRadius::Two;
+    c.parameters.blur.sharpness = 8.0f;
+    c.parameters.blur.sharpnessProfile = BlurSharpnessProfile{true, 3.0f, 2.0f, 20.0f};
+    Run(c);
+}
+
+TEST_F(VulkanConformance, NoBlurMultiplyBlend) {
+    Case c;
+    c.name = "noblur-multiply";
+    c.camera = Courtyard(Convention::GL, 1.5);
+    c.parameters = Fp32();
+    c.parameters.blur.enable = false;
+    c.parameters.powerExponent = 3.0f;
+    c.options.output.blendMode = BlendMode::MultiplyRGB;
+    Run(c);
+}
+
+TEST_F(VulkanConformance, DualLayer) {
+    Case c;
+    c.name = "dual-layer";
+    c.scene = scenes::FigureBeforeWall();
+    c.camera = scenes::LookAt(Convention::D3D, {0, 0.6, -1}, {0, 0.4, 6}, 60, 1.5, 0.1, 100);
+    c.parameters = Fp32();
+    c.parameters.radius = 1.5f;
+    c.parameters.enableDualLayerAO = true;
+    c.options.provideSecondLayer = true;
+    Run(c);
+}
+
+TEST_F(VulkanConformance, InputNormalsAndDepthFeatures) {
+    Case c;
+    c.name = "normals-fg-bg-threshold-border";
+    c.camera = Courtyard(Convention::ReversedZ, 1.5);
+    c.parameters = Fp32();
+    c.parameters.foregroundAO = ForegroundAO{true, 6.0f};
+    c.parameters.backgroundAO = BackgroundAO{true, 12.0f};
+    c.parameters.depthThreshold = DepthThreshold{true, 20.0f, 3.0f};
+    c.parameters.depthClampMode = DepthClampMode::ClampToBorder;
+    c.options.inputNormals = true;
+    Run(c);
+}
+
+TEST_F(VulkanConformance, OrthographicViewDepths) {
+    Case c;
+    c.name = "ortho-view-depths";
+    c.camera =
+        scenes::LookAt(Convention::Orthographic, {-6, 6, -6}, {0, 0, 3}, 0, 1.5, 0.1, 40, 14.0);
+    c.parameters = Fp32();
+    c.parameters.radius = 1.0f;
+    c.options.depthType = DepthType::ViewDepths;
+    Run(c);
+}
+
+TEST_F(VulkanConformance, DefaultFp16StorageAndRgba8Output) {
+    Case c;
+    c.name = "fp16-rgba8";
+    c.camera = Courtyard(Convention::InfiniteFar, 1.5);
+    c.parameters.radius = 2.5f;
+    c.outputFormat = VK_FORMAT_R8G8B8A8_UNORM;
+    Run(c);
+}
+
+TEST_F(VulkanConformance, DebugNormalViews) {
+    for (bool given : {false, true}) {
+        Case c;
+        c.name = given ? "debug-normals-given" : "debug-normals";
+        c.camera = Courtyard(Convention::D3D, 1.5);
+        c.options.inputNormals = given;
+        c.options.output.renderMask = given ? RenderMask::DebugNormalY : RenderMask::DebugNormals;
+        Run(c);
+    }
+}
+
+TEST_F(VulkanConformance, OddSizes) {
+    for (auto [w, h] : {std::pair{1u, 1u}, {3u, 7u}, {641u, 359u}}) {
+        Case c;
+        c.name = "odd-" + std::to_string(w) + "x" + std::to_string(h);
+        c.width = w;
+        c.height = h;
+        c.camera = Courtyard(Convention::D3D, double(w) / h);
+        c.parameters = Fp32();
+        Run(c);
+    }
+}
+
+// Steady state: the same frame again creates nothing; a resize creates the new size's targets
+// once, and going back reuses the first size's.
+TEST_F(VulkanConformance, ResizeSequenceAndSteadyState) {
+    Case c;
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    c.parameters = Fp32();
+    c.name = "resize-96x64";
+    Run(c);
+    const ContextStatistics first = context_->GetStatistics();
+    Run(c);
+    const ContextStatistics again = context_->GetStatistics();
+    EXPECT_EQ(again.pipelinesCreated, first.pipelinesCreated);
+    EXPECT_EQ(again.imagesCreated, first.imagesCreated);
+    EXPECT_EQ(again.memoryAllocations, first.memoryAllocations);
+    EXPECT_EQ(again.renderCalls, first.renderCalls + 1);
+    c.name = "resize-64x40";
+    c.width = 64;
+    c.height = 40;
+    c.camera = Courtyard(Convention::D3D, 1.6);
+    Run(c);
+    const ContextStatistics resized = context_->GetStatistics();
+    EXPECT_GT(resized.imagesCreated, again.imagesCreated);
+    EXPECT_EQ(resized.pipelinesCreated, again.pipelinesCreated) << "pipelines are size-independent";
+    c.name = "resize-back-96x64";
+    c.width = 96;
+    c.height = 64;
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    Run(c);
+    EXPECT_EQ(context_->GetStatistics().imagesCreated, resized.imagesCreated);
+    EXPECT_GT(context_->GetAllocatedGpuMemoryBytes(), 0u);
+}
+
+}  // namespace
+}  // namespace hbao::testing
