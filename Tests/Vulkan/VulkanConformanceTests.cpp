@@ -448,3 +448,204 @@ TEST_F(VulkanConformance, ResizeSequenceAndSteadyState) {
 
 }  // namespace
 }  // namespace hbao::testing
+
+namespace hbao::testing {
+namespace {
+
+// Bad input returns the core's status codes before anything is recorded: the command buffer
+// stays valid (it is submitted afterwards, under the validation layer).
+TEST(VulkanBadInput, IsRefusedAndLeavesTheCommandBufferUsable) {
+    VulkanTestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.ClearValidationMessages();
+    vk::ContextCreateInfo info;
+    info.instance = d.instance();
+    info.physicalDevice = d.physicalDevice();
+    info.device = d.device();
+    vk::Context* context = nullptr;
+    ASSERT_TRUE(vk::CreateContext(info, &context).Ok());
+
+    TestImage depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, 32, 32, VK_IMAGE_USAGE_SAMPLED_BIT);
+    std::vector<float> ones(32 * 32, 0.5f);
+    d.Upload(depth, ones.data(), ones.size() * 4, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    TestImage out =
+        d.CreateImage(VK_FORMAT_R32G32B32A32_SFLOAT, 32, 32, VK_IMAGE_USAGE_STORAGE_BIT);
+    TestImage badFormat =
+        d.CreateImage(VK_FORMAT_R16G16_SFLOAT, 32, 32, VK_IMAGE_USAGE_STORAGE_BIT);
+    const float clear[4] = {0, 0, 0, 1};
+    d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
+    d.Clear(badFormat, clear, VK_IMAGE_LAYOUT_GENERAL);
+
+    const auto camera = scenes::LookAt(Convention::D3D, {0, 2, -4}, {0, 0, 2}, 60, 1, 0.1, 100);
+    vk::InputData input;
+    input.depth.projection = scenes::ToProjection(camera);
+    input.depthTexture = {depth.image,
+                          depth.view,
+                          VK_FORMAT_D32_SFLOAT,
+                          VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                          {32, 32, 1}};
+    vk::OutputData output;
+    output.target = {
+        out.image, out.view, VK_FORMAT_R32G32B32A32_SFLOAT, VK_IMAGE_LAYOUT_GENERAL, {32, 32, 1}};
+    struct Bad {
+        const char* name;
+        void (*mutate)(vk::InputData&, vk::OutputData&, const TestImage&);
+        Status status;
+    };
+    const Bad cases[] = {
+        {"null depth view",
+         [](vk::InputData& i, vk::OutputData&, const TestImage&) {
+             i.depthTexture.view = VK_NULL_HANDLE;
+         },
+         Status::NullArgument},
+        {"null output view",
+         [](vk::InputData&, vk::OutputData& o, const TestImage&) {
+             o.target.view = VK_NULL_HANDLE;
+         },
+         Status::NullArgument},
+        {"output not GENERAL",
+         [](vk::InputData&, vk::OutputData& o, const TestImage&) {
+             o.target.layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+         },
+         Status::InvalidImageLayout},
+        {"depth in a write layout",
+         [](vk::InputData& i, vk::OutputData&, const TestImage&) {
+             i.depthTexture.layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+         },
+         Status::InvalidImageLayout},
+        {"unsupported output format",
+         [](vk::InputData&, vk::OutputData& o, const TestImage& b) {
+             o.target = {
+                 b.image, b.view, VK_FORMAT_R16G16_SFLOAT, VK_IMAGE_LAYOUT_GENERAL, {32, 32, 1}};
+         },
+         Status::UnsupportedTextureFormat},
+        {"viewport outside",
+         [](vk::InputData& i, vk::OutputData&, const TestImage&) {
+             i.depth.viewport = Viewport{true, 16, 16, 32, 8, 0.0f, 1.0f};
+         },
+         Status::InvalidViewportDimensions},
+        {"normals without a texture",
+         [](vk::InputData& i, vk::OutputData&, const TestImage&) { i.normals.enable = true; },
+         Status::NullArgument},
+        {"dual layer without a second layer",
+         [](vk::InputData&, vk::OutputData&, const TestImage&) {}, Status::NoSecondLayerProvided},
+    };
+    for (const Bad& c : cases) {
+        vk::InputData in = input;
+        vk::OutputData o = output;
+        c.mutate(in, o, badFormat);
+        Parameters p;
+        p.enableDualLayerAO = std::string(c.name) == "dual layer without a second layer";
+        Result r;
+        d.Submit([&](VkCommandBuffer cb) { r = context->RenderAO(cb, in, p, o); });
+        EXPECT_EQ(r.status, c.status) << c.name << ": " << r.detail;
+        EXPECT_GT(std::string(r.detail).size(), 5u) << c.name;
+    }
+    Result r;
+    d.Submit([&](VkCommandBuffer) {
+        r = context->RenderAO(VK_NULL_HANDLE, input, Parameters{}, output);
+    });
+    EXPECT_EQ(r.status, Status::NullArgument);
+    EXPECT_EQ(context->GetStatistics().renderCalls, 0u) << "nothing was recorded";
+    context->Release();
+    for (TestImage* image : {&depth, &out, &badFormat})
+        d.Destroy(*image);
+    std::string messages;
+    for (const std::string& m : d.validationMessages())
+        messages += m + "\n";
+    EXPECT_TRUE(d.validationMessages().empty()) << messages;
+}
+
+TEST(VulkanBadInput, CreateContextChecksItsArguments) {
+    VulkanTestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    vk::Context* context = reinterpret_cast<vk::Context*>(0x1);
+    vk::ContextCreateInfo info;
+    Result r = vk::CreateContext(info, &context);
+    EXPECT_EQ(r.status, Status::NullArgument);
+    EXPECT_EQ(context, nullptr);
+    info.instance = d.instance();
+    info.physicalDevice = d.physicalDevice();
+    info.device = d.device();
+    info.headerVersion.minor += 1;
+    EXPECT_EQ(vk::CreateContext(info, &context).status, Status::VersionMismatch);
+    info.headerVersion = kHeaderVersion;
+    info.heap.allocate = [](size_t bytes, size_t, void*) -> void* { return ::operator new(bytes); };
+    EXPECT_EQ(vk::CreateContext(info, &context).status, Status::NullArgument);
+    info.heap.deallocate = [](void* p, void*) { ::operator delete(p); };
+    info.maxCallsInFlight = 0;
+    EXPECT_EQ(vk::CreateContext(info, &context).status, Status::ParameterOutOfRange);
+    info.maxCallsInFlight = 2;
+    ASSERT_TRUE(vk::CreateContext(info, &context).Ok()) << "a custom heap is used";
+    context->Release();
+    EXPECT_EQ(vk::CreateContext(info, nullptr).status, Status::NullArgument);
+}
+
+}  // namespace
+}  // namespace hbao::testing
+
+namespace hbao::testing {
+namespace {
+
+// Timestamps on request: one entry per pass of the plan, read back after the GPU finished.
+TEST(VulkanTimings, EveryPassIsTimed) {
+    VulkanTestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    d.ClearValidationMessages();
+    vk::ContextCreateInfo info;
+    info.instance = d.instance();
+    info.physicalDevice = d.physicalDevice();
+    info.device = d.device();
+    info.queueFamilyIndex = d.queueFamily();
+    info.enableTimestamps = true;
+    vk::Context* context = nullptr;
+    Result r = vk::CreateContext(info, &context);
+    ASSERT_TRUE(r.Ok()) << r.detail;
+    PassTimings timings;
+    ASSERT_TRUE(context->GetTimings(&timings).Ok());
+    EXPECT_FALSE(timings.valid) << "nothing rendered yet";
+
+    const auto camera = scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60, 1.5, 0.1, 100);
+    const auto scene = scenes::Render(scenes::Courtyard(), camera, {48, 32, 1, 0.0f, 1.0f});
+    TestImage depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, 48, 32, VK_IMAGE_USAGE_SAMPLED_BIT);
+    d.Upload(depth, scene.hardwareDepth.texels.data(), 48 * 32 * 4,
+             VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    TestImage out =
+        d.CreateImage(VK_FORMAT_R16G16B16A16_SFLOAT, 48, 32, VK_IMAGE_USAGE_STORAGE_BIT);
+    const float clear[4] = {1, 1, 1, 1};
+    d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
+    vk::InputData input;
+    input.depth.projection = scenes::ToProjection(camera);
+    input.depthTexture = {depth.image,
+                          depth.view,
+                          VK_FORMAT_D32_SFLOAT,
+                          VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                          {48, 32, 1}};
+    vk::OutputData output;
+    output.target = {
+        out.image, out.view, VK_FORMAT_R16G16B16A16_SFLOAT, VK_IMAGE_LAYOUT_GENERAL, {48, 32, 1}};
+    for (int frame = 0; frame < 2; ++frame) {
+        d.Submit(
+            [&](VkCommandBuffer cb) { r = context->RenderAO(cb, input, Parameters{}, output); });
+        ASSERT_TRUE(r.Ok()) << r.detail;
+    }
+    ASSERT_TRUE(context->GetTimings(&timings).Ok());
+    ASSERT_TRUE(timings.valid);
+    EXPECT_EQ(timings.call, 1u) << "the newest finished call";
+    EXPECT_EQ(timings.count, 7u) << "linearize, deinterleave, normals, AO, reinterleave, 2 blurs";
+    EXPECT_STREQ(timings.passes[3].pass, "CoarseAO");
+    double sum = 0.0;
+    for (uint32_t i = 0; i < timings.count; ++i) {
+        EXPECT_GE(timings.passes[i].milliseconds, 0.0);
+        sum += timings.passes[i].milliseconds;
+    }
+    EXPECT_DOUBLE_EQ(sum, timings.totalMilliseconds);
+    EXPECT_GT(timings.totalMilliseconds, 0.0);
+    context->Release();
+    d.Destroy(depth);
+    d.Destroy(out);
+    EXPECT_TRUE(d.validationMessages().empty()) << d.validationMessages().front();
+}
+
+}  // namespace
+}  // namespace hbao::testing

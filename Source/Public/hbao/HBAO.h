@@ -37,6 +37,20 @@ struct ContextStatistics {
     uint64_t renderCalls = 0;
 };
 
+// GPU time per pass of one RenderAO call, from timestamp queries.
+struct PassTimings {
+    static constexpr uint32_t kMaxPasses = 10;
+    struct Entry {
+        const char* pass;  // "CoarseAO", ...
+        double milliseconds;
+    };
+    bool valid = false;
+    uint64_t call = 0;  // which RenderAO call (counted from 0) they belong to
+    uint32_t count = 0;
+    Entry passes[kMaxPasses] = {};
+    double totalMilliseconds = 0.0;
+};
+
 // What every RHI context offers besides RenderAO. Contexts are made by the RHI's CreateContext
 // and destroyed by Release (never by delete, so the library frees with the heap it allocated
 // from).

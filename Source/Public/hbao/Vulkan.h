@@ -18,6 +18,9 @@ struct ContextCreateInfo {
     // How many RenderAO calls may be recorded before the GPU finishes the oldest one (views per
     // frame times frames in flight); sizes the ring of per-call constants.
     uint32_t maxCallsInFlight = 8;
+    // Records a timestamp before the first pass and after each one (GetTimings). Needs a queue
+    // family with timestampValidBits > 0.
+    bool enableTimestamps = false;
     CustomHeap heap;
     Version headerVersion = kHeaderVersion;
 };
@@ -46,8 +49,17 @@ struct OutputData {
 
 class Context : public ContextBase {
 public:
+    // Contract: the inputs are in a shader-readable layout (SHADER_READ_ONLY_OPTIMAL,
+    // DEPTH_(STENCIL_)READ_ONLY_OPTIMAL or GENERAL) and the output, a storage image of format
+    // R8G8B8A8_UNORM, R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT, is in GENERAL. RenderAO first
+    // records a barrier that makes all earlier writes visible to its compute shaders and last
+    // one that makes its output writes visible to all later commands; layouts are unchanged.
+    // Needs VK_KHR_push_descriptor and shaderStorageImageWriteWithoutFormat on the device.
     virtual Result RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
+    // The GPU time of each pass of the newest call whose results are ready, without waiting;
+    // timings->valid is false when none is (or timestamps are off).
+    virtual Result GetTimings(PassTimings* timings) = 0;
 
 protected:
     ~Context() override = default;

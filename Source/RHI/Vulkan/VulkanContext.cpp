@@ -120,6 +120,7 @@ public:
                             uint32_t viewportHeight) override;
     uint64_t GetAllocatedGpuMemoryBytes() const override;
     ContextStatistics GetStatistics() const override { return statistics_; }
+    Result GetTimings(PassTimings* timings) override;
     void Release() override;
 
     const TargetSet* lastTargets() const { return lastTargets_; }
@@ -154,7 +155,49 @@ private:
     std::vector<CachedModule> modules_;
     const TargetSet* lastTargets_ = nullptr;
     ContextStatistics statistics_{};
+    // Timestamps: per ring slot, one before the first pass and one after each.
+    VkQueryPool queries_ = VK_NULL_HANDLE;
+    double timestampPeriodNs_ = 1.0;
+    uint64_t timestampMask_ = ~0ull;
+    struct SlotPasses {
+        uint64_t call = ~0ull;
+        uint32_t count = 0;
+        PassKind kinds[core::PassPlan::kMaxPasses];
+    };
+    std::vector<SlotPasses> slotPasses_;
 };
+
+Result ContextImpl::GetTimings(PassTimings* timings) {
+    if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
+    *timings = PassTimings{};
+    if (queries_ == VK_NULL_HANDLE) return Success();
+    constexpr uint32_t perSlot = core::PassPlan::kMaxPasses + 1;
+    // Newest first; a slot whose queries are not all written yet answers VK_NOT_READY.
+    for (uint64_t back = 0; back < info_.maxCallsInFlight && back < statistics_.renderCalls;
+         ++back) {
+        const uint64_t call = statistics_.renderCalls - 1 - back;
+        const uint32_t slot = static_cast<uint32_t>(call % info_.maxCallsInFlight);
+        const SlotPasses& passes = slotPasses_[slot];
+        if (passes.call != call || passes.count == 0) continue;
+        uint64_t stamps[perSlot];
+        const VkResult r =
+            vkGetQueryPoolResults(info_.device, queries_, slot * perSlot, passes.count + 1,
+                                  sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
+        if (r == VK_NOT_READY) continue;
+        if (r != VK_SUCCESS) return VkFail("vkGetQueryPoolResults", r);
+        timings->valid = true;
+        timings->call = call;
+        timings->count = passes.count;
+        for (uint32_t i = 0; i < passes.count; ++i) {
+            const uint64_t ticks = (stamps[i + 1] - stamps[i]) & timestampMask_;
+            timings->passes[i] = {core::PassName(passes.kinds[i]),
+                                  static_cast<double>(ticks) * timestampPeriodNs_ * 1e-6};
+            timings->totalMilliseconds += timings->passes[i].milliseconds;
+        }
+        return Success();
+    }
+    return Success();
+}
 
 Result ContextImpl::Init(const ContextCreateInfo& info) {
     info_ = info;
@@ -247,6 +290,28 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     if (r != VK_SUCCESS) return VkFail("vkMapMemory", r);
     constantsMapped_ = static_cast<uint8_t*>(mapped);
 
+    if (info.enableTimestamps) {
+        uint32_t familyCount = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &familyCount, nullptr);
+        std::vector<VkQueueFamilyProperties> families(familyCount);
+        vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &familyCount,
+                                                 families.data());
+        if (info.queueFamilyIndex >= familyCount ||
+            families[info.queueFamilyIndex].timestampValidBits == 0) {
+            return Fail(Status::MissingDeviceFeature,
+                        "createInfo.enableTimestamps: queue family %u has no timestamps",
+                        info.queueFamilyIndex);
+        }
+        const uint32_t bits = families[info.queueFamilyIndex].timestampValidBits;
+        timestampMask_ = bits >= 64 ? ~0ull : (1ull << bits) - 1;
+        timestampPeriodNs_ = properties_.limits.timestampPeriod;
+        VkQueryPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        poolInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        poolInfo.queryCount = info.maxCallsInFlight * (core::PassPlan::kMaxPasses + 1);
+        r = vkCreateQueryPool(info.device, &poolInfo, alloc, &queries_);
+        if (r != VK_SUCCESS) return VkFail("vkCreateQueryPool", r);
+        slotPasses_.resize(info.maxCallsInFlight);
+    }
     return CreateTarget({TargetId::Normals, core::TargetFormat::RGBA16F, 1, 1, 1}, &dummy2D_);
 }
 
@@ -608,6 +673,17 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
                          VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &entry, 0, nullptr,
                          transitionCount, transitions);
+    constexpr uint32_t perSlot = core::PassPlan::kMaxPasses + 1;
+    const uint32_t querySlot = static_cast<uint32_t>(call % info_.maxCallsInFlight);
+    const uint32_t firstQuery = querySlot * perSlot;
+    uint32_t timedPasses = 0;
+    if (queries_ != VK_NULL_HANDLE) {
+        vkCmdResetQueryPool(commandBuffer, queries_, firstQuery, perSlot);
+        vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_,
+                            firstQuery);
+        slotPasses_[querySlot].call = call;
+        slotPasses_[querySlot].count = 0;
+    }
 
     const auto sampled = [this](VkImageView view, VkImageLayout imageLayout) {
         return VkDescriptorImageInfo{sampler_, view, imageLayout};
@@ -722,6 +798,12 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                            writeCount, writes);
         vkCmdDispatch(commandBuffer, (pass.width + kWorkgroupSize - 1) / kWorkgroupSize,
                       (pass.height + kWorkgroupSize - 1) / kWorkgroupSize, pass.layers);
+        if (queries_ != VK_NULL_HANDLE) {
+            vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_,
+                                firstQuery + 1 + timedPasses);
+            slotPasses_[querySlot].kinds[timedPasses++] = pass.kind;
+            slotPasses_[querySlot].count = timedPasses;
+        }
         // Each pass reads what the one before wrote.
         VkMemoryBarrier between{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         between.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
@@ -785,6 +867,7 @@ void ContextImpl::DestroyAll() {
     if (constantsMapped_ != nullptr) vkUnmapMemory(device, constantsMemory_);
     vkDestroyBuffer(device, constants_, alloc);
     vkFreeMemory(device, constantsMemory_, alloc);
+    vkDestroyQueryPool(device, queries_, alloc);
     vkDestroyPipelineLayout(device, pipelineLayout_, alloc);
     vkDestroyDescriptorSetLayout(device, setLayout_, alloc);
     vkDestroySampler(device, sampler_, alloc);
