@@ -35,4 +35,31 @@ add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp Vulkan/Vulkan
 target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_test_scenes hbao_reference
                       GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
-gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Under AddressSanitizer, lavapipe's LLVM JIT keeps a few allocations until exit in code the
+# sanitizer cannot symbolise (so no suppression can name it); leak detection is off for these
+# tests only. The unit tests keep it on for everything of ours that runs without a driver.
+set(HBAO_VULKAN_TEST_ENV "")
+if(HBAO_SANITIZE)
+    set(HBAO_VULKAN_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
+gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The Vulkan benchmark (figures, not a test) and its two baseline shaders.
+set(HBAO_BENCH_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/bench_spirv)
+file(MAKE_DIRECTORY ${HBAO_BENCH_SPIRV})
+foreach(shader ClassicHBAO CopyDepth)
+    add_custom_command(
+        OUTPUT ${HBAO_BENCH_SPIRV}/${shader}.h
+        COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${PROJECT_SOURCE_DIR}/Shaders
+                --vn kSpirv_${shader} -o ${HBAO_BENCH_SPIRV}/${shader}.h
+                ${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/${shader}.comp
+        DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/${shader}.comp
+                ${PROJECT_SOURCE_DIR}/Shaders/HBAOCommon.glsl ${PROJECT_SOURCE_DIR}/Shaders/HBAOShared.h
+        VERBATIM)
+endforeach()
+add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp Vulkan/VulkanTestDevice.cpp
+               ${HBAO_BENCH_SPIRV}/ClassicHBAO.h ${HBAO_BENCH_SPIRV}/CopyDepth.h)
+target_include_directories(hbao_vulkan_benchmark PRIVATE ${HBAO_BENCH_SPIRV} Vulkan)
+target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_test_scenes CLI11::CLI11)
+target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initializers)

@@ -58,7 +58,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL VulkanTestDevice::OnMessage(
     return VK_FALSE;
 }
 
-VulkanTestDevice::VulkanTestDevice() {
+VulkanTestDevice::VulkanTestDevice(bool validation) {
     const char* layer = "VK_LAYER_KHRONOS_validation";
     uint32_t layerCount = 0;
     vkEnumerateInstanceLayerProperties(&layerCount, nullptr);
@@ -67,7 +67,7 @@ VulkanTestDevice::VulkanTestDevice() {
     bool haveLayer = false;
     for (const auto& l : layers)
         haveLayer |= std::strcmp(l.layerName, layer) == 0;
-    if (!haveLayer) {
+    if (validation && !haveLayer) {
         error_ = "VK_LAYER_KHRONOS_validation is not installed (Debian: vulkan-validationlayers)";
         return;
     }
@@ -85,11 +85,11 @@ VulkanTestDevice::VulkanTestDevice() {
     messengerInfo.pUserData = this;
     const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
     VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-    instanceInfo.pNext = &messengerInfo;
+    instanceInfo.pNext = validation ? &messengerInfo : nullptr;
     instanceInfo.pApplicationInfo = &app;
-    instanceInfo.enabledLayerCount = 1;
+    instanceInfo.enabledLayerCount = validation ? 1 : 0;
     instanceInfo.ppEnabledLayerNames = &layer;
-    instanceInfo.enabledExtensionCount = 1;
+    instanceInfo.enabledExtensionCount = validation ? 1 : 0;
     instanceInfo.ppEnabledExtensionNames = extensions;
     VkResult r = vkCreateInstance(&instanceInfo, nullptr, &instance_);
     if (r != VK_SUCCESS) {
@@ -98,7 +98,9 @@ VulkanTestDevice::VulkanTestDevice() {
     }
     auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    if (createMessenger) createMessenger(instance_, &messengerInfo, nullptr, &messenger_);
+    if (validation && createMessenger) {
+        createMessenger(instance_, &messengerInfo, nullptr, &messenger_);
+    }
 
     uint32_t count = 0;
     vkEnumeratePhysicalDevices(instance_, &count, nullptr);

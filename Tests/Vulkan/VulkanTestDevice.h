@@ -20,8 +20,9 @@ struct TestImage {
 
 class VulkanTestDevice {
 public:
-    // Creates the instance and device; on failure ok() is false and error() says why.
-    VulkanTestDevice();
+    // Creates the instance and device; on failure ok() is false and error() says why. Benchmarks
+    // pass validation = false.
+    explicit VulkanTestDevice(bool validation = true);
     ~VulkanTestDevice();
     VulkanTestDevice(const VulkanTestDevice&) = delete;
     VulkanTestDevice& operator=(const VulkanTestDevice&) = delete;

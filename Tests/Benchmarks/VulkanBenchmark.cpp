@@ -1,0 +1,326 @@
+// GPU time per pass and in total (timestamp queries, median over many frames after warm-up) for
+// the main configurations, with two baselines measured in the same run: classic HBAO (full
+// resolution, per-pixel random rotation, same sample count) and a copy pass that only reads depth
+// and writes the output. Prints a table and writes JSON. Not a test: figures only.
+#include <hbao/Vulkan.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ClassicHBAO.h"
+#include "Core/FrameConstants.h"
+#include "Core/FrameSetup.h"
+#include "CopyDepth.h"
+#include "ProceduralScene.h"
+#include "VulkanTestDevice.h"
+
+namespace {
+
+using hbao::testing::TestImage;
+using hbao::testing::VulkanTestDevice;
+
+double Median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+struct Row {
+    std::string size, config;
+    double total = 0.0;
+    std::map<std::string, double> passes;
+    double memoryMB = 0.0;
+};
+
+// A one-dispatch compute pipeline for a baseline shader, with its own timestamps.
+class Baseline {
+public:
+    Baseline(VulkanTestDevice& d, const uint32_t* code, size_t bytes) : d_(d) {
+        VkDevice dev = d.device();
+        VkDescriptorSetLayoutBinding b[3] = {
+            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+        VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+        setInfo.bindingCount = 3;
+        setInfo.pBindings = b;
+        vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &set_);
+        VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        layoutInfo.setLayoutCount = 1;
+        layoutInfo.pSetLayouts = &set_;
+        vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_);
+        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        moduleInfo.codeSize = bytes;
+        moduleInfo.pCode = code;
+        vkCreateShaderModule(dev, &moduleInfo, nullptr, &module_);
+        VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+        info.stage.module = module_;
+        info.stage.pName = "main";
+        info.layout = layout_;
+        vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
+        VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        vkCreateSampler(dev, &samplerInfo, nullptr, &sampler_);
+        VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        q.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        q.queryCount = 2;
+        vkCreateQueryPool(dev, &q, nullptr, &queries_);
+        push_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+            vkGetDeviceProcAddr(dev, "vkCmdPushDescriptorSetKHR"));
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(d.physicalDevice(), &props);
+        period_ = props.limits.timestampPeriod;
+    }
+    ~Baseline() {
+        VkDevice dev = d_.device();
+        vkDestroyQueryPool(dev, queries_, nullptr);
+        vkDestroySampler(dev, sampler_, nullptr);
+        vkDestroyPipeline(dev, pipeline_, nullptr);
+        vkDestroyShaderModule(dev, module_, nullptr);
+        vkDestroyPipelineLayout(dev, layout_, nullptr);
+        vkDestroyDescriptorSetLayout(dev, set_, nullptr);
+    }
+    double Run(VkBuffer constants, const TestImage& depth, const TestImage& out) {
+        d_.Submit([&](VkCommandBuffer cb) {
+            vkCmdResetQueryPool(cb, queries_, 0, 2);
+            vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+            VkDescriptorBufferInfo ubo{constants, 0, sizeof(hbao::shader::HBAOFrameConstants)};
+            VkDescriptorImageInfo in{sampler_, depth.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkDescriptorImageInfo o{VK_NULL_HANDLE, out.view, VK_IMAGE_LAYOUT_GENERAL};
+            VkWriteDescriptorSet w[3] = {
+                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 0, 0, 1,
+                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ubo, nullptr},
+                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 1, 0, 1,
+                 VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &in, nullptr, nullptr},
+                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 7, 0, 1,
+                 VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &o, nullptr, nullptr}};
+            vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
+            push_(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, w);
+            vkCmdDispatch(cb, (depth.width + 7) / 8, (depth.height + 7) / 8, 1);
+            vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+        });
+        uint64_t t[2] = {0, 0};
+        vkGetQueryPoolResults(d_.device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
+                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        return static_cast<double>(t[1] - t[0]) * period_ * 1e-6;
+    }
+
+private:
+    VulkanTestDevice& d_;
+    VkDescriptorSetLayout set_{};
+    VkPipelineLayout layout_{};
+    VkShaderModule module_{};
+    VkPipeline pipeline_{};
+    VkSampler sampler_{};
+    VkQueryPool queries_{};
+    PFN_vkCmdPushDescriptorSetKHR push_{};
+    double period_ = 1.0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"HBAO+ Vulkan benchmark: GPU time per pass against two baselines"};
+    std::vector<std::string> sizes = {"1920x1080", "3840x2160"};
+    int frames = 60, warmup = 10;
+    std::string json = "vulkan_benchmark.json";
+    app.add_option("--size", sizes, "WxH, repeatable");
+    app.add_option("--frames", frames, "measured frames per configuration")->check(CLI::Range(1, 10000));
+    app.add_option("--warmup", warmup, "frames before measuring");
+    app.add_option("--json", json, "where to write the figures");
+    CLI11_PARSE(app, argc, argv);
+
+    VulkanTestDevice d(false);
+    if (!d.ok()) {
+        std::fprintf(stderr, "error: %s\n", d.error().c_str());
+        return 1;
+    }
+    std::printf("device: %s\n", d.deviceName().c_str());
+    hbao::vk::ContextCreateInfo info;
+    info.instance = d.instance();
+    info.physicalDevice = d.physicalDevice();
+    info.device = d.device();
+    info.queueFamilyIndex = d.queueFamily();
+    info.enableTimestamps = true;
+    info.maxCallsInFlight = 2;
+    hbao::vk::Context* context = nullptr;
+    hbao::Result r = hbao::vk::CreateContext(info, &context);
+    if (!r) {
+        std::fprintf(stderr, "error: CreateContext: %s\n", r.detail);
+        return 1;
+    }
+    Baseline classic(d, kSpirv_ClassicHBAO, sizeof(kSpirv_ClassicHBAO));
+    Baseline copy(d, kSpirv_CopyDepth, sizeof(kSpirv_CopyDepth));
+
+    // A host-visible uniform buffer for the baselines' constants.
+    VkBuffer ubo;
+    VkDeviceMemory uboMemory;
+    {
+        VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        b.size = sizeof(hbao::shader::HBAOFrameConstants);
+        b.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
+        vkCreateBuffer(d.device(), &b, nullptr, &ubo);
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(d.device(), ubo, &req);
+        VkPhysicalDeviceMemoryProperties mem;
+        vkGetPhysicalDeviceMemoryProperties(d.physicalDevice(), &mem);
+        VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        a.allocationSize = req.size;
+        for (uint32_t i = 0; i < mem.memoryTypeCount; ++i) {
+            const auto want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            if ((req.memoryTypeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & want) == want) {
+                a.memoryTypeIndex = i;
+                break;
+            }
+        }
+        vkAllocateMemory(d.device(), &a, nullptr, &uboMemory);
+        vkBindBufferMemory(d.device(), ubo, uboMemory, 0);
+    }
+
+    std::vector<Row> rows;
+    for (const std::string& size : sizes) {
+        uint32_t w = 0, h = 0;
+        if (std::sscanf(size.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0) {
+            std::fprintf(stderr, "error: --size %s: expected WxH\n", size.c_str());
+            return 2;
+        }
+        struct View {
+            const char* name;
+            glm::dvec3 eye, target;
+        };
+        const View views[] = {{"courtyard", {-2, 3, -6}, {0, 1, 4}},
+                              {"0%sky", {0, 8, -2}, {0, 0, 4}},
+                              {"75%sky", {0, 1, -6}, {0, 5.2, 4}}};
+        for (const View& v : views) {
+            const auto camera = hbao::scenes::LookAt(hbao::scenes::Convention::D3D, v.eye,
+                                                     v.target, 60, double(w) / h, 0.1, 200);
+            std::printf("ray-casting %s at %ux%u...\n", v.name, w, h);
+            std::fflush(stdout);
+            const auto scene = hbao::scenes::Render(hbao::scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f});
+            size_t sky = 0;
+            for (uint8_t hit : scene.hit.texels) sky += hit == 0;
+            std::printf("  sky fraction %.1f%%\n", 100.0 * double(sky) / double(scene.hit.texels.size()));
+            TestImage depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
+            d.Upload(depth, scene.hardwareDepth.texels.data(), scene.hardwareDepth.texels.size() * 4,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            TestImage second = d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
+            d.Upload(second, scene.secondHardwareDepth.texels.data(),
+                     scene.secondHardwareDepth.texels.size() * 4, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            TestImage out = d.CreateImage(VK_FORMAT_R8G8B8A8_UNORM, w, h, VK_IMAGE_USAGE_STORAGE_BIT);
+            const float clear[4] = {1, 1, 1, 1};
+            d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
+
+            hbao::vk::InputData input;
+            input.depth.projection = hbao::scenes::ToProjection(camera);
+            input.depthTexture = {depth.image, depth.view, VK_FORMAT_D32_SFLOAT,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, {w, h, 1}};
+            hbao::vk::OutputData output;
+            output.target = {out.image, out.view, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_LAYOUT_GENERAL, {w, h, 1}};
+
+            struct Config {
+                const char* name;
+                hbao::Parameters p;
+                bool dual;
+            };
+            std::vector<Config> configs;
+            hbao::Parameters base;  // StepCount 4, blur 4, FP16, one layer
+            base.radius = 2.0f;
+            configs.push_back({"steps4-blur4-fp16", base, false});
+            if (std::string(v.name) == "courtyard") {
+                hbao::Parameters p = base;
+                p.stepCount = hbao::StepCount::Eight;
+                configs.push_back({"steps8-blur4-fp16", p, false});
+                p = base;
+                p.blur.enable = false;
+                configs.push_back({"steps4-noblur-fp16", p, false});
+                p = base;
+                p.depthStorage = hbao::DepthStorage::FP32;
+                configs.push_back({"steps4-blur4-fp32", p, false});
+                p = base;
+                p.enableDualLayerAO = true;
+                configs.push_back({"steps4-blur4-fp16-dual", p, true});
+            }
+            for (const Config& c : configs) {
+                input.secondDepthTexture = c.dual ? hbao::vk::Texture{second.image, second.view, VK_FORMAT_D32_SFLOAT,
+                                                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, {w, h, 1}}
+                                                  : hbao::vk::Texture{};
+                std::vector<double> totals;
+                std::map<std::string, std::vector<double>> passes;
+                for (int f = 0; f < warmup + frames; ++f) {
+                    d.Submit([&](VkCommandBuffer cb) { r = context->RenderAO(cb, input, c.p, output); });
+                    if (!r) {
+                        std::fprintf(stderr, "error: RenderAO: %s\n", r.detail);
+                        return 1;
+                    }
+                    hbao::PassTimings t;
+                    context->GetTimings(&t);
+                    if (f < warmup || !t.valid) continue;
+                    totals.push_back(t.totalMilliseconds);
+                    for (uint32_t i = 0; i < t.count; ++i) passes[t.passes[i].pass].push_back(t.passes[i].milliseconds);
+                }
+                Row row{size, std::string(v.name) + "/" + c.name, Median(totals), {},
+                        double(context->GetAllocatedGpuMemoryBytes()) / (1024.0 * 1024.0)};
+                for (auto& [name, values] : passes) row.passes[name] = Median(values);
+                rows.push_back(row);
+            }
+            if (std::string(v.name) == "courtyard") {
+                hbao::core::FrameDesc frame;
+                frame.depth = input.depth;
+                frame.depthTexture = frame.outputTexture = {w, h, 1};
+                hbao::core::FrameSetup setup;
+                hbao::core::PrepareFrame(frame, base, &setup);
+                void* mapped;
+                vkMapMemory(d.device(), uboMemory, 0, VK_WHOLE_SIZE, 0, &mapped);
+                hbao::core::BuildFrameConstants(setup, frame.output,
+                                                static_cast<hbao::shader::HBAOFrameConstants*>(mapped));
+                vkUnmapMemory(d.device(), uboMemory);
+                for (auto [name, baseline] : {std::pair{"classic-hbao-steps4", &classic}, {"copy-floor", &copy}}) {
+                    std::vector<double> times;
+                    for (int f = 0; f < warmup + frames; ++f) {
+                        const double ms = baseline->Run(ubo, depth, out);
+                        if (f >= warmup) times.push_back(ms);
+                    }
+                    rows.push_back({size, std::string("courtyard/") + name, Median(times), {}, 0.0});
+                }
+            }
+            d.Destroy(depth);
+            d.Destroy(second);
+            d.Destroy(out);
+        }
+    }
+
+    std::printf("\n%-10s %-40s %10s %10s   per pass (ms)\n", "size", "configuration", "total ms", "memory MB");
+    for (const Row& row : rows) {
+        std::printf("%-10s %-40s %10.4f %10.1f  ", row.size.c_str(), row.config.c_str(), row.total, row.memoryMB);
+        for (const auto& [name, ms] : row.passes) std::printf(" %s %.4f", name.c_str(), ms);
+        std::printf("\n");
+    }
+    FILE* f = std::fopen(json.c_str(), "w");
+    if (f == nullptr) {
+        std::fprintf(stderr, "error: cannot write %s\n", json.c_str());
+        return 1;
+    }
+    std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"frames\": %d,\n  \"rows\": [\n", d.deviceName().c_str(), frames);
+    for (size_t i = 0; i < rows.size(); ++i) {
+        const Row& row = rows[i];
+        std::fprintf(f, "    {\"size\": \"%s\", \"config\": \"%s\", \"median_total_ms\": %.6f, \"memory_mb\": %.2f, \"passes\": {",
+                     row.size.c_str(), row.config.c_str(), row.total, row.memoryMB);
+        size_t k = 0;
+        for (const auto& [name, ms] : row.passes) std::fprintf(f, "%s\"%s\": %.6f", k++ ? ", " : "", name.c_str(), ms);
+        std::fprintf(f, "}}%s\n", i + 1 < rows.size() ? "," : "");
+    }
+    std::fprintf(f, "  ]\n}\n");
+    std::fclose(f);
+    std::printf("wrote %s\n", json.c_str());
+    vkDestroyBuffer(d.device(), ubo, nullptr);
+    vkFreeMemory(d.device(), uboMemory, nullptr);
+    context->Release();
+    return 0;
+}
