@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "ClassicHBAO.h"
+#include "CopyDepth.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
-#include "CopyDepth.h"
 #include "ProceduralScene.h"
 #include "VulkanTestDevice.h"
 
@@ -40,13 +40,15 @@ struct Row {
 // A one-dispatch compute pipeline for a baseline shader, with its own timestamps.
 class Baseline {
 public:
+    static constexpr uint32_t kMaxRuns = 1024;
     Baseline(VulkanTestDevice& d, const uint32_t* code, size_t bytes) : d_(d) {
         VkDevice dev = d.device();
         VkDescriptorSetLayoutBinding b[3] = {
             {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
             {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
             {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
-        VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        VkDescriptorSetLayoutCreateInfo setInfo{
+            VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
         setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
         setInfo.bindingCount = 3;
         setInfo.pBindings = b;
@@ -70,7 +72,7 @@ public:
         vkCreateSampler(dev, &samplerInfo, nullptr, &sampler_);
         VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         q.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        q.queryCount = 2;
+        q.queryCount = 2 * kMaxRuns;
         vkCreateQueryPool(dev, &q, nullptr, &queries_);
         push_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
             vkGetDeviceProcAddr(dev, "vkCmdPushDescriptorSetKHR"));
@@ -87,12 +89,15 @@ public:
         vkDestroyPipelineLayout(dev, layout_, nullptr);
         vkDestroyDescriptorSetLayout(dev, set_, nullptr);
     }
-    double Run(VkBuffer constants, const TestImage& depth, const TestImage& out) {
+    // Times `runs` dispatches recorded back to back; returns each one's milliseconds.
+    std::vector<double> Run(VkBuffer constants, const TestImage& depth, const TestImage& out,
+                            uint32_t runs) {
+        runs = std::min(runs, kMaxRuns);
         d_.Submit([&](VkCommandBuffer cb) {
-            vkCmdResetQueryPool(cb, queries_, 0, 2);
-            vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, queries_, 0);
+            vkCmdResetQueryPool(cb, queries_, 0, 2 * runs);
             VkDescriptorBufferInfo ubo{constants, 0, sizeof(hbao::shader::HBAOFrameConstants)};
-            VkDescriptorImageInfo in{sampler_, depth.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+            VkDescriptorImageInfo in{sampler_, depth.view,
+                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             VkDescriptorImageInfo o{VK_NULL_HANDLE, out.view, VK_IMAGE_LAYOUT_GENERAL};
             VkWriteDescriptorSet w[3] = {
                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 0, 0, 1,
@@ -103,13 +108,25 @@ public:
                  VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &o, nullptr, nullptr}};
             vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
             push_(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, w);
-            vkCmdDispatch(cb, (depth.width + 7) / 8, (depth.height + 7) / 8, 1);
-            vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, queries_, 1);
+            for (uint32_t i = 0; i < runs; ++i) {
+                vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i);
+                vkCmdDispatch(cb, (depth.width + 7) / 8, (depth.height + 7) / 8, 1);
+                vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);
+                VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+                m.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+                m.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+                vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &m, 0, nullptr, 0,
+                                     nullptr);
+            }
         });
-        uint64_t t[2] = {0, 0};
-        vkGetQueryPoolResults(d_.device(), queries_, 0, 2, sizeof(t), t, sizeof(uint64_t),
-                              VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-        return static_cast<double>(t[1] - t[0]) * period_ * 1e-6;
+        std::vector<uint64_t> t(2 * runs);
+        vkGetQueryPoolResults(d_.device(), queries_, 0, 2 * runs, t.size() * 8, t.data(),
+                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        std::vector<double> ms(runs);
+        for (uint32_t i = 0; i < runs; ++i)
+            ms[i] = static_cast<double>(t[2 * i + 1] - t[2 * i]) * period_ * 1e-6;
+        return ms;
     }
 
 private:
@@ -132,7 +149,8 @@ int main(int argc, char** argv) {
     int frames = 60, warmup = 10;
     std::string json = "vulkan_benchmark.json";
     app.add_option("--size", sizes, "WxH, repeatable");
-    app.add_option("--frames", frames, "measured frames per configuration")->check(CLI::Range(1, 10000));
+    app.add_option("--frames", frames, "measured frames per configuration")
+        ->check(CLI::Range(1, 10000));
     app.add_option("--warmup", warmup, "frames before measuring");
     app.add_option("--json", json, "where to write the figures");
     CLI11_PARSE(app, argc, argv);
@@ -149,7 +167,7 @@ int main(int argc, char** argv) {
     info.device = d.device();
     info.queueFamilyIndex = d.queueFamily();
     info.enableTimestamps = true;
-    info.maxCallsInFlight = 2;
+    info.maxCallsInFlight = static_cast<uint32_t>(warmup + frames);  // one slot per frame
     hbao::vk::Context* context = nullptr;
     hbao::Result r = hbao::vk::CreateContext(info, &context);
     if (!r) {
@@ -174,8 +192,10 @@ int main(int argc, char** argv) {
         VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         a.allocationSize = req.size;
         for (uint32_t i = 0; i < mem.memoryTypeCount; ++i) {
-            const auto want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-            if ((req.memoryTypeBits & (1u << i)) && (mem.memoryTypes[i].propertyFlags & want) == want) {
+            const auto want =
+                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            if ((req.memoryTypeBits & (1u << i)) &&
+                (mem.memoryTypes[i].propertyFlags & want) == want) {
                 a.memoryTypeIndex = i;
                 break;
             }
@@ -199,30 +219,41 @@ int main(int argc, char** argv) {
                               {"0%sky", {0, 8, -2}, {0, 0, 4}},
                               {"75%sky", {0, 1, -6}, {0, 5.2, 4}}};
         for (const View& v : views) {
-            const auto camera = hbao::scenes::LookAt(hbao::scenes::Convention::D3D, v.eye,
-                                                     v.target, 60, double(w) / h, 0.1, 200);
+            const auto camera = hbao::scenes::LookAt(hbao::scenes::Convention::D3D, v.eye, v.target,
+                                                     60, double(w) / h, 0.1, 200);
             std::printf("ray-casting %s at %ux%u...\n", v.name, w, h);
             std::fflush(stdout);
-            const auto scene = hbao::scenes::Render(hbao::scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f});
+            const auto scene =
+                hbao::scenes::Render(hbao::scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f});
             size_t sky = 0;
-            for (uint8_t hit : scene.hit.texels) sky += hit == 0;
-            std::printf("  sky fraction %.1f%%\n", 100.0 * double(sky) / double(scene.hit.texels.size()));
+            for (uint8_t hit : scene.hit.texels)
+                sky += hit == 0;
+            std::printf("  sky fraction %.1f%%\n",
+                        100.0 * double(sky) / double(scene.hit.texels.size()));
             TestImage depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
-            d.Upload(depth, scene.hardwareDepth.texels.data(), scene.hardwareDepth.texels.size() * 4,
+            d.Upload(depth, scene.hardwareDepth.texels.data(),
+                     scene.hardwareDepth.texels.size() * 4,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            TestImage second = d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
+            TestImage second =
+                d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
             d.Upload(second, scene.secondHardwareDepth.texels.data(),
-                     scene.secondHardwareDepth.texels.size() * 4, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
-            TestImage out = d.CreateImage(VK_FORMAT_R8G8B8A8_UNORM, w, h, VK_IMAGE_USAGE_STORAGE_BIT);
+                     scene.secondHardwareDepth.texels.size() * 4,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+            TestImage out =
+                d.CreateImage(VK_FORMAT_R8G8B8A8_UNORM, w, h, VK_IMAGE_USAGE_STORAGE_BIT);
             const float clear[4] = {1, 1, 1, 1};
             d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
 
             hbao::vk::InputData input;
             input.depth.projection = hbao::scenes::ToProjection(camera);
-            input.depthTexture = {depth.image, depth.view, VK_FORMAT_D32_SFLOAT,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, {w, h, 1}};
+            input.depthTexture = {depth.image,
+                                  depth.view,
+                                  VK_FORMAT_D32_SFLOAT,
+                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                  {w, h, 1}};
             hbao::vk::OutputData output;
-            output.target = {out.image, out.view, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_LAYOUT_GENERAL, {w, h, 1}};
+            output.target = {
+                out.image, out.view, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_LAYOUT_GENERAL, {w, h, 1}};
 
             struct Config {
                 const char* name;
@@ -248,26 +279,41 @@ int main(int argc, char** argv) {
                 configs.push_back({"steps4-blur4-fp16-dual", p, true});
             }
             for (const Config& c : configs) {
-                input.secondDepthTexture = c.dual ? hbao::vk::Texture{second.image, second.view, VK_FORMAT_D32_SFLOAT,
-                                                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, {w, h, 1}}
-                                                  : hbao::vk::Texture{};
+                input.secondDepthTexture =
+                    c.dual ? hbao::vk::Texture{second.image,
+                                               second.view,
+                                               VK_FORMAT_D32_SFLOAT,
+                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                               {w, h, 1}}
+                           : hbao::vk::Texture{};
+                // All frames back to back in one submission, so the GPU stays busy and clocked
+                // up as in a game; each call's timestamps are read afterwards.
+                const uint64_t firstCall = context->GetStatistics().renderCalls;
+                d.Submit([&](VkCommandBuffer cb) {
+                    for (int f = 0; f < warmup + frames && r; ++f)
+                        r = context->RenderAO(cb, input, c.p, output);
+                });
+                if (!r) {
+                    std::fprintf(stderr, "error: RenderAO: %s\n", r.detail);
+                    return 1;
+                }
                 std::vector<double> totals;
                 std::map<std::string, std::vector<double>> passes;
-                for (int f = 0; f < warmup + frames; ++f) {
-                    d.Submit([&](VkCommandBuffer cb) { r = context->RenderAO(cb, input, c.p, output); });
-                    if (!r) {
-                        std::fprintf(stderr, "error: RenderAO: %s\n", r.detail);
-                        return 1;
-                    }
+                for (int f = warmup; f < warmup + frames; ++f) {
                     hbao::PassTimings t;
-                    context->GetTimings(&t);
-                    if (f < warmup || !t.valid) continue;
+                    context->GetCallTimings(firstCall + static_cast<uint64_t>(f), &t);
+                    if (!t.valid) continue;
                     totals.push_back(t.totalMilliseconds);
-                    for (uint32_t i = 0; i < t.count; ++i) passes[t.passes[i].pass].push_back(t.passes[i].milliseconds);
+                    for (uint32_t i = 0; i < t.count; ++i)
+                        passes[t.passes[i].pass].push_back(t.passes[i].milliseconds);
                 }
-                Row row{size, std::string(v.name) + "/" + c.name, Median(totals), {},
+                Row row{size,
+                        std::string(v.name) + "/" + c.name,
+                        Median(totals),
+                        {},
                         double(context->GetAllocatedGpuMemoryBytes()) / (1024.0 * 1024.0)};
-                for (auto& [name, values] : passes) row.passes[name] = Median(values);
+                for (auto& [name, values] : passes)
+                    row.passes[name] = Median(values);
                 rows.push_back(row);
             }
             if (std::string(v.name) == "courtyard") {
@@ -278,16 +324,17 @@ int main(int argc, char** argv) {
                 hbao::core::PrepareFrame(frame, base, &setup);
                 void* mapped;
                 vkMapMemory(d.device(), uboMemory, 0, VK_WHOLE_SIZE, 0, &mapped);
-                hbao::core::BuildFrameConstants(setup, frame.output,
-                                                static_cast<hbao::shader::HBAOFrameConstants*>(mapped));
+                hbao::core::BuildFrameConstants(
+                    setup, frame.output, static_cast<hbao::shader::HBAOFrameConstants*>(mapped));
                 vkUnmapMemory(d.device(), uboMemory);
-                for (auto [name, baseline] : {std::pair{"classic-hbao-steps4", &classic}, {"copy-floor", &copy}}) {
-                    std::vector<double> times;
-                    for (int f = 0; f < warmup + frames; ++f) {
-                        const double ms = baseline->Run(ubo, depth, out);
-                        if (f >= warmup) times.push_back(ms);
-                    }
-                    rows.push_back({size, std::string("courtyard/") + name, Median(times), {}, 0.0});
+                for (auto [name, baseline] :
+                     {std::pair{"classic-hbao-steps4", &classic}, {"copy-floor", &copy}}) {
+                    std::vector<double> all =
+                        baseline->Run(ubo, depth, out, static_cast<uint32_t>(warmup + frames));
+                    std::vector<double> times(
+                        all.begin() + std::min<size_t>(all.size(), size_t(warmup)), all.end());
+                    rows.push_back(
+                        {size, std::string("courtyard/") + name, Median(times), {}, 0.0});
                 }
             }
             d.Destroy(depth);
@@ -296,10 +343,13 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::printf("\n%-10s %-40s %10s %10s   per pass (ms)\n", "size", "configuration", "total ms", "memory MB");
+    std::printf("\n%-10s %-40s %10s %10s   per pass (ms)\n", "size", "configuration", "total ms",
+                "memory MB");
     for (const Row& row : rows) {
-        std::printf("%-10s %-40s %10.4f %10.1f  ", row.size.c_str(), row.config.c_str(), row.total, row.memoryMB);
-        for (const auto& [name, ms] : row.passes) std::printf(" %s %.4f", name.c_str(), ms);
+        std::printf("%-10s %-40s %10.4f %10.1f  ", row.size.c_str(), row.config.c_str(), row.total,
+                    row.memoryMB);
+        for (const auto& [name, ms] : row.passes)
+            std::printf(" %s %.4f", name.c_str(), ms);
         std::printf("\n");
     }
     FILE* f = std::fopen(json.c_str(), "w");
@@ -307,13 +357,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: cannot write %s\n", json.c_str());
         return 1;
     }
-    std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"frames\": %d,\n  \"rows\": [\n", d.deviceName().c_str(), frames);
+    std::fprintf(f, "{\n  \"device\": \"%s\",\n  \"frames\": %d,\n  \"rows\": [\n",
+                 d.deviceName().c_str(), frames);
     for (size_t i = 0; i < rows.size(); ++i) {
         const Row& row = rows[i];
-        std::fprintf(f, "    {\"size\": \"%s\", \"config\": \"%s\", \"median_total_ms\": %.6f, \"memory_mb\": %.2f, \"passes\": {",
+        std::fprintf(f,
+                     "    {\"size\": \"%s\", \"config\": \"%s\", \"median_total_ms\": %.6f, "
+                     "\"memory_mb\": %.2f, \"passes\": {",
                      row.size.c_str(), row.config.c_str(), row.total, row.memoryMB);
         size_t k = 0;
-        for (const auto& [name, ms] : row.passes) std::fprintf(f, "%s\"%s\": %.6f", k++ ? ", " : "", name.c_str(), ms);
+        for (const auto& [name, ms] : row.passes)
+            std::fprintf(f, "%s\"%s\": %.6f", k++ ? ", " : "", name.c_str(), ms);
         std::fprintf(f, "}}%s\n", i + 1 < rows.size() ? "," : "");
     }
     std::fprintf(f, "  ]\n}\n");

@@ -60,6 +60,8 @@ public:
     // The GPU time of each pass of the newest call whose results are ready, without waiting;
     // timings->valid is false when none is (or timestamps are off).
     virtual Result GetTimings(PassTimings* timings) = 0;
+    // The same for one call (counted from 0), if its slot has not been reused and it is ready.
+    virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
 
 protected:
     ~Context() override = default;

@@ -121,6 +121,7 @@ public:
     uint64_t GetAllocatedGpuMemoryBytes() const override;
     ContextStatistics GetStatistics() const override { return statistics_; }
     Result GetTimings(PassTimings* timings) override;
+    Result GetCallTimings(uint64_t call, PassTimings* timings) override;
     void Release() override;
 
     const TargetSet* lastTargets() const { return lastTargets_; }
@@ -167,34 +168,41 @@ private:
     std::vector<SlotPasses> slotPasses_;
 };
 
+Result ContextImpl::GetCallTimings(uint64_t call, PassTimings* timings) {
+    if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
+    *timings = PassTimings{};
+    if (queries_ == VK_NULL_HANDLE || call >= statistics_.renderCalls) return Success();
+    constexpr uint32_t perSlot = core::PassPlan::kMaxPasses + 1;
+    const uint32_t slot = static_cast<uint32_t>(call % info_.maxCallsInFlight);
+    const SlotPasses& passes = slotPasses_[slot];
+    if (passes.call != call || passes.count == 0) return Success();
+    uint64_t stamps[perSlot];
+    // Without VK_QUERY_RESULT_WAIT_BIT: a call still in flight answers VK_NOT_READY.
+    const VkResult r =
+        vkGetQueryPoolResults(info_.device, queries_, slot * perSlot, passes.count + 1,
+                              sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
+    if (r == VK_NOT_READY) return Success();
+    if (r != VK_SUCCESS) return VkFail("vkGetQueryPoolResults", r);
+    timings->valid = true;
+    timings->call = call;
+    timings->count = passes.count;
+    for (uint32_t i = 0; i < passes.count; ++i) {
+        const uint64_t ticks = (stamps[i + 1] - stamps[i]) & timestampMask_;
+        timings->passes[i] = {core::PassName(passes.kinds[i]),
+                              static_cast<double>(ticks) * timestampPeriodNs_ * 1e-6};
+        timings->totalMilliseconds += timings->passes[i].milliseconds;
+    }
+    return Success();
+}
+
 Result ContextImpl::GetTimings(PassTimings* timings) {
     if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
     *timings = PassTimings{};
-    if (queries_ == VK_NULL_HANDLE) return Success();
-    constexpr uint32_t perSlot = core::PassPlan::kMaxPasses + 1;
-    // Newest first; a slot whose queries are not all written yet answers VK_NOT_READY.
+    // Newest first.
     for (uint64_t back = 0; back < info_.maxCallsInFlight && back < statistics_.renderCalls;
          ++back) {
-        const uint64_t call = statistics_.renderCalls - 1 - back;
-        const uint32_t slot = static_cast<uint32_t>(call % info_.maxCallsInFlight);
-        const SlotPasses& passes = slotPasses_[slot];
-        if (passes.call != call || passes.count == 0) continue;
-        uint64_t stamps[perSlot];
-        const VkResult r =
-            vkGetQueryPoolResults(info_.device, queries_, slot * perSlot, passes.count + 1,
-                                  sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
-        if (r == VK_NOT_READY) continue;
-        if (r != VK_SUCCESS) return VkFail("vkGetQueryPoolResults", r);
-        timings->valid = true;
-        timings->call = call;
-        timings->count = passes.count;
-        for (uint32_t i = 0; i < passes.count; ++i) {
-            const uint64_t ticks = (stamps[i + 1] - stamps[i]) & timestampMask_;
-            timings->passes[i] = {core::PassName(passes.kinds[i]),
-                                  static_cast<double>(ticks) * timestampPeriodNs_ * 1e-6};
-            timings->totalMilliseconds += timings->passes[i].milliseconds;
-        }
-        return Success();
+        Result r = GetCallTimings(statistics_.renderCalls - 1 - back, timings);
+        if (!r || timings->valid) return r;
     }
     return Success();
 }
