@@ -32,7 +32,7 @@ endfunction()
 
 foreach(input "" "_msin")
     set(input_define)
-    if(input)
+    if(input STREQUAL "_msin")
         set(input_define HBAO_MSAA_INPUT)
     endif()
     hbao_shader_variant(LinearizeDepth.comp LinearizeDepth${input} ${input_define})
@@ -40,12 +40,12 @@ foreach(input "" "_msin")
     foreach(format rgba8 rgba16f rgba32f)
         foreach(output "" "_msout")
             set(output_define)
-            if(output)
+            if(output STREQUAL "_msout")
                 set(output_define HBAO_OUTPUT_MS)
             endif()
             hbao_shader_variant(DebugNormals.comp DebugNormals_${format}${input}${output}
                                 HBAO_OUTPUT_FORMAT=${format} ${input_define} ${output_define})
-            if(NOT input)
+            if(input STREQUAL "")
                 hbao_shader_variant(ReinterleaveAO.comp ReinterleaveAO_${format}${output}
                                     HBAO_OUTPUT_FORMAT=${format} ${output_define})
                 hbao_shader_variant(BlurAO.comp BlurAO_${format}${output}

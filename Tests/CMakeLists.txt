@@ -31,9 +31,25 @@ gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 add_subdirectory(MiniEngine)
 
 # The Vulkan backend's conformance tests: lavapipe (or the GPU present) with the validation layer.
-add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp Vulkan/VulkanTestDevice.cpp)
-target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_test_scenes hbao_reference
-                      GTest::gtest GTest::gtest_main hbao_warnings)
+set(HBAO_TEST_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/test_spirv)
+file(MAKE_DIRECTORY ${HBAO_TEST_SPIRV})
+foreach(shader WriteSamples ReadSamples)
+    add_custom_command(
+        OUTPUT ${HBAO_TEST_SPIRV}/${shader}.h
+        COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --vn kSpirv_${shader}
+                -o ${HBAO_TEST_SPIRV}/${shader}.h ${CMAKE_CURRENT_SOURCE_DIR}/Vulkan/${shader}.comp
+        DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Vulkan/${shader}.comp
+        VERBATIM)
+endforeach()
+add_library(hbao_vulkan_test_device STATIC Vulkan/VulkanTestDevice.cpp
+            ${HBAO_TEST_SPIRV}/WriteSamples.h ${HBAO_TEST_SPIRV}/ReadSamples.h)
+target_include_directories(hbao_vulkan_test_device PUBLIC Vulkan PRIVATE ${HBAO_TEST_SPIRV})
+target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
+target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
+
+add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp)
+target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device
+                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 # Under AddressSanitizer, lavapipe's LLVM JIT keeps a few allocations until exit in code the
 # sanitizer cannot symbolise (so no suppression can name it); leak detection is off for these
@@ -58,8 +74,9 @@ foreach(shader ClassicHBAO CopyDepth)
                 ${PROJECT_SOURCE_DIR}/Shaders/HBAOCommon.glsl ${PROJECT_SOURCE_DIR}/Shaders/HBAOShared.h
         VERBATIM)
 endforeach()
-add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp Vulkan/VulkanTestDevice.cpp
+add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp
                ${HBAO_BENCH_SPIRV}/ClassicHBAO.h ${HBAO_BENCH_SPIRV}/CopyDepth.h)
-target_include_directories(hbao_vulkan_benchmark PRIVATE ${HBAO_BENCH_SPIRV} Vulkan)
-target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_test_scenes CLI11::CLI11)
+target_include_directories(hbao_vulkan_benchmark PRIVATE ${HBAO_BENCH_SPIRV})
+target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
+                      hbao_test_scenes CLI11::CLI11)
 target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initializers)

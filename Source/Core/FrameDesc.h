@@ -15,6 +15,9 @@ struct FrameDesc {
     TextureInfo normalTexture;
     OutputDesc output;
     TextureInfo outputTexture;
+    // What the backend's compute passes can do: write every sample of a multisampled output
+    // (Vulkan with shaderStorageImageMultisample). Otherwise a graphics composite does it.
+    bool computeWritesMultisampledOutput = false;
 };
 
 }  // namespace hbao::core

@@ -90,6 +90,7 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.renderMask = frame.output.renderMask;
     features.blendMode = frame.output.blendMode;
     features.outputSampleCount = frame.outputTexture.sampleCount;
+    features.computeWritesMultisampledOutput = frame.computeWritesMultisampledOutput;
     s.plan = BuildPassPlan(features, s.width, s.height);
 
     *setup = s;

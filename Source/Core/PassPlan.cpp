@@ -68,11 +68,14 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
             add(PassKind::BlurY, width, height, 1);
         }
     }
-    // Compute writes single-sample storage images with overwrite or multiply; a graphics pass
-    // does the rest (debug views always overwrite, so only MSAA sends them there).
+    // Compute writes storage images with overwrite or multiply (multisampled ones where the
+    // backend can); a graphics pass does the rest (debug views always overwrite, so only MSAA
+    // can send them there).
     const bool customBlend = features.renderMask == RenderMask::AmbientOcclusion &&
                              features.blendMode == BlendMode::Custom;
-    if (customBlend || features.outputSampleCount > 1) add(PassKind::Composite, width, height, 1);
+    const bool msaaByGraphics =
+        features.outputSampleCount > 1 && !features.computeWritesMultisampledOutput;
+    if (customBlend || msaaByGraphics) add(PassKind::Composite, width, height, 1);
     plan.passes[plan.count - 1].writesOutput = true;
     return plan;
 }

@@ -41,6 +41,7 @@ struct FeatureSwitches {
     RenderMask renderMask = RenderMask::AmbientOcclusion;
     BlendMode blendMode = BlendMode::OverwriteRGB;
     uint32_t outputSampleCount = 1;
+    bool computeWritesMultisampledOutput = false;  // a backend capability, see FrameDesc
 };
 
 struct PlannedPass {

@@ -85,6 +85,8 @@ TEST(PassPlan, CompositeOnlyForCustomBlendOrMultisampledOutput) {
     f.blendMode = BlendMode::OverwriteRGB;
     f.outputSampleCount = 8;
     EXPECT_TRUE(core::BuildPassPlan(f, 64, 64).Contains(PassKind::Composite));
+    f.computeWritesMultisampledOutput = true;  // the backend writes every sample itself
+    EXPECT_FALSE(core::BuildPassPlan(f, 64, 64).Contains(PassKind::Composite));
 }
 
 TEST(PassPlan, EveryPassHasAName) {

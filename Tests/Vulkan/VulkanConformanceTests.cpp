@@ -84,6 +84,8 @@ struct Case {
     Parameters parameters;
     RunOptions options;
     VkFormat outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    uint32_t inputSamples = 1;   // > 1: an R32F multisampled depth whose samples 1.. are wrong
+    uint32_t outputSamples = 1;  // > 1: a multisampled output, every sample checked
 };
 
 scenes::Camera Courtyard(Convention c, double aspect) {
@@ -125,16 +127,31 @@ protected:
         RunOptions options = c.options;
         options.render.width = c.width;
         options.render.height = c.height;
+        options.render.sampleCount = c.inputSamples;
+        options.outputSampleCount = c.outputSamples;
         const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
         ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
         VulkanTestDevice& d = Device();
         const bool view = options.depthType == DepthType::ViewDepths;
-        const VkFormat depthFormat = view ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_D32_SFLOAT;
-        const VkImageLayout depthLayout = view ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
-                                               : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+        const bool msaaInput = c.inputSamples > 1;
+        // Multisampled depth comes as an R32F colour image filled per sample by a test shader
+        // (a depth format cannot be written that way); the backend reads either kind.
+        const VkFormat depthFormat =
+            view || msaaInput ? VK_FORMAT_R32_SFLOAT : VK_FORMAT_D32_SFLOAT;
+        const VkImageLayout depthLayout = view || msaaInput
+                                              ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                              : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
         const auto& depthData = view ? ref.scene.viewDepth : ref.scene.hardwareDepth;
-        TestImage depth = d.CreateImage(depthFormat, c.width, c.height, VK_IMAGE_USAGE_SAMPLED_BIT);
-        d.Upload(depth, depthData.texels.data(), depthData.texels.size() * 4, depthLayout);
+        TestImage depth;
+        if (msaaInput) {
+            depth = d.CreateImage(depthFormat, c.width, c.height,
+                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT,
+                                  c.inputSamples);
+            d.UploadSamples(depth, depthData.texels, 1, depthLayout);
+        } else {
+            depth = d.CreateImage(depthFormat, c.width, c.height, VK_IMAGE_USAGE_SAMPLED_BIT);
+            d.Upload(depth, depthData.texels.data(), depthData.texels.size() * 4, depthLayout);
+        }
         TestImage second, normals;
         vk::InputData input;
         input.depth.type = options.depthType;
@@ -142,13 +159,16 @@ protected:
         input.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
         input.depth.viewport = options.viewport;
         input.depthTexture = {
-            depth.image, depth.view, depthFormat, depthLayout, {c.width, c.height, 1}};
+            depth.image, depth.view, depthFormat, depthLayout, {c.width, c.height, c.inputSamples}};
         if (options.provideSecondLayer) {
             const auto& data = view ? ref.scene.secondViewDepth : ref.scene.secondHardwareDepth;
             second = d.CreateImage(depthFormat, c.width, c.height, VK_IMAGE_USAGE_SAMPLED_BIT);
             d.Upload(second, data.texels.data(), data.texels.size() * 4, depthLayout);
-            input.secondDepthTexture = {
-                second.image, second.view, depthFormat, depthLayout, {c.width, c.height, 1}};
+            input.secondDepthTexture = {second.image,
+                                        second.view,
+                                        depthFormat,
+                                        depthLayout,
+                                        {c.width, c.height, c.inputSamples}};
         }
         if (options.inputNormals) {
             normals = d.CreateImage(VK_FORMAT_R32G32B32A32_SFLOAT, c.width, c.height,
@@ -167,14 +187,18 @@ protected:
                                    {c.width, c.height, 1}};
         }
         TestImage out =
-            d.CreateImage(c.outputFormat, c.width, c.height, VK_IMAGE_USAGE_STORAGE_BIT);
+            d.CreateImage(c.outputFormat, c.width, c.height,
+                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, c.outputSamples);
         const float clear[4] = {options.outputClear.r, options.outputClear.g, options.outputClear.b,
                                 options.outputClear.a};
         d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
         vk::OutputData output;
         output.desc = options.output;
-        output.target = {
-            out.image, out.view, c.outputFormat, VK_IMAGE_LAYOUT_GENERAL, {c.width, c.height, 1}};
+        output.target = {out.image,
+                         out.view,
+                         c.outputFormat,
+                         VK_IMAGE_LAYOUT_GENERAL,
+                         {c.width, c.height, c.outputSamples}};
 
         Result result;
         d.Submit([&](VkCommandBuffer cb) {
@@ -184,16 +208,21 @@ protected:
         CompareAll(ref, c);
 
         // The output: every pixel of the viewport against the reference's output.
-        const std::vector<float> gpuOut =
-            d.Download(out.image, c.outputFormat, c.width, c.height, 0, VK_IMAGE_LAYOUT_GENERAL);
+        const uint32_t samples = c.outputSamples;
+        const std::vector<float> gpuOut = samples > 1
+                                              ? d.DownloadSamples(out, VK_IMAGE_LAYOUT_GENERAL)
+                                              : d.Download(out.image, c.outputFormat, c.width,
+                                                           c.height, 0, VK_IMAGE_LAYOUT_GENERAL);
         std::vector<double> gpuValues, cpuValues;
         for (uint32_t y = 0; y < c.height; ++y) {
             for (uint32_t x = 0; x < c.width; ++x) {
-                const Float4& t = ref.output.At(x, y);
-                const float* g = &gpuOut[(size_t{y} * c.width + x) * 4];
-                for (int ch = 0; ch < 4; ++ch) {
-                    gpuValues.push_back(g[ch]);
-                    cpuValues.push_back(ch == 0 ? t.r : ch == 1 ? t.g : ch == 2 ? t.b : t.a);
+                for (uint32_t s = 0; s < samples; ++s) {
+                    const Float4& t = ref.output.At(x, y, s);
+                    const float* g = &gpuOut[((size_t{y} * c.width + x) * samples + s) * 4];
+                    for (int ch = 0; ch < 4; ++ch) {
+                        gpuValues.push_back(g[ch]);
+                        cpuValues.push_back(ch == 0 ? t.r : ch == 1 ? t.g : ch == 2 ? t.b : t.a);
+                    }
                 }
             }
         }
@@ -400,6 +429,35 @@ TEST_F(VulkanConformance, DebugNormalViews) {
         c.options.output.renderMask = given ? RenderMask::DebugNormalY : RenderMask::DebugNormals;
         Run(c);
     }
+}
+
+TEST_F(VulkanConformance, MultisampledInputAndOutput) {
+    Case c;
+    c.name = "msaa-in4-out4";
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    c.parameters = Fp32();
+    c.inputSamples = 4;
+    c.outputSamples = 4;
+    c.options.output.blendMode = BlendMode::MultiplyRGB;
+    Run(c);
+    c.name = "msaa-debug-normals-out4";
+    c.inputSamples = 1;
+    c.outputSamples = 4;
+    c.options.output.renderMask = RenderMask::DebugNormalX;
+    Run(c);
+}
+
+// Only the viewport is processed and written; the rest of the output keeps its clear colour
+// (the reference leaves it too, and the whole image is compared).
+TEST_F(VulkanConformance, ViewportSubRectangle) {
+    Case c;
+    c.name = "viewport";
+    c.width = 96;
+    c.height = 64;
+    c.camera = Courtyard(Convention::D3D, 75.0 / 50.0);
+    c.parameters = Fp32();
+    c.options.viewport = Viewport{true, 13, 7, 75, 50, 0.0f, 1.0f};
+    Run(c);
 }
 
 TEST_F(VulkanConformance, OddSizes) {

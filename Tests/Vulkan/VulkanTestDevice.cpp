@@ -1,8 +1,11 @@
 #include "VulkanTestDevice.h"
 
 #include <cmath>
+
 #include <cstdlib>
 #include <cstring>
+#include "ReadSamples.h"
+#include "WriteSamples.h"
 
 namespace hbao::testing {
 namespace {
@@ -381,6 +384,142 @@ std::vector<float> VulkanTestDevice::Download(VkImage image, VkFormat format, ui
     vkUnmapMemory(device_, memory);
     vkDestroyBuffer(device_, buffer, nullptr);
     vkFreeMemory(device_, memory, nullptr);
+    return out;
+}
+
+VulkanTestDevice::HelperBuffer VulkanTestDevice::CreateHostBuffer(size_t bytes,
+                                                                  VkBufferUsageFlags usage) {
+    HelperBuffer b;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = bytes;
+    info.usage = usage;
+    vkCreateBuffer(device_, &info, nullptr, &b.buffer);
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device_, b.buffer, &req);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex =
+        MemoryType(req.memoryTypeBits,
+                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    vkAllocateMemory(device_, &alloc, nullptr, &b.memory);
+    vkBindBufferMemory(device_, b.buffer, b.memory, 0);
+    vkMapMemory(device_, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
+    return b;
+}
+
+void VulkanTestDevice::DestroyHostBuffer(HelperBuffer& b) {
+    vkUnmapMemory(device_, b.memory);
+    vkDestroyBuffer(device_, b.buffer, nullptr);
+    vkFreeMemory(device_, b.memory, nullptr);
+    b = HelperBuffer{};
+}
+
+void VulkanTestDevice::RunSampleHelper(const uint32_t* code, size_t codeBytes, bool imageIsSource,
+                                       const TestImage& image, const HelperBuffer& buffer,
+                                       uint32_t channels) {
+    const uint32_t bufferBinding = imageIsSource ? 1 : 0, imageBinding = imageIsSource ? 0 : 1;
+    const VkDescriptorType imageType = imageIsSource ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER
+                                                     : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    VkDescriptorSetLayoutBinding bindings[2] = {
+        {bufferBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
+        {imageBinding, imageType, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
+    setInfo.bindingCount = 2;
+    setInfo.pBindings = bindings;
+    VkDescriptorSetLayout set;
+    vkCreateDescriptorSetLayout(device_, &setInfo, nullptr, &set);
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 16};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &set;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &range;
+    VkPipelineLayout layout;
+    vkCreatePipelineLayout(device_, &layoutInfo, nullptr, &layout);
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = codeBytes;
+    moduleInfo.pCode = code;
+    VkShaderModule module;
+    vkCreateShaderModule(device_, &moduleInfo, nullptr, &module);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.layout = layout;
+    VkPipeline pipeline;
+    vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    VkSampler sampler;
+    vkCreateSampler(device_, &samplerInfo, nullptr, &sampler);
+    auto push = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
+    Submit([&](VkCommandBuffer cb) {
+        VkDescriptorBufferInfo bufferInfo{buffer.buffer, 0, VK_WHOLE_SIZE};
+        VkDescriptorImageInfo imageInfo{imageIsSource ? sampler : VK_NULL_HANDLE, image.view,
+                                        VK_IMAGE_LAYOUT_GENERAL};
+        VkWriteDescriptorSet writes[2] = {
+            {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, bufferBinding, 0, 1,
+             VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &bufferInfo, nullptr},
+            {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, imageBinding, 0, 1,
+             imageType, &imageInfo, nullptr, nullptr}};
+        const int32_t size[4] = {
+            static_cast<int32_t>(image.width), static_cast<int32_t>(image.height),
+            static_cast<int32_t>(image.samples), static_cast<int32_t>(channels)};
+        VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        before.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+        before.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &before, 0, nullptr, 0,
+                             nullptr);
+        vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
+        push(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 2, writes);
+        vkCmdPushConstants(cb, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 16, size);
+        vkCmdDispatch(cb, (image.width + 7) / 8, (image.height + 7) / 8, 1);
+        VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        after.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        after.dstAccessMask = VK_ACCESS_HOST_READ_BIT | VK_ACCESS_MEMORY_READ_BIT;
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                             VK_PIPELINE_STAGE_HOST_BIT | VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1,
+                             &after, 0, nullptr, 0, nullptr);
+    });
+    vkDestroySampler(device_, sampler, nullptr);
+    vkDestroyPipeline(device_, pipeline, nullptr);
+    vkDestroyShaderModule(device_, module, nullptr);
+    vkDestroyPipelineLayout(device_, layout, nullptr);
+    vkDestroyDescriptorSetLayout(device_, set, nullptr);
+}
+
+void VulkanTestDevice::UploadSamples(const TestImage& image, const std::vector<float>& values,
+                                     uint32_t channels, VkImageLayout finalLayout) {
+    HelperBuffer buffer = CreateHostBuffer(values.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    std::memcpy(buffer.mapped, values.data(), values.size() * 4);
+    Submit([&](VkCommandBuffer cb) {
+        Transition(cb, image.image, image.format, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_GENERAL);
+    });
+    RunSampleHelper(kSpirv_WriteSamples, sizeof(kSpirv_WriteSamples), false, image, buffer,
+                    channels);
+    Submit([&](VkCommandBuffer cb) {
+        Transition(cb, image.image, image.format, VK_IMAGE_LAYOUT_GENERAL, finalLayout);
+    });
+    DestroyHostBuffer(buffer);
+}
+
+std::vector<float> VulkanTestDevice::DownloadSamples(const TestImage& image,
+                                                     VkImageLayout currentLayout) {
+    const size_t count = size_t{image.width} * image.height * image.samples * 4;
+    HelperBuffer buffer = CreateHostBuffer(count * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (currentLayout != VK_IMAGE_LAYOUT_GENERAL) {
+        Submit([&](VkCommandBuffer cb) {
+            Transition(cb, image.image, image.format, currentLayout, VK_IMAGE_LAYOUT_GENERAL);
+        });
+    }
+    RunSampleHelper(kSpirv_ReadSamples, sizeof(kSpirv_ReadSamples), true, image, buffer, 4);
+    std::vector<float> out(count);
+    std::memcpy(out.data(), buffer.mapped, count * 4);
+    DestroyHostBuffer(buffer);
     return out;
 }
 

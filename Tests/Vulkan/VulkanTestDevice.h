@@ -47,6 +47,11 @@ public:
     std::vector<float> Download(VkImage image, VkFormat format, uint32_t width, uint32_t height,
                                 uint32_t layer, VkImageLayout currentLayout);
     void Destroy(TestImage& image);
+    // Multisampled images (created with STORAGE and SAMPLED usage): every sample written from
+    // `values` (texel-major, `channels` floats per sample) / read back as RGBA floats.
+    void UploadSamples(const TestImage& image, const std::vector<float>& values, uint32_t channels,
+                       VkImageLayout finalLayout);
+    std::vector<float> DownloadSamples(const TestImage& image, VkImageLayout currentLayout);
 
     // Records with `record`, submits, and waits.
     template <typename Record>
@@ -57,6 +62,16 @@ public:
     }
 
 private:
+    struct HelperBuffer {
+        VkBuffer buffer = VK_NULL_HANDLE;
+        VkDeviceMemory memory = VK_NULL_HANDLE;
+        void* mapped = nullptr;
+    };
+    HelperBuffer CreateHostBuffer(size_t bytes, VkBufferUsageFlags usage);
+    void DestroyHostBuffer(HelperBuffer& buffer);
+    // Runs one of the helper shaders over the image with the buffer at binding 0 or 1.
+    void RunSampleHelper(const uint32_t* code, size_t codeBytes, bool imageIsSource,
+                         const TestImage& image, const HelperBuffer& buffer, uint32_t channels);
     VkCommandBuffer Begin();
     void EndAndWait(VkCommandBuffer cb);
     uint32_t MemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;

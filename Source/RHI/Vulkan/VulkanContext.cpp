@@ -139,6 +139,7 @@ private:
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
+    bool storageImageMultisample_ = false;
     VkSampler sampler_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout pipelineLayout_ = VK_NULL_HANDLE;
@@ -228,6 +229,7 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     }
     VkPhysicalDeviceFeatures features{};
     vkGetPhysicalDeviceFeatures(info.physicalDevice, &features);
+    storageImageMultisample_ = features.shaderStorageImageMultisample == VK_TRUE;
     if (!features.shaderStorageImageWriteWithoutFormat) {
         return Fail(Status::MissingDeviceFeature,
                     "shaderStorageImageWriteWithoutFormat is not supported by the device");
@@ -603,15 +605,21 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                     "R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT",
                     static_cast<int>(output.target.format));
     }
-    const core::FrameDesc frame = ToFrameDesc(input, output);
+    core::FrameDesc frame = ToFrameDesc(input, output);
+    frame.computeWritesMultisampledOutput = storageImageMultisample_;
     core::FrameSetup setup;
     Result result = core::PrepareFrame(frame, parameters, &setup);
     if (!result) return result;
     const core::PassPlan& plan = setup.plan;
-    if (plan.Contains(PassKind::Composite) && output.desc.blendMode == BlendMode::Custom) {
-        return Fail(Status::InvalidCustomBlendState,
-                    "output.desc.blendMode = Custom: the Vulkan backend has no graphics "
-                    "composite pass yet; use OverwriteRGB or MultiplyRGB");
+    if (plan.Contains(PassKind::Composite)) {
+        if (output.desc.blendMode == BlendMode::Custom) {
+            return Fail(Status::InvalidCustomBlendState,
+                        "output.desc.blendMode = Custom: the Vulkan backend has no graphics "
+                        "composite pass yet; use OverwriteRGB or MultiplyRGB");
+        }
+        return Fail(Status::MissingDeviceFeature,
+                    "output.target.info.sampleCount = %u needs shaderStorageImageMultisample",
+                    output.target.info.sampleCount);
     }
 
     const core::TargetLayout layout = core::BuildTargetLayout(plan);
