@@ -9,20 +9,29 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 4) uniform sampler2D aoInput;
 layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;
 layout(set = 0, binding = 6) uniform writeonly image2D aoOutput;
+layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
+
+// Every tap within the blur radius lies in an unoccluded tile: all AO is exactly 1, and so is the
+// weighted mean.
+bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
+    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - HBAO_BLUR_RADIUS * axis)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + HBAO_BLUR_RADIUS * axis)]);
+}
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     ivec2 size = hbaoFullSize();
     if (any(greaterThanEqual(p, size))) return;
+    ivec2 axis = HBAO_BLUR_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
     float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     float result = 1.0;
-    if (!hbaoIsSky(z0)) {
+    if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, axis)) {
         float sharpness = hbao.blur.y;
         if (HBAO_SHARPNESS_PROFILE) {
             float t = clamp((z0 - hbao.blurProfile.x) * hbao.blurProfile.z, 0.0, 1.0);
             sharpness = mix(hbao.blur.z, hbao.blur.y, t);
         }
-        ivec2 axis = HBAO_BLUR_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
         float total = texelFetch(aoInput, p, 0).r, weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
             float z1 = texelFetch(viewDepth, ivec3(clamp(p + side * axis, ivec2(0), size - 1), 0), 0).r;

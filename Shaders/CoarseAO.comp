@@ -10,6 +10,7 @@ layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(set = 0, binding = 4) uniform sampler2DArray sliceDepth;
 layout(set = 0, binding = 5) uniform sampler2D reconstructedNormals;
 layout(set = 0, binding = 6) uniform writeonly image2DArray sliceAO;
+layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
 
 // Rounds half away from zero, like the reference (GLSL's round() leaves halves open).
 ivec2 hbaoRoundOffset(vec2 v) { return ivec2(trunc(v + sign(v) * 0.5)); }
@@ -89,7 +90,10 @@ void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
     ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
+    // A group of one slice covers exactly one tile; an unoccluded tile takes no samples at all.
     // Slice texels past the image edge are never reinterleaved.
-    float ao = any(greaterThanEqual(full, hbaoFullSize())) ? 1.0 : hbaoCoarseAO(id.xy, id.z);
+    bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tiles.x + gl_WorkGroupID.x]);
+    float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0
+                                                                  : hbaoCoarseAO(id.xy, id.z);
     imageStore(sliceAO, id, vec4(ao));
 }

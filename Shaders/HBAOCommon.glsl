@@ -42,6 +42,35 @@ ivec2 hbaoViewportOrigin() { return ivec2(hbao.viewportOrigin.xy); }
 ivec2 hbaoFullSize() { return ivec2(hbao.fullResolution.xy); }
 ivec2 hbaoQuarterSize() { return ivec2(hbao.quarterResolution.xy); }
 
+// Per-tile classification. View depths are kept as order-preserving uint keys so that atomicMin
+// and atomicMax find a tile's nearest and farthest depth; a tile without geometry keeps the reset
+// values (nearest 0xffffffff).
+uint hbaoDepthKey(float z) {
+    uint b = floatBitsToUint(z);
+    return (b & 0x80000000u) != 0u ? ~b : b | 0x80000000u;
+}
+float hbaoKeyDepth(uint key) {
+    return uintBitsToFloat((key & 0x80000000u) != 0u ? key & 0x7fffffffu : ~key);
+}
+uint hbaoTileIndex(ivec2 pixel) {
+    ivec2 t = clamp(pixel / HBAO_TILE_SIZE, ivec2(0), ivec2(hbao.tiles.xy) - 1);
+    return uint(t.y) * hbao.tiles.x + uint(t.x);
+}
+
+// True when no pixel of a tile whose nearest view depth has this key can be occluded: the tile is
+// all sky, or beyond DepthThreshold.MaxViewDepth, or its largest projected radius (at the nearest
+// depth, after the background/foreground scaling, all monotonic in depth) is under one pixel.
+// These are CoarseAO's own per-pixel early-outs, so skipping the tile changes no value.
+bool hbaoTileUnoccluded(uint nearestKey) {
+    if (nearestKey == 0xffffffffu) return true;
+    float z = hbaoKeyDepth(nearestKey);
+    if (HBAO_DEPTH_THRESHOLD && z >= hbao.aoDepthScaling.z) return true;
+    float radiusPixels = hbao.aoRadius.z / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
+    if (HBAO_BACKGROUND_AO) radiusPixels = max(radiusPixels, hbao.aoDepthScaling.x);
+    if (HBAO_FOREGROUND_AO) radiusPixels = min(radiusPixels, hbao.aoDepthScaling.y);
+    return radiusPixels < 1.0;
+}
+
 // Input normals: canonical view normal from the texel; a zero normal faces the camera.
 vec3 hbaoDecodeNormal(vec3 texel) {
     vec3 n = texel * hbao.normalMatrix0.w + hbao.normalMatrix1.w;

@@ -21,6 +21,9 @@ struct uvec4 {
 
 #define HBAO_SLICE_COUNT 16
 #define HBAO_DIRECTION_COUNT 8
+// Per-tile classification works on tiles of 32x32 full-resolution pixels: exactly one 8x8
+// workgroup of each quarter-resolution slice.
+#define HBAO_TILE_SIZE 32
 
 // Per-call constants. Booleans are not here: they are specialisation constants (Vulkan) or
 // defines (GL), so a feature that is off costs nothing.
@@ -44,6 +47,7 @@ HBAO_STRUCT(HBAOFrameConstants) {
     vec4 normalMatrix1;      // .w: decode bias
     vec4 normalMatrix2;
     vec4 blendConstant;                  // custom blend constant colour
+    uvec4 tiles;  // tiles in x and y (HBAO_TILE_SIZE full-res pixels square), tile count, 0
     vec4 sliceJitter[HBAO_SLICE_COUNT];  // cos, sin of the rotation, start offset, 0
 };
 

@@ -9,6 +9,10 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform HBAO_INPUT_SAMPLER inputDepth;
 layout(set = 0, binding = 2) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
 layout(set = 0, binding = 6) uniform writeonly image2DArray viewDepth;
+// Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
+layout(std430, set = 0, binding = 8) buffer TileRanges { uint tileRange[]; };
+
+shared uint groupNearest, groupFarthest;
 
 float hbaoLinearize(float d) {
     if (HBAO_DEPTH_TYPE == 2) {
@@ -29,11 +33,30 @@ float hbaoLinearize(float d) {
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(p, hbaoFullSize()))) return;
-    ivec2 source = p + hbaoViewportOrigin();
-    imageStore(viewDepth, ivec3(p, 0), vec4(hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r)));
-    if (HBAO_DUAL_LAYER) {
-        float second = HBAO_FETCH_INPUT(inputSecondDepth, source).r;
-        imageStore(viewDepth, ivec3(p, 1), vec4(hbaoLinearize(second)));
+    bool inside = all(lessThan(p, hbaoFullSize()));
+    if (gl_LocalInvocationIndex == 0u) {
+        groupNearest = 0xffffffffu;
+        groupFarthest = 0u;
+    }
+    barrier();
+    if (inside) {
+        ivec2 source = p + hbaoViewportOrigin();
+        float z = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r);
+        imageStore(viewDepth, ivec3(p, 0), vec4(z));
+        if (HBAO_DUAL_LAYER) {
+            float second = HBAO_FETCH_INPUT(inputSecondDepth, source).r;
+            imageStore(viewDepth, ivec3(p, 1), vec4(hbaoLinearize(second)));
+        }
+        if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(z)) {
+            atomicMin(groupNearest, hbaoDepthKey(z));
+            atomicMax(groupFarthest, hbaoDepthKey(z));
+        }
+    }
+    barrier();
+    // An 8x8 group lies inside one 32x32 tile: one global atomic per group.
+    if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupNearest != 0xffffffffu) {
+        uint tile = hbaoTileIndex(p);
+        atomicMin(tileRange[tile], groupNearest);
+        atomicMax(tileRange[hbao.tiles.z + tile], groupFarthest);
     }
 }

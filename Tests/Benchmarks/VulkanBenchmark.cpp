@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -286,6 +287,16 @@ int main(int argc, char** argv) {
                                                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                                {w, h, 1}}
                            : hbao::vk::Texture{};
+                // Warm up for at least 0.3 s of wall time: after the CPU ray cast the GPU has
+                // been idle and its clocks take a while to come back up.
+                const auto warmStart = std::chrono::steady_clock::now();
+                do {
+                    d.Submit([&](VkCommandBuffer cb) {
+                        for (int f = 0; f < warmup && r; ++f)
+                            r = context->RenderAO(cb, input, c.p, output);
+                    });
+                } while (r && std::chrono::steady_clock::now() - warmStart <
+                                  std::chrono::milliseconds(300));
                 // All frames back to back in one submission, so the GPU stays busy and clocked
                 // up as in a game; each call's timestamps are read afterwards.
                 const uint64_t firstCall = context->GetStatistics().renderCalls;
@@ -329,6 +340,10 @@ int main(int argc, char** argv) {
                 vkUnmapMemory(d.device(), uboMemory);
                 for (auto [name, baseline] :
                      {std::pair{"classic-hbao-steps4", &classic}, {"copy-floor", &copy}}) {
+                    const auto warmStart = std::chrono::steady_clock::now();
+                    while (std::chrono::steady_clock::now() - warmStart <
+                           std::chrono::milliseconds(300))
+                        baseline->Run(ubo, depth, out, static_cast<uint32_t>(warmup));
                     std::vector<double> all =
                         baseline->Run(ubo, depth, out, static_cast<uint32_t>(warmup + frames));
                     std::vector<double> times(

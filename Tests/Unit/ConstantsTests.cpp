@@ -32,7 +32,7 @@ const Member kMembers[] = {
     HBAO_MEMBER(aoRadius),       HBAO_MEMBER(aoWeights),         HBAO_MEMBER(aoDepthScaling),
     HBAO_MEMBER(blur),           HBAO_MEMBER(blurProfile),       HBAO_MEMBER(normalMatrix0),
     HBAO_MEMBER(normalMatrix1),  HBAO_MEMBER(normalMatrix2),     HBAO_MEMBER(blendConstant),
-    HBAO_MEMBER(sliceJitter),
+    HBAO_MEMBER(tiles),          HBAO_MEMBER(sliceJitter),
 };
 #undef HBAO_MEMBER
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -271,6 +272,7 @@ protected:
                 t.desc.width, t.desc.height, layer, VK_IMAGE_LAYOUT_GENERAL);
         };
         const reference::Intermediates& p = ref.passes;
+        if (targets->tiles != VK_NULL_HANDLE) CompareTiles(*targets, p.viewDepth[0]);
         if (const vk::TargetImage* t = targets->Find(TargetId::ViewDepth)) {
             for (uint32_t layer = 0; layer < t->desc.layers; ++layer)
                 ExpectSameDepths("ViewDepth", download(*t, layer), p.viewDepth[layer].texels);
@@ -339,6 +341,45 @@ protected:
             const std::vector<float> gpu = download(*t, 0);
             check("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
         }
+    }
+
+    // The tile ranges LinearizeDepth records: nearest and farthest non-sky view depth of every
+    // 32x32 tile, or the reset values for a tile of sky.
+    void CompareTiles(const vk::TargetSet& targets, const reference::Image<double>& depth) {
+        const uint32_t tilesX = (depth.width + 31) / 32, tilesY = (depth.height + 31) / 32;
+        ASSERT_EQ(targets.tileCount, tilesX * tilesY);
+        const std::vector<uint32_t> keys =
+            Device().DownloadBuffer(targets.tiles, targets.tileCount * 2 * sizeof(uint32_t));
+        const auto decode = [](uint32_t key) {
+            const uint32_t bits = (key & 0x80000000u) ? key & 0x7fffffffu : ~key;
+            float f;
+            std::memcpy(&f, &bits, 4);
+            return double(f);
+        };
+        size_t skyTiles = 0, wrong = 0;
+        for (uint32_t ty = 0; ty < tilesY; ++ty) {
+            for (uint32_t tx = 0; tx < tilesX; ++tx) {
+                double nearest = INFINITY, farthest = -INFINITY;
+                for (uint32_t y = ty * 32; y < std::min(depth.height, ty * 32 + 32); ++y)
+                    for (uint32_t x = tx * 32; x < std::min(depth.width, tx * 32 + 32); ++x)
+                        if (!reference::IsSky(depth.At(x, y))) {
+                            nearest = std::min(nearest, depth.At(x, y));
+                            farthest = std::max(farthest, depth.At(x, y));
+                        }
+                const uint32_t tile = ty * tilesX + tx;
+                if (std::isinf(nearest)) {
+                    ++skyTiles;
+                    wrong += keys[tile] != 0xffffffffu || keys[targets.tileCount + tile] != 0u;
+                } else {
+                    wrong += std::abs(decode(keys[tile]) - nearest) > 2e-4 * std::abs(nearest);
+                    wrong += std::abs(decode(keys[targets.tileCount + tile]) - farthest) >
+                             2e-4 * std::abs(farthest);
+                }
+            }
+        }
+        std::printf("    %-12s %u tiles, %zu all sky, %zu wrong\n", "Tiles", targets.tileCount,
+                    skyTiles, wrong);
+        EXPECT_EQ(wrong, 0u);
     }
 
     vk::Context* context_ = nullptr;
@@ -457,6 +498,23 @@ TEST_F(VulkanConformance, ViewportSubRectangle) {
     c.camera = Courtyard(Convention::D3D, 75.0 / 50.0);
     c.parameters = Fp32();
     c.options.viewport = Viewport{true, 13, 7, 75, 50, 0.0f, 1.0f};
+    Run(c);
+}
+
+// Tiles of sky, beyond the depth threshold and with a sub-pixel radius are skipped by CoarseAO and
+// the blur; the result must be the reference's all the same.
+TEST_F(VulkanConformance, TileSkippingChangesNothing) {
+    Case c;
+    c.name = "tile-skipping";
+    c.width = 320;
+    c.height = 192;
+    c.camera = scenes::LookAt(Convention::D3D, {0, 1.5, -6}, {0, 4, 4}, 60, 320.0 / 192, 0.1, 100);
+    c.parameters = Fp32();
+    c.parameters.depthThreshold = DepthThreshold{true, 9.0f, 4.0f};
+    Run(c);
+    c.name = "tile-skipping-radius";
+    c.parameters = Fp32();
+    c.parameters.radius = 0.05f;  // under a pixel beyond a few metres
     Run(c);
 }
 

@@ -523,6 +523,28 @@ std::vector<float> VulkanTestDevice::DownloadSamples(const TestImage& image,
     return out;
 }
 
+std::vector<uint32_t> VulkanTestDevice::DownloadBuffer(VkBuffer buffer, size_t bytes) {
+    HelperBuffer host = CreateHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    Submit([&](VkCommandBuffer cb) {
+        VkMemoryBarrier before{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        before.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+        before.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                             0, 1, &before, 0, nullptr, 0, nullptr);
+        VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(cb, buffer, host.buffer, 1, &region);
+        VkMemoryBarrier after{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        after.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+        after.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
+                             &after, 0, nullptr, 0, nullptr);
+    });
+    std::vector<uint32_t> out(bytes / 4);
+    std::memcpy(out.data(), host.mapped, bytes);
+    DestroyHostBuffer(host);
+    return out;
+}
+
 void VulkanTestDevice::Destroy(TestImage& image) {
     vkDestroyImageView(device_, image.view, nullptr);
     vkDestroyImage(device_, image.image, nullptr);

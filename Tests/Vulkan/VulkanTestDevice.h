@@ -47,6 +47,7 @@ public:
     std::vector<float> Download(VkImage image, VkFormat format, uint32_t width, uint32_t height,
                                 uint32_t layer, VkImageLayout currentLayout);
     void Destroy(TestImage& image);
+    std::vector<uint32_t> DownloadBuffer(VkBuffer buffer, size_t bytes);
     // Multisampled images (created with STORAGE and SAMPLED usage): every sample written from
     // `values` (texel-major, `channels` floats per sample) / read back as RGBA floats.
     void UploadSamples(const TestImage& image, const std::vector<float>& values, uint32_t channels,

@@ -38,7 +38,8 @@ enum Binding : uint32_t {
     kSampledB = 5,
     kStorage = 6,
     kOutput = 7,
-    kBindingCount = 8,
+    kTiles = 8,
+    kBindingCount = 9,
 };
 
 Result VkFail(const char* call, VkResult result) {
@@ -127,12 +128,16 @@ public:
     const TargetSet* lastTargets() const { return lastTargets_; }
 
 private:
-    Result FindOrCreateTargets(const core::TargetLayout& layout, TargetSet** set);
+    // tileCount 0: the plan classifies no tiles.
+    Result FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
+                               TargetSet** set);
     Result CreateTarget(const core::InternalTarget& desc, TargetImage* image);
     void DestroyTargets(TargetSet& set);
     void CollectRetired(bool all);
     Result GetPipeline(const char* shader, const int32_t (&spec)[kSpecCount], VkPipeline* out);
     Result FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags, uint32_t* index) const;
+    Result CreateDeviceBuffer(VkDeviceSize bytes, VkBuffer* buffer, VkDeviceMemory* memory,
+                              VkDeviceSize* allocated);
     void DestroyAll();
 
     ContextCreateInfo info_{};
@@ -150,6 +155,10 @@ private:
     uint8_t* constantsMapped_ = nullptr;
     // A 1x1 image bound where a shader declares a 2D resource its variant does not touch.
     TargetImage dummy2D_;
+    // Bound as the tile buffer where a pass declares it but the plan has none (debug views).
+    VkBuffer dummyTiles_ = VK_NULL_HANDLE;
+    VkDeviceMemory dummyTilesMemory_ = VK_NULL_HANDLE;
+    VkDeviceSize dummyTilesBytes_ = 0;
     bool dummiesInitialised_ = false;
     std::vector<TargetSet> targetSets_;
     std::vector<RetiredSet> retired_;
@@ -256,6 +265,7 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
         bindings[b].descriptorCount = 1;
         bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
         bindings[b].descriptorType = b == kConstants ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                     : b == kTiles   ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
                                      : b >= kStorage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
                                                      : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     }
@@ -322,6 +332,8 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
         if (r != VK_SUCCESS) return VkFail("vkCreateQueryPool", r);
         slotPasses_.resize(info.maxCallsInFlight);
     }
+    Result made = CreateDeviceBuffer(16, &dummyTiles_, &dummyTilesMemory_, &dummyTilesBytes_);
+    if (!made) return made;
     return CreateTarget({TargetId::Normals, core::TargetFormat::RGBA16F, 1, 1, 1}, &dummy2D_);
 }
 
@@ -335,6 +347,31 @@ Result ContextImpl::FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags,
     }
     return Fail(Status::MemoryAllocationFailed, "no memory type with properties 0x%x for bits 0x%x",
                 flags, bits);
+}
+
+Result ContextImpl::CreateDeviceBuffer(VkDeviceSize bytes, VkBuffer* buffer, VkDeviceMemory* memory,
+                                       VkDeviceSize* allocated) {
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = bytes;
+    info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                 VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    VkResult r = vkCreateBuffer(info_.device, &info, info_.allocationCallbacks, buffer);
+    if (r != VK_SUCCESS) return VkFail("vkCreateBuffer", r);
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(info_.device, *buffer, &requirements);
+    VkMemoryAllocateInfo allocInfo{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocInfo.allocationSize = requirements.size;
+    Result found = FindMemoryType(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+                                  &allocInfo.memoryTypeIndex);
+    if (!found) found = FindMemoryType(requirements.memoryTypeBits, 0, &allocInfo.memoryTypeIndex);
+    if (!found) return found;
+    r = vkAllocateMemory(info_.device, &allocInfo, info_.allocationCallbacks, memory);
+    if (r != VK_SUCCESS) return VkFail("vkAllocateMemory", r);
+    ++statistics_.memoryAllocations;
+    *allocated = requirements.size;
+    r = vkBindBufferMemory(info_.device, *buffer, *memory, 0);
+    if (r != VK_SUCCESS) return VkFail("vkBindBufferMemory", r);
+    return Success();
 }
 
 Result ContextImpl::CreateTarget(const core::InternalTarget& desc, TargetImage* image) {
@@ -387,6 +424,10 @@ Result ContextImpl::CreateTarget(const core::InternalTarget& desc, TargetImage* 
 }
 
 void ContextImpl::DestroyTargets(TargetSet& set) {
+    vkDestroyBuffer(info_.device, set.tiles, info_.allocationCallbacks);
+    vkFreeMemory(info_.device, set.tilesMemory, info_.allocationCallbacks);
+    set.tiles = VK_NULL_HANDLE;
+    set.tilesMemory = VK_NULL_HANDLE;
     for (TargetImage& image : set.images) {
         vkDestroyImageView(info_.device, image.view, info_.allocationCallbacks);
         vkDestroyImage(info_.device, image.image, info_.allocationCallbacks);
@@ -420,9 +461,10 @@ bool SameLayout(const core::TargetLayout& a, const core::TargetLayout& b) {
     return true;
 }
 
-Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, TargetSet** out) {
+Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
+                                        TargetSet** out) {
     for (TargetSet& set : targetSets_) {
-        if (SameLayout(set.layout, layout)) {
+        if (SameLayout(set.layout, layout) && set.tileCount == tileCount) {
             *out = &set;
             return Success();
         }
@@ -436,6 +478,15 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, Target
     }
     TargetSet set;
     set.layout = layout;
+    set.tileCount = tileCount;
+    if (tileCount > 0) {
+        Result r = CreateDeviceBuffer(VkDeviceSize{tileCount} * 2 * sizeof(uint32_t), &set.tiles,
+                                      &set.tilesMemory, &set.tileBytes);
+        if (!r) {
+            DestroyTargets(set);
+            return r;
+        }
+    }
     for (uint32_t i = 0; i < layout.count; ++i) {
         TargetImage image;
         Result r = CreateTarget(layout.targets[i], &image);
@@ -623,8 +674,13 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     }
 
     const core::TargetLayout layout = core::BuildTargetLayout(plan);
+    const bool classifyTiles = plan.Contains(PassKind::CoarseAO);
+    const uint32_t tileCount = classifyTiles
+                                   ? ((setup.width + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE) *
+                                         ((setup.height + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE)
+                                   : 0;
     TargetSet* targets = nullptr;
-    result = FindOrCreateTargets(layout, &targets);
+    result = FindOrCreateTargets(layout, tileCount, &targets);
     if (!result) return result;
 
     // Pipelines for every pass, before recording.
@@ -683,6 +739,13 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
         toGeneral(dummy2D_);
         dummiesInitialised_ = true;
     }
+    // Tile ranges restart each call: nearest at the largest key, farthest at the smallest. The
+    // entry barrier below orders these writes before the first pass.
+    if (targets->tiles != VK_NULL_HANDLE) {
+        const VkDeviceSize half = VkDeviceSize{targets->tileCount} * sizeof(uint32_t);
+        vkCmdFillBuffer(commandBuffer, targets->tiles, 0, half, 0xffffffffu);
+        vkCmdFillBuffer(commandBuffer, targets->tiles, half, half, 0u);
+    }
     VkMemoryBarrier entry{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     entry.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
     entry.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
@@ -720,6 +783,9 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                                             VK_IMAGE_LAYOUT_GENERAL};
     const VkDescriptorBufferInfo constantsInfo{constants_, slot,
                                                sizeof(shader::HBAOFrameConstants)};
+    const VkDescriptorBufferInfo tilesInfo =
+        targets->tiles != VK_NULL_HANDLE ? VkDescriptorBufferInfo{targets->tiles, 0, VK_WHOLE_SIZE}
+                                         : VkDescriptorBufferInfo{dummyTiles_, 0, VK_WHOLE_SIZE};
     const auto view = [&](TargetId id) {
         const TargetImage* t = targets->Find(id);
         return t ? t->view : VK_NULL_HANDLE;
@@ -790,12 +856,20 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
             case PassKind::Composite:
                 break;
         }
+        const bool tilesUsed = pass.kind == PassKind::LinearizeDepth ||
+                               pass.kind == PassKind::CoarseAO || pass.kind == PassKind::BlurX ||
+                               pass.kind == PassKind::BlurY;
         VkWriteDescriptorSet writes[kBindingCount];
         uint32_t writeCount = 0;
+        if (tilesUsed) {
+            writes[writeCount++] = {
+                VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kTiles, 0, 1,
+                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,      nullptr, &tilesInfo,     nullptr};
+        }
         writes[writeCount++] = {
             VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kConstants, 0, 1,
             VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,      nullptr, &constantsInfo, nullptr};
-        for (uint32_t b = 1; b < kBindingCount; ++b) {
+        for (uint32_t b = 1; b < kTiles; ++b) {
             if (!used[b]) continue;
             writes[writeCount++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                     nullptr,
@@ -848,8 +922,11 @@ Result ContextImpl::PreCreateTargets(const Parameters& parameters, uint32_t view
     f.blurRadius = parameters.blur.enable ? static_cast<uint32_t>(parameters.blur.radius) : 0;
     f.stepCount = static_cast<uint32_t>(parameters.stepCount);
     TargetSet* set = nullptr;
+    const uint32_t tileCount = ((viewportWidth + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE) *
+                               ((viewportHeight + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE);
     return FindOrCreateTargets(
-        core::BuildTargetLayout(core::BuildPassPlan(f, viewportWidth, viewportHeight)), &set);
+        core::BuildTargetLayout(core::BuildPassPlan(f, viewportWidth, viewportHeight)), tileCount,
+        &set);
 }
 
 uint64_t ContextImpl::GetAllocatedGpuMemoryBytes() const {
@@ -871,6 +948,8 @@ void ContextImpl::DestroyAll() {
         DestroyTargets(set);
     targetSets_.clear();
     CollectRetired(true);
+    vkDestroyBuffer(device, dummyTiles_, alloc);
+    vkFreeMemory(device, dummyTilesMemory_, alloc);
     vkDestroyImageView(device, dummy2D_.view, alloc);
     vkDestroyImage(device, dummy2D_.image, alloc);
     vkFreeMemory(device, dummy2D_.memory, alloc);

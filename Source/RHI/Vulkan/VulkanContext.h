@@ -22,6 +22,11 @@ struct TargetImage {
 struct TargetSet {
     core::TargetLayout layout;
     std::vector<TargetImage> images;
+    // Per-tile view-depth ranges (nearest keys, then farthest), written by LinearizeDepth.
+    VkBuffer tiles = VK_NULL_HANDLE;
+    VkDeviceMemory tilesMemory = VK_NULL_HANDLE;
+    uint32_t tileCount = 0;
+    VkDeviceSize tileBytes = 0;
     bool initialised = false;  // moved from UNDEFINED to GENERAL by a recorded barrier
     uint64_t lastUsedCall = 0;
     const TargetImage* Find(core::TargetId id) const;
