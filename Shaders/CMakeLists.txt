@@ -55,6 +55,8 @@ foreach(input "" "_msin")
     endforeach()
 endforeach()
 hbao_shader_variant(DeinterleaveDepth.comp DeinterleaveDepth)
+hbao_shader_variant(Composite.vert CompositeVertex)
+hbao_shader_variant(Composite.frag CompositeFragment)
 hbao_shader_variant(ReconstructNormals.comp ReconstructNormals)
 
 set(HBAO_SHADER_INCLUDE_LINES "")

@@ -187,9 +187,10 @@ protected:
                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                    {c.width, c.height, 1}};
         }
-        TestImage out =
-            d.CreateImage(c.outputFormat, c.width, c.height,
-                          VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, c.outputSamples);
+        TestImage out = d.CreateImage(c.outputFormat, c.width, c.height,
+                                      VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                      c.outputSamples);
         const float clear[4] = {options.outputClear.r, options.outputClear.g, options.outputClear.b,
                                 options.outputClear.a};
         d.Clear(out, clear, VK_IMAGE_LAYOUT_GENERAL);
@@ -470,6 +471,35 @@ TEST_F(VulkanConformance, DebugNormalViews) {
         c.options.output.renderMask = given ? RenderMask::DebugNormalY : RenderMask::DebugNormals;
         Run(c);
     }
+}
+
+// Custom blend states go through the graphics composite: the default (dst * AO), a write mask,
+// and constant / reverse-subtract / max on a multisampled output without blur.
+TEST_F(VulkanConformance, CustomBlendComposite) {
+    Case c;
+    c.name = "custom-multiply";
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    c.parameters = Fp32();
+    c.options.output.blendMode = BlendMode::Custom;
+    Run(c);
+    c.name = "custom-red-only";
+    c.options.output.customBlend.blendEnable = false;
+    c.options.output.customBlend.writeMask = 0x1;
+    Run(c);
+    c.name = "custom-constant-msaa-noblur";
+    c.options.output.customBlend = CustomBlendState{true,
+                                                    BlendFactor::ConstantColor,
+                                                    BlendFactor::One,
+                                                    BlendOp::ReverseSubtract,
+                                                    BlendFactor::Zero,
+                                                    BlendFactor::One,
+                                                    BlendOp::Max,
+                                                    0xF,
+                                                    {0.5f, 0.25f, 1.0f, 0.0f}};
+    c.parameters.blur.enable = false;
+    c.outputSamples = 4;
+    c.options.viewport = Viewport{true, 5, 3, 80, 56, 0.0f, 1.0f};
+    Run(c);
 }
 
 TEST_F(VulkanConformance, MultisampledInputAndOutput) {

@@ -166,6 +166,32 @@ private:
     std::vector<CachedModule> modules_;
     const TargetSet* lastTargets_ = nullptr;
     ContextStatistics statistics_{};
+    // The graphics composite (custom blend states): one render pass per output format and sample
+    // count, one framebuffer per output view, one pipeline per blend state.
+    Result PrepareComposite(const OutputData& output, VkRenderPass* pass,
+                            VkFramebuffer* framebuffer, VkPipeline* pipeline);
+    VkDescriptorSetLayout graphicsSetLayout_ = VK_NULL_HANDLE;
+    VkPipelineLayout graphicsPipelineLayout_ = VK_NULL_HANDLE;
+    struct CachedRenderPass {
+        VkFormat format;
+        uint32_t samples;
+        VkRenderPass pass;
+    };
+    struct CachedFramebuffer {
+        VkImageView view;
+        uint32_t width, height;
+        VkRenderPass pass;
+        VkFramebuffer framebuffer;
+    };
+    struct CachedBlendPipeline {
+        VkRenderPass pass;
+        uint32_t samples;
+        CustomBlendState blend;
+        VkPipeline pipeline;
+    };
+    std::vector<CachedRenderPass> renderPasses_;
+    std::vector<CachedFramebuffer> framebuffers_;
+    std::vector<CachedBlendPipeline> blendPipelines_;
     // Timestamps: per ring slot, one before the first pass and one after each.
     VkQueryPool queries_ = VK_NULL_HANDLE;
     double timestampPeriodNs_ = 1.0;
@@ -279,6 +305,19 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     layoutInfo.setLayoutCount = 1;
     layoutInfo.pSetLayouts = &setLayout_;
     r = vkCreatePipelineLayout(info.device, &layoutInfo, alloc, &pipelineLayout_);
+    if (r != VK_SUCCESS) return VkFail("vkCreatePipelineLayout", r);
+
+    // The composite's fragment stage reads the constants and the final AO.
+    VkDescriptorSetLayoutBinding graphicsBindings[2] = {
+        {kConstants, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {kSampledA, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+         nullptr}};
+    setInfo.bindingCount = 2;
+    setInfo.pBindings = graphicsBindings;
+    r = vkCreateDescriptorSetLayout(info.device, &setInfo, alloc, &graphicsSetLayout_);
+    if (r != VK_SUCCESS) return VkFail("vkCreateDescriptorSetLayout", r);
+    layoutInfo.pSetLayouts = &graphicsSetLayout_;
+    r = vkCreatePipelineLayout(info.device, &layoutInfo, alloc, &graphicsPipelineLayout_);
     if (r != VK_SUCCESS) return VkFail("vkCreatePipelineLayout", r);
 
     // The constant ring: one aligned slot per call in flight, persistently mapped.
@@ -616,6 +655,194 @@ PassRecording ShaderFor(PassKind kind) {
 
 }  // namespace
 
+namespace {
+
+VkBlendFactor ToVk(BlendFactor f) {
+    switch (f) {
+        case BlendFactor::Zero:
+            return VK_BLEND_FACTOR_ZERO;
+        case BlendFactor::One:
+            return VK_BLEND_FACTOR_ONE;
+        case BlendFactor::SrcColor:
+            return VK_BLEND_FACTOR_SRC_COLOR;
+        case BlendFactor::OneMinusSrcColor:
+            return VK_BLEND_FACTOR_ONE_MINUS_SRC_COLOR;
+        case BlendFactor::SrcAlpha:
+            return VK_BLEND_FACTOR_SRC_ALPHA;
+        case BlendFactor::OneMinusSrcAlpha:
+            return VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        case BlendFactor::DstColor:
+            return VK_BLEND_FACTOR_DST_COLOR;
+        case BlendFactor::OneMinusDstColor:
+            return VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR;
+        case BlendFactor::DstAlpha:
+            return VK_BLEND_FACTOR_DST_ALPHA;
+        case BlendFactor::OneMinusDstAlpha:
+            return VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA;
+        case BlendFactor::ConstantColor:
+            return VK_BLEND_FACTOR_CONSTANT_COLOR;
+        case BlendFactor::OneMinusConstantColor:
+            return VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_COLOR;
+    }
+    return VK_BLEND_FACTOR_ZERO;
+}
+
+VkBlendOp ToVk(BlendOp op) {
+    switch (op) {
+        case BlendOp::Add:
+            return VK_BLEND_OP_ADD;
+        case BlendOp::Subtract:
+            return VK_BLEND_OP_SUBTRACT;
+        case BlendOp::ReverseSubtract:
+            return VK_BLEND_OP_REVERSE_SUBTRACT;
+        case BlendOp::Min:
+            return VK_BLEND_OP_MIN;
+        case BlendOp::Max:
+            return VK_BLEND_OP_MAX;
+    }
+    return VK_BLEND_OP_ADD;
+}
+
+}  // namespace
+
+Result ContextImpl::PrepareComposite(const OutputData& output, VkRenderPass* pass,
+                                     VkFramebuffer* framebuffer, VkPipeline* pipeline) {
+    const VkAllocationCallbacks* alloc = info_.allocationCallbacks;
+    const VkFormat format = output.target.format;
+    const uint32_t samples = output.target.info.sampleCount;
+    *pass = VK_NULL_HANDLE;
+    for (const CachedRenderPass& p : renderPasses_)
+        if (p.format == format && p.samples == samples) *pass = p.pass;
+    if (*pass == VK_NULL_HANDLE) {
+        // The output stays in GENERAL: loaded, blended into and stored there.
+        VkAttachmentDescription attachment{};
+        attachment.format = format;
+        attachment.samples = static_cast<VkSampleCountFlagBits>(samples);
+        attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+        attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        attachment.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        attachment.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachment.initialLayout = VK_IMAGE_LAYOUT_GENERAL;
+        attachment.finalLayout = VK_IMAGE_LAYOUT_GENERAL;
+        VkAttachmentReference colour{0, VK_IMAGE_LAYOUT_GENERAL};
+        VkSubpassDescription subpass{};
+        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        subpass.colorAttachmentCount = 1;
+        subpass.pColorAttachments = &colour;
+        VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        info.attachmentCount = 1;
+        info.pAttachments = &attachment;
+        info.subpassCount = 1;
+        info.pSubpasses = &subpass;
+        VkResult r = vkCreateRenderPass(info_.device, &info, alloc, pass);
+        if (r != VK_SUCCESS) return VkFail("vkCreateRenderPass", r);
+        renderPasses_.push_back({format, samples, *pass});
+    }
+    *framebuffer = VK_NULL_HANDLE;
+    for (const CachedFramebuffer& f : framebuffers_)
+        if (f.view == output.target.view && f.pass == *pass &&
+            f.width == output.target.info.width && f.height == output.target.info.height) {
+            *framebuffer = f.framebuffer;
+        }
+    if (*framebuffer == VK_NULL_HANDLE) {
+        VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        info.renderPass = *pass;
+        info.attachmentCount = 1;
+        info.pAttachments = &output.target.view;
+        info.width = output.target.info.width;
+        info.height = output.target.info.height;
+        info.layers = 1;
+        VkResult r = vkCreateFramebuffer(info_.device, &info, alloc, framebuffer);
+        if (r != VK_SUCCESS) return VkFail("vkCreateFramebuffer", r);
+        framebuffers_.push_back({output.target.view, info.width, info.height, *pass, *framebuffer});
+    }
+    const CustomBlendState& blend = output.desc.customBlend;
+    *pipeline = VK_NULL_HANDLE;
+    for (const CachedBlendPipeline& p : blendPipelines_)
+        if (p.pass == *pass && p.samples == samples &&
+            std::memcmp(&p.blend, &blend, sizeof(blend)) == 0) {
+            *pipeline = p.pipeline;
+        }
+    if (*pipeline != VK_NULL_HANDLE) return Success();
+
+    VkShaderModule modules[2] = {};
+    const char* names[2] = {"CompositeVertex", "CompositeFragment"};
+    for (int i = 0; i < 2; ++i) {
+        for (const CachedModule& m : modules_)
+            if (std::strcmp(m.code->name, names[i]) == 0) modules[i] = m.module;
+        if (modules[i] != VK_NULL_HANDLE) continue;
+        const ShaderCode* code = FindShader(names[i]);
+        if (code == nullptr)
+            return Fail(Status::UnsupportedTextureFormat, "no shader %s", names[i]);
+        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        moduleInfo.codeSize = code->bytes;
+        moduleInfo.pCode = code->words;
+        VkResult r = vkCreateShaderModule(info_.device, &moduleInfo, alloc, &modules[i]);
+        if (r != VK_SUCCESS) return VkFail("vkCreateShaderModule", r);
+        modules_.push_back({code, modules[i]});
+    }
+    VkPipelineShaderStageCreateInfo stages[2] = {};
+    for (int i = 0; i < 2; ++i) {
+        stages[i] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        stages[i].stage = i == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+        stages[i].module = modules[i];
+        stages[i].pName = "main";
+    }
+    VkPipelineVertexInputStateCreateInfo vertexInput{
+        VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{
+        VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{
+        VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{
+        VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_NONE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{
+        VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = static_cast<VkSampleCountFlagBits>(samples);
+    VkPipelineColorBlendAttachmentState attachment{};
+    attachment.blendEnable = blend.blendEnable ? VK_TRUE : VK_FALSE;
+    attachment.srcColorBlendFactor = ToVk(blend.srcColorFactor);
+    attachment.dstColorBlendFactor = ToVk(blend.dstColorFactor);
+    attachment.colorBlendOp = ToVk(blend.colorOp);
+    attachment.srcAlphaBlendFactor = ToVk(blend.srcAlphaFactor);
+    attachment.dstAlphaBlendFactor = ToVk(blend.dstAlphaFactor);
+    attachment.alphaBlendOp = ToVk(blend.alphaOp);
+    attachment.colorWriteMask = blend.writeMask;  // same bit order: R, G, B, A
+    VkPipelineColorBlendStateCreateInfo blendState{
+        VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blendState.attachmentCount = 1;
+    blendState.pAttachments = &attachment;
+    std::memcpy(blendState.blendConstants, blend.constantColor, sizeof(blend.constantColor));
+    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamics;
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pColorBlendState = &blendState;
+    info.pDynamicState = &dynamic;
+    info.layout = graphicsPipelineLayout_;
+    info.renderPass = *pass;
+    VkResult r =
+        vkCreateGraphicsPipelines(info_.device, info_.pipelineCache, 1, &info, alloc, pipeline);
+    if (r != VK_SUCCESS) return VkFail("vkCreateGraphicsPipelines", r);
+    ++statistics_.pipelinesCreated;
+    blendPipelines_.push_back({*pass, samples, blend, *pipeline});
+    return Success();
+}
+
 Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
                              const Parameters& parameters, const OutputData& output) {
     // Everything is checked and created before the first command is recorded, so a failure
@@ -662,15 +889,18 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     Result result = core::PrepareFrame(frame, parameters, &setup);
     if (!result) return result;
     const core::PassPlan& plan = setup.plan;
+    VkRenderPass compositePass = VK_NULL_HANDLE;
+    VkFramebuffer compositeFramebuffer = VK_NULL_HANDLE;
+    VkPipeline compositePipeline = VK_NULL_HANDLE;
     if (plan.Contains(PassKind::Composite)) {
-        if (output.desc.blendMode == BlendMode::Custom) {
-            return Fail(Status::InvalidCustomBlendState,
-                        "output.desc.blendMode = Custom: the Vulkan backend has no graphics "
-                        "composite pass yet; use OverwriteRGB or MultiplyRGB");
+        if (output.desc.blendMode != BlendMode::Custom) {
+            return Fail(Status::MissingDeviceFeature,
+                        "output.target.info.sampleCount = %u needs shaderStorageImageMultisample",
+                        output.target.info.sampleCount);
         }
-        return Fail(Status::MissingDeviceFeature,
-                    "output.target.info.sampleCount = %u needs shaderStorageImageMultisample",
-                    output.target.info.sampleCount);
+        result =
+            PrepareComposite(output, &compositePass, &compositeFramebuffer, &compositePipeline);
+        if (!result) return result;
     }
 
     const core::TargetLayout layout = core::BuildTargetLayout(plan);
@@ -793,6 +1023,59 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
 
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
+        if (pass.kind == PassKind::Composite) {
+            // Compute results to the fragment shader; then the output as a blended attachment.
+            VkMemoryBarrier toGraphics{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+            toGraphics.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+            toGraphics.dstAccessMask = VK_ACCESS_SHADER_READ_BIT |
+                                       VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
+                                       VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+            vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                 VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT |
+                                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                 0, 1, &toGraphics, 0, nullptr, 0, nullptr);
+            const TargetImage* finalAO = targets->Find(TargetId::FinalAO);
+            if (finalAO == nullptr) finalAO = targets->Find(TargetId::AO);
+            VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+            begin.renderPass = compositePass;
+            begin.framebuffer = compositeFramebuffer;
+            begin.renderArea = {
+                {static_cast<int32_t>(setup.viewportX), static_cast<int32_t>(setup.viewportY)},
+                {setup.width, setup.height}};
+            vkCmdBeginRenderPass(commandBuffer, &begin, VK_SUBPASS_CONTENTS_INLINE);
+            vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS, compositePipeline);
+            const VkViewport vp{static_cast<float>(setup.viewportX),
+                                static_cast<float>(setup.viewportY),
+                                static_cast<float>(setup.width),
+                                static_cast<float>(setup.height),
+                                0.0f,
+                                1.0f};
+            vkCmdSetViewport(commandBuffer, 0, 1, &vp);
+            vkCmdSetScissor(commandBuffer, 0, 1, &begin.renderArea);
+            const VkDescriptorImageInfo aoInfo = sampled(finalAO->view, VK_IMAGE_LAYOUT_GENERAL);
+            const VkWriteDescriptorSet writes[2] = {
+                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kConstants, 0, 1,
+                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &constantsInfo, nullptr},
+                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kSampledA, 0, 1,
+                 VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &aoInfo, nullptr, nullptr}};
+            pushDescriptorSet_(commandBuffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                               graphicsPipelineLayout_, 0, 2, writes);
+            vkCmdDraw(commandBuffer, 3, 1, 0, 0);
+            vkCmdEndRenderPass(commandBuffer);
+            if (queries_ != VK_NULL_HANDLE) {
+                vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                    queries_, firstQuery + 1 + timedPasses);
+                slotPasses_[querySlot].kinds[timedPasses++] = pass.kind;
+                slotPasses_[querySlot].count = timedPasses;
+            }
+            VkMemoryBarrier exit{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+            exit.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+            exit.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+            vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                                 VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 1, &exit, 0, nullptr, 0,
+                                 nullptr);
+            continue;
+        }
         if (pipelines[i] == VK_NULL_HANDLE) continue;
         VkDescriptorImageInfo images[kBindingCount] = {};
         bool used[kBindingCount] = {};
@@ -962,6 +1245,14 @@ void ContextImpl::DestroyAll() {
     if (constantsMapped_ != nullptr) vkUnmapMemory(device, constantsMemory_);
     vkDestroyBuffer(device, constants_, alloc);
     vkFreeMemory(device, constantsMemory_, alloc);
+    for (const CachedBlendPipeline& p : blendPipelines_)
+        vkDestroyPipeline(device, p.pipeline, alloc);
+    for (const CachedFramebuffer& f : framebuffers_)
+        vkDestroyFramebuffer(device, f.framebuffer, alloc);
+    for (const CachedRenderPass& p : renderPasses_)
+        vkDestroyRenderPass(device, p.pass, alloc);
+    vkDestroyPipelineLayout(device, graphicsPipelineLayout_, alloc);
+    vkDestroyDescriptorSetLayout(device, graphicsSetLayout_, alloc);
     vkDestroyQueryPool(device, queries_, alloc);
     vkDestroyPipelineLayout(device, pipelineLayout_, alloc);
     vkDestroyDescriptorSetLayout(device, setLayout_, alloc);
