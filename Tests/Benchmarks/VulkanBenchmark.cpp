@@ -179,31 +179,8 @@ int main(int argc, char** argv) {
     Baseline copy(d, kSpirv_CopyDepth, sizeof(kSpirv_CopyDepth));
 
     // A host-visible uniform buffer for the baselines' constants.
-    VkBuffer ubo;
-    VkDeviceMemory uboMemory;
-    {
-        VkBufferCreateInfo b{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-        b.size = sizeof(hbao::shader::HBAOFrameConstants);
-        b.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
-        vkCreateBuffer(d.device(), &b, nullptr, &ubo);
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(d.device(), ubo, &req);
-        VkPhysicalDeviceMemoryProperties mem;
-        vkGetPhysicalDeviceMemoryProperties(d.physicalDevice(), &mem);
-        VkMemoryAllocateInfo a{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        a.allocationSize = req.size;
-        for (uint32_t i = 0; i < mem.memoryTypeCount; ++i) {
-            const auto want =
-                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-            if ((req.memoryTypeBits & (1u << i)) &&
-                (mem.memoryTypes[i].propertyFlags & want) == want) {
-                a.memoryTypeIndex = i;
-                break;
-            }
-        }
-        vkAllocateMemory(d.device(), &a, nullptr, &uboMemory);
-        vkBindBufferMemory(d.device(), ubo, uboMemory, 0);
-    }
+    VulkanTestDevice::HelperBuffer ubo = d.CreateHostBuffer(
+        sizeof(hbao::shader::HBAOFrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 
     std::vector<Row> rows;
     for (const std::string& size : sizes) {
@@ -333,19 +310,17 @@ int main(int argc, char** argv) {
                 frame.depthTexture = frame.outputTexture = {w, h, 1};
                 hbao::core::FrameSetup setup;
                 hbao::core::PrepareFrame(frame, base, &setup);
-                void* mapped;
-                vkMapMemory(d.device(), uboMemory, 0, VK_WHOLE_SIZE, 0, &mapped);
                 hbao::core::BuildFrameConstants(
-                    setup, frame.output, static_cast<hbao::shader::HBAOFrameConstants*>(mapped));
-                vkUnmapMemory(d.device(), uboMemory);
+                    setup, frame.output,
+                    static_cast<hbao::shader::HBAOFrameConstants*>(ubo.mapped));
                 for (auto [name, baseline] :
                      {std::pair{"classic-hbao-steps4", &classic}, {"copy-floor", &copy}}) {
                     const auto warmStart = std::chrono::steady_clock::now();
                     while (std::chrono::steady_clock::now() - warmStart <
                            std::chrono::milliseconds(300))
-                        baseline->Run(ubo, depth, out, static_cast<uint32_t>(warmup));
-                    std::vector<double> all =
-                        baseline->Run(ubo, depth, out, static_cast<uint32_t>(warmup + frames));
+                        baseline->Run(ubo.buffer, depth, out, static_cast<uint32_t>(warmup));
+                    std::vector<double> all = baseline->Run(ubo.buffer, depth, out,
+                                                            static_cast<uint32_t>(warmup + frames));
                     std::vector<double> times(
                         all.begin() + std::min<size_t>(all.size(), size_t(warmup)), all.end());
                     rows.push_back(
@@ -388,8 +363,7 @@ int main(int argc, char** argv) {
     std::fprintf(f, "  ]\n}\n");
     std::fclose(f);
     std::printf("wrote %s\n", json.c_str());
-    vkDestroyBuffer(d.device(), ubo, nullptr);
-    vkFreeMemory(d.device(), uboMemory, nullptr);
+    d.DestroyHostBuffer(ubo);
     context->Release();
     return 0;
 }

@@ -29,6 +29,20 @@ VulkanTestDevice& Device() {
     return device;
 }
 
+// A context on the test device; null (with the reason in the test log) when creation fails.
+vk::Context* CreateTestContext(bool timestamps = false) {
+    vk::ContextCreateInfo info;
+    info.instance = Device().instance();
+    info.physicalDevice = Device().physicalDevice();
+    info.device = Device().device();
+    info.queueFamilyIndex = Device().queueFamily();
+    info.enableTimestamps = timestamps;
+    vk::Context* context = nullptr;
+    const Result r = vk::CreateContext(info, &context);
+    EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    return context;
+}
+
 struct Figures {
     double worst = 0.0;
     double withinOne = 1.0;  // fraction of values within 1/255
@@ -105,13 +119,8 @@ protected:
     void SetUp() override {
         ASSERT_TRUE(Device().ok()) << Device().error();
         Device().ClearValidationMessages();
-        vk::ContextCreateInfo info;
-        info.instance = Device().instance();
-        info.physicalDevice = Device().physicalDevice();
-        info.device = Device().device();
-        info.queueFamilyIndex = Device().queueFamily();
-        const Result r = vk::CreateContext(info, &context_);
-        ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+        context_ = CreateTestContext();
+        ASSERT_NE(context_, nullptr);
     }
     void TearDown() override {
         if (context_ != nullptr) context_->Release();
@@ -604,12 +613,8 @@ TEST(VulkanBadInput, IsRefusedAndLeavesTheCommandBufferUsable) {
     VulkanTestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
     d.ClearValidationMessages();
-    vk::ContextCreateInfo info;
-    info.instance = d.instance();
-    info.physicalDevice = d.physicalDevice();
-    info.device = d.device();
-    vk::Context* context = nullptr;
-    ASSERT_TRUE(vk::CreateContext(info, &context).Ok());
+    vk::Context* context = CreateTestContext();
+    ASSERT_NE(context, nullptr);
 
     TestImage depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, 32, 32, VK_IMAGE_USAGE_SAMPLED_BIT);
     std::vector<float> ones(32 * 32, 0.5f);
@@ -738,15 +743,9 @@ TEST(VulkanTimings, EveryPassIsTimed) {
     VulkanTestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
     d.ClearValidationMessages();
-    vk::ContextCreateInfo info;
-    info.instance = d.instance();
-    info.physicalDevice = d.physicalDevice();
-    info.device = d.device();
-    info.queueFamilyIndex = d.queueFamily();
-    info.enableTimestamps = true;
-    vk::Context* context = nullptr;
-    Result r = vk::CreateContext(info, &context);
-    ASSERT_TRUE(r.Ok()) << r.detail;
+    vk::Context* context = CreateTestContext(true);
+    ASSERT_NE(context, nullptr);
+    Result r;
     PassTimings timings;
     ASSERT_TRUE(context->GetTimings(&timings).Ok());
     EXPECT_FALSE(timings.valid) << "nothing rendered yet";

@@ -275,25 +275,9 @@ void Transition(VkCommandBuffer cb, VkImage image, VkFormat format, VkImageLayou
 
 void VulkanTestDevice::Upload(const TestImage& image, const void* data, size_t bytes,
                               VkImageLayout finalLayout) {
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = bytes;
-    info.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-    VkBuffer buffer;
-    vkCreateBuffer(device_, &info, nullptr, &buffer);
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device_, buffer, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        MemoryType(req.memoryTypeBits,
-                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    VkDeviceMemory memory;
-    vkAllocateMemory(device_, &alloc, nullptr, &memory);
-    vkBindBufferMemory(device_, buffer, memory, 0);
-    void* mapped;
-    vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, &mapped);
-    std::memcpy(mapped, data, bytes);
-    vkUnmapMemory(device_, memory);
+    HelperBuffer staging = CreateHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::memcpy(staging.mapped, data, bytes);
+    const VkBuffer buffer = staging.buffer;
     Submit([&](VkCommandBuffer cb) {
         Transition(cb, image.image, image.format, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
@@ -308,8 +292,7 @@ void VulkanTestDevice::Upload(const TestImage& image, const void* data, size_t b
         Transition(cb, image.image, image.format, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    finalLayout);
     });
-    vkDestroyBuffer(device_, buffer, nullptr);
-    vkFreeMemory(device_, memory, nullptr);
+    DestroyHostBuffer(staging);
 }
 
 void VulkanTestDevice::Clear(const TestImage& image, const float colour[4],
@@ -332,21 +315,9 @@ std::vector<float> VulkanTestDevice::Download(VkImage image, VkFormat format, ui
                                               VkImageLayout currentLayout) {
     const FormatInfo f = Describe(format);
     const size_t bytes = size_t{width} * height * f.bytes;
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = bytes;
-    info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    VkBuffer buffer;
-    vkCreateBuffer(device_, &info, nullptr, &buffer);
-    VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(device_, buffer, &req);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = req.size;
-    alloc.memoryTypeIndex =
-        MemoryType(req.memoryTypeBits,
-                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    VkDeviceMemory memory;
-    vkAllocateMemory(device_, &alloc, nullptr, &memory);
-    vkBindBufferMemory(device_, buffer, memory, 0);
+    HelperBuffer readback = CreateHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    const VkBuffer buffer = readback.buffer;
+    void* mapped = readback.mapped;
     Submit([&](VkCommandBuffer cb) {
         // Into TRANSFER_SRC for the copy and back, as the validation layer's performance checks
         // want.
@@ -362,8 +333,6 @@ std::vector<float> VulkanTestDevice::Download(VkImage image, VkFormat format, ui
         vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
                              &after, 0, nullptr, 0, nullptr);
     });
-    void* mapped;
-    vkMapMemory(device_, memory, 0, VK_WHOLE_SIZE, 0, &mapped);
     std::vector<float> out(size_t{width} * height * f.channels);
     for (size_t i = 0; i < out.size(); ++i) {
         switch (f.kind) {
@@ -381,9 +350,7 @@ std::vector<float> VulkanTestDevice::Download(VkImage image, VkFormat format, ui
                 break;
         }
     }
-    vkUnmapMemory(device_, memory);
-    vkDestroyBuffer(device_, buffer, nullptr);
-    vkFreeMemory(device_, memory, nullptr);
+    DestroyHostBuffer(readback);
     return out;
 }
 

@@ -62,7 +62,7 @@ public:
         EndAndWait(cb);
     }
 
-private:
+    // A persistently mapped host-visible buffer.
     struct HelperBuffer {
         VkBuffer buffer = VK_NULL_HANDLE;
         VkDeviceMemory memory = VK_NULL_HANDLE;
@@ -70,6 +70,8 @@ private:
     };
     HelperBuffer CreateHostBuffer(size_t bytes, VkBufferUsageFlags usage);
     void DestroyHostBuffer(HelperBuffer& buffer);
+
+private:
     // Runs one of the helper shaders over the image with the buffer at binding 0 or 1.
     void RunSampleHelper(const uint32_t* code, size_t codeBytes, bool imageIsSource,
                          const TestImage& image, const HelperBuffer& buffer, uint32_t channels);

@@ -135,6 +135,8 @@ private:
     void DestroyTargets(TargetSet& set);
     void CollectRetired(bool all);
     Result GetPipeline(const char* shader, const int32_t (&spec)[kSpecCount], VkPipeline* out);
+    // The module of an embedded shader variant, created on first use.
+    Result GetShaderModule(const char* name, VkShaderModule* module);
     Result FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags, uint32_t* index) const;
     Result CreateDeviceBuffer(VkDeviceSize bytes, VkBuffer* buffer, VkDeviceMemory* memory,
                               VkDeviceSize* allocated);
@@ -541,6 +543,25 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
     return Success();
 }
 
+Result ContextImpl::GetShaderModule(const char* name, VkShaderModule* module) {
+    for (const CachedModule& m : modules_) {
+        if (std::strcmp(m.code->name, name) == 0) {
+            *module = m.module;
+            return Success();
+        }
+    }
+    const ShaderCode* code = FindShader(name);
+    if (code == nullptr)
+        return Fail(Status::UnsupportedTextureFormat, "no shader variant %s", name);
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = code->bytes;
+    moduleInfo.pCode = code->words;
+    VkResult r = vkCreateShaderModule(info_.device, &moduleInfo, info_.allocationCallbacks, module);
+    if (r != VK_SUCCESS) return VkFail("vkCreateShaderModule", r);
+    modules_.push_back({code, *module});
+    return Success();
+}
+
 Result ContextImpl::GetPipeline(const char* shader, const int32_t (&spec)[kSpecCount],
                                 VkPipeline* out) {
     PipelineKey key;
@@ -553,19 +574,8 @@ Result ContextImpl::GetPipeline(const char* shader, const int32_t (&spec)[kSpecC
         }
     }
     VkShaderModule module = VK_NULL_HANDLE;
-    for (const CachedModule& m : modules_)
-        if (std::strcmp(m.code->name, key.shader) == 0) module = m.module;
-    if (module == VK_NULL_HANDLE) {
-        const ShaderCode* code = FindShader(key.shader);
-        if (code == nullptr) return Fail(Status::UnsupportedTextureFormat, "no shader %s", shader);
-        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = code->bytes;
-        moduleInfo.pCode = code->words;
-        VkResult r =
-            vkCreateShaderModule(info_.device, &moduleInfo, info_.allocationCallbacks, &module);
-        if (r != VK_SUCCESS) return VkFail("vkCreateShaderModule", r);
-        modules_.push_back({code, module});
-    }
+    Result made = GetShaderModule(key.shader, &module);
+    if (!made) return made;
     VkSpecializationMapEntry entries[kSpecCount];
     for (int i = 0; i < kSpecCount; ++i)
         entries[i] = {static_cast<uint32_t>(i), static_cast<uint32_t>(i * sizeof(int32_t)),
@@ -768,18 +778,8 @@ Result ContextImpl::PrepareComposite(const OutputData& output, VkRenderPass* pas
     VkShaderModule modules[2] = {};
     const char* names[2] = {"CompositeVertex", "CompositeFragment"};
     for (int i = 0; i < 2; ++i) {
-        for (const CachedModule& m : modules_)
-            if (std::strcmp(m.code->name, names[i]) == 0) modules[i] = m.module;
-        if (modules[i] != VK_NULL_HANDLE) continue;
-        const ShaderCode* code = FindShader(names[i]);
-        if (code == nullptr)
-            return Fail(Status::UnsupportedTextureFormat, "no shader %s", names[i]);
-        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = code->bytes;
-        moduleInfo.pCode = code->words;
-        VkResult r = vkCreateShaderModule(info_.device, &moduleInfo, alloc, &modules[i]);
-        if (r != VK_SUCCESS) return VkFail("vkCreateShaderModule", r);
-        modules_.push_back({code, modules[i]});
+        Result made = GetShaderModule(names[i], &modules[i]);
+        if (!made) return made;
     }
     VkPipelineShaderStageCreateInfo stages[2] = {};
     for (int i = 0; i < 2; ++i) {
