@@ -6,7 +6,8 @@
 #include "HBAOOutput.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 4) uniform sampler2D aoInput;
+layout(set = 0, binding = 4) uniform sampler2D aoInput;     // BlurY: BlurX's result
+layout(set = 0, binding = 9) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
 layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;
 layout(set = 0, binding = 6) uniform writeonly image2D aoOutput;
 layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
@@ -17,6 +18,12 @@ bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
     return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p)]) &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - HBAO_BLUR_RADIUS * axis)]) &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + HBAO_BLUR_RADIUS * axis)]);
+}
+
+// BlurX reinterleaves as it reads: pixel (x, y) is texel (x/4, y/4) of slice (x%4) + 4 (y%4).
+float hbaoAOAt(ivec2 t) {
+    if (HBAO_BLUR_AXIS == 0) return texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
+    return texelFetch(aoInput, t, 0).r;
 }
 
 void main() {
@@ -32,7 +39,7 @@ void main() {
             float t = clamp((z0 - hbao.blurProfile.x) * hbao.blurProfile.z, 0.0, 1.0);
             sharpness = mix(hbao.blur.z, hbao.blur.y, t);
         }
-        float total = texelFetch(aoInput, p, 0).r, weights = 1.0;
+        float total = hbaoAOAt(p), weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
             float z1 = texelFetch(viewDepth, ivec3(clamp(p + side * axis, ivec2(0), size - 1), 0), 0).r;
             float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
@@ -42,7 +49,7 @@ void main() {
                 if (hbaoIsSky(z)) continue;
                 float delta = (z - slope * float(r) - z0) * sharpness;
                 float w = exp2(-float(r * r) * hbao.blur.x - delta * delta);
-                total += w * texelFetch(aoInput, t, 0).r;
+                total += w * hbaoAOAt(t);
                 weights += w;
             }
         }

@@ -62,10 +62,12 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         add(PassKind::DeinterleaveDepth, quarterWidth, quarterHeight, 16);
         if (reconstruct) add(PassKind::ReconstructNormals, width, height, 1);
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
-        add(PassKind::ReinterleaveAO, width, height, 1);
         if (features.blurRadius > 0) {
+            // BlurX reads the slices itself: reinterleaving is only a pass when nothing blurs.
             add(PassKind::BlurX, width, height, 1);
             add(PassKind::BlurY, width, height, 1);
+        } else {
+            add(PassKind::ReinterleaveAO, width, height, 1);
         }
     }
     // Compute writes storage images with overwrite or multiply (multisampled ones where the

@@ -65,7 +65,7 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     }
     if (plan.Contains(PassKind::CoarseAO)) add(TargetId::SliceAO, TargetFormat::R16F, qw, qh, 16);
     const bool blur = plan.Contains(PassKind::BlurX);
-    if (plan.Contains(PassKind::ReinterleaveAO) && (blur || composite)) {
+    if (plan.Contains(PassKind::ReinterleaveAO) && composite) {
         add(TargetId::AO, TargetFormat::R16F, w, h, 1);
     }
     if (blur) add(TargetId::BlurredX, TargetFormat::R16F, w, h, 1);

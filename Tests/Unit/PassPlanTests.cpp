@@ -28,7 +28,7 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_EQ(Kinds(plan),
               (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::DeinterleaveDepth,
                                      PassKind::ReconstructNormals, PassKind::CoarseAO,
-                                     PassKind::ReinterleaveAO, PassKind::BlurX, PassKind::BlurY}));
+                                     PassKind::BlurX, PassKind::BlurY}));
     const core::PlannedPass* coarse = plan.Find(PassKind::CoarseAO);
     ASSERT_NE(coarse, nullptr);
     EXPECT_EQ(coarse->width, 161u);
@@ -54,7 +54,7 @@ TEST(PassPlan, InputNormalsNeedNoNormalPass) {
     f.inputNormals = true;
     const auto plan = core::BuildPassPlan(f, 64, 64);
     EXPECT_FALSE(plan.Contains(PassKind::ReconstructNormals));
-    EXPECT_EQ(plan.count, 6u);
+    EXPECT_EQ(plan.count, 5u);
     f.renderMask = RenderMask::DebugNormals;
     EXPECT_EQ(Kinds(core::BuildPassPlan(f, 64, 64)),
               (std::vector<PassKind>{PassKind::DebugNormals}));

@@ -777,7 +777,7 @@ TEST(VulkanTimings, EveryPassIsTimed) {
     ASSERT_TRUE(context->GetTimings(&timings).Ok());
     ASSERT_TRUE(timings.valid);
     EXPECT_EQ(timings.call, 1u) << "the newest finished call";
-    EXPECT_EQ(timings.count, 7u) << "linearize, deinterleave, normals, AO, reinterleave, 2 blurs";
+    EXPECT_EQ(timings.count, 6u) << "linearize, deinterleave, normals, AO, 2 blurs";
     EXPECT_STREQ(timings.passes[3].pass, "CoarseAO");
     double sum = 0.0;
     for (uint32_t i = 0; i < timings.count; ++i) {

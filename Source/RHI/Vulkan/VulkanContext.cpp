@@ -39,7 +39,8 @@ enum Binding : uint32_t {
     kStorage = 6,
     kOutput = 7,
     kTiles = 8,
-    kBindingCount = 9,
+    kSampledC = 9,
+    kBindingCount = 10,
 };
 
 Result VkFail(const char* call, VkResult result) {
@@ -294,8 +295,9 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
         bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
         bindings[b].descriptorType = b == kConstants ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                                      : b == kTiles   ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                     : b >= kStorage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
-                                                     : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+                                     : b == kStorage || b == kOutput
+                                         ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                         : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
@@ -1121,9 +1123,13 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                 break;
             case PassKind::BlurX:
             case PassKind::BlurY: {
-                const TargetId source =
-                    pass.kind == PassKind::BlurX ? TargetId::AO : TargetId::BlurredX;
-                bind(kSampledA, sampled(view(source), VK_IMAGE_LAYOUT_GENERAL));
+                // BlurX reads the slices (binding 9), BlurY BlurX's result (binding 4); each
+                // declares both, so the other gets a stand-in of the right type.
+                const VkImageView blurred = view(TargetId::BlurredX);
+                bind(kSampledA, pass.kind == PassKind::BlurY
+                                    ? sampled(blurred, VK_IMAGE_LAYOUT_GENERAL)
+                                    : dummy2D);
+                bind(kSampledC, sampled(view(TargetId::SliceAO), VK_IMAGE_LAYOUT_GENERAL));
                 bind(kSampledB, viewDepth);
                 const TargetId destination =
                     pass.kind == PassKind::BlurX ? TargetId::BlurredX : TargetId::FinalAO;
@@ -1152,16 +1158,17 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
         writes[writeCount++] = {
             VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, kConstants, 0, 1,
             VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,      nullptr, &constantsInfo, nullptr};
-        for (uint32_t b = 1; b < kTiles; ++b) {
-            if (!used[b]) continue;
+        for (uint32_t b = 1; b < kBindingCount; ++b) {
+            if (!used[b] || b == kTiles) continue;
             writes[writeCount++] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
                                     nullptr,
                                     VK_NULL_HANDLE,
                                     b,
                                     0,
                                     1,
-                                    b >= kStorage ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
-                                                  : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+                                    b == kStorage || b == kOutput
+                                        ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
+                                        : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                     &images[b],
                                     nullptr,
                                     nullptr};
