@@ -1,5 +1,8 @@
-// LinearizeDepth: hardware or view depths -> canonical view depths (FP32), both layers. Sky,
-// far-plane, NaN and infinite depths become +infinity.
+// LinearizeDepth: hardware or view depths -> canonical view depths (FP32), both layers, and the
+// 16 quarter-resolution slices (slice i + 4j holds pixel (4x + i, 4y + j); the format of that
+// target, R16F or R32F, is the depth storage). Sky, far-plane, NaN and infinite depths become
+// +infinity. It runs over the slices' extent; threads past the image edge only fill the slice
+// texels there, with the nearest image pixel, so clamp-to-edge samples read the edge depth.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
@@ -9,6 +12,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 layout(set = 0, binding = 1) uniform HBAO_INPUT_SAMPLER inputDepth;
 layout(set = 0, binding = 2) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
 layout(set = 0, binding = 6) uniform writeonly image2DArray viewDepth;
+layout(set = 0, binding = 10) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
 layout(std430, set = 0, binding = 8) buffer TileRanges { uint tileRange[]; };
 
@@ -39,17 +43,25 @@ void main() {
         groupFarthest = 0u;
     }
     barrier();
-    if (inside) {
-        ivec2 source = p + hbaoViewportOrigin();
+    bool slices = HBAO_RENDER_MASK == 0 && all(lessThan(p, 4 * hbaoQuarterSize()));
+    if (inside || slices) {
+        ivec2 clamped = min(p, hbaoFullSize() - 1);
+        ivec2 source = clamped + hbaoViewportOrigin();
         float z = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r);
-        imageStore(viewDepth, ivec3(p, 0), vec4(z));
-        if (HBAO_DUAL_LAYER) {
-            float second = HBAO_FETCH_INPUT(inputSecondDepth, source).r;
-            imageStore(viewDepth, ivec3(p, 1), vec4(hbaoLinearize(second)));
+        float second = HBAO_DUAL_LAYER ? hbaoLinearize(HBAO_FETCH_INPUT(inputSecondDepth, source).r)
+                                       : 0.0;
+        if (inside) {
+            imageStore(viewDepth, ivec3(p, 0), vec4(z));
+            if (HBAO_DUAL_LAYER) imageStore(viewDepth, ivec3(p, 1), vec4(second));
+            if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(z)) {
+                atomicMin(groupNearest, hbaoDepthKey(z));
+                atomicMax(groupFarthest, hbaoDepthKey(z));
+            }
         }
-        if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(z)) {
-            atomicMin(groupNearest, hbaoDepthKey(z));
-            atomicMax(groupFarthest, hbaoDepthKey(z));
+        if (slices) {
+            int slice = (p.x & 3) + 4 * (p.y & 3);
+            imageStore(sliceDepth, ivec3(p >> 2, slice), vec4(z));
+            if (HBAO_DUAL_LAYER) imageStore(sliceDepth, ivec3(p >> 2, slice + 16), vec4(second));
         }
     }
     barrier();

@@ -58,8 +58,9 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         }
         add(PassKind::DebugNormals, width, height, 1);
     } else {
-        add(PassKind::LinearizeDepth, width, height, 1);
-        add(PassKind::DeinterleaveDepth, quarterWidth, quarterHeight, 16);
+        // LinearizeDepth also writes the 16 slices (the deinterleave is fused into it), so it runs
+        // over the slices' whole extent: 4 x the quarter-resolution size.
+        add(PassKind::LinearizeDepth, 4 * quarterWidth, 4 * quarterHeight, 1);
         if (reconstruct) add(PassKind::ReconstructNormals, width, height, 1);
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
         if (features.blurRadius > 0) {

@@ -56,7 +56,7 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     if (plan.Contains(PassKind::LinearizeDepth)) {
         add(TargetId::ViewDepth, TargetFormat::R32F, w, h, depthLayers);
     }
-    if (plan.Contains(PassKind::DeinterleaveDepth)) {
+    if (plan.Contains(PassKind::CoarseAO)) {
         add(TargetId::SliceDepth, f.fp16Depth ? TargetFormat::R16F : TargetFormat::R32F, qw, qh,
             16 * depthLayers);
     }

@@ -26,9 +26,9 @@ core::FeatureSwitches Defaults() {
 TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     const auto plan = core::BuildPassPlan(Defaults(), 641, 359);
     EXPECT_EQ(Kinds(plan),
-              (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::DeinterleaveDepth,
-                                     PassKind::ReconstructNormals, PassKind::CoarseAO,
-                                     PassKind::BlurX, PassKind::BlurY}));
+              (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::ReconstructNormals,
+                                     PassKind::CoarseAO, PassKind::BlurX, PassKind::BlurY}));
+    EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->width, 644u) << "the slices' whole extent";
     const core::PlannedPass* coarse = plan.Find(PassKind::CoarseAO);
     ASSERT_NE(coarse, nullptr);
     EXPECT_EQ(coarse->width, 161u);
@@ -54,7 +54,7 @@ TEST(PassPlan, InputNormalsNeedNoNormalPass) {
     f.inputNormals = true;
     const auto plan = core::BuildPassPlan(f, 64, 64);
     EXPECT_FALSE(plan.Contains(PassKind::ReconstructNormals));
-    EXPECT_EQ(plan.count, 5u);
+    EXPECT_EQ(plan.count, 4u);
     f.renderMask = RenderMask::DebugNormals;
     EXPECT_EQ(Kinds(core::BuildPassPlan(f, 64, 64)),
               (std::vector<PassKind>{PassKind::DebugNormals}));

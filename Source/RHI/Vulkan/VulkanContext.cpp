@@ -40,7 +40,8 @@ enum Binding : uint32_t {
     kOutput = 7,
     kTiles = 8,
     kSampledC = 9,
-    kBindingCount = 10,
+    kStorageB = 10,
+    kBindingCount = 11,
 };
 
 Result VkFail(const char* call, VkResult result) {
@@ -295,7 +296,7 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
         bindings[b].stageFlags = VK_SHADER_STAGE_COMPUTE_BIT;
         bindings[b].descriptorType = b == kConstants ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
                                      : b == kTiles   ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER
-                                     : b == kStorage || b == kOutput
+                                     : b == kStorage || b == kOutput || b == kStorageB
                                          ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
                                          : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     }
@@ -1097,11 +1098,15 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
         const VkDescriptorImageInfo normals =
             normalsView != VK_NULL_HANDLE ? sampled(normalsView, VK_IMAGE_LAYOUT_GENERAL) : dummy2D;
         switch (pass.kind) {
-            case PassKind::LinearizeDepth:
+            case PassKind::LinearizeDepth: {
                 bind(kInputDepth, depthInput);
                 bind(kInputSecondDepth, secondInput);
                 bind(kStorage, storage(TargetId::ViewDepth));
+                // Debug views write no slices; the binding then gets the view depths (an array).
+                const bool slices = view(TargetId::SliceDepth) != VK_NULL_HANDLE;
+                bind(kStorageB, storage(slices ? TargetId::SliceDepth : TargetId::ViewDepth));
                 break;
+            }
             case PassKind::DeinterleaveDepth:
                 bind(kSampledA, viewDepth);
                 bind(kStorage, storage(TargetId::SliceDepth));
@@ -1166,7 +1171,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                                     b,
                                     0,
                                     1,
-                                    b == kStorage || b == kOutput
+                                    b == kStorage || b == kOutput || b == kStorageB
                                         ? VK_DESCRIPTOR_TYPE_STORAGE_IMAGE
                                         : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                                     &images[b],
