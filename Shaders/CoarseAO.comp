@@ -4,11 +4,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 #include "HBAOInputs.glsl"
+#include "HBAONormals.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(set = 0, binding = 4) uniform sampler2DArray sliceDepth;
-layout(set = 0, binding = 5) uniform sampler2D reconstructedNormals;
+layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;  // full-resolution FP32
 layout(set = 0, binding = 6) uniform writeonly image2DArray sliceAO;
 layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
 
@@ -30,9 +31,12 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     if (hbaoIsSky(z)) return 1.0;
 
     vec3 centre = hbaoViewPosition(full, z);
-    vec3 normal = HBAO_INPUT_NORMALS
-                      ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
-                      : texelFetch(reconstructedNormals, full, 0).xyz;
+    // Rebuilt here from the full-resolution depths rather than read from a normal target: four
+    // more fetches instead of a full-resolution pass writing and reading 8 bytes a pixel.
+    vec3 normal =
+        HBAO_INPUT_NORMALS
+            ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
+            : hbaoReconstructNormal(viewDepth, full, texelFetch(viewDepth, ivec3(full, 0), 0).r);
     float radiusPixels = hbao.aoRadius.z / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
     float invRadius2 = hbao.aoRadius.y;
     if (HBAO_BACKGROUND_AO) {

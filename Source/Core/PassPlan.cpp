@@ -61,7 +61,7 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         // LinearizeDepth also writes the 16 slices (the deinterleave is fused into it), so it runs
         // over the slices' whole extent: 4 x the quarter-resolution size.
         add(PassKind::LinearizeDepth, 4 * quarterWidth, 4 * quarterHeight, 1);
-        if (reconstruct) add(PassKind::ReconstructNormals, width, height, 1);
+        // CoarseAO rebuilds each normal from the view depths itself: no normal pass or target.
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
         if (features.blurRadius > 0) {
             // BlurX reads the slices itself: reinterleaving is only a pass when nothing blurs.

@@ -11,9 +11,9 @@ namespace hbao::core {
 enum class PassKind : uint32_t {
     LinearizeDepth,     // full res: hardware or view depths -> view depths (both layers)
     DeinterleaveDepth,  // 16 quarter-res slices of view depth, FP16 or FP32
-    // Full res: view-space normals from view depths, only when no normals are given. Given
-    // normals are decoded inline by the passes that read them: no pass, no normal target (the
-    // original allocated one anyway).
+    // Full res: view-space normals from view depths, for the normals debug view only. CoarseAO
+    // rebuilds (or decodes given) normals inline: no pass, no normal target (the original
+    // allocated one even when normals were given).
     ReconstructNormals,
     CoarseAO,        // per slice: 8 directions x StepCount steps
     ReinterleaveAO,  // slices -> full res AO (+ view depth for the blur)

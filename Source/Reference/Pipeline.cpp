@@ -66,9 +66,9 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
             }
         });
     }
-    // Given normals are decoded by the pass that reads them, as on the GPU: the decode is timed
-    // with that pass.
-    const bool reconstruct = plan.Contains(PassKind::ReconstructNormals);
+    // The reference makes the normals in a step of their own (the GPU rebuilds them inside
+    // CoarseAO); given normals are decoded by the step that reads them and timed with it.
+    const bool reconstruct = !plan.features.inputNormals;
     if (reconstruct) {
         Timed(out, PassKind::ReconstructNormals,
               [&] { out.normals = ReconstructNormals(setup, out.viewDepth[0]); });

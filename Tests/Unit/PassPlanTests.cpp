@@ -25,9 +25,8 @@ core::FeatureSwitches Defaults() {
 
 TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     const auto plan = core::BuildPassPlan(Defaults(), 641, 359);
-    EXPECT_EQ(Kinds(plan),
-              (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::ReconstructNormals,
-                                     PassKind::CoarseAO, PassKind::BlurX, PassKind::BlurY}));
+    EXPECT_EQ(Kinds(plan), (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::CoarseAO,
+                                                  PassKind::BlurX, PassKind::BlurY}));
     EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->width, 644u) << "the slices' whole extent";
     const core::PlannedPass* coarse = plan.Find(PassKind::CoarseAO);
     ASSERT_NE(coarse, nullptr);

@@ -21,13 +21,14 @@ core::FeatureSwitches Defaults() {
 }
 
 // 1920x1080, FP16, blur on, one layer, normals reconstructed: by hand,
-// view depth 1920*1080*4 + slice depth 480*270*16*2 + normals 1920*1080*8 + slice AO 480*270*16*2
-// + blurred 1920*1080*2 = 8294400 + 4147200 + 16588800 + 4147200 + 4147200 = 37324800 bytes (the
-// original reports up to 46 MB for this case). BlurX reads the slices: no full-res AO target.
+// view depth 1920*1080*4 + slice depth 480*270*16*2 + slice AO 480*270*16*2 + blurred
+// 1920*1080*2 = 8294400 + 4147200 + 4147200 + 4147200 = 20736000 bytes (the original reports up to
+// 46 MB for this case). CoarseAO rebuilds normals inline and BlurX reads the slices: no normal or
+// full-res AO target.
 TEST(TargetLayout, DefaultFullHdMemoryAddsUp) {
     const core::TargetLayout layout = Layout(Defaults());
-    EXPECT_EQ(layout.totalBytes, 37324800u);
-    EXPECT_EQ(layout.count, 5u);
+    EXPECT_EQ(layout.totalBytes, 20736000u);
+    EXPECT_EQ(layout.count, 4u);
     RecordProperty("default_1080p_bytes", std::to_string(layout.totalBytes));
     const core::InternalTarget* slices = layout.Find(TargetId::SliceDepth);
     ASSERT_NE(slices, nullptr);

@@ -777,8 +777,8 @@ TEST(VulkanTimings, EveryPassIsTimed) {
     ASSERT_TRUE(context->GetTimings(&timings).Ok());
     ASSERT_TRUE(timings.valid);
     EXPECT_EQ(timings.call, 1u) << "the newest finished call";
-    EXPECT_EQ(timings.count, 5u) << "linearize (+ deinterleave), normals, AO, 2 blurs";
-    EXPECT_STREQ(timings.passes[2].pass, "CoarseAO");
+    EXPECT_EQ(timings.count, 4u) << "linearize (+ deinterleave), AO (+ normals), 2 blurs";
+    EXPECT_STREQ(timings.passes[1].pass, "CoarseAO");
     double sum = 0.0;
     for (uint32_t i = 0; i < timings.count; ++i) {
         EXPECT_GE(timings.passes[i].milliseconds, 0.0);

@@ -1118,7 +1118,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
             case PassKind::CoarseAO:
                 bind(kInputNormals, normalInput);
                 bind(kSampledA, sampled(view(TargetId::SliceDepth), VK_IMAGE_LAYOUT_GENERAL));
-                bind(kSampledB, normals);
+                bind(kSampledB, viewDepth);  // normals are rebuilt from it
                 bind(kStorage, storage(TargetId::SliceAO));
                 break;
             case PassKind::ReinterleaveAO:
