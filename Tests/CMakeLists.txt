@@ -47,7 +47,7 @@ target_include_directories(hbao_vulkan_test_device PUBLIC Vulkan PRIVATE ${HBAO_
 target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
 target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
 
-add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp)
+add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp Vulkan/VulkanSteadyStateTests.cpp)
 target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
