@@ -1,7 +1,9 @@
 // GPU time per pass and in total (timestamp queries, median over many frames after warm-up) for
 // the main configurations, with two baselines measured in the same run: classic HBAO (full
 // resolution, per-pixel random rotation, same sample count) and a copy pass that only reads depth
-// and writes the output. Prints a table and writes JSON. Not a test: figures only.
+// and writes the output. Prints a table and writes JSON. Not a test: figures only. "context MB" is
+// all the GPU memory the context holds at that point, the targets of every size it keeps (up to
+// four) included.
 #include <hbao/Vulkan.h>
 
 #include <CLI/CLI.hpp>
