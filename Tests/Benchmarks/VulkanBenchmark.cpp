@@ -197,7 +197,7 @@ int main(int argc, char** argv) {
         };
         const View views[] = {{"courtyard", {-2, 3, -6}, {0, 1, 4}},
                               {"0%sky", {0, 8, -2}, {0, 0, 4}},
-                              {"75%sky", {0, 1, -6}, {0, 5.2, 4}}};
+                              {"75%sky", {0, 1, -6}, {0, 6.0, 4}}};
         for (const View& v : views) {
             const auto camera = hbao::scenes::LookAt(hbao::scenes::Convention::D3D, v.eye, v.target,
                                                      60, double(w) / h, 0.1, 200);
