@@ -336,7 +336,7 @@ int main(int argc, char** argv) {
     }
 
     std::printf("\n%-10s %-40s %10s %10s   per pass (ms)\n", "size", "configuration", "total ms",
-                "memory MB");
+                "context MB");
     for (const Row& row : rows) {
         std::printf("%-10s %-40s %10.4f %10.1f  ", row.size.c_str(), row.config.c_str(), row.total,
                     row.memoryMB);
