@@ -13,8 +13,6 @@ struct ContextCreateInfo {
     uint32_t queueFamilyIndex = 0;  // the family whose command buffers RenderAO records into
     const VkAllocationCallbacks* allocationCallbacks = nullptr;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;
-    // Optional: where the library finds Vulkan entry points; null uses the loader's exports.
-    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     // How many RenderAO calls may be recorded before the GPU finishes the oldest one (views per
     // frame times frames in flight); sizes the ring of per-call constants.
     uint32_t maxCallsInFlight = 8;
