@@ -601,11 +601,6 @@ TEST_F(VulkanConformance, ResizeSequenceAndSteadyState) {
     EXPECT_GT(context_->GetAllocatedGpuMemoryBytes(), 0u);
 }
 
-}  // namespace
-}  // namespace hbao::testing
-
-namespace hbao::testing {
-namespace {
 
 // Bad input returns the core's status codes before anything is recorded: the command buffer
 // stays valid (it is submitted afterwards, under the validation layer).
@@ -732,11 +727,6 @@ TEST(VulkanBadInput, CreateContextChecksItsArguments) {
     EXPECT_EQ(vk::CreateContext(info, nullptr).status, Status::NullArgument);
 }
 
-}  // namespace
-}  // namespace hbao::testing
-
-namespace hbao::testing {
-namespace {
 
 // Timestamps on request: one entry per pass of the plan, read back after the GPU finished.
 TEST(VulkanTimings, EveryPassIsTimed) {
