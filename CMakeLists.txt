@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(HBAO_WARNINGS_AS_ERRORS "Build with -Werror" OFF)
 option(HBAO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HBAO_SANITIZE_THREAD "Build the plugin's thread-safety tests with ThreadSanitizer" OFF)
 option(HBAO_BUILD_TESTS "Build the tests and the mini-engine" ON)
 
 add_library(hbao_warnings INTERFACE)
@@ -17,6 +18,10 @@ if(HBAO_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(HBAO_SANITIZE_THREAD)
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 include(ThirdParty/Dependencies.cmake)

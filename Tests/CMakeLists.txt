@@ -1,5 +1,19 @@
 include(GoogleTest)
 
+# The plugin's own tests, also built alone under ThreadSanitizer (the registry is shared between
+# the engine's threads and the render thread).
+add_executable(hbao_plugin_tests Unit/PluginRegistryTests.cpp Unit/PluginSettingsTests.cpp)
+target_link_libraries(hbao_plugin_tests PRIVATE hbao_plugin nlohmann_json::nlohmann_json
+                      GTest::gtest GTest::gtest_main hbao_warnings)
+target_compile_definitions(hbao_plugin_tests PRIVATE
+    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
+    HBAO_README="${PROJECT_SOURCE_DIR}/README.md")
+gtest_discover_tests(hbao_plugin_tests DISCOVERY_TIMEOUT 60)
+if(HBAO_SANITIZE_THREAD)
+    return()
+endif()
+
 # Procedural scenes: exact ray-cast depth buffers in any projection convention.
 add_library(hbao_test_scenes STATIC Scenes/ProceduralScene.cpp)
 target_include_directories(hbao_test_scenes PUBLIC Scenes)
@@ -11,21 +25,17 @@ add_executable(hbao_unit_tests
     Unit/HeaderTests.cpp
     Unit/JitterTests.cpp
     Unit/PassPlanTests.cpp
-    Unit/PluginSettingsTests.cpp
     Unit/TargetLayoutTests.cpp
     Unit/ProjectionTests.cpp
     Unit/ReferenceFeatureTests.cpp
     Unit/ReferenceMathTests.cpp
     Unit/ValidationTests.cpp)
-target_link_libraries(hbao_unit_tests PRIVATE hbao_test_scenes hbao_reference hbao_plugin
-                      Vulkan::Headers nlohmann_json::nlohmann_json
+target_link_libraries(hbao_unit_tests PRIVATE hbao_test_scenes hbao_reference
+                      Vulkan::Headers
                       GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_definitions(hbao_unit_tests PRIVATE
     HBAO_SHADERS_DIR="${PROJECT_SOURCE_DIR}/Shaders"
-    HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}"
-    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
-    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
-    HBAO_README="${PROJECT_SOURCE_DIR}/README.md")
+    HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}")
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(MiniEngine)

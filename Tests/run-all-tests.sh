@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the release configuration, then the same tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero if any test fails in either.
+# AddressSanitizer + UndefinedBehaviorSanitizer, then the plugin's tests under ThreadSanitizer.
+# Exits non-zero if any test fails in any of them.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
 jobs=$(nproc 2>/dev/null || echo 2)
 status=0
-for preset in release asan; do
+for preset in release asan tsan; do
     echo "=== ${preset}: configure and build"
     if ! cmake --preset "${preset}" >/dev/null || ! cmake --build --preset "${preset}" -j "${jobs}"; then
         echo "=== ${preset}: BUILD FAILED"

@@ -249,7 +249,9 @@ std::string FormatNumber(double v) {
     return buffer;
 }
 
-std::string Accepted(const ConsoleVariable& v) {
+}  // namespace
+
+std::string AcceptedValues(const ConsoleVariable& v) {
     switch (v.type) {
         case ValueType::Bool:
             return "0, 1, true, false, on or off";
@@ -264,8 +266,6 @@ std::string Accepted(const ConsoleVariable& v) {
                    (v.maximum >= kUnbounded ? std::string("inf)") : FormatNumber(v.maximum) + "]");
     }
 }
-
-}  // namespace
 
 std::span<const ConsoleVariable> ConsoleVariables() {
     return kVariables;
@@ -282,8 +282,8 @@ SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std:
     if (v == nullptr) return {false, "unknown console variable '" + std::string(name) + "'"};
     const auto refuse = [&] {
         return SetResult{false, std::string(v->name) + ": '" + std::string(text) +
-                                    "' is not accepted; expected " + Accepted(*v) + "; kept " +
-                                    FormatValue(*v, settings)};
+                                    "' is not accepted; expected " + AcceptedValues(*v) +
+                                    "; kept " + FormatValue(*v, settings)};
     };
     double value = 0.0;
     switch (v->type) {

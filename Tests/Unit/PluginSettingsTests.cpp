@@ -1,6 +1,7 @@
 // The r.HBAO.* console variables and the ini files of Config/.
 #include <gtest/gtest.h>
 #include <hbao_plugin/ConfigFile.h>
+#include <hbao_plugin/ConsoleRegistry.h>
 #include <hbao_plugin/ConsoleVariables.h>
 
 #include <filesystem>
@@ -129,58 +130,78 @@ TEST(ConsoleVariables, NamesAreCaseInsensitiveAndValuesPrintBack) {
 
 // The shipped defaults are exactly the library's defaults.
 TEST(ConfigFile, DefaultIniHoldsTheLibraryDefaults) {
-    ViewSettings loaded;
-    loaded.parameters.radius = 7.0f;  // overwritten by the file
-    loaded.enable = false;
-    const LoadResult r = LoadConfigFile(kConfigDir + "/DefaultHBAO.ini", "SystemSettings", loaded);
-    ASSERT_TRUE(r.ok) << r.message;
+    ConsoleRegistry registry;
+    const LoadReport r =
+        LoadConfigFile(registry, kConfigDir + "/DefaultHBAO.ini", "SystemSettings");
+    ASSERT_TRUE(r.Ok()) << (r.problems.empty() ? "" : r.problems.front());
+    EXPECT_EQ(r.applied, static_cast<int>(ConsoleVariables().size()));
+    const ViewSettings loaded = registry.Snapshot();
     const ViewSettings defaults;
     std::ifstream in(kConfigDir + "/DefaultHBAO.ini");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (const ConsoleVariable& v : ConsoleVariables()) {
         EXPECT_EQ(v.get(loaded), v.get(defaults)) << v.name;
+        EXPECT_EQ(registry.WhoSet(v.name), SetBy::ConfigFile) << v.name;
         // The file documents every variable, so it is the place to look one up.
         EXPECT_NE(text.find(std::string("\n") + v.name + " = "), std::string::npos) << v.name;
     }
 }
 
 TEST(ConfigFile, QualityPresetsLoadAndValidate) {
+    ConsoleRegistry registry;
+    const LoadReport r = LoadQualityPresets(registry, kConfigDir + "/HBAOQualityPresets.ini");
+    ASSERT_TRUE(r.Ok()) << (r.problems.empty() ? "" : r.problems.front());
+    EXPECT_EQ(registry.PresetNames(), (std::vector<std::string>{"High", "Low", "Medium", "Ultra"}));
     int steps8 = 0;
-    for (const char* preset : {"Low", "Medium", "High", "Ultra"}) {
-        ViewSettings s;
-        const LoadResult r = LoadConfigFile(kConfigDir + "/HBAOQualityPresets.ini", preset, s);
-        ASSERT_TRUE(r.ok) << preset << ": " << r.message;
+    for (const std::string& preset : registry.PresetNames()) {
+        ASSERT_TRUE(registry.Set("r.HBAO.Quality", preset, SetBy::Console).ok) << preset;
+        const ViewSettings s = registry.Snapshot();
         EXPECT_TRUE(ValidateParameters(s.parameters).Ok()) << preset;
         steps8 += s.parameters.stepCount == StepCount::Eight;
     }
     EXPECT_EQ(steps8, 2);
 }
 
-TEST(ConfigFile, BadLinesNameTheFileAndLine) {
+TEST(ConfigFile, EveryBadLineIsReportedWithItsLineAndSkipped) {
     const std::filesystem::path path =
         std::filesystem::temp_directory_path() / "hbao_bad_config_test.ini";
     {
-        std::ofstream out(path);
-        out << "[SystemSettings]\nr.Other.Thing = 5\nr.HBAO.Radius = 2\nr.HBAO.Bias = 0.9\n";
+        std::ofstream out(path, std::ios::binary);
+        out << "[SystemSettings]\n"              // 1
+               "r.Other.Thing = 5\n"             // 2: another system's, skipped quietly
+               "r.HBAO.Radius = 2\n"             // 3
+               "r.HBAO.Bias = 0.9\n"             // 4: out of range
+               "this line has no equals sign\n"  // 5
+               "[Unterminated\n"                 // 6
+               "\x01\x02\x03 garbage\n"          // 7
+               "r.HBAO.Radios = 2\n"             // 8: misspelt
+               "[SystemSettings]\n"              // 9
+               "r.HBAO.StepCount = 8\n";         // 10: still applies
     }
-    ViewSettings s;
-    LoadResult r = LoadConfigFile(path.string(), "SystemSettings", s);
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.message.find(path.string() + ":4: r.HBAO.Bias"), std::string::npos) << r.message;
-    EXPECT_EQ(s.parameters.radius, 2.0f) << "lines before the bad one stay applied";
-    EXPECT_EQ(s.parameters.bias, 0.1f);
+    ConsoleRegistry registry;
+    const LoadReport r = LoadConfigFile(registry, path.string(), "SystemSettings");
+    EXPECT_TRUE(r.opened);
+    ASSERT_EQ(r.problems.size(), 5u);
+    const std::string p = path.string();
+    EXPECT_NE(r.problems[0].find(p + ":4: r.HBAO.Bias"), std::string::npos) << r.problems[0];
+    EXPECT_NE(r.problems[1].find(p + ":5: missing '='"), std::string::npos) << r.problems[1];
+    EXPECT_NE(r.problems[2].find(p + ":6: unterminated section"), std::string::npos)
+        << r.problems[2];
+    EXPECT_NE(r.problems[3].find(p + ":7: binary data"), std::string::npos) << r.problems[3];
+    EXPECT_NE(r.problems[4].find(p + ":8: unknown console variable 'r.HBAO.Radios'"),
+              std::string::npos)
+        << r.problems[4];
+    EXPECT_EQ(r.applied, 2);
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.radius, 2.0f);
+    EXPECT_EQ(s.parameters.bias, 0.1f) << "the refused value kept the old one";
+    EXPECT_EQ(s.parameters.stepCount, StepCount::Eight) << "lines after bad ones still apply";
 
-    {
-        std::ofstream out(path);
-        out << "[SystemSettings]\nr.HBAO.Radios = 2\n";
-    }
-    r = LoadConfigFile(path.string(), "SystemSettings", s);
-    EXPECT_NE(r.message.find(":2: unknown console variable 'r.HBAO.Radios'"), std::string::npos)
-        << r.message;
-
-    r = LoadConfigFile("/nonexistent/HBAO.ini", "SystemSettings", s);
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.message.find("/nonexistent/HBAO.ini: cannot be opened"), std::string::npos);
+    const LoadReport missing = LoadConfigFile(registry, "/nonexistent/HBAO.ini", "SystemSettings");
+    EXPECT_FALSE(missing.opened);
+    ASSERT_EQ(missing.problems.size(), 1u);
+    EXPECT_NE(missing.problems[0].find("/nonexistent/HBAO.ini: cannot be opened"),
+              std::string::npos);
     std::filesystem::remove(path);
 }
 

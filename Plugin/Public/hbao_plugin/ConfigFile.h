@@ -1,22 +1,29 @@
-// Loading console-variable values from an ini file (Config/DefaultHBAO.ini and the quality presets
-// in Config/HBAOQualityPresets.ini).
+// Loading console-variable values from ini files: Config/DefaultHBAO.ini ([SystemSettings]), a
+// user's file on top, and the quality presets of Config/HBAOQualityPresets.ini.
 #pragma once
 
-#include <hbao_plugin/ViewSettings.h>
+#include <hbao_plugin/ConsoleRegistry.h>
 
 #include <string>
+#include <vector>
 
 namespace hbao::plugin {
 
-struct LoadResult {
-    bool ok = true;
-    std::string message;  // "FILE:LINE: what was wrong" for the first bad line
+struct LoadReport {
+    bool opened = false;
+    int applied = 0;                    // values set
+    std::vector<std::string> problems;  // "FILE:LINE: what was wrong", one per bad line
+    bool Ok() const { return opened && problems.empty(); }
 };
 
-// Applies every `r.HBAO.* = value` of `section`. Keys of other prefixes belong to other systems and
-// are skipped; an unknown r.HBAO. key or a refused value fails with its file and line, and the
-// lines before it stay applied.
-LoadResult LoadConfigFile(const std::string& path, const std::string& section,
-                          ViewSettings& settings);
+// Applies every `r.HBAO.* = value` of `section` with the given source. Keys of other prefixes
+// belong to other systems and are skipped. A bad line (unknown r.HBAO. variable, refused value,
+// missing '=', unterminated section, binary garbage) is reported with its file and line and
+// skipped; the rest of the file still applies.
+LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
+                          const std::string& section, SetBy source = SetBy::ConfigFile);
+
+// Every section of the presets file becomes a preset of r.HBAO.Quality.
+LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path);
 
 }  // namespace hbao::plugin

@@ -43,6 +43,9 @@ struct SetResult {
 // settings untouched.
 SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std::string_view text);
 
+// What a variable accepts, as its refusals say it: "[0, 0.5]", "one of 4, 8", "0, 1, true, ...".
+std::string AcceptedValues(const ConsoleVariable& variable);
+
 // The current value as a console would print it ("0.1", "true", "FP16").
 std::string FormatValue(const ConsoleVariable& variable, const ViewSettings& settings);
 

@@ -1,0 +1,84 @@
+#include <hbao_plugin/ConsoleCommands.h>
+
+#include <algorithm>
+#include <cctype>
+
+namespace hbao::plugin {
+namespace {
+
+std::string_view Trim(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front())))
+        s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back())))
+        s.remove_suffix(1);
+    return s;
+}
+
+bool Is(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) ==
+                      std::tolower(static_cast<unsigned char>(y));
+           });
+}
+
+}  // namespace
+
+CommandResult ExecuteCommand(ConsoleRegistry& registry, std::string_view line, SetBy source) {
+    line = Trim(line);
+    if (line.empty() || line.front() == ';' || line.front() == '#') return {};
+    // "name value", "name=value", "name = value", "name", "name ?".
+    size_t split = line.find_first_of(" \t=");
+    const std::string_view name = Trim(line.substr(0, split));
+    std::string_view argument =
+        split == std::string_view::npos ? std::string_view{} : Trim(line.substr(split));
+    if (!argument.empty() && argument.front() == '=') argument = Trim(argument.substr(1));
+
+    if (Is(name, "r.HBAO.List")) {
+        std::string all;
+        for (const std::string& d : registry.DescribeAll())
+            all += d + "\n";
+        return {true, all};
+    }
+    if (Is(name, "r.HBAO.Reset")) {
+        registry.ResetToDefaults();
+        return {true, "every r.HBAO variable is back at its default"};
+    }
+    const bool quality = Is(name, "r.HBAO.Quality");
+    const ConsoleVariable* variable = FindConsoleVariable(name);
+    if (variable == nullptr && !quality) {
+        return {false, "unknown command or console variable '" + std::string(name) +
+                           "' (r.HBAO.List lists them)"};
+    }
+    if (argument.empty()) return {true, registry.Describe(name)};
+    if (argument == "?") {
+        if (quality) return {true, registry.Describe(name)};
+        return {true, std::string(variable->name) + ": " + variable->help + " Accepts " +
+                          AcceptedValues(*variable) + "."};
+    }
+    const SetResult r = registry.Set(name, argument, source);
+    return {r.ok, r.ok ? registry.Describe(name) : r.message};
+}
+
+std::vector<CommandResult> ApplyCommandLine(ConsoleRegistry& registry, int argc,
+                                            const char* const* argv) {
+    std::vector<CommandResult> results;
+    for (int i = 1; i < argc; ++i) {
+        std::string_view arg = argv[i];
+        std::string_view command;
+        if (arg == "-cvar" || arg == "--cvar") {
+            if (i + 1 >= argc) {
+                results.push_back({false, std::string(arg) + " needs NAME=VALUE after it"});
+                break;
+            }
+            command = argv[++i];
+        } else if (arg.rfind("-cvar=", 0) == 0 || arg.rfind("--cvar=", 0) == 0) {
+            command = arg.substr(arg.find('=') + 1);
+        } else {
+            continue;  // the engine's own argument
+        }
+        results.push_back(ExecuteCommand(registry, command, SetBy::CommandLine));
+    }
+    return results;
+}
+
+}  // namespace hbao::plugin

@@ -1,0 +1,158 @@
+// The console-variable registry and its command parser: priorities, commands, command line, and
+// snapshots taken while another thread sets.
+#include <gtest/gtest.h>
+#include <hbao_plugin/ConfigFile.h>
+#include <hbao_plugin/ConsoleCommands.h>
+#include <hbao_plugin/ConsoleRegistry.h>
+
+#include <atomic>
+#include <set>
+#include <string>
+#include <thread>
+#include <utility>
+
+namespace hbao::plugin {
+namespace {
+
+bool Contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+void AddPresets(ConsoleRegistry& registry) {
+    registry.DefinePreset(
+        "Low", {{"r.HBAO.StepCount", "4"}, {"r.HBAO.BlurRadius", "2"}, {"r.HBAO.Radius", "0.5"}});
+    registry.DefinePreset("High", {{"r.HBAO.StepCount", "8"}, {"r.HBAO.BlurRadius", "4"}});
+}
+
+TEST(ConsoleRegistry, ALowerSourceNeverOverridesAHigherOne) {
+    ConsoleRegistry registry;
+    AddPresets(registry);
+    EXPECT_TRUE(registry.Set("r.HBAO.Radius", "2", SetBy::ConfigFile).ok);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::ConfigFile);
+    // The preset's radius does not replace the config file's; its other values apply.
+    ASSERT_TRUE(registry.Set("r.HBAO.Quality", "Low", SetBy::ConfigFile).ok);
+    EXPECT_EQ(registry.Snapshot().parameters.radius, 2.0f);
+    EXPECT_EQ(registry.Snapshot().parameters.blur.radius, BlurRadius::Two);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.BlurRadius"), SetBy::Preset);
+
+    EXPECT_TRUE(registry.Set("r.HBAO.Radius", "3", SetBy::CommandLine).ok);
+    const SetResult refused = registry.Set("r.HBAO.Radius", "5", SetBy::ConfigFile);
+    EXPECT_FALSE(refused.ok);
+    EXPECT_TRUE(Contains(refused.message, "set by command line")) << refused.message;
+    EXPECT_TRUE(Contains(refused.message, "kept 3")) << refused.message;
+    EXPECT_TRUE(registry.Set("r.HBAO.Radius", "4", SetBy::Console).ok);
+    EXPECT_FALSE(registry.Set("r.HBAO.Radius", "6", SetBy::CommandLine).ok);
+    EXPECT_EQ(registry.Snapshot().parameters.radius, 4.0f);
+    EXPECT_TRUE(registry.Set("r.HBAO.Radius", "4.5", SetBy::Console).ok) << "equal may replace";
+
+    const uint64_t before = registry.Generation();
+    registry.ResetToDefaults();
+    EXPECT_GT(registry.Generation(), before);
+    EXPECT_EQ(registry.Snapshot().parameters.radius, 1.0f);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::Default);
+    EXPECT_TRUE(registry.Set("r.HBAO.Radius", "2", SetBy::Preset).ok);
+}
+
+TEST(ConsoleRegistry, UnknownPresetsAndNamesAreRefused) {
+    ConsoleRegistry registry;
+    AddPresets(registry);
+    SetResult r = registry.Set("r.HBAO.Quality", "Epic", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(Contains(r.message, "no preset 'Epic'; known: High, Low")) << r.message;
+    r = registry.Set("r.HBAO.Nope", "1", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(Contains(r.message, "unknown console variable 'r.HBAO.Nope'"));
+    const uint64_t generation = registry.Generation();
+    EXPECT_FALSE(registry.Set("r.HBAO.Bias", "abc", SetBy::Console).ok);
+    EXPECT_EQ(registry.Generation(), generation) << "a refused set changes nothing";
+}
+
+TEST(ConsoleCommands, SetPrintHelpListResetAndPreset) {
+    ConsoleRegistry registry;
+    AddPresets(registry);
+    CommandResult r = ExecuteCommand(registry, "r.HBAO.Radius 2", SetBy::Console);
+    EXPECT_TRUE(r.ok) << r.output;
+    EXPECT_EQ(registry.Snapshot().parameters.radius, 2.0f);
+    r = ExecuteCommand(registry, "  r.HBAO.Radius  ", SetBy::Console);
+    EXPECT_TRUE(Contains(r.output, "r.HBAO.Radius = 2 ((0, inf); set by console): AO radius"))
+        << r.output;
+    r = ExecuteCommand(registry, "r.HBAO.Bias ?", SetBy::Console);
+    EXPECT_TRUE(Contains(r.output, "Ignores samples at grazing angles")) << r.output;
+    EXPECT_TRUE(Contains(r.output, "Accepts [0, 0.5]")) << r.output;
+    r = ExecuteCommand(registry, "r.HBAO.Bias=0.2", SetBy::ConfigFile);
+    EXPECT_TRUE(r.ok);
+    r = ExecuteCommand(registry, "r.HBAO.Bias = 0.25", SetBy::ConfigFile);
+    EXPECT_TRUE(r.ok);
+    EXPECT_EQ(registry.Snapshot().parameters.bias, 0.25f);
+    r = ExecuteCommand(registry, "r.HBAO.Bias 0.9", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(Contains(r.output, "[0, 0.5]")) << r.output;
+    r = ExecuteCommand(registry, "r.HBAO.List", SetBy::Console);
+    for (const ConsoleVariable& v : ConsoleVariables())
+        EXPECT_TRUE(Contains(r.output, v.name));
+    EXPECT_TRUE(Contains(r.output, "r.HBAO.Quality = Custom"));
+    r = ExecuteCommand(registry, "r.HBAO.Quality High", SetBy::Console);
+    EXPECT_TRUE(r.ok) << r.output;
+    EXPECT_EQ(registry.Snapshot().parameters.stepCount, StepCount::Eight);
+    EXPECT_TRUE(Contains(ExecuteCommand(registry, "r.HBAO.Quality", SetBy::Console).output,
+                         "r.HBAO.Quality = High"));
+    r = ExecuteCommand(registry, "r.HBAO.Reset", SetBy::Console);
+    EXPECT_TRUE(r.ok);
+    EXPECT_EQ(registry.Snapshot().parameters.radius, 1.0f);
+    EXPECT_TRUE(ExecuteCommand(registry, "; a comment", SetBy::Console).ok);
+    EXPECT_TRUE(ExecuteCommand(registry, "", SetBy::Console).ok);
+    r = ExecuteCommand(registry, "r.HBAO.Raduis 2", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(Contains(r.output, "unknown command or console variable 'r.HBAO.Raduis'"));
+}
+
+TEST(ConsoleCommands, CommandLineOverrides) {
+    ConsoleRegistry registry;
+    const char* argv[] = {
+        "engine", "-windowed", "-cvar", "r.HBAO.Radius=2.5", "-cvar=r.HBAO.Blur=0",
+        "-map",   "courtyard", "-cvar"};
+    const auto results = ApplyCommandLine(registry, 8, argv);
+    ASSERT_EQ(results.size(), 3u);
+    EXPECT_TRUE(results[0].ok) << results[0].output;
+    EXPECT_TRUE(results[1].ok) << results[1].output;
+    EXPECT_FALSE(results[2].ok);
+    EXPECT_TRUE(Contains(results[2].output, "-cvar needs NAME=VALUE"));
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.radius, 2.5f);
+    EXPECT_FALSE(s.parameters.blur.enable);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::CommandLine);
+    EXPECT_FALSE(registry.Set("r.HBAO.Radius", "1", SetBy::ConfigFile).ok);
+}
+
+// One thread flips two variables together while another takes snapshots: every snapshot shows a
+// pair that was set together, never half of a change.
+TEST(ConsoleRegistry, SnapshotsAreConsistentUnderConcurrentSets) {
+    ConsoleRegistry registry;
+    std::atomic<bool> done{false};
+    std::thread writer([&] {
+        for (int i = 0; i < 2000; ++i) {
+            const bool high = i % 2 == 0;
+            registry.SetAll(
+                {{"r.HBAO.StepCount", high ? "8" : "4"}, {"r.HBAO.BlurRadius", high ? "4" : "2"}},
+                SetBy::Console);
+        }
+        done = true;
+    });
+    std::set<std::pair<int, int>> seen;
+    int snapshots = 0;
+    while (!done || snapshots < 100) {
+        const ViewSettings s = registry.Snapshot();
+        seen.insert(
+            {static_cast<int>(s.parameters.stepCount), static_cast<int>(s.parameters.blur.radius)});
+        ++snapshots;
+    }
+    writer.join();
+    for (const auto& pair : seen) {
+        EXPECT_TRUE(pair == std::pair(8, 4) || pair == std::pair(4, 2) || pair == std::pair(4, 4))
+            << pair.first << "/" << pair.second;
+    }
+    EXPECT_EQ(registry.Snapshot().parameters.stepCount, StepCount::Four);
+}
+
+}  // namespace
+}  // namespace hbao::plugin
