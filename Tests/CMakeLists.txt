@@ -2,7 +2,8 @@ include(GoogleTest)
 
 # The plugin's own tests, also built alone under ThreadSanitizer (the registry is shared between
 # the engine's threads and the render thread).
-add_executable(hbao_plugin_tests Unit/PluginRegistryTests.cpp Unit/PluginSettingsTests.cpp)
+add_executable(hbao_plugin_tests Unit/PluginDescriptorTests.cpp Unit/PluginRegistryTests.cpp
+               Unit/PluginSettingsTests.cpp)
 target_link_libraries(hbao_plugin_tests PRIVATE hbao_plugin nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_definitions(hbao_plugin_tests PRIVATE
@@ -10,6 +11,14 @@ target_compile_definitions(hbao_plugin_tests PRIVATE
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
     HBAO_README="${PROJECT_SOURCE_DIR}/README.md")
 gtest_discover_tests(hbao_plugin_tests DISCOVERY_TIMEOUT 60)
+# plugin.json against its JSON schema, with a standard validator: Debian's python3-jsonschema,
+# so Debian's interpreter (another python3 earlier on PATH need not have the module).
+find_program(HBAO_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+hbao_require_package(HBAO_DEBIAN_PYTHON3 "/usr/bin/python3" "python3")
+add_test(NAME PluginDescriptor.MatchesItsSchema
+         COMMAND ${HBAO_DEBIAN_PYTHON3} -c
+                 "import json, sys, jsonschema; jsonschema.validate(json.load(open(sys.argv[1])), json.load(open(sys.argv[2])))"
+                 ${PROJECT_SOURCE_DIR}/plugin.json ${PROJECT_SOURCE_DIR}/Plugin/plugin.schema.json)
 if(HBAO_SANITIZE_THREAD)
     return()
 endif()

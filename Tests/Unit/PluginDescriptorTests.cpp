@@ -1,0 +1,101 @@
+// plugin.json: the real descriptor loads; every kind of broken one is refused naming the field.
+#include <gtest/gtest.h>
+#include <hbao/Version.h>
+#include <hbao_plugin/PluginDescriptor.h>
+
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace hbao::plugin {
+namespace {
+
+using nlohmann::json;
+
+json RealDescriptor() {
+    std::ifstream in(HBAO_PLUGIN_DESCRIPTOR);
+    return json::parse(in);
+}
+
+TEST(PluginDescriptor, TheShippedDescriptorLoads) {
+    PluginDescriptor d;
+    const DescriptorResult r = LoadPluginDescriptor(HBAO_PLUGIN_DESCRIPTOR, &d);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_EQ(d.name, "HBAOPlus");
+    EXPECT_EQ(d.versionMajor, GetLibraryVersion().major);
+    EXPECT_EQ(d.versionMinor, GetLibraryVersion().minor);
+    ASSERT_EQ(d.modules.size(), 1u);
+    EXPECT_EQ(d.modules[0].rhis.size(), 4u);
+    EXPECT_EQ(d.consoleVariablePrefix, "r.HBAO.");
+    EXPECT_FALSE(d.thirdParty.empty());
+}
+
+struct Broken {
+    const char* name;
+    std::function<void(json&)> mutate;
+    const char* message;
+};
+
+class BrokenDescriptor : public ::testing::TestWithParam<Broken> {};
+
+void PrintTo(const Broken& b, std::ostream* os) {
+    *os << b.name;
+}
+
+TEST_P(BrokenDescriptor, IsRefusedNamingTheField) {
+    json j = RealDescriptor();
+    GetParam().mutate(j);
+    PluginDescriptor d;
+    const DescriptorResult r = ParsePluginDescriptor(j.dump(), "plugin.json", &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.message.find(GetParam().message), std::string::npos) << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryRule, BrokenDescriptor,
+    ::testing::Values(
+        Broken{"MissingName", [](json& j) { j.erase("name"); }, "plugin.json: name: is missing"},
+        Broken{"BadName", [](json& j) { j["name"] = "HBAO Plus"; }, "name: 'HBAO Plus' must be"},
+        Broken{"SchemaTwo", [](json& j) { j["schemaVersion"] = 2; }, "schemaVersion: must be 1"},
+        Broken{"VersionNotSemver", [](json& j) { j["version"] = "1.0"; },
+               "version: '1.0' is not MAJOR.MINOR.PATCH"},
+        Broken{"VersionIncompatible", [](json& j) { j["version"] = "9.0.0"; },
+               "version: 9.0.0 is not served by library"},
+        Broken{"VersionCodeZero", [](json& j) { j["versionCode"] = 0; },
+               "versionCode: must be an integer >= 1"},
+        Broken{"VersionCodeString", [](json& j) { j["versionCode"] = "1"; }, "versionCode"},
+        Broken{"NoModules", [](json& j) { j["modules"] = json::array(); },
+               "modules: must be a non-empty array"},
+        Broken{"UnknownRhi", [](json& j) { j["modules"][0]["rhis"][1] = "Metal"; },
+               "modules[0].rhis[1]: 'Metal' is not one of D3D11, D3D12, OpenGL, Vulkan"},
+        Broken{"DuplicateRhi", [](json& j) { j["modules"][0]["rhis"][1] = "Vulkan"; },
+               "is listed twice"},
+        Broken{"BadPhase", [](json& j) { j["modules"][0]["loadingPhase"] = "Whenever"; },
+               "modules[0].loadingPhase: 'Whenever' is not one of"},
+        Broken{"BadModuleType", [](json& j) { j["modules"][0]["type"] = 3; },
+               "modules[0].type: must be a string"},
+        Broken{"NoPlatforms", [](json& j) { j["modules"][0]["platforms"] = json::array(); },
+               "modules[0].platforms: must not be empty"},
+        Broken{"ExtraField", [](json& j) { j["colour"] = "blue"; },
+               "colour: is not a descriptor field"},
+        Broken{"WrongPrefix", [](json& j) { j["consoleVariablePrefix"] = "r.AO."; },
+               "consoleVariablePrefix: 'r.AO.'"},
+        Broken{"ThirdPartyMissingLicence", [](json& j) { j["thirdParty"][0].erase("license"); },
+               "thirdParty[0].license: is missing"},
+        Broken{"RootNotObject", [](json& j) { j = json::array(); }, "(root): must be an object"}),
+    [](const auto& testInfo) { return std::string(testInfo.param.name); });
+
+TEST(PluginDescriptor, MalformedJsonAndMissingFilesAreRefused) {
+    PluginDescriptor d;
+    DescriptorResult r = ParsePluginDescriptor("{\"name\": ", "broken.json", &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, "broken.json: not valid JSON");
+    r = LoadPluginDescriptor("/nonexistent/plugin.json", &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened");
+}
+
+}  // namespace
+}  // namespace hbao::plugin
