@@ -66,10 +66,14 @@ target_include_directories(hbao_vulkan_test_device PUBLIC Vulkan PRIVATE ${HBAO_
 target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
 target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
 
-add_executable(hbao_vulkan_tests Vulkan/VulkanConformanceTests.cpp Vulkan/VulkanSteadyStateTests.cpp)
-target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device
+add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanConformanceTests.cpp
+               Vulkan/VulkanSteadyStateTests.cpp)
+target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device hbao_plugin
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
+target_compile_definitions(hbao_vulkan_tests PRIVATE
+    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
 # Under AddressSanitizer, lavapipe's LLVM JIT keeps a few allocations until exit in code the
 # sanitizer cannot symbolise (so no suppression can name it); leak detection is off for these
 # tests only. The unit tests keep it on for everything of ours that runs without a driver.

@@ -601,7 +601,6 @@ TEST_F(VulkanConformance, ResizeSequenceAndSteadyState) {
     EXPECT_GT(context_->GetAllocatedGpuMemoryBytes(), 0u);
 }
 
-
 // Bad input returns the core's status codes before anything is recorded: the command buffer
 // stays valid (it is submitted afterwards, under the validation layer).
 TEST(VulkanBadInput, IsRefusedAndLeavesTheCommandBufferUsable) {
@@ -726,7 +725,6 @@ TEST(VulkanBadInput, CreateContextChecksItsArguments) {
     context->Release();
     EXPECT_EQ(vk::CreateContext(info, nullptr).status, Status::NullArgument);
 }
-
 
 // Timestamps on request: one entry per pass of the plan, read back after the GPU finished.
 TEST(VulkanTimings, EveryPassIsTimed) {

@@ -169,13 +169,17 @@ VulkanTestDevice::VulkanTestDevice(bool validation) {
     vkCreateFence(device_, &fenceInfo, nullptr, &fence_);
 }
 
+void VulkanTestDevice::DestroyDevice() {
+    if (device_ == VK_NULL_HANDLE) return;
+    vkDeviceWaitIdle(device_);
+    vkDestroyFence(device_, fence_, nullptr);
+    vkDestroyCommandPool(device_, pool_, nullptr);
+    vkDestroyDevice(device_, nullptr);
+    device_ = VK_NULL_HANDLE;
+}
+
 VulkanTestDevice::~VulkanTestDevice() {
-    if (device_ != VK_NULL_HANDLE) {
-        vkDeviceWaitIdle(device_);
-        vkDestroyFence(device_, fence_, nullptr);
-        vkDestroyCommandPool(device_, pool_, nullptr);
-        vkDestroyDevice(device_, nullptr);
-    }
+    DestroyDevice();
     if (messenger_ != VK_NULL_HANDLE) {
         auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
             vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));

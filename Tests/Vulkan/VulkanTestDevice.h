@@ -28,6 +28,9 @@ public:
     VulkanTestDevice& operator=(const VulkanTestDevice&) = delete;
 
     bool ok() const { return error_.empty(); }
+    // Destroys the device now, with the messenger still listening: the validation layer then
+    // reports every object still alive on it.
+    void DestroyDevice();
     const std::string& error() const { return error_; }
     const std::vector<std::string>& validationMessages() const { return messages_; }
     void ClearValidationMessages() { messages_.clear(); }

@@ -1,0 +1,42 @@
+// What an engine implements to host the plugin: which RHI it renders with and that RHI's device,
+// where the plugin's post-process pass goes, and where log lines go. Kept small on purpose; the
+// per-view data comes with each RenderView call (HBAOPlugin.h).
+#pragma once
+
+#include <hbao/Vulkan.h>
+
+namespace hbao::plugin {
+
+enum class Rhi { Vulkan, OpenGL, D3D11, D3D12 };
+const char* RhiName(Rhi rhi);
+
+// Where in the engine's frame the AO pass runs (the engine maps these to its own stages).
+enum class InjectionPoint {
+    AfterOpaqueBeforeLighting,  // AO feeds the lighting (ambient term)
+    BeforeTonemap,              // AO multiplied over the lit HDR image
+};
+
+enum class LogLevel { Info, Warning, Error };
+
+struct VulkanDevice {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamilyIndex = 0;
+    const VkAllocationCallbacks* allocationCallbacks = nullptr;
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+    uint32_t framesInFlight = 2;  // with views per frame, sizes the context's constant ring
+};
+
+class EngineAdapter {
+public:
+    virtual ~EngineAdapter() = default;
+    virtual Rhi GetRhi() const = 0;
+    // The device of the engine's RHI; only the one GetRhi() names is asked for.
+    virtual const VulkanDevice* GetVulkanDevice() const { return nullptr; }
+    // Called once at start-up: the engine schedules the plugin's RenderView calls there.
+    virtual void RegisterPostProcessPass(InjectionPoint point, const char* passName) = 0;
+    virtual void Log(LogLevel level, const char* message) = 0;
+};
+
+}  // namespace hbao::plugin

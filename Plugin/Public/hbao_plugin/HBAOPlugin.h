@@ -1,0 +1,65 @@
+// The plugin module: start-up (descriptor, config, command line, pass registration), one HBAO+
+// context per RHI device created on first use, per-view rendering with the console variables'
+// snapshot of the frame, and shut-down.
+#pragma once
+
+#include <hbao_plugin/ConsoleRegistry.h>
+#include <hbao_plugin/EngineAdapter.h>
+#include <hbao_plugin/PluginDescriptor.h>
+
+#include <string>
+
+namespace hbao::plugin {
+
+struct StartupOptions {
+    std::string descriptorPath;   // plugin.json
+    std::string configDirectory;  // holds DefaultHBAO.ini and HBAOQualityPresets.ini
+    std::string userConfig;       // optional: an ini applied on top, [SystemSettings]
+    int argc = 0;                 // the engine's command line, for -cvar overrides
+    const char* const* argv = nullptr;
+    uint32_t maxViewsPerFrame = 4;
+    InjectionPoint injectionPoint = InjectionPoint::BeforeTonemap;
+};
+
+// One view of one frame on Vulkan: the command buffer to record into and the images as the
+// library's Vulkan API describes them. A view without a depth image is skipped.
+struct VulkanView {
+    VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
+    vk::InputData input;
+    vk::OutputData output;
+};
+
+class HBAOPlugin {
+public:
+    HBAOPlugin() = default;
+    ~HBAOPlugin();
+    HBAOPlugin(const HBAOPlugin&) = delete;
+    HBAOPlugin& operator=(const HBAOPlugin&) = delete;
+
+    // Refuses to start (and says why through the adapter's log) when the descriptor is broken
+    // or incompatible, the engine's RHI is not one the descriptor lists or has no backend yet.
+    Result StartUp(EngineAdapter& engine, const StartupOptions& options);
+    void ShutDown();
+    bool Started() const { return engine_ != nullptr; }
+
+    ConsoleRegistry& Console() { return console_; }
+
+    // Takes the console variables' snapshot every view of this frame renders with.
+    void BeginFrame();
+    // Records HBAO+ for one view. Skips (Ok) when r.HBAO.Enable is off or the view has no depth.
+    Result RenderView(const VulkanView& view);
+
+    const vk::Context* VulkanContext() const { return vulkan_; }
+
+private:
+    EngineAdapter* engine_ = nullptr;
+    Rhi rhi_ = Rhi::Vulkan;
+    PluginDescriptor descriptor_;
+    StartupOptions options_;
+    ConsoleRegistry console_;
+    ViewSettings frame_;
+    vk::Context* vulkan_ = nullptr;
+    bool vulkanFailed_ = false;
+};
+
+}  // namespace hbao::plugin

@@ -1,0 +1,199 @@
+// The plugin's whole lifecycle, driven by a small test engine on lavapipe with the validation
+// layer: start-up, frames with two views, a resize, a console change that changes the output,
+// a disabled stage, shut-down with no Vulkan object left behind.
+#include <gtest/gtest.h>
+#include <hbao_plugin/ConsoleCommands.h>
+#include <hbao_plugin/HBAOPlugin.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ProceduralScene.h"
+#include "VulkanTestDevice.h"
+
+namespace hbao::testing {
+namespace {
+
+using plugin::EngineAdapter;
+using plugin::HBAOPlugin;
+
+class TestEngine : public EngineAdapter {
+public:
+    explicit TestEngine(VulkanTestDevice& d, plugin::Rhi rhi = plugin::Rhi::Vulkan) : rhi_(rhi) {
+        device_.instance = d.instance();
+        device_.physicalDevice = d.physicalDevice();
+        device_.device = d.device();
+        device_.queueFamilyIndex = d.queueFamily();
+    }
+    plugin::Rhi GetRhi() const override { return rhi_; }
+    const plugin::VulkanDevice* GetVulkanDevice() const override { return &device_; }
+    void RegisterPostProcessPass(plugin::InjectionPoint point, const char* name) override {
+        registered.push_back(std::string(name) + "@" + std::to_string(static_cast<int>(point)));
+    }
+    void Log(plugin::LogLevel level, const char* message) override {
+        log.push_back(std::to_string(static_cast<int>(level)) + " " + message);
+    }
+    std::vector<std::string> registered, log;
+
+private:
+    plugin::Rhi rhi_;
+    plugin::VulkanDevice device_;
+};
+
+// One view's images: a depth buffer of the courtyard and an output cleared to grey.
+struct View {
+    TestImage depth, out;
+    uint32_t width = 0, height = 0;
+    plugin::VulkanView Describe(VkCommandBuffer cb) const {
+        plugin::VulkanView v;
+        v.commandBuffer = cb;
+        const auto camera = scenes::LookAt(scenes::Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60,
+                                           double(width) / height, 0.1, 100);
+        v.input.depth.projection = scenes::ToProjection(camera);
+        v.input.depthTexture = {depth.image,
+                                depth.view,
+                                VK_FORMAT_D32_SFLOAT,
+                                VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL,
+                                {width, height, 1}};
+        v.output.target = {out.image,
+                           out.view,
+                           VK_FORMAT_R32G32B32A32_SFLOAT,
+                           VK_IMAGE_LAYOUT_GENERAL,
+                           {width, height, 1}};
+        return v;
+    }
+};
+
+View MakeView(VulkanTestDevice& d, uint32_t w, uint32_t h) {
+    View v;
+    v.width = w;
+    v.height = h;
+    const auto camera = scenes::LookAt(scenes::Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60,
+                                       double(w) / h, 0.1, 100);
+    const auto scene = scenes::Render(scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f});
+    v.depth = d.CreateImage(VK_FORMAT_D32_SFLOAT, w, h, VK_IMAGE_USAGE_SAMPLED_BIT);
+    d.Upload(v.depth, scene.hardwareDepth.texels.data(), size_t{w} * h * 4,
+             VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    v.out = d.CreateImage(VK_FORMAT_R32G32B32A32_SFLOAT, w, h, VK_IMAGE_USAGE_STORAGE_BIT);
+    const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    d.Clear(v.out, grey, VK_IMAGE_LAYOUT_GENERAL);
+    return v;
+}
+
+std::vector<float> Red(VulkanTestDevice& d, const View& v) {
+    const std::vector<float> rgba = d.Download(v.out.image, VK_FORMAT_R32G32B32A32_SFLOAT, v.width,
+                                               v.height, 0, VK_IMAGE_LAYOUT_GENERAL);
+    std::vector<float> red;
+    for (size_t i = 0; i < rgba.size(); i += 4)
+        red.push_back(rgba[i]);
+    return red;
+}
+
+plugin::StartupOptions Options() {
+    plugin::StartupOptions o;
+    o.descriptorPath = HBAO_PLUGIN_DESCRIPTOR;
+    o.configDirectory = HBAO_CONFIG_DIR;
+    return o;
+}
+
+TEST(PluginLifecycle, StartFramesResizeConsoleChangeAndShutDown) {
+    auto d = std::make_unique<VulkanTestDevice>();
+    ASSERT_TRUE(d->ok()) << d->error();
+    TestEngine engine(*d);
+    HBAOPlugin plugin;
+    plugin::StartupOptions options = Options();
+    const char* argv[] = {"engine", "-cvar", "r.HBAO.Radius=2.5"};
+    options.argc = 3;
+    options.argv = argv;
+    const Result started = plugin.StartUp(engine, options);
+    ASSERT_TRUE(started.Ok()) << started.detail;
+    EXPECT_EQ(engine.registered, (std::vector<std::string>{"HBAO+@1"}));
+    EXPECT_EQ(plugin.Console().WhoSet("r.HBAO.Radius"), plugin::SetBy::CommandLine);
+    EXPECT_EQ(plugin.VulkanContext(), nullptr) << "the context is made on first use";
+
+    View a = MakeView(*d, 96, 64), b = MakeView(*d, 64, 40);
+    const auto frame = [&](std::vector<const View*> views) {
+        plugin.BeginFrame();
+        d->Submit([&](VkCommandBuffer cb) {
+            for (const View* v : views)
+                ASSERT_TRUE(plugin.RenderView(v->Describe(cb)).Ok());
+        });
+    };
+    frame({&a, &b});  // two views in one frame
+    ASSERT_NE(plugin.VulkanContext(), nullptr);
+    const std::vector<float> first = Red(*d, a);
+    int occluded = 0;
+    for (float v : first)
+        occluded += v < 0.9f;
+    EXPECT_GT(occluded, 50) << "the view got AO";
+    const ContextStatistics afterTwoViews = plugin.VulkanContext()->GetStatistics();
+
+    frame({&a, &b});  // steady state: nothing new
+    EXPECT_EQ(plugin.VulkanContext()->GetStatistics().imagesCreated, afterTwoViews.imagesCreated);
+
+    // A console change from "another part of the engine" is picked up at the next frame.
+    ASSERT_TRUE(
+        plugin::ExecuteCommand(plugin.Console(), "r.HBAO.Radius 0.5", plugin::SetBy::Console).ok);
+    const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    d->Clear(a.out, grey, VK_IMAGE_LAYOUT_GENERAL);
+    frame({&a});
+    const std::vector<float> smaller = Red(*d, a);
+    double changed = 0.0;
+    for (size_t i = 0; i < first.size(); ++i)
+        changed += std::abs(first[i] - smaller[i]);
+    EXPECT_GT(changed, 1.0) << "a smaller radius changes the picture";
+
+    // A resize: the new size's targets are made once.
+    View c = MakeView(*d, 80, 56);
+    frame({&c, &b});
+    const ContextStatistics resized = plugin.VulkanContext()->GetStatistics();
+    EXPECT_GT(resized.imagesCreated, afterTwoViews.imagesCreated);
+    frame({&c, &b});
+    EXPECT_EQ(plugin.VulkanContext()->GetStatistics().imagesCreated, resized.imagesCreated);
+
+    // Disabled: the stage is skipped and the output keeps its clear colour.
+    ASSERT_TRUE(plugin.Console().Set("r.HBAO.Enable", "0", plugin::SetBy::Console).ok);
+    d->Clear(a.out, grey, VK_IMAGE_LAYOUT_GENERAL);
+    frame({&a});
+    for (float v : Red(*d, a))
+        ASSERT_EQ(v, 0.5f);
+
+    plugin.ShutDown();
+    EXPECT_EQ(plugin.VulkanContext(), nullptr);
+    for (View* v : {&a, &b, &c}) {
+        d->Destroy(v->depth);
+        d->Destroy(v->out);
+    }
+    d->DestroyDevice();  // the validation layer reports any object the plugin left alive
+    std::string messages;
+    for (const std::string& m : d->validationMessages())
+        messages += m + "\n";
+    EXPECT_TRUE(d->validationMessages().empty()) << messages;
+}
+
+TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
+    VulkanTestDevice d;
+    ASSERT_TRUE(d.ok()) << d.error();
+    TestEngine engine(d);
+    HBAOPlugin plugin;
+    plugin::StartupOptions options = Options();
+    options.descriptorPath = "/nonexistent/plugin.json";
+    Result r = plugin.StartUp(engine, options);
+    EXPECT_EQ(r.status, Status::InvalidPluginDescriptor);
+    EXPECT_FALSE(plugin.Started());
+    ASSERT_FALSE(engine.log.empty());
+    EXPECT_NE(engine.log.back().find("HBAO+ does not start: /nonexistent/plugin.json"),
+              std::string::npos)
+        << engine.log.back();
+
+    TestEngine d3d(d, plugin::Rhi::D3D12);
+    r = plugin.StartUp(d3d, Options());
+    EXPECT_EQ(r.status, Status::MissingDeviceFeature);
+    EXPECT_NE(std::string(r.detail).find("D3D12 backend is not built yet"), std::string::npos);
+    EXPECT_FALSE(plugin.Started());
+    EXPECT_FALSE(plugin.RenderView(plugin::VulkanView{}).Ok()) << "not started";
+}
+
+}  // namespace
+}  // namespace hbao::testing
