@@ -6,3 +6,6 @@ add_library(hbao_plugin STATIC Source/ConfigFile.cpp Source/ConsoleCommands.cpp
 target_include_directories(hbao_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Public)
 target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_vulkan
                       PRIVATE PkgConfig::INIH nlohmann_json::nlohmann_json hbao_warnings)
+
+add_executable(hbao_cvar_table Tools/PrintConsoleVariableTable.cpp)
+target_link_libraries(hbao_cvar_table PRIVATE hbao_plugin hbao_warnings)

@@ -267,6 +267,24 @@ std::string AcceptedValues(const ConsoleVariable& v) {
     }
 }
 
+std::string ConsoleVariableTable() {
+    std::string table =
+        "| variable | type | default | accepts | what it does |\n|---|---|---|---|---|\n";
+    const ViewSettings defaults;
+    for (const ConsoleVariable& v : kVariables) {
+        const char* type = v.type == ValueType::Bool    ? "bool"
+                           : v.type == ValueType::Int   ? "int"
+                           : v.type == ValueType::Float ? "float"
+                                                        : "choice";
+        table += "| `" + std::string(v.name) + "` | " + type + " | " + FormatValue(v, defaults) +
+                 " | " + AcceptedValues(v) + " | " + v.help + " |\n";
+    }
+    table +=
+        "| `r.HBAO.Quality` | choice | Custom | a preset of Config/HBAOQualityPresets.ini | "
+        "Applies a quality preset. |\n";
+    return table;
+}
+
 std::span<const ConsoleVariable> ConsoleVariables() {
     return kVariables;
 }

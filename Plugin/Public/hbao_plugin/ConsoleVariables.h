@@ -46,6 +46,10 @@ SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std:
 // What a variable accepts, as its refusals say it: "[0, 0.5]", "one of 4, 8", "0, 1, true, ...".
 std::string AcceptedValues(const ConsoleVariable& variable);
 
+// The README's table of every variable (markdown), generated from the declarations so that it
+// cannot drift: `hbao_cvar_table` prints it, a test compares it with README.md.
+std::string ConsoleVariableTable();
+
 // The current value as a console would print it ("0.1", "true", "FP16").
 std::string FormatValue(const ConsoleVariable& variable, const ViewSettings& settings);
 
