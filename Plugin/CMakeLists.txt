@@ -3,9 +3,11 @@
 add_library(hbao_plugin STATIC Source/ConfigFile.cpp Source/ConsoleCommands.cpp
             Source/ConsoleRegistry.cpp Source/ConsoleVariables.cpp Source/HBAOPlugin.cpp
             Source/PluginDescriptor.cpp)
-target_include_directories(hbao_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Public)
+target_include_directories(hbao_plugin PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Public>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_vulkan
-                      PRIVATE PkgConfig::INIH nlohmann_json::nlohmann_json hbao_warnings)
+                      PRIVATE PkgConfig::INIH nlohmann_json::nlohmann_json
+                              $<BUILD_INTERFACE:hbao_warnings>)
 
 add_executable(hbao_cvar_table Tools/PrintConsoleVariableTable.cpp)
 target_link_libraries(hbao_cvar_table PRIVATE hbao_plugin hbao_warnings)

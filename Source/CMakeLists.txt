@@ -12,10 +12,15 @@ add_library(hbao_core STATIC
     Core/Status.cpp
     Core/Validation.cpp
     Core/VersionCheck.cpp)
+# Installed, only the public API headers travel; the core's own headers and the shader interface
+# are for the backends built here.
 target_include_directories(hbao_core
-    PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Public ${CMAKE_CURRENT_SOURCE_DIR}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Public>
+           $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hbao_core PUBLIC hbao_shader_interface PRIVATE hbao_warnings)
+target_link_libraries(hbao_core PUBLIC $<BUILD_INTERFACE:hbao_shader_interface>
+                      PRIVATE $<BUILD_INTERFACE:hbao_warnings>)
 
 # The CPU reference of the whole pipeline, in double precision.
 add_library(hbao_reference STATIC
@@ -30,6 +35,6 @@ target_link_libraries(hbao_reference PUBLIC hbao_core glm::glm PRIVATE hbao_warn
 # The Vulkan backend: the pass plan as compute dispatches.
 add_library(hbao_vulkan STATIC RHI/Vulkan/VulkanContext.cpp RHI/Vulkan/VulkanShaders.cpp)
 target_link_libraries(hbao_vulkan PUBLIC hbao_core Vulkan::Vulkan
-                      PRIVATE hbao_spirv_headers hbao_warnings)
+                      PRIVATE $<BUILD_INTERFACE:hbao_spirv_headers> $<BUILD_INTERFACE:hbao_warnings>)
 # `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-fills the rest on purpose.
 target_compile_options(hbao_vulkan PRIVATE -Wno-missing-field-initializers)

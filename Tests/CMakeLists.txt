@@ -49,6 +49,16 @@ gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(MiniEngine)
 
+# Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
+# builds: their libraries need the sanitizer runtime, which an engine's build does not link.
+if(NOT HBAO_SANITIZE)
+add_test(NAME Packaging.ConsumerBuildsAgainstTheInstalledPackage
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 -P ${PROJECT_SOURCE_DIR}/Tests/Consumer/RunConsumer.cmake)
+set_tests_properties(Packaging.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
+endif()
+
 # The Vulkan backend's conformance tests: lavapipe (or the GPU present) with the validation layer.
 set(HBAO_TEST_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/test_spirv)
 file(MAKE_DIRECTORY ${HBAO_TEST_SPIRV})
