@@ -14,13 +14,6 @@ std::string_view Trim(std::string_view s) {
     return s;
 }
 
-bool Is(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
 }  // namespace
 
 CommandResult ExecuteCommand(ConsoleRegistry& registry, std::string_view line, SetBy source) {
@@ -33,17 +26,17 @@ CommandResult ExecuteCommand(ConsoleRegistry& registry, std::string_view line, S
         split == std::string_view::npos ? std::string_view{} : Trim(line.substr(split));
     if (!argument.empty() && argument.front() == '=') argument = Trim(argument.substr(1));
 
-    if (Is(name, "r.HBAO.List")) {
+    if (EqualsIgnoringCase(name, "r.HBAO.List")) {
         std::string all;
         for (const std::string& d : registry.DescribeAll())
             all += d + "\n";
         return {true, all};
     }
-    if (Is(name, "r.HBAO.Reset")) {
+    if (EqualsIgnoringCase(name, "r.HBAO.Reset")) {
         registry.ResetToDefaults();
         return {true, "every r.HBAO variable is back at its default"};
     }
-    const bool quality = Is(name, "r.HBAO.Quality");
+    const bool quality = EqualsIgnoringCase(name, "r.HBAO.Quality");
     const ConsoleVariable* variable = FindConsoleVariable(name);
     if (variable == nullptr && !quality) {
         return {false, "unknown command or console variable '" + std::string(name) +

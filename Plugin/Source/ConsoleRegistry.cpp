@@ -8,13 +8,6 @@ namespace {
 
 constexpr std::string_view kQuality = "r.HBAO.Quality";
 
-bool SameName(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
 }  // namespace
 
 const char* SetByName(SetBy source) {
@@ -51,7 +44,7 @@ SetResult ConsoleRegistry::SetAll(const std::vector<std::pair<std::string, std::
 }
 
 SetResult ConsoleRegistry::SetLocked(std::string_view name, std::string_view value, SetBy source) {
-    if (SameName(name, kQuality)) return ApplyPresetLocked(value, source);
+    if (EqualsIgnoringCase(name, kQuality)) return ApplyPresetLocked(value, source);
     const ConsoleVariable* variable = FindConsoleVariable(name);
     if (variable == nullptr) {
         return {false, "unknown console variable '" + std::string(name) + "'"};
@@ -71,8 +64,9 @@ SetResult ConsoleRegistry::SetLocked(std::string_view name, std::string_view val
 }
 
 SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy source) {
-    const auto it = std::find_if(presets_.begin(), presets_.end(),
-                                 [&](const auto& p) { return SameName(p.first, preset); });
+    const auto it = std::find_if(presets_.begin(), presets_.end(), [&](const auto& p) {
+        return EqualsIgnoringCase(p.first, preset);
+    });
     if (it == presets_.end()) {
         std::string known;
         for (const auto& p : presets_)
@@ -126,7 +120,7 @@ uint64_t ConsoleRegistry::Generation() const {
 
 SetBy ConsoleRegistry::WhoSet(std::string_view name) const {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (SameName(name, kQuality)) return qualitySetBy_;
+    if (EqualsIgnoringCase(name, kQuality)) return qualitySetBy_;
     const ConsoleVariable* variable = FindConsoleVariable(name);
     if (variable == nullptr) return SetBy::Default;
     const auto it = setBy_.find(variable->name);
@@ -135,7 +129,7 @@ SetBy ConsoleRegistry::WhoSet(std::string_view name) const {
 
 std::string ConsoleRegistry::Describe(std::string_view name) const {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (SameName(name, kQuality)) {
+    if (EqualsIgnoringCase(name, kQuality)) {
         std::string known;
         for (const auto& p : presets_)
             known += (known.empty() ? "" : ", ") + p.first;

@@ -228,13 +228,6 @@ const ConsoleVariable kVariables[] = {
 #undef HBAO_SET_BOOL
 #undef HBAO_SET_ENUM
 
-bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
 bool ParseNumber(std::string_view text, double* value) {
     const std::string s(text);
     if (s.empty()) return false;
@@ -250,6 +243,13 @@ std::string FormatNumber(double v) {
 }
 
 }  // namespace
+
+bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) ==
+                      std::tolower(static_cast<unsigned char>(y));
+           });
+}
 
 std::string AcceptedValues(const ConsoleVariable& v) {
     switch (v.type) {

@@ -30,6 +30,9 @@ struct ConsoleVariable {
     void (*set)(ViewSettings&, double);
 };
 
+// Console names compare without regard to case ("r.hbao.radius" is r.HBAO.Radius).
+bool EqualsIgnoringCase(std::string_view a, std::string_view b);
+
 // Every console variable, in the order the documentation lists them.
 std::span<const ConsoleVariable> ConsoleVariables();
 const ConsoleVariable* FindConsoleVariable(std::string_view name);  // case-insensitive
