@@ -47,6 +47,7 @@ target_compile_definitions(hbao_unit_tests PRIVATE
     HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}")
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(Scenes/Courtyard)
 add_subdirectory(MiniEngine)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer

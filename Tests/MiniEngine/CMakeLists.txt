@@ -9,3 +9,6 @@ add_test(NAME MiniEngine.WritesTheAOImage
 add_test(NAME MiniEngine.RefusesAnUnknownScene
          COMMAND hbao_mini_engine --scene no-such-scene --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(MiniEngine.RefusesAnUnknownScene PROPERTIES WILL_FAIL TRUE)
+
+# The glTF loader and its tests (bad files among them).
+include(GltfScene.cmake)

@@ -1,0 +1,67 @@
+// A glTF 2.0 scene (.gltf or .glb, read with tinygltf) flattened for the mini-engine's renderer:
+// every triangle of the default scene in world space, one draw per primitive instance, and the
+// file's cameras with their world transforms. Loading checks everything the renderer relies on
+// (accessor bounds, index range, finite values, an acyclic node graph) and refuses a bad file
+// with a message naming the file and the element, so a broken scene never reaches the GPU.
+#pragma once
+
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+#include <vector>
+
+namespace hbao::mini {
+
+struct GltfVertex {
+    float position[3];  // world space, metres as the file gives them
+    float normal[3];    // world space, unit length (flat normals computed where the file has none)
+};
+
+// One primitive instance: indices [firstIndex, firstIndex + indexCount) of GltfScene::indices,
+// which index GltfScene::vertices directly (no vertex offset).
+struct GltfDraw {
+    uint32_t firstIndex = 0;
+    uint32_t indexCount = 0;
+    float baseColor[4] = {1.0f, 1.0f, 1.0f, 1.0f};  // the material's baseColorFactor
+    // The node or one of its ancestors has "extras": {"hbao": {"dynamic": true}}: left out of
+    // the second depth layer, which holds the static geometry only.
+    bool dynamic = false;
+    std::string nodeName;
+};
+
+// A camera of the file, instanced by a node of the scene. glTF cameras look down their -Z axis
+// with +Y up.
+struct GltfCamera {
+    std::string name;
+    glm::dmat4 cameraToWorld{1.0};  // the node's world transform, scale removed
+    bool orthographic = false;
+    double yfov = 0.0;         // perspective: vertical field of view, radians
+    double aspectRatio = 0.0;  // perspective: 0 when the file leaves it to the viewport
+    double znear = 0.0;
+    double zfar = 0.0;         // perspective: 0 means infinite
+    double xmag = 0.0, ymag = 0.0;  // orthographic half extents
+};
+
+struct GltfScene {
+    std::vector<GltfVertex> vertices;
+    std::vector<uint32_t> indices;
+    std::vector<GltfDraw> draws;
+    std::vector<GltfCamera> cameras;
+    glm::dvec3 boundsMin{0.0}, boundsMax{0.0};  // of every vertex; both 0 when empty
+    size_t TriangleCount() const { return indices.size() / 3; }
+    bool Empty() const { return indices.empty(); }
+};
+
+struct GltfLoadResult {
+    bool ok = false;
+    // On failure: "PATH: what is wrong, where" (e.g. "...: accessor 2 (indices of mesh 0
+    // primitive 0): index 25 is out of range, the primitive has 24 vertices").
+    std::string message;
+    // Things skipped that do not stop rendering (points and lines primitives, textures).
+    std::vector<std::string> warnings;
+};
+
+GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene);
+
+}  // namespace hbao::mini

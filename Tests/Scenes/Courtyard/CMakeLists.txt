@@ -1,0 +1,1 @@
+# Courtyard: the generator's output is checked in (helper adds tests here).
