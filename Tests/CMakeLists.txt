@@ -47,8 +47,15 @@ target_compile_definitions(hbao_unit_tests PRIVATE
     HBAO_GLSLANG_VALIDATOR="${HBAO_GLSLANG_VALIDATOR}")
 gtest_discover_tests(hbao_unit_tests DISCOVERY_TIMEOUT 60)
 
+# Every test that runs on lavapipe: its LLVM JIT keeps allocations LeakSanitizer cannot
+# symbolise, so leak detection is off for those (every other sanitizer check stays on).
+set(HBAO_VULKAN_TEST_ENV "")
+if(HBAO_SANITIZE)
+    set(HBAO_VULKAN_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()
 add_subdirectory(Scenes/Courtyard)
 add_subdirectory(MiniEngine)
+add_subdirectory(SceneTests)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
 # builds: their libraries need the sanitizer runtime, which an engine's build does not link.
@@ -88,10 +95,6 @@ target_compile_definitions(hbao_vulkan_tests PRIVATE
 # Under AddressSanitizer, lavapipe's LLVM JIT keeps a few allocations until exit in code the
 # sanitizer cannot symbolise (so no suppression can name it); leak detection is off for these
 # tests only. The unit tests keep it on for everything of ours that runs without a driver.
-set(HBAO_VULKAN_TEST_ENV "")
-if(HBAO_SANITIZE)
-    set(HBAO_VULKAN_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
-endif()
 gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 

@@ -98,7 +98,8 @@ void HBAOPlugin::BeginFrame() {
 
 Result HBAOPlugin::RenderView(const VulkanView& view) {
     if (engine_ == nullptr) return core::Fail(Status::NullArgument, "the plugin is not started");
-    if (!frame_.enable || view.input.depthTexture.view == VK_NULL_HANDLE) return core::Success();
+    const ViewSettings& settings = view.settings != nullptr ? *view.settings : frame_;
+    if (!settings.enable || view.input.depthTexture.view == VK_NULL_HANDLE) return core::Success();
     if (vulkan_ == nullptr) {
         // Created on first use, then kept: size-dependent state lives inside the context.
         if (vulkanFailed_) return core::Fail(Status::VulkanCallFailed, "context creation failed");
@@ -111,6 +112,7 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
         info.allocationCallbacks = d.allocationCallbacks;
         info.pipelineCache = d.pipelineCache;
         info.maxCallsInFlight = std::max(1u, d.framesInFlight * options_.maxViewsPerFrame);
+        info.enableTimestamps = d.enableTimestamps;
         const Result r = vk::CreateContext(info, &vulkan_);
         if (!r) {
             vulkanFailed_ = true;
@@ -119,13 +121,22 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
         }
     }
     vk::OutputData output = view.output;
-    output.desc.renderMask = frame_.debugView;
-    const Result r = vulkan_->RenderAO(view.commandBuffer, view.input, frame_.parameters, output);
+    output.desc.renderMask = settings.debugView;
+    const Result r = vulkan_->RenderAO(view.commandBuffer, view.input, settings.parameters, output);
     if (!r) {
         engine_->Log(LogLevel::Error,
                      (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
     }
     return r;
+}
+
+Result HBAOPlugin::GetTimings(PassTimings* timings) {
+    if (timings == nullptr) return core::Fail(Status::NullArgument, "timings is null");
+    if (vulkan_ == nullptr) {
+        *timings = PassTimings{};
+        return core::Success();
+    }
+    return vulkan_->GetTimings(timings);
 }
 
 }  // namespace hbao::plugin

@@ -1,14 +1,121 @@
-# The main job: renders a built-in scene and runs HBAO+ on it, writing PNGs.
-add_executable(hbao_mini_engine main.cpp PngWriter.cpp SceneCatalog.cpp)
-target_link_libraries(hbao_mini_engine PRIVATE hbao_test_scenes hbao_reference CLI11::CLI11
-                      PkgConfig::STB hbao_warnings)
-
-# The main job must keep working: a small run of it is a test too.
-add_test(NAME MiniEngine.WritesTheAOImage
-         COMMAND hbao_mini_engine --width 96 --height 64 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
-add_test(NAME MiniEngine.RefusesAnUnknownScene
-         COMMAND hbao_mini_engine --scene no-such-scene --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
-set_tests_properties(MiniEngine.RefusesAnUnknownScene PROPERTIES WILL_FAIL TRUE)
+# The mini-engine: a small Vulkan renderer of glTF scenes that drives HBAO+ through the plugin,
+# its command line (the project's main job) and the automated scene tests.
 
 # The glTF loader and its tests (bad files among them).
 include(GltfScene.cmake)
+
+set(HBAO_MINI_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+file(MAKE_DIRECTORY ${HBAO_MINI_SPIRV})
+set(HBAO_MINI_SHADER_HEADERS)
+foreach(shader Scene.vert Scene.frag)
+    string(REPLACE "." "_" symbol ${shader})
+    string(REPLACE "Scene_vert" "SceneVert" symbol ${symbol})
+    string(REPLACE "Scene_frag" "SceneFrag" symbol ${symbol})
+    add_custom_command(
+        OUTPUT ${HBAO_MINI_SPIRV}/${shader}.h
+        COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --vn kSpirv_${symbol}
+                -o ${HBAO_MINI_SPIRV}/${shader}.h ${CMAKE_CURRENT_SOURCE_DIR}/Shaders/${shader}
+        DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Shaders/${shader}
+                ${CMAKE_CURRENT_SOURCE_DIR}/Shaders/SceneDraw.glsl
+        VERBATIM)
+    list(APPEND HBAO_MINI_SHADER_HEADERS ${HBAO_MINI_SPIRV}/${shader}.h)
+endforeach()
+
+add_library(hbao_mini_engine_core STATIC CommandLine.cpp MiniEngine.cpp PngReader.cpp PngWriter.cpp
+            RenderDevice.cpp SceneRenderer.cpp ViewCamera.cpp ${HBAO_MINI_SHADER_HEADERS})
+target_include_directories(hbao_mini_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${HBAO_MINI_SPIRV})
+target_link_libraries(hbao_mini_engine_core PUBLIC hbao_gltf_scene hbao_plugin hbao_reference
+                      Vulkan::Vulkan glm::glm PRIVATE PkgConfig::STB hbao_warnings)
+target_compile_options(hbao_mini_engine_core PRIVATE -Wno-missing-field-initializers)
+target_compile_definitions(hbao_mini_engine_core PRIVATE
+    HBAO_BUNDLED_SCENE="${PROJECT_SOURCE_DIR}/Tests/Scenes/Courtyard/courtyard.gltf"
+    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
+
+add_executable(hbao_mini_engine main.cpp HeadlessRun.cpp WindowedMode.cpp)
+target_link_libraries(hbao_mini_engine PRIVATE hbao_mini_engine_core CLI11::CLI11 PkgConfig::IMGUI
+                      glfw hbao_warnings)
+target_compile_options(hbao_mini_engine PRIVATE -Wno-missing-field-initializers)
+# Debian's imgui.pc names the include folder but not its backends/ subfolder.
+target_include_directories(hbao_mini_engine SYSTEM PRIVATE /usr/include/imgui/backends)
+
+# The main job must keep working: a small run of it, under the validation layer, is a test too.
+add_test(NAME MiniEngine.RendersTheBundledScene
+         COMMAND hbao_mini_engine --validation --width 160 --height 90 --frames 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(MiniEngine.RendersTheBundledScene PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# Bad input: every malformed glTF of Debian's assimp-testmodels, a truncated .glb, a zero-byte
+# file, a missing path and bad options each end with a clear error and a non-zero exit, never a
+# crash, a hang or a validation message. The phrases are the loader's (GltfScene.cpp).
+set(HBAO_ASSIMP_GLTF2 /usr/share/assimp/models/glTF2)
+set(HBAO_BAD_INPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad-input)
+file(MAKE_DIRECTORY ${HBAO_BAD_INPUT_DIR})
+file(WRITE ${HBAO_BAD_INPUT_DIR}/empty.glb "")
+execute_process(COMMAND head -c 3000 ${HBAO_ASSIMP_GLTF2}/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
+                OUTPUT_FILE ${HBAO_BAD_INPUT_DIR}/truncated.glb)
+function(hbao_bad_input name expect)
+    # "|" separates the arguments: a ";" would not survive add_test.
+    string(REPLACE ";" "|" args "${ARGN}")
+    add_test(NAME MiniEngine.BadInput.${name}
+             COMMAND ${CMAKE_COMMAND} -DENGINE=$<TARGET_FILE:hbao_mini_engine>
+                     "-DARGS=--validation|--width|64|--height|36|--out|${HBAO_BAD_INPUT_DIR}/out|${args}"
+                     "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectCleanFailure.cmake)
+    set_tests_properties(MiniEngine.BadInput.${name} PROPERTIES TIMEOUT 150
+                         ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+endfunction()
+
+set(bad ${HBAO_ASSIMP_GLTF2})
+hbao_bad_input(IndexOutOfRange "index 255 .* is out of range, the primitive has 24 vertices"
+               --scene ${bad}/IndexOutOfRange/IndexOutOfRange.gltf)
+hbao_bad_input(AllIndicesOutOfRange "36 of its 36 indices are out of range"
+               --scene ${bad}/IndexOutOfRange/AllIndicesOutOfRange.gltf)
+hbao_bad_input(MissingBin "buffer 0: its file \"BoxTextured0.bin\" is missing"
+               --scene ${bad}/MissingBin/BoxTextured.gltf)
+hbao_bad_input(WrongTypeArray "meshes\\[0\\].primitives: expected an array"
+               --scene ${bad}/wrongTypes/badArray.gltf)
+hbao_bad_input(WrongTypeExtension "KHR_texture_transform: expected an object"
+               --scene ${bad}/wrongTypes/badExtension.gltf)
+hbao_bad_input(WrongTypeNumber "normalTexture.scale: expected a number"
+               --scene ${bad}/wrongTypes/badNumber.gltf)
+hbao_bad_input(WrongTypeObject "pbrMetallicRoughness: expected an object, found an array"
+               --scene ${bad}/wrongTypes/badObject.gltf)
+hbao_bad_input(WrongTypeString "scenes\\[0\\].name: expected a string"
+               --scene ${bad}/wrongTypes/badString.gltf)
+hbao_bad_input(WrongTypeUint "baseColorTexture.index: expected an index"
+               --scene ${bad}/wrongTypes/badUint.gltf)
+hbao_bad_input(SchemaFailure "scene: expected an index .*\"hello\""
+               --scene ${bad}/SchemaFailures/sceneWrongType.gltf)
+hbao_bad_input(BoxWithInfinites "has a non-finite position"
+               --scene ${bad}/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb)
+hbao_bad_input(RecursiveNodes "the node hierarchy has a cycle"
+               --scene ${bad}/RecursiveNodes/RecursiveNodes.gltf)
+hbao_bad_input(NoScene "the file has no scene to render" --scene ${bad}/TestNoRootNode/NoScene.gltf)
+hbao_bad_input(IncorrectVertexArrays "needs a multiple of 3 vertices, it has 35"
+               --scene ${bad}/IncorrectVertexArrays/Cube.gltf)
+hbao_bad_input(BoxBadNormals "has a zero-length normal"
+               --scene ${bad}/BoxBadNormals-glTF-Binary/BoxBadNormals.glb)
+hbao_bad_input(RequiredDraco "requires the extension \"KHR_draco_mesh_compression\""
+               --scene ${bad}/draco/2CylinderEngine.gltf)
+hbao_bad_input(TruncatedGlb "truncated glTF binary: the file ends inside the JSON chunk"
+               --scene ${HBAO_BAD_INPUT_DIR}/truncated.glb)
+hbao_bad_input(ZeroByteFile "the file is empty \\(0 bytes\\)" --scene ${HBAO_BAD_INPUT_DIR}/empty.glb)
+hbao_bad_input(MissingPath "no-such-scene.gltf: no such file"
+               --scene ${HBAO_BAD_INPUT_DIR}/no-such-scene.gltf)
+hbao_bad_input(UnknownCamera "--camera nowhere: the scene has no such camera" --camera nowhere)
+hbao_bad_input(BadExecValue "--exec \"r.HBAO.Radius -1\"" --exec "r.HBAO.Radius -1")
+hbao_bad_input(UnknownExecVariable "r.HBAO.NoSuchThing" --exec "r.HBAO.NoSuchThing 1")
+hbao_bad_input(BadCvarOverride "r.HBAO.Bias" -cvar r.HBAO.Bias=2)
+hbao_bad_input(BadWidth "--width" --width 0)
+hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
+
+# A scene with no geometry renders, and its AO is 1 everywhere (the scene tests' empty-scene case
+# checks the image); here the main job must succeed on it.
+add_test(NAME MiniEngine.RendersASceneWithoutGeometry
+         COMMAND hbao_mini_engine --validation --width 64 --height 36
+                 --scene ${bad}/TestNoRootNode/SceneWithoutNodes.gltf
+                 --out ${HBAO_BAD_INPUT_DIR}/empty-scene)
+set_tests_properties(MiniEngine.RendersASceneWithoutGeometry PROPERTIES TIMEOUT 150
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

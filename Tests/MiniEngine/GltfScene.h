@@ -3,6 +3,19 @@
 // file's cameras with their world transforms. Loading checks everything the renderer relies on
 // (accessor bounds, index range, finite values, an acyclic node graph) and refuses a bad file
 // with a message naming the file and the element, so a broken scene never reaches the GPU.
+//
+// What the loader does beyond the fields below:
+// - Only triangles are kept: TRIANGLES as they are, TRIANGLE_STRIP and TRIANGLE_FAN converted to
+//   lists (the glTF spec's vertex order); POINTS and LINE* primitives are skipped with a warning.
+// - Every triangle is counter-clockwise seen from its front in world space: where a node's world
+//   transform mirrors (negative determinant) the loader reverses the winding, as the spec says.
+// - Where a primitive has no NORMAL, every triangle gets its own three vertices with the flat
+//   normal of the world-space triangle (+Y for a degenerate triangle, which is kept).
+// - Required extensions the loader does not implement (KHR_draco_mesh_compression,
+//   KHR_mesh_quantization, EXT_meshopt_compression, ...) are refused; material and texture
+//   extensions are ignored. Textures are never loaded (a warning per image).
+// - A scene is limited to 2^26 vertices and 3 * 2^26 indices, so instancing cannot run the
+//   process out of memory; a larger scene is refused with a message.
 #pragma once
 
 #include <cstdint>
@@ -27,20 +40,28 @@ struct GltfDraw {
     // The node or one of its ancestors has "extras": {"hbao": {"dynamic": true}}: left out of
     // the second depth layer, which holds the static geometry only.
     bool dynamic = false;
-    std::string nodeName;
+    std::string nodeName;  // the node's name, or "node N" where it has none
+    // Where it comes from: glTF node, mesh and primitive indices, and the material's doubleSided
+    // (false where the primitive has no material).
+    int node = -1, mesh = -1, primitive = -1;
+    bool doubleSided = false;
 };
 
-// A camera of the file, instanced by a node of the scene. glTF cameras look down their -Z axis
-// with +Y up.
+// A camera of the file, instanced by a node of the scene (GltfScene::cameras lists them in the
+// depth-first order of the scene's nodes). glTF cameras look down their -Z axis with +Y up.
 struct GltfCamera {
-    std::string name;
-    glm::dmat4 cameraToWorld{1.0};  // the node's world transform, scale removed
+    std::string name;  // the camera's name, else its node's name, else "camera N"
+    // The node's world transform with scale and shear removed: its Z axis is the node's (so the
+    // camera looks down the node's -Z), its Y axis the node's made orthogonal to Z, X = Y x Z
+    // (right-handed even where the node mirrors); the translation is the node's.
+    glm::dmat4 cameraToWorld{1.0};
     bool orthographic = false;
     double yfov = 0.0;         // perspective: vertical field of view, radians
     double aspectRatio = 0.0;  // perspective: 0 when the file leaves it to the viewport
     double znear = 0.0;
-    double zfar = 0.0;         // perspective: 0 means infinite
+    double zfar = 0.0;              // perspective: 0 means infinite
     double xmag = 0.0, ymag = 0.0;  // orthographic half extents
+    int node = -1, camera = -1;     // glTF node and camera indices
 };
 
 struct GltfScene {
@@ -58,10 +79,13 @@ struct GltfLoadResult {
     // On failure: "PATH: what is wrong, where" (e.g. "...: accessor 2 (indices of mesh 0
     // primitive 0): index 25 is out of range, the primitive has 24 vertices").
     std::string message;
-    // Things skipped that do not stop rendering (points and lines primitives, textures).
+    // Things skipped that do not stop rendering (points and lines primitives, textures), each
+    // "PATH: ...".
     std::vector<std::string> warnings;
 };
 
+// Loads the file at path (.gltf or .glb, told apart by the GLB magic "glTF", not the extension)
+// into *scene, which is left empty on failure. Never throws.
 GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene);
 
 }  // namespace hbao::mini

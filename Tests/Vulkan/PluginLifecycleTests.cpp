@@ -20,7 +20,10 @@ using plugin::HBAOPlugin;
 
 class TestEngine : public EngineAdapter {
 public:
-    explicit TestEngine(VulkanTestDevice& d, plugin::Rhi rhi = plugin::Rhi::Vulkan) : rhi_(rhi) {
+    explicit TestEngine(VulkanTestDevice& d, plugin::Rhi rhi = plugin::Rhi::Vulkan,
+                        bool timestamps = false)
+        : rhi_(rhi) {
+        device_.enableTimestamps = timestamps;
         device_.instance = d.instance();
         device_.physicalDevice = d.physicalDevice();
         device_.device = d.device();
@@ -170,6 +173,70 @@ TEST(PluginLifecycle, StartFramesResizeConsoleChangeAndShutDown) {
     for (const std::string& m : d->validationMessages())
         messages += m + "\n";
     EXPECT_TRUE(d->validationMessages().empty()) << messages;
+}
+
+// A view may carry its own settings (a debug viewport beside the main one); the frame's
+// snapshot is then not used for it. With timestamps on, the newest view's pass times come back.
+TEST(PluginLifecycle, PerViewSettingsOverrideTheFrameAndTimingsComeBack) {
+    auto d = std::make_unique<VulkanTestDevice>();
+    ASSERT_TRUE(d->ok()) << d->error();
+    TestEngine engine(*d, plugin::Rhi::Vulkan, /*timestamps=*/true);
+    HBAOPlugin plugin;
+    ASSERT_TRUE(plugin.StartUp(engine, Options()).Ok());
+    PassTimings timings;
+    ASSERT_TRUE(plugin.GetTimings(&timings).Ok());
+    EXPECT_FALSE(timings.valid) << "no view rendered yet";
+
+    // The console turns the stage off; a view with its own settings still renders.
+    ASSERT_TRUE(plugin.Console().Set("r.HBAO.Enable", "0", plugin::SetBy::Console).ok);
+    View a = MakeView(*d, 96, 64);
+    plugin::ViewSettings own = plugin.Console().Snapshot();
+    own.enable = true;
+    own.parameters.radius = 2.5f;  // as the lifecycle test above: occlusion at this size
+    plugin.BeginFrame();
+    d->Submit([&](VkCommandBuffer cb) {
+        plugin::VulkanView v = a.Describe(cb);
+        v.settings = &own;
+        ASSERT_TRUE(plugin.RenderView(v).Ok());
+    });
+    const std::vector<float> ao = Red(*d, a);
+    int occluded = 0;
+    for (float v : ao)
+        occluded += v < 0.9f;
+    EXPECT_GT(occluded, 50) << "the view's own settings enabled it";
+    ASSERT_TRUE(plugin.GetTimings(&timings).Ok());
+    ASSERT_TRUE(timings.valid);
+    EXPECT_GE(timings.count, 3u);
+    EXPECT_STREQ(timings.passes[0].pass, "LinearizeDepth");
+    EXPECT_GT(timings.totalMilliseconds, 0.0);
+
+    // The same view with a debug view of its own shows normals, not the AO.
+    own.debugView = RenderMask::DebugNormals;
+    plugin.BeginFrame();
+    d->Submit([&](VkCommandBuffer cb) {
+        plugin::VulkanView v = a.Describe(cb);
+        v.settings = &own;
+        ASSERT_TRUE(plugin.RenderView(v).Ok());
+    });
+    const std::vector<float> normals = Red(*d, a);
+    double changed = 0.0;
+    for (size_t i = 0; i < ao.size(); ++i)
+        changed += std::abs(ao[i] - normals[i]);
+    EXPECT_GT(changed, 10.0);
+
+    // Without its own settings the view follows the console again: skipped, output untouched.
+    const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+    d->Clear(a.out, grey, VK_IMAGE_LAYOUT_GENERAL);
+    plugin.BeginFrame();
+    d->Submit([&](VkCommandBuffer cb) { ASSERT_TRUE(plugin.RenderView(a.Describe(cb)).Ok()); });
+    for (float v : Red(*d, a))
+        ASSERT_EQ(v, 0.5f);
+
+    plugin.ShutDown();
+    d->Destroy(a.depth);
+    d->Destroy(a.out);
+    d->DestroyDevice();
+    EXPECT_TRUE(d->validationMessages().empty());
 }
 
 TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {

@@ -26,6 +26,8 @@ struct VulkanDevice {
     const VkAllocationCallbacks* allocationCallbacks = nullptr;
     VkPipelineCache pipelineCache = VK_NULL_HANDLE;
     uint32_t framesInFlight = 2;  // with views per frame, sizes the context's constant ring
+    // Per-pass GPU timings (HBAOPlugin::GetTimings); needs timestampValidBits on the queue family.
+    bool enableTimestamps = false;
 };
 
 class EngineAdapter {

@@ -27,6 +27,9 @@ struct VulkanView {
     VkCommandBuffer commandBuffer = VK_NULL_HANDLE;
     vk::InputData input;
     vk::OutputData output;
+    // A view rendered with other settings than the frame's snapshot (a debug viewport, a capture
+    // with its own radius); null: the console variables' snapshot taken by BeginFrame.
+    const ViewSettings* settings = nullptr;
 };
 
 class HBAOPlugin {
@@ -50,6 +53,9 @@ public:
     Result RenderView(const VulkanView& view);
 
     const vk::Context* VulkanContext() const { return vulkan_; }
+    // The per-pass GPU times of the newest view whose results are ready, without waiting;
+    // timings->valid is false when none is or the engine's device did not enable timestamps.
+    Result GetTimings(PassTimings* timings);
 
 private:
     EngineAdapter* engine_ = nullptr;

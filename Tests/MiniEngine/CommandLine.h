@@ -1,0 +1,59 @@
+// The main job's options and the pieces of the command line the two modes (headless, windowed)
+// share: the -cvar split, the scene path, the camera choice and the engine's start-up options.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "GltfScene.h"
+#include "MiniEngine.h"
+#include "ViewCamera.h"
+
+namespace hbao::mini {
+
+struct MainOptions {
+    std::string scene;   // empty: the bundled courtyard
+    std::string camera;  // index, name or "auto"; empty: 0, or auto without cameras
+    bool listCameras = false;
+    uint32_t width = 640, height = 360, frames = 1;
+    bool framesGiven = false;  // --frames on the command line (the windowed mode then stops)
+    std::string rhi = "vulkan";
+    std::string gpu;
+    std::vector<std::string> exec;
+    std::string userConfig;
+    std::string normals = "gbuffer";
+    std::string outDir = "out";
+    bool validation = false;
+    bool window = false;
+    std::string screenshot;
+    std::vector<std::string> cvarArguments;  // "-cvar", "r.HBAO.Radius=2", ...
+};
+
+struct SplitArguments {
+    std::vector<const char*> forCli;  // argv without the -cvar overrides
+    std::vector<std::string> cvars;   // the overrides, as the plugin's ApplyCommandLine reads them
+};
+SplitArguments SplitCvarArguments(int argc, char** argv);
+
+// The bundled courtyard: next to the executable's source tree (the build records where).
+std::string BundledScenePath();
+
+// Loads the scene or returns false with the loader's message.
+bool LoadScene(const std::string& path, GltfScene* scene, std::string* error);
+
+// By index, by name or "auto"; false with a message listing the cameras when there is no such.
+bool ChooseCamera(const GltfScene& scene, const std::string& choice, double aspect,
+                  ViewCamera* camera, std::string* error);
+void PrintCameras(const GltfScene& scene);
+
+EngineOptions MakeEngineOptions(const MainOptions& options, bool swapchain,
+                                std::vector<const char*> instanceExtensions);
+// Runs --exec commands through the plugin's console; false (and the reason on stderr) when one
+// is refused, or when the plugin refused a -cvar override or a config line at start-up.
+bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& commands);
+
+int RunHeadless(const MainOptions& options);
+int RunWindowed(const MainOptions& options);
+
+}  // namespace hbao::mini

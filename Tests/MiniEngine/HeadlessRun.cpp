@@ -1,0 +1,164 @@
+// The main job without a window: N frames, then the last one read back and written as PNG.
+#include <hbao/HBAO.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <glm/mat4x4.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "CommandLine.h"
+#include "PngWriter.h"
+
+namespace hbao::mini {
+
+namespace {
+
+// Linear view depth from the reversed-Z depth buffer, scaled to [0,1] over the visible range
+// (nearest black, farthest white, sky white).
+reference::Image<double> ViewDepthImage(const reference::Image<double>& depth,
+                                        const ViewCamera& camera) {
+    const glm::dmat4 clipToView = glm::inverse(camera.projection);
+    reference::Image<double> z(depth.width, depth.height, 1, -1.0);
+    double nearest = 1e300, farthest = 0.0;
+    for (uint32_t y = 0; y < depth.height; ++y) {
+        for (uint32_t x = 0; x < depth.width; ++x) {
+            const double d = depth.At(x, y);
+            if (d <= 0.0) continue;  // the cleared far plane: sky
+            const glm::dvec4 ndc(2.0 * (x + 0.5) / depth.width - 1.0,
+                                 2.0 * (y + 0.5) / depth.height - 1.0, d, 1.0);
+            const glm::dvec4 v = clipToView * ndc;
+            const double viewDepth = -v.z / v.w;
+            z.At(x, y) = viewDepth;
+            nearest = std::min(nearest, viewDepth);
+            farthest = std::max(farthest, viewDepth);
+        }
+    }
+    for (double& t : z.texels)
+        t = t < 0.0 ? 1.0 : (t - nearest) / std::max(farthest - nearest, 1e-9);
+    return z;
+}
+
+void PrintProgress(uint32_t done, uint32_t total) {
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(kWidth * uint64_t{done} / total);
+    std::fprintf(stderr, "\r  frame %u/%u [%.*s%.*s]", done, total, filled,
+                 "##############################", kWidth - filled,
+                 "..............................");
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+}
+
+double Median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int RunHeadless(const MainOptions& o) {
+    const std::string path = o.scene.empty() ? BundledScenePath() : o.scene;
+    GltfScene scene;
+    std::string error;
+    if (!LoadScene(path, &scene, &error)) {
+        std::fprintf(stderr, "error: --scene: %s\n", error.c_str());
+        return 2;
+    }
+    if (o.listCameras) {
+        PrintCameras(scene);
+        return 0;
+    }
+    ViewCamera camera;
+    if (!ChooseCamera(scene, o.camera, double(o.width) / o.height, &camera, &error)) {
+        std::fprintf(stderr, "error: %s\n", error.c_str());
+        return 2;
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(o.outDir, ec);
+    if (ec) {
+        std::fprintf(stderr, "error: --out %s: %s\n", o.outDir.c_str(), ec.message().c_str());
+        return 2;
+    }
+
+    const Version v = GetLibraryVersion();
+    std::printf("HBAO+ %u.%u.%u mini-engine\n", v.major, v.minor, v.patch);
+    MiniEngine engine(MakeEngineOptions(o, false, {}));
+    if (!RunExecCommands(engine, o.exec)) return 2;
+    engine.LoadScene(scene);
+    std::printf(
+        "  device %s\n  scene %s: %zu triangles, %zu draws, %zu cameras\n"
+        "  camera %s, %ux%u, %u frame(s), normals from the %s\n",
+        engine.Device().properties().deviceName, path.c_str(), scene.TriangleCount(),
+        scene.draws.size(), scene.cameras.size(), camera.name.c_str(), o.width, o.height, o.frames,
+        o.normals == "gbuffer" ? "G-buffer" : "depth buffer");
+
+    FrameRequest request;
+    request.camera = camera;
+    request.width = o.width;
+    request.height = o.height;
+    request.gbufferNormals = o.normals == "gbuffer";
+    std::map<std::string, std::vector<double>> passTimes;
+    std::vector<std::string> passOrder;
+    std::vector<double> totals;
+    FrameResult frame;
+    for (uint32_t i = 0; i < o.frames; ++i) {
+        const bool last = i + 1 == o.frames;
+        request.debugNormals = last;
+        request.readBack = last;
+        frame = engine.RenderFrame(request);
+        if (!frame.status) {
+            std::fprintf(stderr, "\nerror: frame %u: %s: %s\n", i, StatusName(frame.status.status),
+                         frame.status.detail);
+            return 1;
+        }
+        if (frame.timings.valid) {
+            for (uint32_t p = 0; p < frame.timings.count; ++p) {
+                const std::string name = frame.timings.passes[p].pass;
+                if (!passTimes.count(name)) passOrder.push_back(name);
+                passTimes[name].push_back(frame.timings.passes[p].milliseconds);
+            }
+            totals.push_back(frame.timings.totalMilliseconds);
+        }
+        if (o.frames > 1) PrintProgress(i + 1, o.frames);
+    }
+
+    if (totals.empty()) {
+        std::printf("  GPU timings: not available (no timestamps on this queue)\n");
+    } else {
+        std::printf("  GPU time per pass, median of %zu frame(s), the AO-over-lit view:\n",
+                    totals.size());
+        for (const std::string& name : passOrder)
+            std::printf("    %-18s %8.3f ms\n", name.c_str(), Median(passTimes[name]));
+        std::printf("    %-18s %8.3f ms\n", "total", Median(totals));
+    }
+    double mean = 0.0, darkest = 1.0;
+    for (double a : frame.images.ao.texels) {
+        mean += a;
+        darkest = std::min(darkest, a);
+    }
+    std::printf("  AO mean %.3f, darkest %.3f\n",
+                mean / double(std::max<size_t>(frame.images.ao.texels.size(), 1)), darkest);
+
+    const std::filesystem::path dir = std::filesystem::absolute(o.outDir);
+    bool ok = WriteGrey((dir / "ao.png").string(), frame.images.ao);
+    ok = WriteRgb((dir / "lit.png").string(), frame.images.lit) && ok;
+    ok = WriteRgb((dir / "ao_over_lit.png").string(), frame.images.composite) && ok;
+    ok = WriteRgb((dir / "normals.png").string(), frame.images.debugNormals) && ok;
+    ok = WriteGrey((dir / "view_depth.png").string(), ViewDepthImage(frame.images.depth, camera)) &&
+         ok;
+    if (!ok) return 1;
+    const auto& messages = engine.Device().validationMessages();
+    if (!messages.empty()) {
+        for (const std::string& m : messages)
+            std::fprintf(stderr, "validation: %s\n", m.c_str());
+        std::fprintf(stderr, "error: %zu validation message(s)\n", messages.size());
+        return 3;
+    }
+    std::printf("wrote %s/{ao, ao_over_lit, lit, normals, view_depth}.png\n", dir.c_str());
+    return 0;
+}
+
+}  // namespace hbao::mini

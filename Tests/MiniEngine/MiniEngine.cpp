@@ -1,0 +1,137 @@
+#include "MiniEngine.h"
+
+#include "Core/ResultBuilder.h"
+
+#include <cstdio>
+#include <cstring>
+#include <glm/gtc/type_ptr.hpp>
+
+namespace hbao::mini {
+
+MiniEngine::MiniEngine(const EngineOptions& options)
+    : device_(std::make_unique<RenderDevice>(options.device)),
+      arguments_(options.arguments),
+      printInfo_(options.printInfo) {
+    vulkanDevice_.instance = device_->instance();
+    vulkanDevice_.physicalDevice = device_->physicalDevice();
+    vulkanDevice_.device = device_->device();
+    vulkanDevice_.queueFamilyIndex = device_->queueFamily();
+    vulkanDevice_.framesInFlight = 1;  // every frame is waited for
+    vulkanDevice_.enableTimestamps = device_->timestampsSupported();
+    argv_.push_back("hbao_mini_engine");
+    for (const std::string& a : arguments_)
+        argv_.push_back(a.c_str());
+
+    plugin::StartupOptions startup;
+    startup.descriptorPath = options.descriptorPath;
+    startup.configDirectory = options.configDirectory;
+    startup.userConfig = options.userConfig;
+    startup.argc = static_cast<int>(argv_.size());
+    startup.argv = argv_.data();
+    startup.injectionPoint = plugin::InjectionPoint::BeforeTonemap;
+    const Result r = plugin_.StartUp(*this, startup);
+    if (!r) throw std::runtime_error(std::string("the HBAO+ plugin did not start: ") + r.detail);
+}
+
+MiniEngine::~MiniEngine() {
+    if (device_) vkDeviceWaitIdle(device_->device());
+    plugin_.ShutDown();
+    renderer_.reset();
+}
+
+void MiniEngine::RegisterPostProcessPass(plugin::InjectionPoint, const char*) {
+    // The mini-engine has one post-process slot: RenderFrame calls the plugin after the scene.
+    passRegistered_ = true;
+}
+
+void MiniEngine::Log(plugin::LogLevel level, const char* message) {
+    if (level == plugin::LogLevel::Info) {
+        if (printInfo_) std::printf("  %s\n", message);
+        return;
+    }
+    problems_.emplace_back(message);
+    std::fprintf(stderr, "%s: %s\n", level == plugin::LogLevel::Error ? "error" : "warning",
+                 message);
+}
+
+void MiniEngine::LoadScene(const GltfScene& scene) {
+    if (renderer_) Check(vkDeviceWaitIdle(device_->device()), "vkDeviceWaitIdle");
+    renderer_.reset();
+    renderer_ = std::make_unique<SceneRenderer>(*device_, scene);
+}
+
+namespace {
+
+vk::Texture AsTexture(const GpuImage& image, VkImageLayout layout) {
+    vk::Texture t;
+    t.image = image.image;
+    t.view = image.view;
+    t.format = image.format;
+    t.layout = layout;
+    t.info = {image.width, image.height, 1};
+    return t;
+}
+
+Matrix4 AsMatrix(const glm::dmat4& m) {
+    Matrix4 out;
+    const glm::mat4 f(m);
+    std::memcpy(out.m, glm::value_ptr(f), sizeof(out.m));
+    out.layout = MatrixLayout::ColumnMajor;
+    return out;
+}
+
+}  // namespace
+
+Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) {
+    if (!renderer_ || !passRegistered_)
+        return core::Fail(Status::NullArgument, "no scene loaded or no post-process pass");
+    renderer_->Resize(request.width, request.height);
+    renderer_->RecordScene(cb, request.camera);
+    const FrameTargets& t = renderer_->targets();
+
+    plugin_.BeginFrame();
+    plugin::VulkanView view;
+    view.commandBuffer = cb;
+    view.input.depth.type = DepthType::HardwareDepths;
+    view.input.depth.projection = request.camera.ForLibrary();
+    view.input.depth.metersToViewSpaceUnits = 1.0f;
+    view.input.depthTexture = AsTexture(t.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    view.input.secondDepthTexture =
+        AsTexture(t.secondDepth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
+    if (request.gbufferNormals) {
+        view.input.normals.enable = true;
+        view.input.normals.worldToView = AsMatrix(request.camera.view);
+        view.input.normalTexture = AsTexture(t.normals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    }
+    // The AO alone, the normals debug view, then the main view: AO multiplied over the lit image.
+    view.output.target = AsTexture(t.ao, VK_IMAGE_LAYOUT_GENERAL);
+    Result r = plugin_.RenderView(view);
+    if (r && request.debugNormals) {
+        plugin::ViewSettings debug = plugin_.Console().Snapshot();
+        debug.debugView = RenderMask::DebugNormals;
+        plugin::VulkanView debugView = view;
+        debugView.settings = &debug;
+        debugView.output.target = AsTexture(t.debugNormals, VK_IMAGE_LAYOUT_GENERAL);
+        r = plugin_.RenderView(debugView);
+    }
+    if (r && request.composite) {
+        view.output.desc.blendMode = BlendMode::MultiplyRGB;
+        view.output.target = AsTexture(t.composite, VK_IMAGE_LAYOUT_GENERAL);
+        r = plugin_.RenderView(view);
+    }
+    return r;
+}
+
+FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
+    FrameResult result;
+    VkCommandBuffer cb = device_->BeginCommands();
+    result.status = RecordViews(cb, request);
+    if (request.readBack && renderer_) renderer_->RecordReadback(cb);
+    device_->SubmitAndWait(cb);
+    if (!result.status) return result;
+    result.status = plugin_.GetTimings(&result.timings);
+    if (request.readBack) result.images = renderer_->ReadBack();
+    return result;
+}
+
+}  // namespace hbao::mini

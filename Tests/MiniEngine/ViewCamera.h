@@ -1,0 +1,36 @@
+// The camera a frame is rendered with: world-to-view and projection matrices as the renderer uses
+// them (Vulkan clip space: y flipped in the projection, reversed-Z as engines use with D32), and
+// the description of that projection HBAO+ needs to read the depth buffer.
+#pragma once
+
+#include <hbao/Inputs.h>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <string>
+
+#include "GltfScene.h"
+
+namespace hbao::mini {
+
+struct ViewCamera {
+    std::string name;
+    glm::dmat4 view{1.0};        // world to view, right-handed, looking down -Z
+    glm::dmat4 projection{1.0};  // reversed-Z, [0,1] depth, NDC y = -1 on the first row
+    bool orthographic = false;
+    glm::dvec3 eye{0.0};
+    glm::dvec3 forward{0.0, 0.0, -1.0};
+
+    Projection ForLibrary() const;
+};
+
+// Perspective look-at camera; farPlane 0 gives an infinite far plane.
+ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, double yfovRadians,
+                        double aspect, double nearPlane, double farPlane);
+// A camera of the file. The file's aspect ratio, when it has one, is ignored in favour of the
+// image's: the image size comes from the command line.
+ViewCamera FromGltf(const GltfCamera& camera, double aspect);
+// Frames the scene's bounds from the front, a little above, at a 60-degree field of view.
+ViewCamera AutoCamera(const GltfScene& scene, double aspect);
+
+}  // namespace hbao::mini

@@ -1,0 +1,24 @@
+# The scene tests: manifest.json's cases rendered by the mini-engine and compared with goldens.
+add_executable(hbao_scene_tests SceneTests.cpp ImageCompare.cpp)
+target_link_libraries(hbao_scene_tests PRIVATE hbao_mini_engine_core nlohmann_json::nlohmann_json
+                      GTest::gtest hbao_warnings)
+target_compile_definitions(hbao_scene_tests PRIVATE
+    HBAO_SCENE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    HBAO_SCENE_TESTS_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+    HBAO_ASSIMP_MODELS="/usr/share/assimp/models"
+    HBAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(hbao_scene_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The windowed mode (GLFW + Dear ImGui) under Xvfb, checked by its screenshot.
+add_executable(hbao_screenshot_check ScreenshotCheck.cpp ImageCompare.cpp)
+target_link_libraries(hbao_screenshot_check PRIVATE hbao_mini_engine_core hbao_warnings)
+find_program(HBAO_XVFB_RUN xvfb-run)
+hbao_require_package(HBAO_XVFB_RUN "xvfb-run" "xvfb")
+add_test(NAME MiniEngine.WindowedModeUnderXvfb
+         COMMAND ${CMAKE_COMMAND} -DENGINE=$<TARGET_FILE:hbao_mini_engine>
+                 -DXVFB_RUN=${HBAO_XVFB_RUN} -DCHECK=$<TARGET_FILE:hbao_screenshot_check>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/windowed
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/WindowedModeTest.cmake)
+set_tests_properties(MiniEngine.WindowedModeUnderXvfb PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

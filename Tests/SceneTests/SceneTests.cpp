@@ -1,0 +1,361 @@
+// The automated scene tests: one program runs every case of manifest.json through the
+// mini-engine (Vulkan renderer + the HBAO+ plugin, validation layer on) and compares each result
+// with the backend's golden PNG. A failing case leaves its actual image and a difference heat map
+// in the build tree. `--update-goldens` rewrites the goldens and the README's pictures instead:
+// goldens change only when someone runs that on purpose.
+#include <gtest/gtest.h>
+#include <hbao_plugin/ConsoleCommands.h>
+#include <hbao_plugin/ConsoleVariables.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "CommandLine.h"
+#include "ImageCompare.h"
+#include "MiniEngine.h"
+#include "PngReader.h"
+#include "PngWriter.h"
+
+namespace hbao::scenetests {
+namespace {
+
+using mini::FrameRequest;
+using mini::FrameResult;
+using mini::GltfScene;
+using mini::MiniEngine;
+
+constexpr const char* kBackend = "vulkan";
+constexpr uint32_t kPairGap = 6;
+
+struct SceneCase {
+    std::string name, scene, camera, image, normals;
+    uint32_t width = 0, height = 0;
+    std::vector<std::pair<std::string, std::string>> cvars;
+    bool expectAllOnes = false;
+};
+
+// gtest names a failing case by this, not by a dump of its bytes.
+void PrintTo(const SceneCase& c, std::ostream* os) {
+    *os << c.name;
+}
+
+struct Pair {
+    std::string name, left, right, caption;
+};
+
+struct Manifest {
+    Tolerance tolerance;
+    std::vector<SceneCase> cases;
+    std::vector<Pair> pairs;
+    std::string error;  // non-empty: the manifest is broken, and why
+};
+
+std::string ManifestPath() {
+    return std::string(HBAO_SCENE_TESTS_DIR) + "/manifest.json";
+}
+std::filesystem::path GoldenPath(const std::string& name) {
+    return std::filesystem::path(HBAO_SCENE_TESTS_DIR) / "Goldens" / kBackend / (name + ".png");
+}
+std::filesystem::path PicturePath(const std::string& name) {
+    return std::filesystem::path(HBAO_SCENE_TESTS_DIR) / "Pictures" / (name + ".png");
+}
+std::filesystem::path OutputPath(const std::string& file) {
+    return std::filesystem::path(HBAO_SCENE_TESTS_OUTPUT) / file;
+}
+
+// Values in the manifest are strings or numbers; both are read as text.
+std::string Text(const nlohmann::json& value) {
+    return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+Manifest LoadManifest() {
+    Manifest m;
+    std::ifstream file(ManifestPath());
+    if (!file) {
+        m.error = ManifestPath() + ": cannot open";
+        return m;
+    }
+    const nlohmann::json j = nlohmann::json::parse(file, nullptr, false);
+    if (j.is_discarded()) {
+        m.error = ManifestPath() + ": not valid JSON";
+        return m;
+    }
+    try {
+        m.tolerance.maxAbsDifference = j.at("tolerance").at("maxAbsDifference").get<int>();
+        m.tolerance.allowedFraction = j.at("tolerance").at("allowedFraction").get<double>();
+        const nlohmann::json& defaults = j.at("defaults");
+        for (const nlohmann::json& c : j.at("cases")) {
+            SceneCase s;
+            const auto field = [&](const char* key) {
+                return Text(c.contains(key) ? c.at(key) : defaults.at(key));
+            };
+            s.name = c.at("name").get<std::string>();
+            s.scene = field("scene");
+            s.camera = field("camera");
+            s.image = field("image");
+            s.normals = field("normals");
+            s.width = static_cast<uint32_t>(std::stoul(field("width")));
+            s.height = static_cast<uint32_t>(std::stoul(field("height")));
+            s.expectAllOnes = c.value("expectAllOnes", false);
+            for (const auto& [name, value] : c.at("cvars").items())
+                s.cvars.emplace_back(name, Text(value));
+            if (s.image != "ao" && s.image != "composite" && s.image != "normals")
+                throw std::runtime_error("case " + s.name +
+                                         ": image must be ao, composite or normals");
+            m.cases.push_back(std::move(s));
+        }
+        for (const nlohmann::json& p : j.at("pairs")) {
+            m.pairs.push_back({p.at("name").get<std::string>(), p.at("left").get<std::string>(),
+                               p.at("right").get<std::string>(),
+                               p.at("caption").get<std::string>()});
+        }
+    } catch (const std::exception& e) {
+        m.error = ManifestPath() + ": " + e.what();
+    }
+    return m;
+}
+
+const Manifest& TheManifest() {
+    static const Manifest manifest = LoadManifest();
+    return manifest;
+}
+
+std::string ScenePath(const std::string& scene) {
+    if (scene == "courtyard") return mini::BundledScenePath();
+    if (scene.rfind("assimp:", 0) == 0)
+        return std::string(HBAO_ASSIMP_MODELS) + "/" + scene.substr(7);
+    return std::string(HBAO_SOURCE_DIR) + "/" + scene;
+}
+
+// One engine for the whole run, with the validation layer on; scenes loaded once each.
+class Engine {
+public:
+    static Engine& Get() {
+        static Engine engine;
+        return engine;
+    }
+    MiniEngine* engine() { return engine_.get(); }
+    const std::string& error() const { return error_; }
+
+    // Renders a case; false with *why on any refusal.
+    bool Render(const SceneCase& c, Image<Float4>* out, std::string* why) {
+        if (!engine_) {
+            *why = "the engine did not start: " + error_;
+            return false;
+        }
+        const std::string path = ScenePath(c.scene);
+        if (path != loadedScene_) {
+            GltfScene scene;
+            if (!mini::LoadScene(path, &scene, why)) return false;
+            engine_->LoadScene(scene);
+            scene_ = std::move(scene);
+            loadedScene_ = path;
+        }
+        plugin::ConsoleRegistry& console = engine_->Plugin().Console();
+        console.ResetToDefaults();
+        for (const auto& [name, value] : c.cvars) {
+            const plugin::CommandResult r =
+                plugin::ExecuteCommand(console, name + " " + value, plugin::SetBy::Console);
+            if (!r.ok) {
+                *why = "cvar " + name + " " + value + ": " + r.output;
+                return false;
+            }
+        }
+        FrameRequest request;
+        if (!mini::ChooseCamera(scene_, c.camera, double(c.width) / c.height, &request.camera, why))
+            return false;
+        request.width = c.width;
+        request.height = c.height;
+        request.gbufferNormals = c.normals == "gbuffer";
+        request.composite = c.image == "composite";
+        request.debugNormals = c.image == "normals";
+        request.readBack = true;
+        const FrameResult frame = engine_->RenderFrame(request);
+        if (!frame.status) {
+            *why = std::string(StatusName(frame.status.status)) + ": " + frame.status.detail;
+            return false;
+        }
+        if (c.image == "composite") {
+            *out = frame.images.composite;
+        } else if (c.image == "normals") {
+            *out = frame.images.debugNormals;
+        } else {
+            *out = Image<Float4>(c.width, c.height);
+            for (size_t i = 0; i < out->texels.size(); ++i) {
+                const float a = static_cast<float>(frame.images.ao.texels[i]);
+                out->texels[i] = {a, a, a, 1.0f};
+            }
+        }
+        const auto& messages = engine_->Device().validationMessages();
+        if (messages.size() > reportedMessages_) {
+            *why = "validation layer: " + messages[reportedMessages_];
+            reportedMessages_ = messages.size();
+            return false;
+        }
+        return true;
+    }
+
+private:
+    Engine() {
+        mini::MainOptions options;
+        options.validation = true;
+        mini::EngineOptions e = mini::MakeEngineOptions(options, false, {});
+        e.printInfo = false;
+        try {
+            engine_ = std::make_unique<MiniEngine>(e);
+        } catch (const std::exception& ex) {
+            error_ = ex.what();
+        }
+    }
+    std::unique_ptr<MiniEngine> engine_;
+    std::string error_;
+    std::string loadedScene_;
+    GltfScene scene_;
+    size_t reportedMessages_ = 0;
+};
+
+bool WriteImage(const std::filesystem::path& path, const Image<Float4>& image) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    return mini::WriteRgb(path.string(), image);
+}
+
+class SceneCaseTest : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(SceneCaseTest, MatchesTheGolden) {
+    const SceneCase& c = GetParam();
+    Image<Float4> actual;
+    std::string why;
+    ASSERT_TRUE(Engine::Get().Render(c, &actual, &why)) << c.name << ": " << why;
+    if (c.expectAllOnes) {
+        size_t notOne = 0;
+        for (const Float4& t : actual.texels)
+            notOne += t.r != 1.0f;
+        EXPECT_EQ(notOne, 0u) << c.name << ": AO should be 1 everywhere";
+    }
+    Image<Float4> golden;
+    if (!mini::ReadPng(GoldenPath(c.name).string(), &golden, &why)) {
+        WriteImage(OutputPath(c.name + ".actual.png"), actual);
+        FAIL() << "no golden for " << c.name << " (" << why
+               << "); after checking the image, refresh with Tests/SceneTests/refresh-goldens.sh";
+    }
+    const Tolerance& tolerance = TheManifest().tolerance;
+    const Comparison result = Compare(actual, golden, tolerance);
+    if (!result.Passes(tolerance)) {
+        const auto actualPath = OutputPath(c.name + ".actual.png");
+        const auto diffPath = OutputPath(c.name + ".diff.png");
+        WriteImage(actualPath, actual);
+        WriteImage(diffPath, DifferenceHeatMap(actual, golden, tolerance));
+        ADD_FAILURE() << c.name << ": " << result.Describe(tolerance)
+                      << "\n  actual: " << actualPath.string()
+                      << "\n  difference: " << diffPath.string()
+                      << "\n  golden: " << GoldenPath(c.name).string();
+    }
+}
+
+std::vector<SceneCase> Cases() {
+    return TheManifest().cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Manifest, SceneCaseTest, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<SceneCase>& param) {
+                             std::string name = param.param.name;
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             return name;
+                         });
+
+TEST(SceneManifest, IsWellFormed) {
+    const Manifest& m = TheManifest();
+    ASSERT_TRUE(m.error.empty()) << m.error;
+    EXPECT_FALSE(m.cases.empty());
+    std::map<std::string, int> seen;
+    for (const SceneCase& c : m.cases)
+        EXPECT_EQ(++seen[c.name], 1) << "duplicate case " << c.name;
+    for (const Pair& p : m.pairs) {
+        EXPECT_TRUE(seen.count(p.left)) << p.name << ": no case " << p.left;
+        EXPECT_TRUE(seen.count(p.right)) << p.name << ": no case " << p.right;
+    }
+}
+
+// Every r.HBAO.* variable is set to a value other than its default by at least one case: a new
+// variable without a scene test fails here.
+TEST(SceneManifest, SetsEveryConsoleVariableToANonDefaultValue) {
+    const plugin::ViewSettings defaults;
+    for (const plugin::ConsoleVariable& v : plugin::ConsoleVariables()) {
+        bool covered = false;
+        for (const SceneCase& c : TheManifest().cases) {
+            for (const auto& [name, value] : c.cvars) {
+                if (!plugin::EqualsIgnoringCase(name, v.name)) continue;
+                plugin::ViewSettings set = defaults;
+                covered |= plugin::SetConsoleVariable(set, name, value).ok &&
+                           v.get(set) != v.get(defaults);
+            }
+        }
+        EXPECT_TRUE(covered) << v.name << " is not set to a non-default value by any case";
+    }
+}
+
+// The README's pictures are the goldens side by side: a refreshed golden without refreshed
+// pictures (or the reverse) fails here.
+TEST(ScenePictures, AreTheGoldensSideBySide) {
+    for (const Pair& p : TheManifest().pairs) {
+        Image<Float4> left, right, picture;
+        std::string why;
+        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.left).string(), &left, &why)) << why;
+        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.right).string(), &right, &why)) << why;
+        ASSERT_TRUE(mini::ReadPng(PicturePath(p.name).string(), &picture, &why)) << why;
+        const Comparison c = Compare(picture, SideBySide(left, right, kPairGap), Tolerance{0, 0.0});
+        EXPECT_TRUE(c.Passes(Tolerance{0, 0.0})) << p.name << ": " << c.Describe(Tolerance{0, 0.0});
+    }
+}
+
+int UpdateGoldens() {
+    const Manifest& m = TheManifest();
+    if (!m.error.empty()) {
+        std::fprintf(stderr, "error: %s\n", m.error.c_str());
+        return 2;
+    }
+    int failures = 0;
+    for (const SceneCase& c : m.cases) {
+        Image<Float4> image;
+        std::string why;
+        if (!Engine::Get().Render(c, &image, &why)) {
+            std::fprintf(stderr, "error: %s: %s\n", c.name.c_str(), why.c_str());
+            ++failures;
+            continue;
+        }
+        if (!WriteImage(GoldenPath(c.name), image)) ++failures;
+        std::printf("golden %s\n", GoldenPath(c.name).string().c_str());
+    }
+    for (const Pair& p : m.pairs) {
+        Image<Float4> left, right;
+        std::string why;
+        if (!mini::ReadPng(GoldenPath(p.left).string(), &left, &why) ||
+            !mini::ReadPng(GoldenPath(p.right).string(), &right, &why)) {
+            std::fprintf(stderr, "error: %s: %s\n", p.name.c_str(), why.c_str());
+            ++failures;
+            continue;
+        }
+        if (!WriteImage(PicturePath(p.name), SideBySide(left, right, kPairGap))) ++failures;
+        std::printf("picture %s\n", PicturePath(p.name).string().c_str());
+    }
+    return failures == 0 ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace hbao::scenetests
+
+int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--update-goldens") == 0) return hbao::scenetests::UpdateGoldens();
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
