@@ -1,5 +1,5 @@
 # The scene tests: manifest.json's cases rendered by the mini-engine and compared with goldens.
-add_executable(hbao_scene_tests SceneTests.cpp ImageCompare.cpp)
+add_executable(hbao_scene_tests SceneTests.cpp ImageCompare.cpp ImageCompareTests.cpp)
 target_link_libraries(hbao_scene_tests PRIVATE hbao_mini_engine_core nlohmann_json::nlohmann_json
                       GTest::gtest hbao_warnings)
 target_compile_definitions(hbao_scene_tests PRIVATE
