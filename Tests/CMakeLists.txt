@@ -85,7 +85,7 @@ target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao
 target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
 
 add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanConformanceTests.cpp
-               Vulkan/VulkanSteadyStateTests.cpp)
+               Vulkan/VulkanSteadyStateTests.cpp Vulkan/AllocationCounter.cpp)
 target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device hbao_plugin
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
@@ -117,3 +117,9 @@ target_include_directories(hbao_vulkan_benchmark PRIVATE ${HBAO_BENCH_SPIRV})
 target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
                       hbao_test_scenes CLI11::CLI11)
 target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initializers)
+# Sky fraction, optional features on/off and RenderAO's CPU time (figures, not a test).
+add_executable(hbao_skip_benchmark Benchmarks/SkipBenchmark.cpp Vulkan/AllocationCounter.cpp)
+target_include_directories(hbao_skip_benchmark PRIVATE Vulkan)
+target_link_libraries(hbao_skip_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
+                      hbao_test_scenes CLI11::CLI11 hbao_warnings)
+target_compile_options(hbao_skip_benchmark PRIVATE -Wno-missing-field-initializers)

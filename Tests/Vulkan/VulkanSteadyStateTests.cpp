@@ -3,97 +3,10 @@
 #include <gtest/gtest.h>
 #include <hbao/Vulkan.h>
 
-#include <atomic>
-#include <cstddef>
-#include <cstdlib>
-#include <new>
-
+#include "AllocationCounter.h"
 #include "ProceduralScene.h"
 #include "Reference/Reference.h"
 #include "VulkanTestDevice.h"
-
-// Counts every C++ allocation of this test program while counting is on. Mesa's driver allocates
-// with malloc, so without the validation layer (which is C++) what is counted is ours.
-namespace {
-std::atomic<bool> gCounting{false};
-std::atomic<size_t> gAllocations{0};
-}  // namespace
-
-// These replace the global allocator, every form of it (libraries loaded into the process, the
-// validation layer among them, use several), so malloc/free underneath are always the matching
-// pair; GCC cannot see that and warns at -O2.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-void* CountedAllocate(std::size_t bytes, std::size_t alignment = 0) {
-    if (gCounting.load(std::memory_order_relaxed)) gAllocations.fetch_add(1);
-    if (bytes == 0) bytes = 1;
-    if (alignment > alignof(std::max_align_t)) {
-        return std::aligned_alloc(alignment, (bytes + alignment - 1) / alignment * alignment);
-    }
-    return std::malloc(bytes);
-}
-void* CountedAllocateOrThrow(std::size_t bytes, std::size_t alignment = 0) {
-    if (void* p = CountedAllocate(bytes, alignment)) return p;
-    throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) {
-    return CountedAllocateOrThrow(n);
-}
-void* operator new[](std::size_t n) {
-    return CountedAllocateOrThrow(n);
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-    return CountedAllocate(n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
-    return CountedAllocate(n);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-    return CountedAllocateOrThrow(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a) {
-    return CountedAllocateOrThrow(n, static_cast<std::size_t>(a));
-}
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-    return CountedAllocate(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-    return CountedAllocate(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-    std::free(p);
-}
-#pragma GCC diagnostic pop
 
 namespace hbao::testing {
 namespace {
@@ -202,11 +115,9 @@ TEST(VulkanSteadyState, RepeatedFrameAllocatesNothing) {
     const ContextStatistics before = context->GetStatistics();
     size_t allocations = 0;
     d.Submit([&](VkCommandBuffer cb) {
-        gAllocations = 0;
-        gCounting = true;
+        StartCountingAllocations();
         r = context->RenderAO(cb, f.input, p, f.output);
-        gCounting = false;
-        allocations = gAllocations;
+        allocations = StopCountingAllocations();
     });
     ASSERT_TRUE(r.Ok()) << r.detail;
     EXPECT_EQ(allocations, 0u) << "C++ allocations during a steady-state RenderAO";
@@ -217,11 +128,9 @@ TEST(VulkanSteadyState, RepeatedFrameAllocatesNothing) {
     // The counter itself works: a first frame at a new size allocates.
     Frame g = MakeFrame(d, 64, 40);
     d.Submit([&](VkCommandBuffer cb) {
-        gAllocations = 0;
-        gCounting = true;
+        StartCountingAllocations();
         r = context->RenderAO(cb, g.input, p, g.output);
-        gCounting = false;
-        allocations = gAllocations;
+        allocations = StopCountingAllocations();
     });
     EXPECT_GT(allocations, 0u);
     context->Release();
