@@ -111,11 +111,15 @@ foreach(shader ClassicHBAO CopyDepth)
                 ${PROJECT_SOURCE_DIR}/Shaders/HBAOCommon.glsl ${PROJECT_SOURCE_DIR}/Shaders/HBAOShared.h
         VERBATIM)
 endforeach()
-add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp
-               ${HBAO_BENCH_SPIRV}/ClassicHBAO.h ${HBAO_BENCH_SPIRV}/CopyDepth.h)
-target_include_directories(hbao_vulkan_benchmark PRIVATE ${HBAO_BENCH_SPIRV})
+# The baselines as a library: the accuracy tools run them on the mini-engine's depth buffers.
+add_library(hbao_compute_baselines STATIC Benchmarks/ComputeBaseline.cpp
+            ${HBAO_BENCH_SPIRV}/ClassicHBAO.h ${HBAO_BENCH_SPIRV}/CopyDepth.h)
+target_include_directories(hbao_compute_baselines PUBLIC Benchmarks ${HBAO_BENCH_SPIRV})
+target_link_libraries(hbao_compute_baselines PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
+target_compile_options(hbao_compute_baselines PRIVATE -Wno-missing-field-initializers)
+add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp)
 target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
-                      hbao_test_scenes CLI11::CLI11)
+                      hbao_compute_baselines hbao_test_scenes CLI11::CLI11)
 target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initializers)
 # Sky fraction, optional features on/off and RenderAO's CPU time (figures, not a test).
 add_executable(hbao_skip_benchmark Benchmarks/SkipBenchmark.cpp Vulkan/AllocationCounter.cpp)

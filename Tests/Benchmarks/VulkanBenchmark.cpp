@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "ClassicHBAO.h"
+#include "ComputeBaseline.h"
 #include "CopyDepth.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
@@ -40,108 +41,21 @@ struct Row {
     double memoryMB = 0.0;
 };
 
-// A one-dispatch compute pipeline for a baseline shader, with its own timestamps.
-class Baseline {
-public:
-    static constexpr uint32_t kMaxRuns = 1024;
-    Baseline(VulkanTestDevice& d, const uint32_t* code, size_t bytes) : d_(d) {
-        VkDevice dev = d.device();
-        VkDescriptorSetLayoutBinding b[3] = {
-            {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-            {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}};
-        VkDescriptorSetLayoutCreateInfo setInfo{
-            VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-        setInfo.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-        setInfo.bindingCount = 3;
-        setInfo.pBindings = b;
-        vkCreateDescriptorSetLayout(dev, &setInfo, nullptr, &set_);
-        VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        layoutInfo.setLayoutCount = 1;
-        layoutInfo.pSetLayouts = &set_;
-        vkCreatePipelineLayout(dev, &layoutInfo, nullptr, &layout_);
-        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = bytes;
-        moduleInfo.pCode = code;
-        vkCreateShaderModule(dev, &moduleInfo, nullptr, &module_);
-        VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-        info.stage.module = module_;
-        info.stage.pName = "main";
-        info.layout = layout_;
-        vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
-        VkSamplerCreateInfo samplerInfo{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-        vkCreateSampler(dev, &samplerInfo, nullptr, &sampler_);
-        VkQueryPoolCreateInfo q{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        q.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        q.queryCount = 2 * kMaxRuns;
-        vkCreateQueryPool(dev, &q, nullptr, &queries_);
-        push_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
-            vkGetDeviceProcAddr(dev, "vkCmdPushDescriptorSetKHR"));
-        VkPhysicalDeviceProperties props;
-        vkGetPhysicalDeviceProperties(d.physicalDevice(), &props);
-        period_ = props.limits.timestampPeriod;
-    }
-    ~Baseline() {
-        VkDevice dev = d_.device();
-        vkDestroyQueryPool(dev, queries_, nullptr);
-        vkDestroySampler(dev, sampler_, nullptr);
-        vkDestroyPipeline(dev, pipeline_, nullptr);
-        vkDestroyShaderModule(dev, module_, nullptr);
-        vkDestroyPipelineLayout(dev, layout_, nullptr);
-        vkDestroyDescriptorSetLayout(dev, set_, nullptr);
-    }
-    // Times `runs` dispatches recorded back to back; returns each one's milliseconds.
+// A baseline on the test device: records, submits and waits, returns each run's milliseconds.
+struct Baseline {
+    VulkanTestDevice& d;
+    hbao::bench::ComputeBaseline pipeline;
+    Baseline(VulkanTestDevice& device, const uint32_t* code, size_t bytes)
+        : d(device), pipeline(device.device(), device.physicalDevice(), code, bytes) {}
     std::vector<double> Run(VkBuffer constants, const TestImage& depth, const TestImage& out,
                             uint32_t runs) {
-        runs = std::min(runs, kMaxRuns);
-        d_.Submit([&](VkCommandBuffer cb) {
-            vkCmdResetQueryPool(cb, queries_, 0, 2 * runs);
-            VkDescriptorBufferInfo ubo{constants, 0, sizeof(hbao::shader::HBAOFrameConstants)};
-            VkDescriptorImageInfo in{sampler_, depth.view,
-                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-            VkDescriptorImageInfo o{VK_NULL_HANDLE, out.view, VK_IMAGE_LAYOUT_GENERAL};
-            VkWriteDescriptorSet w[3] = {
-                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 0, 0, 1,
-                 VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ubo, nullptr},
-                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 1, 0, 1,
-                 VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &in, nullptr, nullptr},
-                {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, nullptr, VK_NULL_HANDLE, 7, 0, 1,
-                 VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &o, nullptr, nullptr}};
-            vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_);
-            push_(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, w);
-            for (uint32_t i = 0; i < runs; ++i) {
-                vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i);
-                vkCmdDispatch(cb, (depth.width + 7) / 8, (depth.height + 7) / 8, 1);
-                vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);
-                VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-                m.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-                m.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-                vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                                     VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &m, 0, nullptr, 0,
-                                     nullptr);
-            }
+        d.Submit([&](VkCommandBuffer cb) {
+            pipeline.Record(cb, constants, sizeof(hbao::shader::HBAOFrameConstants), depth.view,
+                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, out.view, depth.width,
+                            depth.height, runs);
         });
-        std::vector<uint64_t> t(2 * runs);
-        vkGetQueryPoolResults(d_.device(), queries_, 0, 2 * runs, t.size() * 8, t.data(),
-                              sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-        std::vector<double> ms(runs);
-        for (uint32_t i = 0; i < runs; ++i)
-            ms[i] = static_cast<double>(t[2 * i + 1] - t[2 * i]) * period_ * 1e-6;
-        return ms;
+        return pipeline.Milliseconds();
     }
-
-private:
-    VulkanTestDevice& d_;
-    VkDescriptorSetLayout set_{};
-    VkPipelineLayout layout_{};
-    VkShaderModule module_{};
-    VkPipeline pipeline_{};
-    VkSampler sampler_{};
-    VkQueryPool queries_{};
-    PFN_vkCmdPushDescriptorSetKHR push_{};
-    double period_ = 1.0;
 };
 
 }  // namespace
