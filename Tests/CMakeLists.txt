@@ -127,3 +127,4 @@ target_include_directories(hbao_skip_benchmark PRIVATE Vulkan)
 target_link_libraries(hbao_skip_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
                       hbao_test_scenes CLI11::CLI11 hbao_warnings)
 target_compile_options(hbao_skip_benchmark PRIVATE -Wno-missing-field-initializers)
+add_subdirectory(Accuracy)

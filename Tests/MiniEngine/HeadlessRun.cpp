@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <glm/mat4x4.hpp>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,28 +16,19 @@ namespace hbao::mini {
 
 namespace {
 
-// Linear view depth from the reversed-Z depth buffer, scaled to [0,1] over the visible range
-// (nearest black, farthest white, sky white).
+// Linear view depth scaled to [0,1] over the visible range (nearest black, farthest white, sky
+// white).
 reference::Image<double> ViewDepthImage(const reference::Image<double>& depth,
                                         const ViewCamera& camera) {
-    const glm::dmat4 clipToView = glm::inverse(camera.projection);
-    reference::Image<double> z(depth.width, depth.height, 1, -1.0);
+    reference::Image<double> z = LinearViewDepths(depth, camera);
     double nearest = 1e300, farthest = 0.0;
-    for (uint32_t y = 0; y < depth.height; ++y) {
-        for (uint32_t x = 0; x < depth.width; ++x) {
-            const double d = depth.At(x, y);
-            if (d <= 0.0) continue;  // the cleared far plane: sky
-            const glm::dvec4 ndc(2.0 * (x + 0.5) / depth.width - 1.0,
-                                 2.0 * (y + 0.5) / depth.height - 1.0, d, 1.0);
-            const glm::dvec4 v = clipToView * ndc;
-            const double viewDepth = -v.z / v.w;
-            z.At(x, y) = viewDepth;
-            nearest = std::min(nearest, viewDepth);
-            farthest = std::max(farthest, viewDepth);
-        }
+    for (double t : z.texels) {
+        if (!std::isfinite(t)) continue;
+        nearest = std::min(nearest, t);
+        farthest = std::max(farthest, t);
     }
     for (double& t : z.texels)
-        t = t < 0.0 ? 1.0 : (t - nearest) / std::max(farthest - nearest, 1e-9);
+        t = std::isfinite(t) ? (t - nearest) / std::max(farthest - nearest, 1e-9) : 1.0;
     return z;
 }
 

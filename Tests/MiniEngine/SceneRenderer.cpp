@@ -23,7 +23,7 @@ constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr float kSkyColour[4] = {0.55f, 0.7f, 0.9f, 1.0f};
 
 // Sections of the readback buffer, each width * height * 4 bytes, in this order.
-enum Section { kAO, kLit, kComposite, kDebugNormals, kDepth, kSectionCount };
+enum Section { kAO, kLit, kComposite, kDebugNormals, kDepth, kSecondDepth, kSectionCount };
 
 VkShaderModule CreateModule(VkDevice device, const uint32_t* code, size_t bytes) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -336,10 +336,11 @@ void SceneRenderer::RecordReadback(VkCommandBuffer cb) {
                               {&t.lit, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kLit},
                               {&t.composite, VK_IMAGE_LAYOUT_GENERAL, kComposite},
                               {&t.debugNormals, VK_IMAGE_LAYOUT_GENERAL, kDebugNormals},
-                              {&t.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kDepth}};
+                              {&t.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kDepth},
+        {&t.secondDepth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kSecondDepth}};
     for (const Source& s : sources) {
         const VkImageAspectFlags aspect =
-            s.section == kDepth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+            s.section >= kDepth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
         TransitionImage(cb, s.image->image, aspect, s.layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
         VkBufferImageCopy region{};
         region.bufferOffset = sectionBytes * s.section;
@@ -376,10 +377,15 @@ FrameImages SceneRenderer::ReadBack() const {
     images.lit = rgba(kLit);
     images.composite = rgba(kComposite);
     images.debugNormals = rgba(kDebugNormals);
-    images.depth = reference::Image<double>(w, h);
-    const auto* depth = reinterpret_cast<const float*>(bytes + texels * 4 * kDepth);
-    for (size_t i = 0; i < texels; ++i)
-        images.depth.texels[i] = depth[i];
+    const auto depthSection = [&](Section s) {
+        reference::Image<double> image(w, h);
+        const auto* d = reinterpret_cast<const float*>(bytes + texels * 4 * s);
+        for (size_t i = 0; i < texels; ++i)
+            image.texels[i] = d[i];
+        return image;
+    };
+    images.depth = depthSection(kDepth);
+    images.secondDepth = depthSection(kSecondDepth);
     return images;
 }
 

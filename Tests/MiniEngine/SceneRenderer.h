@@ -29,7 +29,8 @@ struct FrameTargets {
 struct FrameImages {
     reference::Image<double> ao;
     reference::Image<reference::Float4> lit, composite, debugNormals;
-    reference::Image<double> depth;  // the hardware depth buffer (reversed-Z)
+    reference::Image<double> depth;        // the hardware depth buffer (reversed-Z)
+    reference::Image<double> secondDepth;  // the second layer's (static geometry only)
 };
 
 class SceneRenderer {

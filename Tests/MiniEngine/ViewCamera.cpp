@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -71,6 +72,35 @@ ViewCamera FromGltf(const GltfCamera& camera, double aspect) {
         c.projection = ReversedPerspective(camera.yfov, aspect, camera.znear, camera.zfar);
     }
     return c;
+}
+
+ViewCamera Jittered(const ViewCamera& camera, double dxPixels, double dyPixels, uint32_t width,
+                    uint32_t height) {
+    // A translation of clip space by (ox, oy) * w moves NDC by (ox, oy) for any projection.
+    glm::dmat4 shift(1.0);
+    shift[3][0] = 2.0 * dxPixels / width;
+    shift[3][1] = 2.0 * dyPixels / height;  // NDC y grows downwards the image here
+    ViewCamera c = camera;
+    c.projection = shift * camera.projection;
+    return c;
+}
+
+reference::Image<double> LinearViewDepths(const reference::Image<double>& depth,
+                                          const ViewCamera& camera) {
+    const glm::dmat4 clipToView = glm::inverse(camera.projection);
+    reference::Image<double> z(depth.width, depth.height, 1,
+                               std::numeric_limits<double>::infinity());
+    for (uint32_t y = 0; y < depth.height; ++y) {
+        for (uint32_t x = 0; x < depth.width; ++x) {
+            const double d = depth.At(x, y);
+            if (!(d > 0.0)) continue;  // the cleared far plane: sky
+            const glm::dvec4 ndc(2.0 * (x + 0.5) / depth.width - 1.0,
+                                 2.0 * (y + 0.5) / depth.height - 1.0, d, 1.0);
+            const glm::dvec4 v = clipToView * ndc;
+            z.At(x, y) = -v.z / v.w;
+        }
+    }
+    return z;
 }
 
 ViewCamera AutoCamera(const GltfScene& scene, double aspect) {

@@ -5,11 +5,14 @@
 
 #include <hbao/Inputs.h>
 
+#include <cstdint>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <string>
 
 #include "GltfScene.h"
+#include "Reference/Image.h"
 
 namespace hbao::mini {
 
@@ -30,6 +33,15 @@ ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, double 
 // A camera of the file. The file's aspect ratio, when it has one, is ignored in favour of the
 // image's: the image size comes from the command line.
 ViewCamera FromGltf(const GltfCamera& camera, double aspect);
+// The same camera with its image shifted by a sub-pixel (or any) offset, as a temporal
+// anti-aliasing jitter does: +dx moves the image right, +dy down, in pixels of a width x height
+// image. The library reads such off-centre projections like any other.
+ViewCamera Jittered(const ViewCamera& camera, double dxPixels, double dyPixels, uint32_t width,
+                    uint32_t height);
+// Linear view depths (positive, world units) from the camera's reversed-Z depth buffer; the
+// cleared far plane (0) gives +infinity.
+reference::Image<double> LinearViewDepths(const reference::Image<double>& depth,
+                                          const ViewCamera& camera);
 // Frames the scene's bounds from the front, a little above, at a 60-degree field of view.
 ViewCamera AutoCamera(const GltfScene& scene, double aspect);
 

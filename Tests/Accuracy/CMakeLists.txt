@@ -1,0 +1,13 @@
+# Accuracy: the halo and temporal-stability tests and the time-against-error benchmark, on the
+# mini-engine's views, against the ray-traced ground truth and the converged estimator.
+add_library(hbao_accuracy_tools STATIC AccuracyTools.cpp)
+target_include_directories(hbao_accuracy_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbao_accuracy_tools PUBLIC hbao_mini_engine_core hbao_compute_baselines
+                      hbao_core PRIVATE hbao_warnings)
+target_compile_options(hbao_accuracy_tools PRIVATE -Wno-missing-field-initializers)
+
+add_executable(hbao_accuracy_tests TemporalStabilityTests.cpp)
+target_link_libraries(hbao_accuracy_tests PRIVATE hbao_accuracy_tools GTest::gtest
+                      GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_accuracy_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 900 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
