@@ -56,6 +56,7 @@ endif()
 add_subdirectory(Scenes/Courtyard)
 add_subdirectory(MiniEngine)
 add_subdirectory(SceneTests)
+add_subdirectory(GroundTruth)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
 # builds: their libraries need the sanitizer runtime, which an engine's build does not link.

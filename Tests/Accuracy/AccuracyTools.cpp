@@ -50,13 +50,14 @@ void ApplyCvars(mini::MiniEngine& engine, const CvarList& cvars) {
 
 PluginFrame RenderWithPlugin(mini::MiniEngine& engine, const mini::ViewCamera& camera,
                              uint32_t width, uint32_t height, const CvarList& cvars,
-                             uint32_t frames) {
+                             uint32_t frames, bool gbufferNormals) {
     ApplyCvars(engine, cvars);
     mini::FrameRequest request;
     request.camera = camera;
     request.width = width;
     request.height = height;
     request.composite = false;
+    request.gbufferNormals = gbufferNormals;
     std::vector<double> totals;
     PluginFrame out;
     for (uint32_t f = 0; f < frames; ++f) {
@@ -123,44 +124,58 @@ Image<double> ClassicHBAO::Render(const mini::ViewCamera& camera, uint32_t width
 
 Image<uint8_t> HaloRegion(const mini::FrameImages& frame, const mini::ViewCamera& camera,
                           double radiusMeters) {
+    // A hidden point counts as an occluder when it is at least ~6 degrees above the tangent plane:
+    // coplanar hidden surface (the wall behind the figure, seen from the wall) occludes nothing.
+    constexpr double kOccludingCosine = 0.1;
     const uint32_t w = frame.depth.width, h = frame.depth.height;
+    const glm::dmat4 clipToView = glm::inverse(camera.projection);
+    const auto viewPosition = [&](const Image<double>& depth, uint32_t x, uint32_t y) {
+        const glm::dvec4 v =
+            clipToView *
+            glm::dvec4(2.0 * (x + 0.5) / w - 1.0, 2.0 * (y + 0.5) / h - 1.0, depth.At(x, y), 1.0);
+        return glm::dvec3(v) / v.w;
+    };
     const Image<double> z1 = mini::LinearViewDepths(frame.depth, camera);
     const Image<double> z2 = mini::LinearViewDepths(frame.secondDepth, camera);
-    // Distance (pixels) from each pixel to the nearest pixel where the dynamic object is in front.
-    constexpr double kFar = 1e9;
-    Image<double> distance(w, h, 1, kFar);
-    for (size_t i = 0; i < distance.texels.size(); ++i) {
-        const bool inFront = std::isfinite(z1.texels[i]) &&
-                             (!std::isfinite(z2.texels[i]) || z1.texels[i] < z2.texels[i] * 0.999);
-        if (inFront) distance.texels[i] = 0.0;
-    }
-    const double diagonal = std::sqrt(2.0);
-    for (int pass = 0; pass < 2; ++pass) {
-        const int step = pass == 0 ? 1 : -1;
-        for (int yi = 0; yi < int(h); ++yi) {
-            const int y = pass == 0 ? yi : int(h) - 1 - yi;
-            for (int xi = 0; xi < int(w); ++xi) {
-                const int x = pass == 0 ? xi : int(w) - 1 - xi;
-                double& d = distance.At(uint32_t(x), uint32_t(y));
-                const int neighbours[4][3] = {
-                    {-step, 0, 0}, {0, -step, 0}, {-step, -step, 1}, {step, -step, 1}};
-                for (const auto& n : neighbours) {
-                    const int nx = x + n[0], ny = y + n[1];
-                    if (nx < 0 || ny < 0 || nx >= int(w) || ny >= int(h)) continue;
-                    d = std::min(d,
-                                 distance.At(uint32_t(nx), uint32_t(ny)) + (n[2] ? diagonal : 1.0));
-                }
-            }
-        }
-    }
+    const auto inFront = [&](uint32_t x, uint32_t y) {
+        const double a = z1.At(x, y), b = z2.At(x, y);
+        return std::isfinite(a) && std::isfinite(b) && a < b * 0.999;
+    };
     const double radiusToScreen = radiusMeters * 0.5 * h * std::abs(camera.projection[1][1]);
     Image<uint8_t> region(w, h, 1, 0);
-    for (size_t i = 0; i < region.texels.size(); ++i) {
-        const double z = z1.texels[i];
-        const bool background = std::isfinite(z) && std::isfinite(z2.texels[i]) &&
-                                std::abs(z - z2.texels[i]) <= 1e-4 * z;
-        if (background && distance.texels[i] > 0.0 && distance.texels[i] <= radiusToScreen / z)
-            region.texels[i] = 1;
+    for (uint32_t y = 0; y < h; ++y) {
+        for (uint32_t x = 0; x < w; ++x) {
+            const double z = z1.At(x, y);
+            const bool background = std::isfinite(z) && std::isfinite(z2.At(x, y)) &&
+                                    std::abs(z - z2.At(x, y)) <= 1e-4 * z;
+            if (!background) continue;
+            const glm::dvec3 p = viewPosition(frame.depth, x, y);
+            // The surface normal from the neighbours (towards the camera).
+            if (x == 0 || y == 0 || x + 1 == w || y + 1 == h) continue;
+            glm::dvec3 n = glm::cross(
+                viewPosition(frame.depth, x + 1, y) - viewPosition(frame.depth, x - 1, y),
+                viewPosition(frame.depth, x, y + 1) - viewPosition(frame.depth, x, y - 1));
+            if (glm::length(n) == 0.0) continue;
+            n = glm::normalize(n);
+            if (glm::dot(n, p) > 0.0) n = -n;
+            const int r = static_cast<int>(std::ceil(radiusToScreen / z));
+            bool hidden = false;
+            for (int dy = -r; dy <= r && !hidden; ++dy) {
+                for (int dx = -r; dx <= r && !hidden; ++dx) {
+                    const int qx = int(x) + dx, qy = int(y) + dy;
+                    if (qx < 0 || qy < 0 || qx >= int(w) || qy >= int(h) ||
+                        dx * dx + dy * dy > r * r || !inFront(uint32_t(qx), uint32_t(qy)))
+                        continue;
+                    const glm::dvec3 behind =
+                        viewPosition(frame.secondDepth, uint32_t(qx), uint32_t(qy));
+                    const glm::dvec3 v = behind - p;
+                    const double d = glm::length(v);
+                    // Hidden, within the radius, and above the surface: it would occlude.
+                    hidden = d < radiusMeters && d > 0.0 && glm::dot(n, v) / d > kOccludingCosine;
+                }
+            }
+            region.At(x, y) = hidden;
+        }
     }
     return region;
 }

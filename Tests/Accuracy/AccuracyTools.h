@@ -36,10 +36,10 @@ struct PluginFrame {
     double medianTotalMs = 0.0;  // over the frames rendered
 };
 // Renders `frames` frames of the view with HBAO+ through the plugin (the AO view only) and reads
-// the last one back.
+// the last one back. gbufferNormals off: HBAO+ rebuilds the normals from depth.
 PluginFrame RenderWithPlugin(mini::MiniEngine& engine, const mini::ViewCamera& camera,
                              uint32_t width, uint32_t height, const CvarList& cvars,
-                             uint32_t frames = 1);
+                             uint32_t frames = 1, bool gbufferNormals = true);
 
 // Classic HBAO (Tests/Benchmarks/ClassicHBAO.comp) on the mini-engine's depth buffer.
 class ClassicHBAO {
@@ -60,11 +60,11 @@ private:
 };
 
 // The halo region of a view with a dynamic object: background pixels (the first and second
-// layers hold the same surface there) within the projected AO radius of a pixel where the dynamic
-// object is in front (first layer nearer than the second). Those are the pixels whose samples
-// can land on the object instead of the background hidden behind it. Perspective cameras only.
-// Distances in pixels come from a chamfer distance transform (8 neighbours, weights 1 and
-// sqrt 2: within 8 % of the Euclidean distance).
+// layers hold the same surface) within the projected AO radius of a pixel where the dynamic
+// object hides static geometry (the second layer) that lies within the AO radius of the
+// background point in view space and above its tangent plane (so it would occlude it). Those pixels
+// have occluders the first layer cannot show: one layer misses their occlusion, the second layer
+// gives it back. Perspective cameras only.
 Image<uint8_t> HaloRegion(const mini::FrameImages& frame, const mini::ViewCamera& camera,
                           double radiusMeters);
 

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Regenerates Tests/Accuracy/RESULTS.md: runs the time-against-error and skip benchmarks on this
+# machine's Vulkan device (lavapipe on CI machines) into Results/<device>/ and
+# Tests/Benchmarks/Results/, then draws the plots and writes the tables. Results of other devices
+# (the H100 runs through the device tool) are the JSON files already committed there; to add one,
+# run the two benchmarks on that machine with the same arguments and copy their output in.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+cmake --build --preset release --target hbao_accuracy_benchmark hbao_skip_benchmark
+./build/release/Tests/Accuracy/hbao_accuracy_benchmark --width 320 --height 180 --frames 5 \
+    --out Tests/Accuracy/Results/lavapipe | grep -v '\[#'
+./build/release/Tests/hbao_skip_benchmark --size 640x360 --frames 20 --warmup 3 --cpu-calls 500 \
+    --json Tests/Benchmarks/Results/skip_benchmark_lavapipe_640x360.json \
+    > Tests/Benchmarks/Results/skip_benchmark_lavapipe_640x360.txt
+/usr/bin/python3 Tests/Accuracy/make_results.py
