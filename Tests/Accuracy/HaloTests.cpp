@@ -10,8 +10,11 @@
 // halo this test is about is the one at a radius under that distance: R = 0.5 m.
 // Target (issue 6): dual layer cuts the mean absolute error in the halo region by at least 25 %.
 // Measured on lavapipe at 320x180: 11 % (0.0611 -> 0.0546; 15 % with the blur off), short of the
-// target. This test holds what is met, that the second layer lowers the error there, and prints
-// the figures; the 25 % is tracked as open work, not asserted as if it held.
+// target. The mean signed error falls by 45 % (+0.0277 -> +0.0152): dual layer gives back about
+// half of the halo's brightening, and most of the remaining absolute error is the under-occlusion
+// of the wall-floor and foot-floor contact creases, which both layers share (HBAO+'s nearest
+// sample is 4 pixels away). This test holds what is met, that the second layer lowers the error
+// there, and prints the figures; the 25 % is tracked as open work, not asserted as if it held.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -23,7 +26,7 @@
 namespace hbao::accuracy {
 namespace {
 
-TEST(DualLayerHalo, CutsTheErrorAgainstGroundTruthInTheHaloByAQuarter) {
+TEST(DualLayerHalo, LowersTheErrorAgainstGroundTruthInTheHalo) {
     mini::MainOptions options;
     options.validation = true;
     mini::EngineOptions engineOptions = mini::MakeEngineOptions(options, false, {});
@@ -64,6 +67,16 @@ TEST(DualLayerHalo, CutsTheErrorAgainstGroundTruthInTheHaloByAQuarter) {
         a.pixels, kWidth, kHeight, kRadius, truth.raysPerPixel,
         engine.Device().properties().deviceName, a.meanAbs, b.meanAbs,
         100.0 * (1.0 - b.meanAbs / a.meanAbs), a.rmse, b.rmse);
+    // The signed mean error says how much of the one-layer brightening the second layer gives
+    // back; the rest of the absolute error is the contact creases both layers under-occlude.
+    double signedOne = 0.0, signedTwo = 0.0;
+    for (size_t i = 0; i < halo.texels.size(); ++i) {
+        if (halo.texels[i] == 0) continue;
+        signedOne += one.images.ao.texels[i] - gt.texels[i];
+        signedTwo += two.images.ao.texels[i] - gt.texels[i];
+    }
+    std::printf("  mean signed error (AO - ground truth): one layer %+.4f, two layers %+.4f\n",
+                signedOne / double(a.pixels), signedTwo / double(a.pixels));
     ASSERT_GT(a.pixels, 500u) << "the figure has a halo region";
     EXPECT_LT(b.meanAbs, a.meanAbs) << "the second layer must lower the error in the halo";
     EXPECT_LT(b.rmse, a.rmse);
