@@ -27,15 +27,10 @@ namespace hbao::accuracy {
 namespace {
 
 TEST(DualLayerHalo, LowersTheErrorAgainstGroundTruthInTheHalo) {
-    mini::MainOptions options;
-    options.validation = true;
-    mini::EngineOptions engineOptions = mini::MakeEngineOptions(options, false, {});
-    engineOptions.printInfo = false;
-    mini::MiniEngine engine(engineOptions);
     mini::GltfScene scene;
+    const auto started = mini::StartEngineWithScene(mini::BundledScenePath(), &scene, true);
+    mini::MiniEngine& engine = *started;
     std::string error;
-    ASSERT_TRUE(mini::LoadScene(mini::BundledScenePath(), &scene, &error)) << error;
-    engine.LoadScene(scene);
     constexpr uint32_t kWidth = 320, kHeight = 180;
     constexpr double kRadius = 0.5;
     mini::ViewCamera camera;

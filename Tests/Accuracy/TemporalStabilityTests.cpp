@@ -25,15 +25,10 @@ double Halton(uint32_t index, uint32_t base) {
 }
 
 TEST(TemporalStability, FlickersAtLeastTwiceLessThanClassicHBAO) {
-    mini::MainOptions options;
-    options.validation = true;
-    mini::EngineOptions engineOptions = mini::MakeEngineOptions(options, false, {});
-    engineOptions.printInfo = false;
-    mini::MiniEngine engine(engineOptions);
     mini::GltfScene scene;
+    const auto started = mini::StartEngineWithScene(mini::BundledScenePath(), &scene, true);
+    mini::MiniEngine& engine = *started;
     std::string error;
-    ASSERT_TRUE(mini::LoadScene(mini::BundledScenePath(), &scene, &error)) << error;
-    engine.LoadScene(scene);
     constexpr uint32_t kWidth = 320, kHeight = 180, kFrames = 64;
     mini::ViewCamera camera;
     ASSERT_TRUE(mini::ChooseCamera(scene, "overview", double(kWidth) / kHeight, &camera, &error));

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <stdexcept>
 
 namespace hbao::mini {
 
@@ -104,6 +105,28 @@ bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& command
         if (!r.output.empty()) std::printf("  %s\n", r.output.c_str());
     }
     return true;
+}
+
+bool ReportValidationMessages(MiniEngine& engine) {
+    const auto& messages = engine.Device().validationMessages();
+    for (const std::string& m : messages)
+        std::fprintf(stderr, "validation: %s\n", m.c_str());
+    if (!messages.empty())
+        std::fprintf(stderr, "error: %zu validation message(s)\n", messages.size());
+    return !messages.empty();
+}
+
+std::unique_ptr<MiniEngine> StartEngineWithScene(const std::string& scenePath, GltfScene* scene,
+                                                 bool validation) {
+    MainOptions options;
+    options.validation = validation;
+    EngineOptions engineOptions = MakeEngineOptions(options, false, {});
+    engineOptions.printInfo = false;
+    auto engine = std::make_unique<MiniEngine>(engineOptions);
+    std::string error;
+    if (!LoadScene(scenePath, scene, &error)) throw std::runtime_error(error);
+    engine->LoadScene(*scene);
+    return engine;
 }
 
 }  // namespace hbao::mini

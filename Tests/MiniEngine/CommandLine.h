@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,14 @@ EngineOptions MakeEngineOptions(const MainOptions& options, bool swapchain,
 // Runs --exec commands through the plugin's console; false (and the reason on stderr) when one
 // is refused, or when the plugin refused a -cvar override or a config line at start-up.
 bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& commands);
+
+// Prints the validation layer's messages, if any, and says whether there were some (exit 3).
+bool ReportValidationMessages(MiniEngine& engine);
+
+// The courtyard loaded into a new engine with the validation layer on and the plugin's info
+// lines off: what the accuracy tests and tools start from.
+std::unique_ptr<MiniEngine> StartEngineWithScene(const std::string& scenePath, GltfScene* scene,
+                                                 bool validation);
 
 int RunHeadless(const MainOptions& options);
 int RunWindowed(const MainOptions& options);

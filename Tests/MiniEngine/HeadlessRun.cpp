@@ -140,13 +140,7 @@ int RunHeadless(const MainOptions& o) {
     ok = WriteGrey((dir / "view_depth.png").string(), ViewDepthImage(frame.images.depth, camera)) &&
          ok;
     if (!ok) return 1;
-    const auto& messages = engine.Device().validationMessages();
-    if (!messages.empty()) {
-        for (const std::string& m : messages)
-            std::fprintf(stderr, "validation: %s\n", m.c_str());
-        std::fprintf(stderr, "error: %zu validation message(s)\n", messages.size());
-        return 3;
-    }
+    if (ReportValidationMessages(engine)) return 3;
     std::printf("wrote %s/{ao, ao_over_lit, lit, normals, view_depth}.png\n", dir.c_str());
     return 0;
 }

@@ -576,13 +576,7 @@ int RunWindowed(const MainOptions& o) {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     presenter.reset();
-    const auto& messages = engine.Device().validationMessages();
-    if (!messages.empty()) {
-        for (const std::string& m : messages)
-            std::fprintf(stderr, "validation: %s\n", m.c_str());
-        std::fprintf(stderr, "error: %zu validation message(s)\n", messages.size());
-        return 3;
-    }
+    if (ReportValidationMessages(engine)) return 3;
     if (result == 0 && !o.screenshot.empty()) std::printf("wrote %s\n", o.screenshot.c_str());
     return result;
 }
