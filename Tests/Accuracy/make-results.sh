@@ -6,7 +6,9 @@
 # run the two benchmarks on that machine with the same arguments and copy their output in.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-cmake --build --preset release --target hbao_accuracy_benchmark hbao_skip_benchmark
+cmake --build --preset release --target hbao_accuracy_benchmark hbao_skip_benchmark \
+    hbao_accuracy_tests
+./build/release/Tests/Accuracy/hbao_accuracy_tests > Tests/Accuracy/Results/lavapipe/accuracy_tests.txt
 ./build/release/Tests/Accuracy/hbao_accuracy_benchmark --width 320 --height 180 --frames 5 \
     --out Tests/Accuracy/Results/lavapipe | grep -v '\[#'
 ./build/release/Tests/hbao_skip_benchmark --size 640x360 --frames 20 --warmup 3 --cpu-calls 500 \

@@ -26,6 +26,15 @@ def accuracy_section(path, lines):
     rel = os.path.relpath(os.path.dirname(path), HERE)
     lines.append("### %s, %dx%d, %d rays per pixel of ground truth\n" %
                  (data["device"], data["width"], data["height"], data["rays_per_pixel"]))
+    device = os.path.join(os.path.dirname(path), "device.txt")
+    if os.path.exists(device):
+        with open(device) as f:
+            lines.append("Device: %s.\n" % f.read().strip())
+    if "llvmpipe" in data["device"]:
+        lines.append("On lavapipe the timestamps around classic HBAO's dispatches read about "
+                     "0.01 ms, which cannot be its cost (the Vulkan benchmark times the same "
+                     "shader at 19.9 ms at 640x360 there); only its errors are meaningful in this "
+                     "table. The cause is not found yet.\n")
     plot = os.path.join(os.path.dirname(path), "time_vs_error.png")
     subprocess.run([sys.executable, os.path.join(HERE, "plot_time_vs_error.py"), path,
                     "--out", plot], check=True, stdout=subprocess.DEVNULL)
@@ -115,6 +124,32 @@ def main():
              "the sampling error alone.", ""]
     for path in sorted(glob.glob(os.path.join(HERE, "Results", "*", "accuracy.json"))):
         accuracy_section(path, lines)
+    tests = sorted(glob.glob(os.path.join(HERE, "Results", "*", "accuracy_tests.txt")))
+    if tests:
+        lines += ["## Halo and temporal stability", "",
+                  "Printed by `hbao_accuracy_tests` (`Tests/Accuracy/HaloTests.cpp`, "
+                  "`TemporalStabilityTests.cpp`, which say how each figure is defined). Halo: "
+                  "dual layer's error against ground truth in the region where the courtyard's "
+                  "figure hides occluders (target: 25 % lower than one layer). Flicker: the mean "
+                  "temporal standard deviation of AO on static surface points over 64 frames of "
+                  "sub-pixel camera motion (target: at least 2x lower than classic HBAO).", ""]
+        for path in tests:
+            lines.append("```")
+            with open(path) as f:
+                lines += [l.rstrip() for l in f if l.startswith(("halo", "flicker", "  mean"))]
+            lines.append("```")
+            lines.append("")
+    stress = sorted(glob.glob(os.path.join(HERE, "Results", "*", "stress_tests.txt")))
+    if stress:
+        lines += ["## Numerical stability", "",
+                  "The table `hbao_stress_tests` prints (`Tests/Stress/`): each case and its "
+                  "measured worst error.", ""]
+        for path in stress:
+            lines.append("```")
+            with open(path) as f:
+                lines += [l.rstrip() for l in f]
+            lines.append("```")
+            lines.append("")
     lines += ["## Skip what a scene does not need", "",
               "The covered courtyard view with its top rows made sky; each optional feature on, "
               "and off with its other parameters set (a disabled feature must cost nothing).", ""]
