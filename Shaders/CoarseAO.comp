@@ -13,8 +13,13 @@ layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;  // full-resoluti
 layout(set = 0, binding = 6) uniform writeonly image2DArray sliceAO;
 layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
 
-// Rounds half away from zero, like the reference (GLSL's round() leaves halves open).
-ivec2 hbaoRoundOffset(vec2 v) { return ivec2(trunc(v + sign(v) * 0.5)); }
+// Rounds half away from zero, like the reference (GLSL's round() leaves halves open), after
+// bounding the offset to 2^20 slice texels as the reference does: converting a float of 2^31 or
+// more to int is undefined, and a projected radius can get there (a huge radius, a tiny depth).
+ivec2 hbaoRoundOffset(vec2 v) {
+    v = clamp(v, vec2(-1048576.0), vec2(1048576.0));
+    return ivec2(trunc(v + sign(v) * 0.5));
+}
 
 float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRadius2) {
     vec3 v = samplePosition - centre;

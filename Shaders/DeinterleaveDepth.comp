@@ -14,9 +14,10 @@ void main() {
     if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
     int slice = id.z;
     ivec2 full = min(4 * id.xy + ivec2(slice & 3, slice >> 2), hbaoFullSize() - 1);
-    imageStore(sliceDepth, ivec3(id.xy, slice), vec4(texelFetch(viewDepth, ivec3(full, 0), 0).r));
+    imageStore(sliceDepth, ivec3(id.xy, slice),
+               vec4(hbaoSliceDepth(texelFetch(viewDepth, ivec3(full, 0), 0).r)));
     if (HBAO_DUAL_LAYER) {
         imageStore(sliceDepth, ivec3(id.xy, slice + 16),
-                   vec4(texelFetch(viewDepth, ivec3(full, 1), 0).r));
+                   vec4(hbaoSliceDepth(texelFetch(viewDepth, ivec3(full, 1), 0).r)));
     }
 }

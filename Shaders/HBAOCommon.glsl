@@ -26,10 +26,17 @@ layout(constant_id = 12) const int HBAO_RENDER_MASK = 0;  // RenderMask
 layout(constant_id = 13) const bool HBAO_WRITE_OUTPUT = false;
 layout(constant_id = 14) const int HBAO_BLUR_AXIS = 0;
 layout(constant_id = 15) const int HBAO_OUTPUT_SAMPLES = 1;
+layout(constant_id = 16) const bool HBAO_FP16_DEPTH = true;  // the slices are R16F
 
 // Sky and every pixel without geometry is stored as +infinity; the test also catches NaN.
 #define HBAO_SKY uintBitsToFloat(0x7f800000u)
 bool hbaoIsSky(float z) { return !(z < 1.0e30); }
+
+// The depth a slice stores. A finite depth that FP16 cannot hold (65520 and more round to
+// infinity under round-to-nearest, as the reference rounds) is written as +infinity, i.e. sky:
+// Vulkan lets a driver clamp an overflowing float-to-half conversion to 65504 instead, which would
+// put false geometry at 65504.
+float hbaoSliceDepth(float z) { return HBAO_FP16_DEPTH && !(z < 65520.0) ? HBAO_SKY : z; }
 
 // The canonical view-space position of a viewport pixel (possibly off-screen) at view depth z.
 vec3 hbaoViewPosition(ivec2 pixel, float z) {

@@ -60,8 +60,9 @@ void main() {
         }
         if (slices) {
             int slice = (p.x & 3) + 4 * (p.y & 3);
-            imageStore(sliceDepth, ivec3(p >> 2, slice), vec4(z));
-            if (HBAO_DUAL_LAYER) imageStore(sliceDepth, ivec3(p >> 2, slice + 16), vec4(second));
+            imageStore(sliceDepth, ivec3(p >> 2, slice), vec4(hbaoSliceDepth(z)));
+            if (HBAO_DUAL_LAYER)
+                imageStore(sliceDepth, ivec3(p >> 2, slice + 16), vec4(hbaoSliceDepth(second)));
         }
     }
     barrier();

@@ -57,6 +57,7 @@ add_subdirectory(Scenes/Courtyard)
 add_subdirectory(MiniEngine)
 add_subdirectory(SceneTests)
 add_subdirectory(GroundTruth)
+add_subdirectory(Stress)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
 # builds: their libraries need the sanitizer runtime, which an engine's build does not link.

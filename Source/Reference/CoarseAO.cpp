@@ -15,9 +15,13 @@ double Saturate(double v) {
 }
 
 // Offsets are rounded to whole quarter-resolution texels, half away from zero, so every sample
-// reads one texel of the slice and no filtering mixes depths across an edge.
+// reads one texel of the slice and no filtering mixes depths across an edge. They are first
+// bounded to 2^20 texels (the GPU does the same): far beyond any image the library accepts, so a
+// bounded sample is off-screen exactly when the unbounded one is, and a projected radius near
+// 2^31 pixels (a huge radius, or a texel that linearises to a tiny depth) cannot overflow int.
+constexpr double kMaxSampleOffset = 1048576.0;
 int RoundHalfAwayFromZero(double v) {
-    return static_cast<int>(std::round(v));
+    return static_cast<int>(std::round(std::clamp(v, -kMaxSampleOffset, kMaxSampleOffset)));
 }
 
 double SampleTerm(const glm::dvec3& centre, const glm::dvec3& normal, const glm::dvec3& sample,

@@ -7,7 +7,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cmake --build --preset release --target hbao_accuracy_benchmark hbao_skip_benchmark \
-    hbao_accuracy_tests
+    hbao_accuracy_tests hbao_stress_tests
+# The stress program prints its table of every case at the end.
+./build/release/Tests/Stress/hbao_stress_tests --gtest_brief=1 | sed -n '/^=== Numerical stress/,$p' \
+    | grep -v '^\[' > Tests/Accuracy/Results/lavapipe/stress_tests.txt
 ./build/release/Tests/Accuracy/hbao_accuracy_tests > Tests/Accuracy/Results/lavapipe/accuracy_tests.txt
 ./build/release/Tests/Accuracy/hbao_accuracy_benchmark --width 320 --height 180 --frames 5 \
     --out Tests/Accuracy/Results/lavapipe | grep -v '\[#'

@@ -26,7 +26,7 @@ using core::TargetId;
 
 constexpr uint32_t kWorkgroupSize = 8;
 constexpr size_t kMaxTargetSets = 4;
-constexpr int kSpecCount = 16;
+constexpr int kSpecCount = 17;
 
 // Binding numbers of the one push-descriptor set every pass uses (see Shaders/*.comp).
 enum Binding : uint32_t {
@@ -635,6 +635,7 @@ void FillSpec(const core::FeatureSwitches& f, int32_t (&spec)[kSpecCount]) {
     spec[13] = 0;  // write output: set per pass
     spec[14] = 0;  // blur axis: set per pass
     spec[15] = static_cast<int32_t>(f.outputSampleCount);
+    spec[16] = f.fp16Depth;
 }
 
 struct PassRecording {
