@@ -31,12 +31,7 @@ void main() {
     ivec2 size = hbaoFullSize();
     if (any(greaterThanEqual(p, size))) return;
     ivec2 axis = HBAO_BLUR_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
-    // Every pixel of an all-sky tile is sky: its depth need not be read. BlurX need not even
-    // write there, because BlurY reads BlurX's result only at pixels that are not sky (a sky
-    // centre gives 1 and sky taps are skipped before their AO is read).
-    bool allSkyTile = tileRange[hbaoTileIndex(p)] == 0xffffffffu;
-    if (allSkyTile && HBAO_BLUR_AXIS == 0 && !HBAO_WRITE_OUTPUT) return;
-    float z0 = allSkyTile ? HBAO_SKY : texelFetch(viewDepth, ivec3(p, 0), 0).r;
+    float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     float result = 1.0;
     if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, axis)) {
         float sharpness = hbao.blur.y;

@@ -348,16 +348,8 @@ protected:
             check("Reinterleave", Compare({gpu.begin(), gpu.end()}, p.ao.texels));
         }
         if (const vk::TargetImage* t = targets->Find(TargetId::BlurredX)) {
-            // Compared where the pixel is not sky: BlurY reads BlurX's result nowhere else, and
-            // BlurX writes nothing in a tile of sky (Shaders/BlurAO.comp).
             const std::vector<float> gpu = download(*t, 0);
-            std::vector<double> gpuCovered, cpuCovered;
-            for (size_t i = 0; i < gpu.size(); ++i) {
-                if (reference::IsSky(p.viewDepth[0].texels[i])) continue;
-                gpuCovered.push_back(gpu[i]);
-                cpuCovered.push_back(p.blurX.texels[i]);
-            }
-            check("BlurX", Compare(gpuCovered, cpuCovered));
+            check("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
         }
     }
 
