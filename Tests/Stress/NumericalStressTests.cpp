@@ -1278,6 +1278,22 @@ void CheckAgainstReference(const std::string& name, const Outcome& o) {
     Record(row);
 }
 
+// For runs without a reference: the GPU's output is finite, in [0,1], exactly 1 on sky and
+// written inside the image only.
+void CheckGpuHealth(const std::string& name, const Outcome& o, const char* baseline) {
+    Row row{"",
+            name,
+            baseline,
+            Diff{},
+            0.0,
+            true,
+            o.gpuHealth,
+            o.gpuHealth.Ok(),
+            Format("%.2f s on the GPU", o.seconds)};
+    EXPECT_TRUE(row.pass) << name << ": " << o.gpuHealth.Describe();
+    Record(row);
+}
+
 class WholeTexture : public Stress, public ::testing::WithParamInterface<Size> {};
 
 TEST_P(WholeTexture, MatchesTheReference) {
@@ -1346,45 +1362,65 @@ INSTANTIATE_TEST_SUITE_P(Rects, ViewportRect,
                          });
 
 // 4096x4096: 28 s in the release build on the 2-core CI machine (ray casting 6 s, lavapipe 5 s,
-// the reference the rest), 2.7 GB peak. Under AddressSanitizer it took 107 s and peaked at 11 GB
-// (shadow memory and quarantine), too much beside the other tests on a 24 GB machine: skipped
-// there unless HBAO_STRESS_LARGE=1.
+// the reference the rest), 2.7 GB peak. Under AddressSanitizer the reference comparison took 107 s
+// and peaked at 11 GB (shadow memory and quarantine), too much beside the other tests on a 24 GB
+// machine. So the sanitizer builds check the GPU's output alone at this size (finite, in [0,1],
+// sky exactly 1, nothing written outside the image), and the release build (or
+// HBAO_STRESS_LARGE=1) also compares it with the reference.
 TEST_F(Stress, Texture4096) {
-    if (Sanitized() && !LargeEnabled()) {
-        GTEST_SKIP() << "4096x4096 under the sanitizers takes ~110 s and ~11 GB of memory; set "
-                        "HBAO_STRESS_LARGE=1 to run it";
-    }
+    const bool withReference = !Sanitized() || LargeEnabled();
     const auto start = std::chrono::steady_clock::now();
     const DepthInput in = SceneOfSize(4096, 4096);
     const double scene =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const Outcome o = RunCase(in, Fp32(kRadius));
+    RunOptions options;
+    options.reference = withReference;
+    const Outcome o = RunCase(in, Fp32(kRadius), options);
     ASSERT_TRUE(o.ran);
     std::printf("  4096x4096: %.1f s in all: ray casting %.1f s, GPU %.1f s\n",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                 scene, o.seconds);
-    CheckAgainstReference("texture 4096x4096", o);
+    if (withReference) {
+        CheckAgainstReference("texture 4096x4096", o);
+    } else {
+        CheckGpuHealth("texture 4096x4096 (sanitizers: GPU only)", o, "health only");
+    }
 }
 
-// 8192x8192: lavapipe allocates and runs it, but it took 140-170 s (30 s of it on the GPU) and
-// peaked at 10.7 GB in the release build: only with HBAO_STRESS_LARGE=1, and never under the
-// sanitizers (four times the 11 GB that 4096x4096 takes there).
+// 8192x8192 in every build: a buffer of sky, which needs no ray casting and no reference (its AO
+// is exactly 1 everywhere), so the targets, dispatch extents and tile buffer of the largest size
+// are allocated and run within CI's time. The ray-cast scene at this size against the reference
+// took 140-170 s (30 s of it on the GPU) and 10.7 GB in the release build: that part runs with
+// HBAO_STRESS_LARGE=1, and never under the sanitizers (four times the 11 GB that 4096x4096's
+// reference comparison takes there).
 TEST_F(Stress, Texture8192) {
-    if (Sanitized()) GTEST_SKIP() << "8192x8192 would need ~45 GB under the sanitizers";
-    if (!LargeEnabled()) {
-        GTEST_SKIP() << "8192x8192 takes ~140 s and ~11 GB of memory; set HBAO_STRESS_LARGE=1 to "
-                        "run it";
-    }
-    const auto start = std::chrono::steady_clock::now();
-    const DepthInput in = SceneOfSize(8192, 8192);
     RunOptions options;
     options.outputFormat = VK_FORMAT_R8G8B8A8_UNORM;  // 256 MB instead of 1 GB to read back
-    const Outcome o = RunCase(in, Fp32(kRadius), options);
-    ASSERT_TRUE(o.ran);
-    std::printf("  8192x8192: %.1f s in all, %.1f s on the GPU\n",
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-                o.seconds);
-    CheckAgainstReference("texture 8192x8192 rgba8", o);
+    options.reference = false;
+    const scenes::Camera camera = StressCamera(Convention::D3D, 0.1, 100.0, 1.0);
+    DepthInput sky;
+    sky.width = sky.height = 8192;
+    sky.texels.assign(size_t{8192} * 8192, 1.0f);  // the far plane of a standard-depth buffer
+    sky.desc.projection = scenes::ToProjection(camera);
+    const Outcome s = RunCase(sky, Fp32(kRadius), options);
+    ASSERT_TRUE(s.ran);
+    std::printf("  8192x8192 of sky: %.1f s on the GPU\n", s.seconds);
+    const std::vector<double> ones(s.gpu.size(), 1.0);
+    const Diff notOne = Compare(s.gpu, ones, 0.0);
+    EXPECT_EQ(notOne.over, 0u) << "8192x8192 of sky: " << notOne.over << " pixels are not 1";
+    CheckGpuHealth("texture 8192x8192 rgba8, all sky", s, "exactly 1");
+
+    if (LargeEnabled() && !Sanitized()) {
+        const auto start = std::chrono::steady_clock::now();
+        const DepthInput in = SceneOfSize(8192, 8192);
+        options.reference = true;
+        const Outcome o = RunCase(in, Fp32(kRadius), options);
+        ASSERT_TRUE(o.ran);
+        std::printf("  8192x8192: %.1f s in all, %.1f s on the GPU\n",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                    o.seconds);
+        CheckAgainstReference("texture 8192x8192 rgba8", o);
+    }
 }
 
 // ---------------------------------------------------------------------------------------------
