@@ -11,5 +11,19 @@ if(HBAO_SANITIZE)
     # there); 8192x8192 always (it runs only with HBAO_STRESS_LARGE=1 in other builds).
     target_compile_definitions(hbao_stress_tests PRIVATE HBAO_STRESS_SANITIZED=1)
 endif()
-gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+# Under AddressSanitizer the default 256 MB quarantine held on to lavapipe's freed image memory:
+# 8192x8192 of sky peaked at 16.8 GB resident and 4096x4096 at 9.2 GB, and CI's 24 GB machine
+# killed one when CTest ran them side by side. With an 8 MB quarantine they peak at 4.0 and 1.7 GB
+# (and run in half the time); use-after-free is still caught while the block is in the quarantine.
+# The two also never run at the same time.
+set(hbao_stress_env "${HBAO_VULKAN_TEST_ENV}")
+if(HBAO_SANITIZE)
+    set(hbao_stress_env
+        "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:quarantine_size_mb=8:thread_local_quarantine_size_kb=64")
+endif()
+set(hbao_stress_large "Stress.Texture4096:Stress.Texture8192")
+gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${hbao_stress_large}"
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${hbao_stress_env}")
+gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_stress_large}"
+                     PROPERTIES TIMEOUT 600 RESOURCE_LOCK hbao_stress_memory
+                                ENVIRONMENT "${hbao_stress_env}")

@@ -327,9 +327,9 @@ ReferencePreview PreviewReference(const DepthInput& in, const std::vector<float>
     if (!core::PrepareFrame(frame, parameters, &setup).Ok()) return preview;
     Image<float> depth(in.width, in.height, 1);
     depth.texels = texels;
-    const Image<double> z = reference::LinearizeDepth(setup, in.desc.type, depth);
-    preview.viewDepth = z.texels;
-    for (double v : z.texels)
+    Image<double> z = reference::LinearizeDepth(setup, in.desc.type, depth);
+    preview.viewDepth = std::move(z.texels);  // 8192x8192 is 512 MB of doubles: no copies
+    for (double v : preview.viewDepth)
         if (!reference::IsSky(v))
             preview.maxRadiusPixels =
                 std::max(preview.maxRadiusPixels, core::RadiusPixelsAt(setup, v));
@@ -442,12 +442,13 @@ Outcome RunCase(const DepthInput& in, const Parameters& parameters,
             }
         }
     }
+    std::vector<float>().swap(rgba);  // 1 GB at 8192x8192: gone before the reference's buffers
 
     // The reference, on what the GPU's depth image holds.
-    const ReferencePreview preview = PreviewReference(in, o.storedDepth, parameters);
+    ReferencePreview preview = PreviewReference(in, o.storedDepth, parameters);
     o.referenceSkipped = options.reference && preview.overflows;
     o.maxRadiusPixels = preview.maxRadiusPixels;
-    o.viewDepth = preview.viewDepth;
+    o.viewDepth = std::move(preview.viewDepth);
     o.sky.resize(pixels);
     for (size_t i = 0; i < pixels && i < o.viewDepth.size(); ++i)
         o.sky[i] = reference::IsSky(o.viewDepth[i]);
@@ -1405,9 +1406,9 @@ TEST_F(Stress, Texture8192) {
     const Outcome s = RunCase(sky, Fp32(kRadius), options);
     ASSERT_TRUE(s.ran);
     std::printf("  8192x8192 of sky: %.1f s on the GPU\n", s.seconds);
-    const std::vector<double> ones(s.gpu.size(), 1.0);
-    const Diff notOne = Compare(s.gpu, ones, 0.0);
-    EXPECT_EQ(notOne.over, 0u) << "8192x8192 of sky: " << notOne.over << " pixels are not 1";
+    const size_t notOne = static_cast<size_t>(
+        std::count_if(s.gpu.begin(), s.gpu.end(), [](double ao) { return ao != 1.0; }));
+    EXPECT_EQ(notOne, 0u) << "8192x8192 of sky: " << notOne << " pixels are not 1";
     CheckGpuHealth("texture 8192x8192 rgba8, all sky", s, "exactly 1");
 
     if (LargeEnabled() && !Sanitized()) {
