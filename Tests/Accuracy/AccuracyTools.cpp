@@ -124,9 +124,13 @@ Image<double> ClassicHBAO::Render(const mini::ViewCamera& camera, uint32_t width
 
 Image<uint8_t> HaloRegion(const mini::FrameImages& frame, const mini::ViewCamera& camera,
                           double radiusMeters) {
-    // A hidden point counts as an occluder when it is at least ~6 degrees above the tangent plane:
-    // coplanar hidden surface (the wall behind the figure, seen from the wall) occludes nothing.
-    constexpr double kOccludingCosine = 0.1;
+    // A hidden point counts as an occluder when HBAO+'s own term for it, cosine above the tangent
+    // plane times the falloff 1 - d^2/R^2, is at least 0.1. One sample of weight 2/(8 StepCount)
+    // (a first step at StepCount 4) with a smaller term changes the AO by under 2/255, so a hidden
+    // point that weak cannot make a halo; counting it would fill the region with crease pixels
+    // whose error both layers share. (The cosine alone, > 0.1, counted hidden points at the very
+    // edge of the radius: at 640x360 that region was half again as large and its RMSE fell 24 %.)
+    constexpr double kOccludingTerm = 0.1;
     const uint32_t w = frame.depth.width, h = frame.depth.height;
     const glm::dmat4 clipToView = glm::inverse(camera.projection);
     const auto viewPosition = [&](const Image<double>& depth, uint32_t x, uint32_t y) {
@@ -171,7 +175,9 @@ Image<uint8_t> HaloRegion(const mini::FrameImages& frame, const mini::ViewCamera
                     const glm::dvec3 v = behind - p;
                     const double d = glm::length(v);
                     // Hidden, within the radius, and above the surface: it would occlude.
-                    hidden = d < radiusMeters && d > 0.0 && glm::dot(n, v) / d > kOccludingCosine;
+                    const double falloff = 1.0 - (d * d) / (radiusMeters * radiusMeters);
+                    hidden =
+                        d > 0.0 && falloff > 0.0 && glm::dot(n, v) / d * falloff >= kOccludingTerm;
                 }
             }
             region.At(x, y) = hidden;

@@ -62,7 +62,8 @@ private:
 // The halo region of a view with a dynamic object: background pixels (the first and second
 // layers hold the same surface) within the projected AO radius of a pixel where the dynamic
 // object hides static geometry (the second layer) that lies within the AO radius of the
-// background point in view space and above its tangent plane (so it would occlude it). Those pixels
+// background point in view space and above its tangent plane, with HBAO+'s term (cosine times
+// falloff) of at least 0.1 (so it would occlude it visibly). Those pixels
 // have occluders the first layer cannot show: one layer misses their occlusion, the second layer
 // gives it back. Perspective cameras only.
 Image<uint8_t> HaloRegion(const mini::FrameImages& frame, const mini::ViewCamera& camera,
