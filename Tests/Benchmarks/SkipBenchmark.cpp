@@ -169,8 +169,8 @@ int main(int argc, char** argv) {
                  d.deviceName().c_str(), size.c_str(), frames);
 
     // 1. Sky fraction: the top rows become the far plane (1 in this standard-depth view).
-    std::printf("\n%-10s %10s %10s %12s %12s\n", "sky", "total ms", "AO ms", "total ratio",
-                "AO ratio");
+    std::printf("\n%-10s %10s %10s %12s %12s    %s\n", "sky", "total ms", "AO ms", "total ratio",
+                "AO ratio", "median ms of each pass");
     std::fprintf(f, "  \"sky_fraction\": [\n");
     Timing covered;
     const double fractions[] = {0.0, 0.25, 0.5, 0.75, 1.0};
@@ -182,12 +182,19 @@ int main(int argc, char** argv) {
         const Timing t = bench.Measure(input, base, output);
         if (i == 0) covered = t;
         const double ratio = t.total / covered.total, aoRatio = t.AOPasses() / covered.AOPasses();
-        std::printf("%9.0f%% %10.4f %10.4f %12.3f %12.3f\n", 100.0 * fractions[i], t.total,
+        std::printf("%9.0f%% %10.4f %10.4f %12.3f %12.3f   ", 100.0 * fractions[i], t.total,
                     t.AOPasses(), ratio, aoRatio);
+        // Each pass's median, so a fixed cost that does not fall with the sky shows where it is.
+        std::string passes;
+        for (const auto& [name, ms] : t.passes) {
+            std::printf(" %s %.4f", name.c_str(), ms);
+            passes += (passes.empty() ? "" : ", ") + ("\"" + name + "\": ") + std::to_string(ms);
+        }
+        std::printf("\n");
         std::fprintf(f,
                      "    {\"sky\": %.2f, \"total_ms\": %.6f, \"ao_passes_ms\": %.6f, "
-                     "\"total_ratio\": %.4f, \"ao_ratio\": %.4f}%s\n",
-                     fractions[i], t.total, t.AOPasses(), ratio, aoRatio,
+                     "\"total_ratio\": %.4f, \"ao_ratio\": %.4f, \"passes_ms\": {%s}}%s\n",
+                     fractions[i], t.total, t.AOPasses(), ratio, aoRatio, passes.c_str(),
                      i + 1 < std::size(fractions) ? "," : "");
     }
     std::fprintf(f, "  ],\n");
