@@ -58,6 +58,7 @@ add_subdirectory(MiniEngine)
 add_subdirectory(SceneTests)
 add_subdirectory(GroundTruth)
 add_subdirectory(Stress)
+add_subdirectory(GL)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
 # builds: their libraries need the sanitizer runtime, which an engine's build does not link.

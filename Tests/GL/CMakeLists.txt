@@ -1,0 +1,15 @@
+# A headless OpenGL device for the GL backend's tests: a core-profile debug context on EGL's
+# surfaceless platform (Mesa llvmpipe, or a GPU Mesa drives). Every GL entry point comes through
+# eglGetProcAddress: only libEGL is linked, never libGL or libOpenGL.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+
+add_library(hbao_gl_test_device STATIC GLTestDevice.cpp)
+target_include_directories(hbao_gl_test_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbao_gl_test_device PUBLIC OpenGL::EGL PRIVATE hbao_warnings)
+
+add_executable(hbao_gl_tests GLTestDeviceTests.cpp)
+target_link_libraries(hbao_gl_tests PRIVATE hbao_gl_test_device GTest::gtest GTest::gtest_main
+                      hbao_warnings)
+# llvmpipe's LLVM JIT, like lavapipe's: leak detection off under AddressSanitizer.
+gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
