@@ -6,11 +6,11 @@
 #include "HBAOOutput.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 4) uniform sampler2D aoInput;     // BlurY: BlurX's result
-layout(set = 0, binding = 9) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
-layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;
-layout(set = 0, binding = 6) uniform writeonly image2D aoOutput;
-layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
+layout(HBAO_BINDING(4)) uniform sampler2D aoInput;     // BlurY: BlurX's result
+layout(HBAO_BINDING(9)) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
+layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D aoOutput;
+layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
 
 // Every tap within the blur radius lies in an unoccluded tile: all AO is exactly 1, and so is the
 // weighted mean.

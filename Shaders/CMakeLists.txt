@@ -74,3 +74,21 @@ add_custom_target(hbao_spirv DEPENDS ${HBAO_SHADER_HEADERS})
 add_library(hbao_spirv_headers INTERFACE)
 target_include_directories(hbao_spirv_headers INTERFACE ${HBAO_SHADER_OUT})
 add_dependencies(hbao_spirv_headers hbao_spirv)
+
+# The GL backend compiles the same sources at run time, its variants chosen by defines: the text
+# of every source, embedded.
+set(HBAO_GLSL_TEXT ${HBAO_SHADER_OUT}/GLSLSources.inc)
+file(GLOB HBAO_GLSL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl
+     ${CMAKE_CURRENT_SOURCE_DIR}/HBAOShared.h)
+add_custom_command(
+    OUTPUT ${HBAO_GLSL_TEXT}
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR} -DOUTPUT=${HBAO_GLSL_TEXT}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedGLSL.cmake
+    DEPENDS ${HBAO_GLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedGLSL.cmake
+    COMMENT "GLSL sources -> GLSLSources.inc"
+    VERBATIM)
+add_custom_target(hbao_glsl_text DEPENDS ${HBAO_GLSL_TEXT})
+add_library(hbao_glsl_sources INTERFACE)
+target_include_directories(hbao_glsl_sources INTERFACE ${HBAO_SHADER_OUT})
+add_dependencies(hbao_glsl_sources hbao_glsl_text)

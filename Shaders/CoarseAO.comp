@@ -7,11 +7,11 @@
 #include "HBAONormals.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
-layout(set = 0, binding = 4) uniform sampler2DArray sliceDepth;
-layout(set = 0, binding = 5) uniform sampler2DArray viewDepth;  // full-resolution FP32
-layout(set = 0, binding = 6) uniform writeonly image2DArray sliceAO;
-layout(std430, set = 0, binding = 8) readonly buffer TileRanges { uint tileRange[]; };
+layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(HBAO_BINDING(4)) uniform sampler2DArray sliceDepth;
+layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;  // full-resolution FP32
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceAO;
+layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
 
 // Rounds half away from zero, like the reference (GLSL's round() leaves halves open), after
 // bounding the offset to 2^20 slice texels as the reference does: converting a float of 2^31 or

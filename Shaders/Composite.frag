@@ -4,7 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 
-layout(set = 0, binding = 4) uniform sampler2D finalAO;
+layout(HBAO_BINDING(4)) uniform sampler2D finalAO;
 layout(location = 0) out vec4 colour;
 
 void main() {

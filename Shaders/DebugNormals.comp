@@ -5,8 +5,8 @@
 #include "HBAOOutput.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 3) uniform HBAO_INPUT_SAMPLER inputNormals;
-layout(set = 0, binding = 5) uniform sampler2D reconstructedNormals;
+layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(HBAO_BINDING(5)) uniform sampler2D reconstructedNormals;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -6,8 +6,8 @@
 #include "HBAOCommon.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
-layout(set = 0, binding = 4) uniform sampler2DArray viewDepth;
-layout(set = 0, binding = 6) uniform writeonly image2DArray sliceDepth;
+layout(HBAO_BINDING(4)) uniform sampler2DArray viewDepth;
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceDepth;
 
 void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);

@@ -11,9 +11,9 @@
 #endif
 
 #ifdef HBAO_OUTPUT_MS
-layout(set = 0, binding = 7, HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
+layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
 #else
-layout(set = 0, binding = 7, HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
+layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
 #endif
 
 vec4 hbaoBlend(vec4 destination, vec3 colour, bool debugView) {

@@ -9,12 +9,12 @@
 #include "HBAOInputs.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 1) uniform HBAO_INPUT_SAMPLER inputDepth;
-layout(set = 0, binding = 2) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
-layout(set = 0, binding = 6) uniform writeonly image2DArray viewDepth;
-layout(set = 0, binding = 10) uniform writeonly image2DArray sliceDepth;
+layout(HBAO_BINDING(1)) uniform HBAO_INPUT_SAMPLER inputDepth;
+layout(HBAO_BINDING(2)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray viewDepth;
+layout(HBAO_IMAGE_BINDING(10, 5)) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
-layout(std430, set = 0, binding = 8) buffer TileRanges { uint tileRange[]; };
+layout(std430, HBAO_BUFFER_BINDING(8, 0)) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
 

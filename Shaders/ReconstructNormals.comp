@@ -4,8 +4,8 @@
 #include "HBAONormals.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 4) uniform sampler2DArray viewDepth;
-layout(set = 0, binding = 6) uniform writeonly image2D normals;
+layout(HBAO_BINDING(4)) uniform sampler2DArray viewDepth;
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D normals;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -5,8 +5,8 @@
 #include "HBAOOutput.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 4) uniform sampler2DArray sliceAO;
-layout(set = 0, binding = 6) uniform writeonly image2D ao;
+layout(HBAO_BINDING(4)) uniform sampler2DArray sliceAO;
+layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D ao;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -38,3 +38,12 @@ target_link_libraries(hbao_vulkan PUBLIC hbao_core Vulkan::Vulkan
                       PRIVATE $<BUILD_INTERFACE:hbao_spirv_headers> $<BUILD_INTERFACE:hbao_warnings>)
 # `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-fills the rest on purpose.
 target_compile_options(hbao_vulkan PRIVATE -Wno-missing-field-initializers)
+
+# The GL backend: the same pass plan as compute dispatches (GL 4.3+), from the same GLSL, compiled
+# at run time. It links no GL library: the application hands it the entry points. Only the
+# header GL/glcorearb.h (Debian libgl-dev) is needed to build it.
+add_library(hbao_gl STATIC RHI/GL/GLContext.cpp RHI/GL/GLFunctions.cpp RHI/GL/GLShaders.cpp
+                           RHI/GL/GLStateGuard.cpp)
+target_include_directories(hbao_gl PRIVATE ${HBAO_GLCOREARB_INCLUDE_DIR})
+target_link_libraries(hbao_gl PUBLIC hbao_core
+                      PRIVATE $<BUILD_INTERFACE:hbao_glsl_sources> $<BUILD_INTERFACE:hbao_warnings>)

@@ -13,3 +13,10 @@ target_link_libraries(hbao_gl_tests PRIVATE hbao_gl_test_device GTest::gtest GTe
 # llvmpipe's LLVM JIT, like lavapipe's: leak detection off under AddressSanitizer.
 gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The GL backend against the CPU reference, its state restoration and its refusals.
+add_executable(hbao_gl_conformance_tests GLConformanceTests.cpp)
+target_link_libraries(hbao_gl_conformance_tests PRIVATE hbao_gl hbao_gl_test_device
+                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_gl_conformance_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

@@ -65,6 +65,8 @@ namespace {
     X(BindBuffer) \
     X(BufferData) \
     X(BindBufferBase) \
+    X(BindBufferRange) \
+    X(GetIntegeri_v) \
     X(DeleteBuffers) \
     X(DebugMessageCallback) \
     X(DebugMessageControl) \

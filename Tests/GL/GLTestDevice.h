@@ -70,6 +70,8 @@ struct GLFunctions {
     PFNGLBINDBUFFERPROC BindBuffer = nullptr;
     PFNGLBUFFERDATAPROC BufferData = nullptr;
     PFNGLBINDBUFFERBASEPROC BindBufferBase = nullptr;
+    PFNGLBINDBUFFERRANGEPROC BindBufferRange = nullptr;
+    PFNGLGETINTEGERI_VPROC GetIntegeri_v = nullptr;
     PFNGLDELETEBUFFERSPROC DeleteBuffers = nullptr;
     PFNGLDEBUGMESSAGECALLBACKPROC DebugMessageCallback = nullptr;
     PFNGLDEBUGMESSAGECONTROLPROC DebugMessageControl = nullptr;

@@ -14,6 +14,10 @@ using GetProcAddressFunction = void* (*)(const char* name, void* user);
 struct ContextCreateInfo {
     GetProcAddressFunction getProcAddress = nullptr;
     void* user = nullptr;
+    // Timestamp queries before the first pass and after each (GetTimings), read back without
+    // waiting; one set per call in flight (views per frame times frames queued).
+    bool enableTimestamps = false;
+    uint32_t maxCallsInFlight = 8;
     CustomHeap heap;
     Version headerVersion = kHeaderVersion;
 };
@@ -32,6 +36,9 @@ struct InputData {
     Texture normalTexture;
 };
 
+// The compute path (GL 4.3 and later) writes the output with image stores: colour attachment 0
+// of the framebuffer must be a texture (level 0, not layered) of format GL_RGBA8, GL_RGBA16F or
+// GL_RGBA32F, written in every sample when multisampled where GL_MAX_IMAGE_SAMPLES allows.
 struct OutputData {
     OutputDesc desc;
     GLuintType framebuffer = 0;  // draw framebuffer whose colour attachment 0 receives the result
@@ -41,8 +48,16 @@ struct OutputData {
 class Context : public ContextBase {
 public:
     // Saves and restores every piece of GL state it touches.
+    // Texture row 0 is the bottom of a GL image: a GL application's depth projection has
+    // projection.ndcYAtFirstRow = NdcYAtFirstRow::MinusOne (and usually
+    // clipDepthRange = MinusOneToOne).
     virtual Result RenderAO(const InputData& input, const Parameters& parameters,
                             const OutputData& output) = 0;
+    // The GPU time of each pass of the newest call whose queries are ready, without waiting;
+    // timings->valid is false when none is (or timestamps are off).
+    virtual Result GetTimings(PassTimings* timings) = 0;
+    // The same for one call (counted from 0), if its query set has not been reused and is ready.
+    virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
 
 protected:
     ~Context() override = default;

@@ -1,0 +1,494 @@
+// The GL backend (compute path, GL 4.3+) against the CPU reference on Mesa llvmpipe through EGL,
+// with KHR_debug output on: any error or warning message fails the test. The tolerances are the
+// Vulkan backend's (Tests/Vulkan/VulkanConformanceTests.cpp): with FP32 depth storage
+// |GPU - reference| <= 1/255 on at least 99.9 % of values and <= 4/255 everywhere; with FP16
+// storage 1/255 on 99.5 %. Also: the GL state RenderAO touches is restored, bad inputs give a
+// status naming the field, and a missing entry point is a status naming it.
+#include <gtest/gtest.h>
+#include <hbao/GL.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "../Unit/ReferenceHarness.h"
+#include "GLTestDevice.h"
+#include "RHI/GL/GLContext.h"
+
+namespace hbao::testing {
+namespace {
+
+using core::TargetId;
+using reference::Float4;
+using scenes::Convention;
+
+GLTestDevice& Device() {
+    static GLTestDevice device;
+    return device;
+}
+
+gl::Context* CreateTestContext(bool timestamps = false) {
+    gl::ContextCreateInfo info;
+    info.getProcAddress = &GLTestDevice::GetProcAddress;
+    info.enableTimestamps = timestamps;
+    gl::Context* context = nullptr;
+    const Result r = gl::CreateContext(info, &context);
+    EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    return context;
+}
+
+struct Figures {
+    double worst = 0.0;
+    double withinOne = 1.0;
+    size_t count = 0;
+};
+
+Figures Compare(const std::vector<double>& gpu, const std::vector<double>& cpu) {
+    Figures f;
+    size_t within = 0;
+    for (size_t i = 0; i < gpu.size(); ++i) {
+        const double d = std::abs(gpu[i] - cpu[i]);
+        f.worst = std::max(f.worst, std::isnan(d) ? 1.0 : d);
+        within += d <= 1.0 / 255.0;
+    }
+    f.count = gpu.size();
+    f.withinOne = gpu.empty() ? 1.0 : double(within) / double(gpu.size());
+    return f;
+}
+
+void Report(const char* what, const Figures& f) {
+    std::printf("    %-12s max |diff| %.6f (%.2f/255), within 1/255: %.4f%% of %zu\n", what,
+                f.worst, f.worst * 255.0, 100.0 * f.withinOne, f.count);
+}
+
+struct Case {
+    std::string name;
+    scenes::Scene scene = scenes::Courtyard();
+    scenes::Camera camera;
+    uint32_t width = 96, height = 64;
+    Parameters parameters;
+    RunOptions options;
+    GLenum outputFormat = GL_RGBA32F;
+};
+
+scenes::Camera CourtyardCamera(Convention c, double aspect) {
+    return scenes::LookAt(c, {-2, 3, -6}, {0, 1, 4}, 60, aspect, 0.1, 100);
+}
+
+Parameters Fp32() {
+    Parameters p;
+    p.radius = 2.5f;
+    p.depthStorage = DepthStorage::FP32;
+    return p;
+}
+
+Case Base(const char* name) {
+    Case c;
+    c.name = name;
+    c.camera = CourtyardCamera(Convention::GL, 96.0 / 64.0);
+    c.parameters = Fp32();
+    return c;
+}
+
+class GLConformance : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(Device().ok()) << Device().error();
+        Device().ClearMessages();
+        context_ = CreateTestContext();
+        ASSERT_NE(context_, nullptr);
+    }
+    void TearDown() override {
+        if (context_ != nullptr) context_->Release();
+        std::string messages;
+        for (const std::string& m : Device().messages())
+            messages += m + "\n";
+        EXPECT_TRUE(Device().messages().empty()) << messages;
+    }
+
+    void Run(const Case& c) {
+        std::printf("  case %s (%ux%u) on %s\n", c.name.c_str(), c.width, c.height,
+                    Device().renderer().c_str());
+        RunOptions options = c.options;
+        options.render.width = c.width;
+        options.render.height = c.height;
+        const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+        ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
+        GLTestDevice& d = Device();
+        const bool view = options.depthType == DepthType::ViewDepths;
+        const GLenum depthFormat = view ? GL_R32F : GL_DEPTH_COMPONENT32F;
+        const auto& depthData = view ? ref.scene.viewDepth : ref.scene.hardwareDepth;
+        const GLuint depth =
+            d.CreateTexture2D(depthFormat, c.width, c.height, depthData.texels.data(), 1);
+        GLuint second = 0, normals = 0;
+        gl::InputData input;
+        input.depth.type = options.depthType;
+        input.depth.projection = scenes::ToProjection(c.camera);
+        input.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
+        input.depth.viewport = options.viewport;
+        input.depthTexture = {GL_TEXTURE_2D, depth, {c.width, c.height, 1}};
+        if (options.provideSecondLayer) {
+            const auto& data = view ? ref.scene.secondViewDepth : ref.scene.secondHardwareDepth;
+            second = d.CreateTexture2D(depthFormat, c.width, c.height, data.texels.data(), 1);
+            input.secondDepthTexture = {GL_TEXTURE_2D, second, {c.width, c.height, 1}};
+        }
+        if (options.inputNormals) {
+            std::vector<float> rgba;
+            for (const Float4& n : ref.scene.worldNormals.texels)
+                rgba.insert(rgba.end(), {n.r, n.g, n.b, n.a});
+            normals = d.CreateTexture2D(GL_RGBA32F, c.width, c.height, rgba.data(), 4);
+            input.normals.enable = true;
+            input.normals.worldToView = scenes::ToMatrix4(c.camera.view);
+            input.normals.decodeScale = 2.0f;
+            input.normals.decodeBias = -1.0f;
+            input.normalTexture = {GL_TEXTURE_2D, normals, {c.width, c.height, 1}};
+        }
+        const Float4 k = options.outputClear;
+        std::vector<float> clear;
+        for (uint32_t i = 0; i < c.width * c.height; ++i)
+            clear.insert(clear.end(), {k.r, k.g, k.b, k.a});
+        const GLuint out = d.CreateTexture2D(c.outputFormat, c.width, c.height, clear.data(), 4);
+        const GLuint framebuffer = d.CreateFramebuffer(out);
+        gl::OutputData output;
+        output.desc = options.output;
+        output.framebuffer = framebuffer;
+        output.info = {c.width, c.height, 1};
+
+        const Result result = context_->RenderAO(input, c.parameters, output);
+        ASSERT_TRUE(result.Ok()) << StatusName(result.status) << ": " << result.detail;
+        CompareViewDepths(ref);
+
+        const std::vector<float> gpuOut = d.Download(out, GL_RGBA, c.width, c.height);
+        ASSERT_EQ(gpuOut.size(), size_t{c.width} * c.height * 4);
+        std::vector<double> gpuValues, cpuValues;
+        for (uint32_t y = 0; y < c.height; ++y) {
+            for (uint32_t x = 0; x < c.width; ++x) {
+                const Float4& t = ref.output.At(x, y, 0);
+                const float* g = &gpuOut[(size_t{y} * c.width + x) * 4];
+                for (int ch = 0; ch < 4; ++ch) {
+                    gpuValues.push_back(g[ch]);
+                    cpuValues.push_back(ch == 0 ? t.r : ch == 1 ? t.g : ch == 2 ? t.b : t.a);
+                }
+            }
+        }
+        const Figures f = Compare(gpuValues, cpuValues);
+        Report("output", f);
+        if (c.parameters.depthStorage == DepthStorage::FP32) {
+            EXPECT_LE(f.worst, 4.0 / 255.0);
+            EXPECT_GE(f.withinOne, 0.999);
+        } else {
+            // FP16 storage: the Vulkan tests' reasoning and bound (float versus double depths
+            // straddling a half-float rounding boundary move a grazing sample).
+            EXPECT_LE(f.worst, 4.0 / 255.0);
+            EXPECT_GE(f.withinOne, 0.995);
+        }
+        d.DeleteFramebuffer(framebuffer);
+        for (GLuint t : {depth, second, normals, out})
+            if (t != 0) d.DeleteTexture(t);
+    }
+
+    void CompareViewDepths(const ReferenceRun& ref) {
+        const gl::GLTargetSet* targets = gl::LastTargetSet(context_);
+        ASSERT_NE(targets, nullptr);
+        const gl::GLTarget* t = targets->Find(TargetId::ViewDepth);
+        if (t == nullptr) return;
+        // Layer 0 of the array, read through a one-layer framebuffer-free path: GetTexImage of
+        // the whole array, then the first layer.
+        const GLFunctions& gl = Device().gl();
+        std::vector<float> all(size_t{t->desc.width} * t->desc.height * t->desc.layers);
+        GLint previous = 0;
+        gl.GetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &previous);
+        gl.BindTexture(GL_TEXTURE_2D_ARRAY, t->texture);
+        gl.GetTexImage(GL_TEXTURE_2D_ARRAY, 0, GL_RED, GL_FLOAT, all.data());
+        gl.BindTexture(GL_TEXTURE_2D_ARRAY, static_cast<GLuint>(previous));
+        const std::vector<double>& cpu = ref.passes.viewDepth[0].texels;
+        double worst = 0.0;
+        size_t skyMismatch = 0;
+        for (size_t i = 0; i < cpu.size(); ++i) {
+            const bool gpuSky = !(all[i] < 1e30f), cpuSky = reference::IsSky(cpu[i]);
+            if (gpuSky != cpuSky) {
+                ++skyMismatch;
+                continue;
+            }
+            if (!cpuSky) worst = std::max(worst, std::abs(all[i] - cpu[i]) / cpu[i]);
+        }
+        std::printf("    %-12s max relative diff %.2e, sky mismatches %zu\n", "ViewDepth", worst,
+                    skyMismatch);
+        EXPECT_EQ(skyMismatch, 0u);
+        EXPECT_LT(worst, 2e-4);
+    }
+
+    gl::Context* context_ = nullptr;
+};
+
+TEST_F(GLConformance, DefaultParametersFp32) {
+    Run(Base("default-fp32"));
+}
+
+TEST_F(GLConformance, NoBlur) {
+    Case c = Base("no-blur");
+    c.parameters.blur.enable = false;
+    Run(c);
+}
+
+TEST_F(GLConformance, StepCountEightAndClampToBorder) {
+    Case c = Base("steps8-border");
+    c.parameters.stepCount = StepCount::Eight;
+    c.parameters.depthClampMode = DepthClampMode::ClampToBorder;
+    Run(c);
+}
+
+TEST_F(GLConformance, Fp16Storage) {
+    Case c = Base("fp16");
+    c.parameters.depthStorage = DepthStorage::FP16;
+    Run(c);
+}
+
+TEST_F(GLConformance, DualLayer) {
+    Case c = Base("dual-layer");
+    c.parameters.enableDualLayerAO = true;
+    c.options.provideSecondLayer = true;
+    Run(c);
+}
+
+TEST_F(GLConformance, InputNormals) {
+    Case c = Base("input-normals");
+    c.options.inputNormals = true;
+    Run(c);
+}
+
+TEST_F(GLConformance, ViewDepthsInput) {
+    Case c = Base("view-depths");
+    c.options.depthType = DepthType::ViewDepths;
+    Run(c);
+}
+
+TEST_F(GLConformance, ForegroundBackgroundAndDepthThreshold) {
+    Case c = Base("fg-bg-threshold");
+    c.parameters.foregroundAO.enable = true;
+    c.parameters.foregroundAO.foregroundViewDepth = 4.0f;
+    c.parameters.backgroundAO.enable = true;
+    c.parameters.backgroundAO.backgroundViewDepth = 12.0f;
+    c.parameters.depthThreshold.enable = true;
+    c.parameters.depthThreshold.maxViewDepth = 20.0f;
+    c.parameters.depthThreshold.sharpness = 50.0f;
+    Run(c);
+}
+
+TEST_F(GLConformance, ViewportSubRectangleAndMultiplyBlend) {
+    Case c = Base("viewport-multiply");
+    c.options.viewport = Viewport{true, 9, 5, 70, 51, 0.0f, 1.0f};
+    c.options.output.blendMode = BlendMode::MultiplyRGB;
+    c.outputFormat = GL_RGBA16F;
+    Run(c);
+}
+
+TEST_F(GLConformance, Rgba8OutputAndPowerExponent) {
+    Case c = Base("rgba8-power");
+    c.parameters.powerExponent = 2.0f;
+    c.outputFormat = GL_RGBA8;
+    Run(c);
+}
+
+TEST_F(GLConformance, DebugNormalsView) {
+    Case c = Base("debug-normals");
+    c.options.output.renderMask = RenderMask::DebugNormals;
+    Run(c);
+}
+
+// Every piece of state RenderAO touches, set to something distinctive first, is the same after.
+TEST_F(GLConformance, RestoresTheStateItTouches) {
+    GLTestDevice& d = Device();
+    const GLFunctions& gl = d.gl();
+    Case c = Base("state");
+    RunOptions options;
+    options.render.width = c.width;
+    options.render.height = c.height;
+    const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+    const GLuint depth = d.CreateTexture2D(GL_DEPTH_COMPONENT32F, c.width, c.height,
+                                           ref.scene.hardwareDepth.texels.data(), 1);
+    const GLuint out = d.CreateTexture2D(GL_RGBA16F, c.width, c.height);
+    const GLuint framebuffer = d.CreateFramebuffer(out);
+    const GLuint mine[3] = {d.CreateTexture2D(GL_R8, 4, 4), d.CreateTexture2D(GL_R8, 4, 4),
+                            d.CreateTexture2D(GL_RGBA8, 4, 4)};
+    GLuint buffers[2], sampler = 0, program = gl.CreateProgram();
+    gl.GenBuffers(2, buffers);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
+    gl.BufferData(GL_UNIFORM_BUFFER, 256, nullptr, GL_STATIC_DRAW);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]);
+    gl.BufferData(GL_SHADER_STORAGE_BUFFER, 256, nullptr, GL_STATIC_DRAW);
+    gl.BindBufferRange(GL_UNIFORM_BUFFER, 0, buffers[0], 0, 64);
+    gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers[1]);
+    gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[1]);
+    gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[0]);
+    for (GLuint unit = 0; unit < 10; ++unit) {
+        gl.ActiveTexture(GL_TEXTURE0 + unit);
+        gl.BindTexture(GL_TEXTURE_2D, mine[unit % 2]);
+    }
+    gl.ActiveTexture(GL_TEXTURE3);
+    gl.BindImageTexture(6, mine[2], 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
+    gl.BindImageTexture(5, mine[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    (void)sampler;
+
+    struct Snapshot {
+        GLint program, active, draw, read, uboGeneric, ssboGeneric, ubo0, ssbo0;
+        GLint textures[10], image6, image5, image6Access, image5Format;
+        bool operator==(const Snapshot& o) const { return std::memcmp(this, &o, sizeof(o)) == 0; }
+    };
+    const auto snapshot = [&] {
+        Snapshot s{};
+        gl.GetIntegerv(GL_CURRENT_PROGRAM, &s.program);
+        gl.GetIntegerv(GL_ACTIVE_TEXTURE, &s.active);
+        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw);
+        gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.read);
+        gl.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &s.uboGeneric);
+        gl.GetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &s.ssboGeneric);
+        gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &s.ubo0);
+        gl.GetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &s.ssbo0);
+        GLint active = 0;
+        gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active);
+        for (GLuint unit = 0; unit < 10; ++unit) {
+            gl.ActiveTexture(GL_TEXTURE0 + unit);
+            gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &s.textures[unit]);
+        }
+        gl.ActiveTexture(static_cast<GLenum>(active));
+        gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 6, &s.image6);
+        gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 5, &s.image5);
+        gl.GetIntegeri_v(GL_IMAGE_BINDING_ACCESS, 6, &s.image6Access);
+        gl.GetIntegeri_v(GL_IMAGE_BINDING_FORMAT, 5, &s.image5Format);
+        return s;
+    };
+    const Snapshot before = snapshot();
+    gl::InputData input;
+    input.depth.projection = scenes::ToProjection(c.camera);
+    input.depthTexture = {GL_TEXTURE_2D, depth, {c.width, c.height, 1}};
+    gl::OutputData output;
+    output.framebuffer = framebuffer;
+    output.info = {c.width, c.height, 1};
+    const Result r = context_->RenderAO(input, c.parameters, output);
+    ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    const Snapshot after = snapshot();
+    EXPECT_TRUE(before == after) << "RenderAO left GL state changed";
+    EXPECT_EQ(after.textures[1], static_cast<GLint>(mine[1]));
+    EXPECT_EQ(after.image6, static_cast<GLint>(mine[2]));
+    EXPECT_EQ(after.ubo0, static_cast<GLint>(buffers[0]));
+    gl.DeleteProgram(program);
+    gl.DeleteBuffers(2, buffers);
+    d.DeleteFramebuffer(framebuffer);
+    for (GLuint t : {depth, out, mine[0], mine[1], mine[2]})
+        d.DeleteTexture(t);
+}
+
+TEST_F(GLConformance, BadInputsNameTheField) {
+    GLTestDevice& d = Device();
+    const GLuint depth = d.CreateTexture2D(GL_DEPTH_COMPONENT32F, 16, 16);
+    const GLuint out = d.CreateTexture2D(GL_RGBA16F, 16, 16);
+    const GLuint framebuffer = d.CreateFramebuffer(out);
+    gl::InputData input;
+    input.depth.projection = scenes::ToProjection(CourtyardCamera(Convention::GL, 1.0));
+    input.depthTexture = {GL_TEXTURE_2D, depth, {16, 16, 1}};
+    gl::OutputData output;
+    output.framebuffer = framebuffer;
+    output.info = {16, 16, 1};
+    const Parameters p;
+
+    gl::InputData bad = input;
+    bad.depthTexture.target = GL_TEXTURE_3D;
+    Result r = context_->RenderAO(bad, p, output);
+    EXPECT_EQ(r.status, Status::GLInvalidTextureTarget);
+    EXPECT_NE(std::strstr(r.detail, "depthTexture.target"), nullptr) << r.detail;
+
+    bad = input;
+    bad.depthTexture.name = 987654;
+    r = context_->RenderAO(bad, p, output);
+    EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
+    EXPECT_NE(std::strstr(r.detail, "depthTexture.name"), nullptr) << r.detail;
+
+    gl::OutputData badOut = output;
+    badOut.framebuffer = 0;
+    r = context_->RenderAO(input, p, badOut);
+    EXPECT_EQ(r.status, Status::UnsupportedTextureFormat);
+    EXPECT_NE(std::strstr(r.detail, "output.framebuffer"), nullptr) << r.detail;
+
+    const GLuint r8 = d.CreateTexture2D(GL_R8, 16, 16);
+    const GLuint r8Framebuffer = d.CreateFramebuffer(r8);
+    badOut.framebuffer = r8Framebuffer;
+    r = context_->RenderAO(input, p, badOut);
+    EXPECT_EQ(r.status, Status::UnsupportedTextureFormat);
+    EXPECT_NE(std::strstr(r.detail, "internal format"), nullptr) << r.detail;
+
+    // The context still works after every refusal.
+    r = context_->RenderAO(input, p, output);
+    EXPECT_TRUE(r.Ok()) << r.detail;
+    d.DeleteFramebuffer(framebuffer);
+    d.DeleteFramebuffer(r8Framebuffer);
+    for (GLuint t : {depth, out, r8})
+        d.DeleteTexture(t);
+}
+
+TEST(GLContextCreation, MissingEntryPointIsAStatusNamingIt) {
+    ASSERT_TRUE(Device().ok()) << Device().error();
+    gl::ContextCreateInfo info;
+    info.getProcAddress = [](const char* name, void* user) -> void* {
+        if (std::strcmp(name, "glDispatchCompute") == 0) return nullptr;
+        return GLTestDevice::GetProcAddress(name, user);
+    };
+    gl::Context* context = nullptr;
+    const Result r = gl::CreateContext(info, &context);
+    EXPECT_EQ(r.status, Status::GLNullFunctionPointer);
+    EXPECT_NE(std::strstr(r.detail, "glDispatchCompute"), nullptr) << r.detail;
+    EXPECT_EQ(context, nullptr);
+
+    info.getProcAddress = nullptr;
+    EXPECT_EQ(gl::CreateContext(info, &context).status, Status::NullArgument);
+}
+
+TEST(GLContextCreation, TimestampsGivePerPassTimes) {
+    ASSERT_TRUE(Device().ok()) << Device().error();
+    gl::Context* context = CreateTestContext(true);
+    ASSERT_NE(context, nullptr);
+    GLTestDevice& d = Device();
+    Case c = Base("timings");
+    RunOptions options;
+    options.render.width = c.width;
+    options.render.height = c.height;
+    const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+    const GLuint depth = d.CreateTexture2D(GL_DEPTH_COMPONENT32F, c.width, c.height,
+                                           ref.scene.hardwareDepth.texels.data(), 1);
+    const GLuint out = d.CreateTexture2D(GL_RGBA16F, c.width, c.height);
+    const GLuint framebuffer = d.CreateFramebuffer(out);
+    gl::InputData input;
+    input.depth.projection = scenes::ToProjection(c.camera);
+    input.depthTexture = {GL_TEXTURE_2D, depth, {c.width, c.height, 1}};
+    gl::OutputData output;
+    output.framebuffer = framebuffer;
+    output.info = {c.width, c.height, 1};
+    ASSERT_TRUE(context->RenderAO(input, c.parameters, output).Ok());
+    d.Finish();
+    PassTimings t;
+    ASSERT_TRUE(context->GetCallTimings(0, &t).Ok());
+    ASSERT_TRUE(t.valid);
+    EXPECT_EQ(t.count, 4u);  // LinearizeDepth, CoarseAO, BlurX, BlurY
+    double sum = 0.0;
+    for (uint32_t i = 0; i < t.count; ++i) {
+        std::printf("    %-14s %.3f ms\n", t.passes[i].pass, t.passes[i].milliseconds);
+        EXPECT_GE(t.passes[i].milliseconds, 0.0);
+        sum += t.passes[i].milliseconds;
+    }
+    EXPECT_STREQ(t.passes[1].pass, "CoarseAO");
+    EXPECT_NEAR(sum, t.totalMilliseconds, 1e-9);
+    EXPECT_GT(t.totalMilliseconds, 0.0);
+    EXPECT_GT(context->GetAllocatedGpuMemoryBytes(), 0u);
+    context->Release();
+    d.DeleteFramebuffer(framebuffer);
+    d.DeleteTexture(depth);
+    d.DeleteTexture(out);
+    EXPECT_TRUE(d.messages().empty());
+}
+
+}  // namespace
+}  // namespace hbao::testing
