@@ -5,7 +5,7 @@ add_library(hbao_plugin STATIC Source/ConfigFile.cpp Source/ConsoleCommands.cpp
             Source/PluginDescriptor.cpp)
 target_include_directories(hbao_plugin PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Public>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_vulkan
+target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_vulkan hbao_gl
                       PRIVATE PkgConfig::INIH nlohmann_json::nlohmann_json
                               $<BUILD_INTERFACE:hbao_warnings>)
 

@@ -46,12 +46,17 @@ Result HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& options)
                                                     RhiName(rhi) +
                                                     ", which plugin.json does not list");
     }
-    if (rhi != Rhi::Vulkan) {
+    if (rhi != Rhi::Vulkan && rhi != Rhi::OpenGL) {
         return refuse(Status::MissingDeviceFeature,
                       std::string("the ") + RhiName(rhi) + " backend is not built yet");
     }
-    if (engine.GetVulkanDevice() == nullptr) {
+    if (rhi == Rhi::Vulkan && engine.GetVulkanDevice() == nullptr) {
         return refuse(Status::NullArgument, "the engine gave no Vulkan device");
+    }
+    if (rhi == Rhi::OpenGL &&
+        (engine.GetGLDevice() == nullptr || engine.GetGLDevice()->getProcAddress == nullptr)) {
+        return refuse(Status::NullArgument,
+                      "the engine gave no GL device (GetGLDevice()->getProcAddress)");
     }
 
     // Defaults, then presets, then the user's file, then the command line: each source with its
@@ -88,6 +93,11 @@ void HBAOPlugin::ShutDown() {
         vulkan_ = nullptr;
     }
     vulkanFailed_ = false;
+    if (gl_ != nullptr) {
+        gl_->Release();  // needs the engine's GL context current, as RenderView does
+        gl_ = nullptr;
+    }
+    glFailed_ = false;
     if (engine_ != nullptr) engine_->Log(LogLevel::Info, "HBAO+ shut down");
     engine_ = nullptr;
 }
@@ -96,10 +106,61 @@ void HBAOPlugin::BeginFrame() {
     frame_ = console_.Snapshot();
 }
 
+const ViewSettings* HBAOPlugin::ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,
+                                             Result* refusal) const {
+    *refusal = core::Success();
+    if (engine_ == nullptr) {
+        *refusal = core::Fail(Status::NullArgument, "the plugin is not started");
+        return nullptr;
+    }
+    if (rhi != rhi_) {
+        *refusal =
+            core::Fail(Status::InvalidEnumValue,
+                       "a %s view, but the engine renders with %s: call RenderView with a "
+                       "%s view",
+                       RhiName(rhi), RhiName(rhi_), rhi_ == Rhi::OpenGL ? "GLView" : "VulkanView");
+        return nullptr;
+    }
+    const ViewSettings& settings = override != nullptr ? *override : frame_;
+    return settings.enable && hasDepth ? &settings : nullptr;
+}
+
+Result HBAOPlugin::RenderView(const GLView& view) {
+    Result refusal;
+    const ViewSettings* settings =
+        ViewToRender(view.settings, view.input.depthTexture.name != 0, Rhi::OpenGL, &refusal);
+    if (settings == nullptr) return refusal;
+    if (gl_ == nullptr) {
+        if (glFailed_) return core::Fail(Status::GLCallFailed, "context creation failed");
+        const GLDevice& d = *engine_->GetGLDevice();
+        gl::ContextCreateInfo info;
+        info.getProcAddress = d.getProcAddress;
+        info.user = d.user;
+        info.maxCallsInFlight = std::max(1u, d.framesInFlight * options_.maxViewsPerFrame);
+        info.enableTimestamps = d.enableTimestamps;
+        const Result r = gl::CreateContext(info, &gl_);
+        if (!r) {
+            glFailed_ = true;
+            engine_->Log(LogLevel::Error, (std::string("HBAO+: ") + r.detail).c_str());
+            return r;
+        }
+    }
+    gl::OutputData output = view.output;
+    output.desc.renderMask = settings->debugView;
+    const Result r = gl_->RenderAO(view.input, settings->parameters, output);
+    if (!r) {
+        engine_->Log(LogLevel::Error,
+                     (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
+    }
+    return r;
+}
+
 Result HBAOPlugin::RenderView(const VulkanView& view) {
-    if (engine_ == nullptr) return core::Fail(Status::NullArgument, "the plugin is not started");
-    const ViewSettings& settings = view.settings != nullptr ? *view.settings : frame_;
-    if (!settings.enable || view.input.depthTexture.view == VK_NULL_HANDLE) return core::Success();
+    Result refusal;
+    const ViewSettings* found = ViewToRender(
+        view.settings, view.input.depthTexture.view != VK_NULL_HANDLE, Rhi::Vulkan, &refusal);
+    if (found == nullptr) return refusal;
+    const ViewSettings& settings = *found;
     if (vulkan_ == nullptr) {
         // Created on first use, then kept: size-dependent state lives inside the context.
         if (vulkanFailed_) return core::Fail(Status::VulkanCallFailed, "context creation failed");
@@ -132,11 +193,10 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
 
 Result HBAOPlugin::GetTimings(PassTimings* timings) {
     if (timings == nullptr) return core::Fail(Status::NullArgument, "timings is null");
-    if (vulkan_ == nullptr) {
-        *timings = PassTimings{};
-        return core::Success();
-    }
-    return vulkan_->GetTimings(timings);
+    if (vulkan_ != nullptr) return vulkan_->GetTimings(timings);
+    if (gl_ != nullptr) return gl_->GetTimings(timings);
+    *timings = PassTimings{};
+    return core::Success();
 }
 
 }  // namespace hbao::plugin

@@ -20,3 +20,13 @@ target_link_libraries(hbao_gl_conformance_tests PRIVATE hbao_gl hbao_gl_test_dev
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 gtest_discover_tests(hbao_gl_conformance_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The plugin on an OpenGL engine.
+add_executable(hbao_gl_plugin_tests GLPluginTests.cpp)
+target_link_libraries(hbao_gl_plugin_tests PRIVATE hbao_plugin hbao_gl_test_device
+                      hbao_test_scenes GTest::gtest GTest::gtest_main hbao_warnings)
+target_compile_definitions(hbao_gl_plugin_tests PRIVATE
+    HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+    HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
+gtest_discover_tests(hbao_gl_plugin_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

@@ -3,6 +3,7 @@
 // per-view data comes with each RenderView call (HBAOPlugin.h).
 #pragma once
 
+#include <hbao/GL.h>
 #include <hbao/Vulkan.h>
 
 namespace hbao::plugin {
@@ -30,12 +31,23 @@ struct VulkanDevice {
     bool enableTimestamps = false;
 };
 
+// The engine's GL context: how the plugin gets the GL entry points (the library links no GL
+// loader). The context must be current on the thread that calls RenderView, which is where the
+// plugin creates its HBAO+ context on first use.
+struct GLDevice {
+    gl::GetProcAddressFunction getProcAddress = nullptr;
+    void* user = nullptr;
+    uint32_t framesInFlight = 2;  // with views per frame, sizes the timestamp query ring
+    bool enableTimestamps = false;
+};
+
 class EngineAdapter {
 public:
     virtual ~EngineAdapter() = default;
     virtual Rhi GetRhi() const = 0;
     // The device of the engine's RHI; only the one GetRhi() names is asked for.
     virtual const VulkanDevice* GetVulkanDevice() const { return nullptr; }
+    virtual const GLDevice* GetGLDevice() const { return nullptr; }
     // Called once at start-up: the engine schedules the plugin's RenderView calls there.
     virtual void RegisterPostProcessPass(InjectionPoint point, const char* passName) = 0;
     virtual void Log(LogLevel level, const char* message) = 0;

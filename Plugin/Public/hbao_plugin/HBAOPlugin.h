@@ -32,6 +32,15 @@ struct VulkanView {
     const ViewSettings* settings = nullptr;
 };
 
+// One view of one frame on OpenGL: the textures and the output framebuffer as the library's GL
+// API describes them, with the engine's GL context current. A view without a depth texture is
+// skipped.
+struct GLView {
+    gl::InputData input;
+    gl::OutputData output;
+    const ViewSettings* settings = nullptr;  // as VulkanView::settings
+};
+
 class HBAOPlugin {
 public:
     HBAOPlugin() = default;
@@ -51,8 +60,11 @@ public:
     void BeginFrame();
     // Records HBAO+ for one view. Skips (Ok) when r.HBAO.Enable is off or the view has no depth.
     Result RenderView(const VulkanView& view);
+    // The same on OpenGL; every piece of GL state it touches is as it was afterwards.
+    Result RenderView(const GLView& view);
 
     const vk::Context* VulkanContext() const { return vulkan_; }
+    const gl::Context* GLContext() const { return gl_; }
     // The per-pass GPU times of the newest view whose results are ready, without waiting;
     // timings->valid is false when none is or the engine's device did not enable timestamps.
     Result GetTimings(PassTimings* timings);
@@ -66,6 +78,12 @@ private:
     ViewSettings frame_;
     vk::Context* vulkan_ = nullptr;
     bool vulkanFailed_ = false;
+    gl::Context* gl_ = nullptr;
+    bool glFailed_ = false;
+    // The checks and snapshot every RenderView starts with; null: skip the view (with *refusal
+    // Ok) or refuse it (with the reason).
+    const ViewSettings* ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,
+                                     Result* refusal) const;
 };
 
 }  // namespace hbao::plugin
