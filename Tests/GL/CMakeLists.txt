@@ -30,3 +30,11 @@ target_compile_definitions(hbao_gl_plugin_tests PRIVATE
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
 gtest_discover_tests(hbao_gl_plugin_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# GL and Vulkan on the same input: within 2/255 everywhere.
+add_executable(hbao_gl_vulkan_agreement_tests GLVulkanAgreementTests.cpp)
+target_link_libraries(hbao_gl_vulkan_agreement_tests PRIVATE hbao_gl hbao_vulkan
+                      hbao_gl_test_device hbao_vulkan_test_device hbao_test_scenes GTest::gtest
+                      GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_gl_vulkan_agreement_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
