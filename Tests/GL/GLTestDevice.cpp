@@ -73,7 +73,28 @@ namespace {
     X(DebugMessageInsert) \
     X(Finish) \
     X(BlendFunc) \
-    X(BlendEquation)
+    X(BlendEquation) \
+    X(GenVertexArrays) \
+    X(DeleteVertexArrays) \
+    X(BindVertexArray) \
+    X(VertexAttribPointer) \
+    X(EnableVertexAttribArray) \
+    X(DrawElements) \
+    X(DrawBuffer) \
+    X(DrawBuffers) \
+    X(ReadBuffer) \
+    X(ClearBufferfv) \
+    X(CopyImageSubData) \
+    X(ClipControl) \
+    X(DepthFunc) \
+    X(DepthMask) \
+    X(DepthRangef) \
+    X(ColorMask) \
+    X(FrontFace) \
+    X(PolygonMode) \
+    X(UniformMatrix4fv) \
+    X(Uniform4fv) \
+    X(GetFramebufferAttachmentParameteriv)
 // clang-format on
 
 #define HBAO_COUNT_ONE(name) +1
@@ -242,6 +263,18 @@ private:
 
 }  // namespace
 
+bool LoadGLFunctions(void* (*getProcAddress)(const char* name, void* user), void* user,
+                     GLFunctions* out, std::string* missing) {
+    std::string notFound;
+#define HBAO_LOAD(name)                                                                  \
+    out->name = reinterpret_cast<decltype(out->name)>(getProcAddress("gl" #name, user)); \
+    if (!out->name) notFound += std::string(notFound.empty() ? "" : ", ") + "gl" #name;
+    HBAO_GL_TEST_FUNCTIONS(HBAO_LOAD)
+#undef HBAO_LOAD
+    if (missing) *missing = notFound;
+    return notFound.empty();
+}
+
 void* GLTestDevice::GetProcAddress(const char* name, void*) {
     return reinterpret_cast<void*>(eglGetProcAddress(name));
 }
@@ -319,12 +352,11 @@ GLTestDevice::GLTestDevice(int major, int minor) {
         return;
     }
 
-#define HBAO_LOAD(name)                                                             \
-    gl_.name = reinterpret_cast<decltype(gl_.name)>(eglGetProcAddress("gl" #name)); \
-    if (!gl_.name && error_.empty()) error_ = "eglGetProcAddress found no gl" #name;
-    HBAO_GL_TEST_FUNCTIONS(HBAO_LOAD)
-#undef HBAO_LOAD
-    if (!error_.empty()) return;
+    std::string missing;
+    if (!LoadGLFunctions(&GLTestDevice::GetProcAddress, nullptr, &gl_, &missing)) {
+        error_ = "eglGetProcAddress found no " + missing;
+        return;
+    }
 
     gl_.GetIntegerv(GL_MAJOR_VERSION, &major_);
     gl_.GetIntegerv(GL_MINOR_VERSION, &minor_);

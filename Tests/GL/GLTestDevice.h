@@ -18,7 +18,7 @@
 namespace hbao::testing {
 
 // The GL entry points the device and its tests use, named like the GL functions without "gl".
-// Every member is a function pointer: GLTestDevice.cpp loads each by its name.
+// Every member is a function pointer: LoadGLFunctions (GLTestDevice.cpp) loads each by its name.
 struct GLFunctions {
     PFNGLGETERRORPROC GetError = nullptr;
     PFNGLGETINTEGERVPROC GetIntegerv = nullptr;
@@ -79,7 +79,36 @@ struct GLFunctions {
     PFNGLFINISHPROC Finish = nullptr;
     PFNGLBLENDFUNCPROC BlendFunc = nullptr;
     PFNGLBLENDEQUATIONPROC BlendEquation = nullptr;
+    // The mini-engine's GL scene renderer (Tests/MiniEngine/GLSceneRenderer.cpp) and its tests.
+    PFNGLGENVERTEXARRAYSPROC GenVertexArrays = nullptr;
+    PFNGLDELETEVERTEXARRAYSPROC DeleteVertexArrays = nullptr;
+    PFNGLBINDVERTEXARRAYPROC BindVertexArray = nullptr;
+    PFNGLVERTEXATTRIBPOINTERPROC VertexAttribPointer = nullptr;
+    PFNGLENABLEVERTEXATTRIBARRAYPROC EnableVertexAttribArray = nullptr;
+    PFNGLDRAWELEMENTSPROC DrawElements = nullptr;
+    PFNGLDRAWBUFFERPROC DrawBuffer = nullptr;
+    PFNGLDRAWBUFFERSPROC DrawBuffers = nullptr;
+    PFNGLREADBUFFERPROC ReadBuffer = nullptr;
+    PFNGLCLEARBUFFERFVPROC ClearBufferfv = nullptr;
+    PFNGLCOPYIMAGESUBDATAPROC CopyImageSubData = nullptr;
+    PFNGLCLIPCONTROLPROC ClipControl = nullptr;
+    PFNGLDEPTHFUNCPROC DepthFunc = nullptr;
+    PFNGLDEPTHMASKPROC DepthMask = nullptr;
+    PFNGLDEPTHRANGEFPROC DepthRangef = nullptr;
+    PFNGLCOLORMASKPROC ColorMask = nullptr;
+    PFNGLFRONTFACEPROC FrontFace = nullptr;
+    PFNGLPOLYGONMODEPROC PolygonMode = nullptr;
+    PFNGLUNIFORMMATRIX4FVPROC UniformMatrix4fv = nullptr;
+    PFNGLUNIFORM4FVPROC Uniform4fv = nullptr;
+    PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC GetFramebufferAttachmentParameteriv = nullptr;
 };
+
+// Fills *out with every entry point of GLFunctions from getProcAddress("glName", user), with the
+// context they belong to current (eglGetProcAddress, glfwGetProcAddress, ... through a shim).
+// True when every one was found; otherwise false, *missing (when given) lists the names not
+// found in the table's order ("glCopyImageSubData, glClipControl") and their members are null.
+bool LoadGLFunctions(void* (*getProcAddress)(const char* name, void* user), void* user,
+                     GLFunctions* out, std::string* missing);
 
 class GLTestDevice {
 public:
