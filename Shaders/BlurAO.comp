@@ -5,19 +5,25 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_BINDING(4)) uniform sampler2D aoInput;     // BlurY: BlurX's result
 layout(HBAO_BINDING(9)) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
 layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;
+#ifndef HBAO_FRAGMENT
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D aoOutput;
 layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
+#endif
 
 // Every tap within the blur radius lies in an unoccluded tile: all AO is exactly 1, and so is the
 // weighted mean.
 bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
+#ifdef HBAO_FRAGMENT
+    return false;  // no tile classification on the fragment path
+#else
     return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p)]) &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - HBAO_BLUR_RADIUS * axis)]) &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + HBAO_BLUR_RADIUS * axis)]);
+#endif
 }
 
 // BlurX reinterleaves as it reads: pixel (x, y) is texel (x/4, y/4) of slice (x%4) + 4 (y%4).
@@ -26,10 +32,9 @@ float hbaoAOAt(ivec2 t) {
     return texelFetch(aoInput, t, 0).r;
 }
 
-void main() {
-    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+// The blurred AO of viewport pixel p, before the power exponent.
+float hbaoBlurredAO(ivec2 p) {
     ivec2 size = hbaoFullSize();
-    if (any(greaterThanEqual(p, size))) return;
     ivec2 axis = HBAO_BLUR_AXIS == 0 ? ivec2(1, 0) : ivec2(0, 1);
     float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     float result = 1.0;
@@ -55,9 +60,25 @@ void main() {
         }
         result = total / weights;
     }
+    return result;
+}
+
+#ifdef HBAO_FRAGMENT
+// BlurX draws into its target; BlurY into the application's framebuffer over the viewport.
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));
+    float result = hbaoBlurredAO(p);
+    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(result, hbao.aoWeights.z) : result), false);
+}
+#else
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, hbaoFullSize()))) return;
+    float result = hbaoBlurredAO(p);
     if (HBAO_WRITE_OUTPUT) {
         hbaoWriteOutput(p, vec3(pow(result, hbao.aoWeights.z)), false);
     } else {
         imageStore(aoOutput, p, vec4(result));
     }
 }
+#endif

@@ -6,12 +6,14 @@
 #include "HBAOInputs.glsl"
 #include "HBAONormals.glsl"
 
-layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_BINDING(4)) uniform sampler2DArray sliceDepth;
 layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;  // full-resolution FP32
+#ifndef HBAO_FRAGMENT
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceAO;
 layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
+#endif
 
 // Rounds half away from zero, like the reference (GLSL's round() leaves halves open), after
 // bounding the offset to 2^20 slice texels as the reference does: converting a float of 2^31 or
@@ -95,6 +97,16 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     return clamp(1.0 - 2.0 * ao, 0.0, 1.0);
 }
 
+#ifdef HBAO_FRAGMENT
+// One draw per slice (hbaoFragmentSlice) into that layer of the slice AO; no tile skipping.
+layout(location = 0) out vec4 hbaoSliceAO;
+void main() {
+    ivec2 q = ivec2(gl_FragCoord.xy);
+    int slice = hbaoFragmentSlice;
+    ivec2 full = 4 * q + ivec2(slice & 3, slice >> 2);
+    hbaoSliceAO = vec4(any(greaterThanEqual(full, hbaoFullSize())) ? 1.0 : hbaoCoarseAO(q, slice));
+}
+#else
 void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
@@ -106,3 +118,4 @@ void main() {
                                                                   : hbaoCoarseAO(id.xy, id.z);
     imageStore(sliceAO, id, vec4(ao));
 }
+#endif

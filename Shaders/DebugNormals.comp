@@ -4,13 +4,19 @@
 #include "HBAOInputs.glsl"
 #include "HBAOOutput.glsl"
 
+#ifndef HBAO_FRAGMENT
 layout(local_size_x = 8, local_size_y = 8) in;
+#endif
 layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_BINDING(5)) uniform sampler2D reconstructedNormals;
 
 void main() {
+#ifdef HBAO_FRAGMENT
+    ivec2 p = ivec2(gl_FragCoord.xy) - hbaoViewportOrigin();
+#else
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, hbaoFullSize()))) return;
+#endif
     vec3 n = HBAO_INPUT_NORMALS
                  ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, p + hbaoViewportOrigin()).rgb)
                  : texelFetch(reconstructedNormals, p, 0).xyz;

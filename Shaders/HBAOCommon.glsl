@@ -25,6 +25,14 @@
 
 layout(std140, HBAO_BINDING(0)) uniform HBAOConstantsBlock { HBAOFrameConstants hbao; };
 
+// The GL fragment path (GL 3.2-4.2, HBAO_FRAGMENT): every pass is a full-screen draw whose
+// fragment is the pixel (or slice texel) a compute thread would be; per-slice passes are one
+// draw per slice, told which by this uniform. No images, no storage buffers, no atomics: the
+// per-tile classification is the compute path's alone.
+#ifdef HBAO_FRAGMENT
+uniform int hbaoFragmentSlice;
+#endif
+
 // The switches: one pipeline (Vulkan) or program (GL) per combination that a frame uses, each
 // with the logic of the switches that are off compiled out. Ids match the specialisation table
 // of Source/RHI/Vulkan/VulkanContext.cpp; the GL backend defines NAME_VALUE for each.

@@ -10,7 +10,14 @@
 #define HBAO_OUTPUT_FORMAT rgba8
 #endif
 
-#ifdef HBAO_OUTPUT_MS
+#ifdef HBAO_FRAGMENT
+// The fragment path writes the output as the colour of a full-screen draw into the application's
+// framebuffer; the GL blend state does the blend mode (and every sample of an MSAA target).
+layout(location = 0) out vec4 hbaoFragmentColour;
+void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
+    hbaoFragmentColour = vec4(colour, 1.0);
+}
+#elif defined(HBAO_OUTPUT_MS)
 layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
 #else
 layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
@@ -21,6 +28,7 @@ vec4 hbaoBlend(vec4 destination, vec3 colour, bool debugView) {
     return vec4(destination.rgb * colour, destination.a);
 }
 
+#ifndef HBAO_FRAGMENT
 // pixel is viewport-relative.
 void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
     ivec2 p = pixel + hbaoViewportOrigin();
@@ -31,5 +39,6 @@ void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
     imageStore(hbaoOutput, p, hbaoBlend(imageLoad(hbaoOutput, p), colour, debugView));
 #endif
 }
+#endif
 
 #endif

@@ -8,15 +8,17 @@
 #include "HBAOCommon.glsl"
 #include "HBAOInputs.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_BINDING(1)) uniform HBAO_INPUT_SAMPLER inputDepth;
 layout(HBAO_BINDING(2)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
+#ifndef HBAO_FRAGMENT
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray viewDepth;
 layout(HBAO_IMAGE_BINDING(10, 5)) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
 layout(std430, HBAO_BUFFER_BINDING(8, 0)) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
+#endif
 
 float hbaoLinearize(float d) {
     if (HBAO_DEPTH_TYPE == 2) {
@@ -35,6 +37,25 @@ float hbaoLinearize(float d) {
     return hbaoIsSky(z) ? HBAO_SKY : z;
 }
 
+#ifdef HBAO_FRAGMENT
+// Two kinds of draw: hbaoFragmentSlice < 0 writes the full-resolution view depths (layer 0 and,
+// with dual layer, 1 as a second colour attachment); slice k writes slice k of the 16 (and k + 16
+// for the second layer), a quarter-resolution draw whose texel q holds pixel 4q + (k & 3, k >> 2),
+// clamped to the image as the compute pass does.
+layout(location = 0) out vec4 hbaoFirstLayer;
+layout(location = 1) out vec4 hbaoSecondLayer;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    int k = hbaoFragmentSlice;
+    ivec2 pixel = k < 0 ? p : min(4 * p + ivec2(k & 3, k >> 2), hbaoFullSize() - 1);
+    ivec2 source = pixel + hbaoViewportOrigin();
+    float z = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r);
+    float second = HBAO_DUAL_LAYER ? hbaoLinearize(HBAO_FETCH_INPUT(inputSecondDepth, source).r)
+                                   : 0.0;
+    hbaoFirstLayer = vec4(k < 0 ? z : hbaoSliceDepth(z));
+    hbaoSecondLayer = vec4(k < 0 ? second : hbaoSliceDepth(second));
+}
+#else
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     bool inside = all(lessThan(p, hbaoFullSize()));
@@ -73,3 +94,4 @@ void main() {
         atomicMax(tileRange[hbao.tiles.z + tile], groupFarthest);
     }
 }
+#endif

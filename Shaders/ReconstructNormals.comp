@@ -3,8 +3,17 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAONormals.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_BINDING(4)) uniform sampler2DArray viewDepth;
+
+#ifdef HBAO_FRAGMENT
+layout(location = 0) out vec4 hbaoNormal;
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    float z = texelFetch(viewDepth, ivec3(p, 0), 0).r;
+    hbaoNormal = vec4(hbaoReconstructNormal(viewDepth, p, z), 0.0);
+}
+#else
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D normals;
 
 void main() {
@@ -13,3 +22,4 @@ void main() {
     float z = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     imageStore(normals, p, vec4(hbaoReconstructNormal(viewDepth, p, z), 0.0));
 }
+#endif

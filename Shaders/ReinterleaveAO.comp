@@ -4,8 +4,16 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_BINDING(4)) uniform sampler2DArray sliceAO;
+
+#ifdef HBAO_FRAGMENT
+void main() {
+    ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));
+    float value = texelFetch(sliceAO, ivec3(p >> 2, (p.x & 3) + 4 * (p.y & 3)), 0).r;
+    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(value, hbao.aoWeights.z) : value), false);
+}
+#else
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D ao;
 
 void main() {
@@ -18,3 +26,4 @@ void main() {
         imageStore(ao, p, vec4(value));
     }
 }
+#endif

@@ -18,6 +18,9 @@ struct FrameDesc {
     // What the backend's compute passes can do: write every sample of a multisampled output
     // (Vulkan with shaderStorageImageMultisample). Otherwise a graphics composite does it.
     bool computeWritesMultisampledOutput = false;
+    // Whether the compute passes can write the output at all (GL: colour attachment 0 is a
+    // texture of a format image stores write). Otherwise a graphics composite does it.
+    bool computeWritesOutput = true;
 };
 
 }  // namespace hbao::core

@@ -91,6 +91,7 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.blendMode = frame.output.blendMode;
     features.outputSampleCount = frame.outputTexture.sampleCount;
     features.computeWritesMultisampledOutput = frame.computeWritesMultisampledOutput;
+    features.computeWritesOutput = frame.computeWritesOutput;
     s.plan = BuildPassPlan(features, s.width, s.height);
 
     *setup = s;

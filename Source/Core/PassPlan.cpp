@@ -78,7 +78,8 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
                              features.blendMode == BlendMode::Custom;
     const bool msaaByGraphics =
         features.outputSampleCount > 1 && !features.computeWritesMultisampledOutput;
-    if (customBlend || msaaByGraphics) add(PassKind::Composite, width, height, 1);
+    if (customBlend || msaaByGraphics || !features.computeWritesOutput)
+        add(PassKind::Composite, width, height, 1);
     plan.passes[plan.count - 1].writesOutput = true;
     return plan;
 }

@@ -42,6 +42,7 @@ struct FeatureSwitches {
     BlendMode blendMode = BlendMode::OverwriteRGB;
     uint32_t outputSampleCount = 1;
     bool computeWritesMultisampledOutput = false;  // a backend capability, see FrameDesc
+    bool computeWritesOutput = true;               // likewise
 };
 
 struct PlannedPass {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -24,8 +25,25 @@ using core::TargetId;
 using reference::Float4;
 using scenes::Convention;
 
+// The path under test: HBAO_GL_TEST_PATH=fragment forces the fragment path on this context;
+// HBAO_GL_TEST_CONTEXT=3.2 (with Mesa's MESA_GL_VERSION_OVERRIDE=3.2 and
+// MESA_GLSL_VERSION_OVERRIDE=150, as CMake sets them) asks for a GL 3.2 context, where the
+// fragment path is the only one.
+bool ForceFragmentPath() {
+    const char* v = std::getenv("HBAO_GL_TEST_PATH");
+    return v != nullptr && std::strcmp(v, "fragment") == 0;
+}
+
 GLTestDevice& Device() {
-    static GLTestDevice device;
+    static GLTestDevice device = [] {
+        const char* v = std::getenv("HBAO_GL_TEST_CONTEXT");
+        int major = 4, minor = 5;
+        if (v != nullptr && std::strlen(v) == 3) {
+            major = v[0] - '0';
+            minor = v[2] - '0';
+        }
+        return GLTestDevice(major, minor);
+    }();
     return device;
 }
 
@@ -33,6 +51,7 @@ gl::Context* CreateTestContext(bool timestamps = false) {
     gl::ContextCreateInfo info;
     info.getProcAddress = &GLTestDevice::GetProcAddress;
     info.enableTimestamps = timestamps;
+    info.forceFragmentPath = ForceFragmentPath();
     gl::Context* context = nullptr;
     const Result r = gl::CreateContext(info, &context);
     EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
@@ -71,6 +90,8 @@ struct Case {
     Parameters parameters;
     RunOptions options;
     GLenum outputFormat = GL_RGBA32F;
+    uint32_t outputSamples = 1;  // > 1: a multisampled output, resolved to compare (its samples
+                                 // all hold the pixel's value, so the resolve is that value)
 };
 
 scenes::Camera CourtyardCamera(Convention c, double aspect) {
@@ -109,11 +130,16 @@ protected:
     }
 
     void Run(const Case& c) {
-        std::printf("  case %s (%ux%u) on %s\n", c.name.c_str(), c.width, c.height,
-                    Device().renderer().c_str());
+        std::printf(
+            "  case %s (%ux%u) on %s, GL %d.%d, %s path\n", c.name.c_str(), c.width, c.height,
+            Device().renderer().c_str(), Device().majorVersion(), Device().minorVersion(),
+            ForceFragmentPath() || Device().majorVersion() * 10 + Device().minorVersion() < 43
+                ? "fragment"
+                : "compute");
         RunOptions options = c.options;
         options.render.width = c.width;
         options.render.height = c.height;
+        options.outputSampleCount = c.outputSamples;
         const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
         ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
         GLTestDevice& d = Device();
@@ -149,18 +175,43 @@ protected:
         std::vector<float> clear;
         for (uint32_t i = 0; i < c.width * c.height; ++i)
             clear.insert(clear.end(), {k.r, k.g, k.b, k.a});
-        const GLuint out = d.CreateTexture2D(c.outputFormat, c.width, c.height, clear.data(), 4);
+        const bool msaa = c.outputSamples > 1;
+        const GLuint out =
+            msaa ? d.CreateTexture2DMultisample(c.outputFormat, c.width, c.height, c.outputSamples)
+                 : d.CreateTexture2D(c.outputFormat, c.width, c.height, clear.data(), 4);
         const GLuint framebuffer = d.CreateFramebuffer(out);
+        const GLFunctions& gl = d.gl();
+        if (msaa) {
+            gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+            gl.ClearColor(k.r, k.g, k.b, k.a);
+            gl.Clear(GL_COLOR_BUFFER_BIT);
+            gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        }
         gl::OutputData output;
         output.desc = options.output;
         output.framebuffer = framebuffer;
-        output.info = {c.width, c.height, 1};
+        output.info = {c.width, c.height, c.outputSamples};
 
         const Result result = context_->RenderAO(input, c.parameters, output);
         ASSERT_TRUE(result.Ok()) << StatusName(result.status) << ": " << result.detail;
         CompareViewDepths(ref);
 
-        const std::vector<float> gpuOut = d.Download(out, GL_RGBA, c.width, c.height);
+        GLuint resolved = out, resolvedFramebuffer = 0;
+        if (msaa) {
+            resolved = d.CreateTexture2D(c.outputFormat, c.width, c.height);
+            resolvedFramebuffer = d.CreateFramebuffer(resolved);
+            gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+            gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolvedFramebuffer);
+            const GLint w = static_cast<GLint>(c.width), h = static_cast<GLint>(c.height);
+            gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+            gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+            gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        }
+        const std::vector<float> gpuOut = d.Download(resolved, GL_RGBA, c.width, c.height);
+        if (msaa) {
+            d.DeleteFramebuffer(resolvedFramebuffer);
+            d.DeleteTexture(resolved);
+        }
         ASSERT_EQ(gpuOut.size(), size_t{c.width} * c.height * 4);
         std::vector<double> gpuValues, cpuValues;
         for (uint32_t y = 0; y < c.height; ++y) {
@@ -298,6 +349,41 @@ TEST_F(GLConformance, DebugNormalsView) {
     Run(c);
 }
 
+// Custom blend states go through the composite draw (on the compute path as on the fragment path):
+// the default (dst * AO), a write mask, constant / reverse-subtract / max on a multisampled
+// output without blur, over a viewport.
+TEST_F(GLConformance, CustomBlendStates) {
+    Case c = Base("custom-multiply");
+    c.options.output.blendMode = BlendMode::Custom;
+    Run(c);
+    c.name = "custom-red-only";
+    c.options.output.customBlend.blendEnable = false;
+    c.options.output.customBlend.writeMask = 0x1;
+    Run(c);
+    c.name = "custom-constant-msaa-noblur";
+    c.options.output.customBlend = CustomBlendState{true,
+                                                    BlendFactor::ConstantColor,
+                                                    BlendFactor::One,
+                                                    BlendOp::ReverseSubtract,
+                                                    BlendFactor::Zero,
+                                                    BlendFactor::One,
+                                                    BlendOp::Max,
+                                                    0xF,
+                                                    {0.5f, 0.25f, 1.0f, 0.0f}};
+    c.parameters.blur.enable = false;
+    c.outputSamples = 4;
+    c.outputFormat = GL_RGBA16F;
+    c.options.viewport = Viewport{true, 5, 3, 80, 56, 0.0f, 1.0f};
+    Run(c);
+}
+
+TEST_F(GLConformance, MultisampledOutput) {
+    Case c = Base("msaa-out4");
+    c.outputSamples = 4;
+    c.outputFormat = GL_RGBA16F;
+    Run(c);
+}
+
 // Every piece of state RenderAO touches, set to something distinctive first, is the same after.
 TEST_F(GLConformance, RestoresTheStateItTouches) {
     GLTestDevice& d = Device();
@@ -408,25 +494,23 @@ TEST_F(GLConformance, BadInputsNameTheField) {
     EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
     EXPECT_NE(std::strstr(r.detail, "depthTexture.name"), nullptr) << r.detail;
 
+    // This EGL context has no default framebuffer: framebuffer 0 is incomplete.
     gl::OutputData badOut = output;
     badOut.framebuffer = 0;
     r = context_->RenderAO(input, p, badOut);
-    EXPECT_EQ(r.status, Status::UnsupportedTextureFormat);
-    EXPECT_NE(std::strstr(r.detail, "output.framebuffer"), nullptr) << r.detail;
+    EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
+    EXPECT_NE(std::strstr(r.detail, "output.framebuffer 0 is not complete"), nullptr) << r.detail;
 
-    const GLuint r8 = d.CreateTexture2D(GL_R8, 16, 16);
-    const GLuint r8Framebuffer = d.CreateFramebuffer(r8);
-    badOut.framebuffer = r8Framebuffer;
+    badOut.framebuffer = 424242;
     r = context_->RenderAO(input, p, badOut);
-    EXPECT_EQ(r.status, Status::UnsupportedTextureFormat);
-    EXPECT_NE(std::strstr(r.detail, "internal format"), nullptr) << r.detail;
+    EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
+    EXPECT_NE(std::strstr(r.detail, "output.framebuffer"), nullptr) << r.detail;
 
     // The context still works after every refusal.
     r = context_->RenderAO(input, p, output);
     EXPECT_TRUE(r.Ok()) << r.detail;
     d.DeleteFramebuffer(framebuffer);
-    d.DeleteFramebuffer(r8Framebuffer);
-    for (GLuint t : {depth, out, r8})
+    for (GLuint t : {depth, out})
         d.DeleteTexture(t);
 }
 
@@ -434,13 +518,13 @@ TEST(GLContextCreation, MissingEntryPointIsAStatusNamingIt) {
     ASSERT_TRUE(Device().ok()) << Device().error();
     gl::ContextCreateInfo info;
     info.getProcAddress = [](const char* name, void* user) -> void* {
-        if (std::strcmp(name, "glDispatchCompute") == 0) return nullptr;
+        if (std::strcmp(name, "glBindVertexArray") == 0) return nullptr;
         return GLTestDevice::GetProcAddress(name, user);
     };
     gl::Context* context = nullptr;
     const Result r = gl::CreateContext(info, &context);
     EXPECT_EQ(r.status, Status::GLNullFunctionPointer);
-    EXPECT_NE(std::strstr(r.detail, "glDispatchCompute"), nullptr) << r.detail;
+    EXPECT_NE(std::strstr(r.detail, "glBindVertexArray"), nullptr) << r.detail;
     EXPECT_EQ(context, nullptr);
 
     info.getProcAddress = nullptr;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <string>
 
 #include "GLTestDevice.h"
@@ -26,6 +27,10 @@ struct AgreementCase {
     bool secondLayer = false;
     DepthType depthType = DepthType::HardwareDepths;
 };
+
+void PrintTo(const AgreementCase& c, std::ostream* os) {
+    *os << c.name;
+}
 
 std::vector<float> RunVulkan(const scenes::RenderedScene& scene, const scenes::Camera& camera,
                              const AgreementCase& c) {

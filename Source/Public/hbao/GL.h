@@ -18,6 +18,11 @@ struct ContextCreateInfo {
     // waiting; one set per call in flight (views per frame times frames queued).
     bool enableTimestamps = false;
     uint32_t maxCallsInFlight = 8;
+    // The path is chosen from the current context's version: compute shaders on GL 4.3 and
+    // later, full-screen fragment passes on GL 3.2-4.2 (which need GL_ARB_shading_language_420pack
+    // below 4.2, and GL_ARB_shader_bit_encoding and GL_ARB_explicit_attrib_location on 3.2). This
+    // takes the fragment path on any version: for tests, and for drivers whose compute is slow.
+    bool forceFragmentPath = false;
     CustomHeap heap;
     Version headerVersion = kHeaderVersion;
 };
@@ -36,9 +41,11 @@ struct InputData {
     Texture normalTexture;
 };
 
-// The compute path (GL 4.3 and later) writes the output with image stores: colour attachment 0
-// of the framebuffer must be a texture (level 0, not layered) of format GL_RGBA8, GL_RGBA16F or
-// GL_RGBA32F, written in every sample when multisampled where GL_MAX_IMAGE_SAMPLES allows.
+// The output goes to colour attachment 0 of the framebuffer (any framebuffer, the default one
+// included), over the viewport. The compute path writes it with image stores when that attachment
+// is a texture (level 0, not layered) of format GL_RGBA8, GL_RGBA16F or GL_RGBA32F (multisampled
+// within GL_MAX_IMAGE_SAMPLES); otherwise, and for a custom blend state, a full-screen draw with
+// the blend state writes it, as every output of the fragment path is written.
 struct OutputData {
     OutputDesc desc;
     GLuintType framebuffer = 0;  // draw framebuffer whose colour attachment 0 receives the result

@@ -4,7 +4,8 @@
 
 namespace hbao::gl {
 
-Result LoadFunctions(GetProcAddressFunction getProcAddress, void* user, GLFunctions* functions) {
+Result LoadFunctions(GetProcAddressFunction getProcAddress, void* user, bool compute,
+                     GLFunctions* functions) {
     if (getProcAddress == nullptr) {
         return core::Fail(Status::NullArgument, "createInfo.getProcAddress is null");
     }
@@ -15,7 +16,14 @@ Result LoadFunctions(GetProcAddressFunction getProcAddress, void* user, GLFuncti
                           "createInfo.getProcAddress returned null for gl" #name); \
     }
     HBAO_GL_FUNCTIONS(HBAO_GL_LOAD)
+    if (compute) {
+        HBAO_GL_COMPUTE_FUNCTIONS(HBAO_GL_LOAD)
+    }
 #undef HBAO_GL_LOAD
+#define HBAO_GL_LOAD_OPTIONAL(type, name) \
+    functions->name = reinterpret_cast<type>(getProcAddress("gl" #name, user));
+    HBAO_GL_OPTIONAL_FUNCTIONS(HBAO_GL_LOAD_OPTIONAL)
+#undef HBAO_GL_LOAD_OPTIONAL
     return core::Success();
 }
 

@@ -8,31 +8,30 @@
 
 namespace hbao::gl {
 
-// Every entry point, as X(PFN type, name without the gl prefix). GL 4.3 core.
+// The entry points of GL 3.2 core that both paths call, as X(PFN type, name without "gl").
 #define HBAO_GL_FUNCTIONS(X)                                                             \
     X(PFNGLGETERRORPROC, GetError)                                                       \
     X(PFNGLGETINTEGERVPROC, GetIntegerv)                                                 \
     X(PFNGLGETINTEGERI_VPROC, GetIntegeri_v)                                             \
     X(PFNGLGETINTEGER64I_VPROC, GetInteger64i_v)                                         \
     X(PFNGLGETBOOLEANI_VPROC, GetBooleani_v)                                             \
+    X(PFNGLGETBOOLEANVPROC, GetBooleanv)                                                 \
     X(PFNGLGETFLOATVPROC, GetFloatv)                                                     \
     X(PFNGLGETSTRINGPROC, GetString)                                                     \
+    X(PFNGLGETSTRINGIPROC, GetStringi)                                                   \
     X(PFNGLISENABLEDPROC, IsEnabled)                                                     \
+    X(PFNGLENABLEPROC, Enable)                                                           \
+    X(PFNGLDISABLEPROC, Disable)                                                         \
     X(PFNGLISTEXTUREPROC, IsTexture)                                                     \
     X(PFNGLISFRAMEBUFFERPROC, IsFramebuffer)                                             \
     X(PFNGLGENTEXTURESPROC, GenTextures)                                                 \
     X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                           \
     X(PFNGLBINDTEXTUREPROC, BindTexture)                                                 \
     X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                             \
-    X(PFNGLTEXSTORAGE2DPROC, TexStorage2D)                                               \
-    X(PFNGLTEXSTORAGE3DPROC, TexStorage3D)                                               \
+    X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                   \
+    X(PFNGLTEXIMAGE3DPROC, TexImage3D)                                                   \
     X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                             \
     X(PFNGLGETTEXLEVELPARAMETERIVPROC, GetTexLevelParameteriv)                           \
-    X(PFNGLGENSAMPLERSPROC, GenSamplers)                                                 \
-    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)                                           \
-    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)                                     \
-    X(PFNGLBINDSAMPLERPROC, BindSampler)                                                 \
-    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)                                       \
     X(PFNGLGENBUFFERSPROC, GenBuffers)                                                   \
     X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                             \
     X(PFNGLBINDBUFFERPROC, BindBuffer)                                                   \
@@ -40,7 +39,6 @@ namespace hbao::gl {
     X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                             \
     X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                           \
     X(PFNGLBINDBUFFERRANGEPROC, BindBufferRange)                                         \
-    X(PFNGLCLEARBUFFERSUBDATAPROC, ClearBufferSubData)                                   \
     X(PFNGLCREATESHADERPROC, CreateShader)                                               \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                               \
     X(PFNGLCOMPILESHADERPROC, CompileShader)                                             \
@@ -54,23 +52,59 @@ namespace hbao::gl {
     X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                                     \
     X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                             \
     X(PFNGLUSEPROGRAMPROC, UseProgram)                                                   \
-    X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)                                         \
-    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)                                             \
+    X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                                   \
+    X(PFNGLUNIFORM1IPROC, Uniform1i)                                                     \
     X(PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC, GetFramebufferAttachmentParameteriv) \
     X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                         \
+    X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                         \
+    X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                                   \
+    X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                               \
+    X(PFNGLFRAMEBUFFERTEXTURELAYERPROC, FramebufferTextureLayer)                         \
+    X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                           \
+    X(PFNGLDRAWBUFFERSPROC, DrawBuffers)                                                 \
+    X(PFNGLVIEWPORTPROC, Viewport)                                                       \
+    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                     \
+    X(PFNGLBLENDEQUATIONSEPARATEPROC, BlendEquationSeparate)                             \
+    X(PFNGLBLENDCOLORPROC, BlendColor)                                                   \
+    X(PFNGLCOLORMASKPROC, ColorMask)                                                     \
+    X(PFNGLPOLYGONMODEPROC, PolygonMode)                                                 \
+    X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                   \
+    X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                         \
+    X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                   \
+    X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                         \
     X(PFNGLGENQUERIESPROC, GenQueries)                                                   \
     X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                             \
-    X(PFNGLQUERYCOUNTERPROC, QueryCounter)                                               \
-    X(PFNGLGETQUERYOBJECTIVPROC, GetQueryObjectiv)                                       \
+    X(PFNGLGETQUERYOBJECTIVPROC, GetQueryObjectiv)
+
+// GL 3.3 (or ARB_sampler_objects, ARB_timer_query): used where present. Without sampler objects
+// the inputs are read with their own texture parameters (texelFetch ignores filtering); without
+// timer queries enableTimestamps is refused.
+#define HBAO_GL_OPTIONAL_FUNCTIONS(X)                \
+    X(PFNGLGENSAMPLERSPROC, GenSamplers)             \
+    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)       \
+    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri) \
+    X(PFNGLBINDSAMPLERPROC, BindSampler)             \
+    X(PFNGLQUERYCOUNTERPROC, QueryCounter)           \
     X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
+
+// The compute path's, GL 4.3.
+#define HBAO_GL_COMPUTE_FUNCTIONS(X)               \
+    X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)   \
+    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)       \
+    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture) \
+    X(PFNGLCLEARBUFFERSUBDATAPROC, ClearBufferSubData)
 
 struct GLFunctions {
 #define HBAO_GL_MEMBER(type, name) type name = nullptr;
     HBAO_GL_FUNCTIONS(HBAO_GL_MEMBER)
+    HBAO_GL_OPTIONAL_FUNCTIONS(HBAO_GL_MEMBER)
+    HBAO_GL_COMPUTE_FUNCTIONS(HBAO_GL_MEMBER)
 #undef HBAO_GL_MEMBER
 };
 
-// Fetches "gl" + each name; fails on the first one the application's function does not know.
-Result LoadFunctions(GetProcAddressFunction getProcAddress, void* user, GLFunctions* functions);
+// Fetches "gl" + each name of the 3.2 list (and the compute list when asked); fails on the first
+// one the application's function does not know. The optional ones may stay null.
+Result LoadFunctions(GetProcAddressFunction getProcAddress, void* user, bool compute,
+                     GLFunctions* functions);
 
 }  // namespace hbao::gl

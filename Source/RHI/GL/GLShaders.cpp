@@ -66,9 +66,9 @@ bool Append(std::string_view name, std::string* out, std::string* error, int dep
 
 }  // namespace
 
-bool BuildShaderSource(std::string_view file, std::string_view prologue, std::string* source,
-                       std::string* error) {
-    source->assign("#version 430 core\n#define HBAO_GL 1\n");
+bool BuildShaderSource(std::string_view file, std::string_view header, std::string_view prologue,
+                       std::string* source, std::string* error) {
+    source->assign(header);
     source->append(prologue);
     return Append(file, source, error, 0);
 }

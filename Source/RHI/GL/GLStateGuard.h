@@ -1,7 +1,10 @@
 // Saves every piece of GL state the context touches and puts it back on destruction, so the
-// engine's state is the same after RenderAO as before: the program, the active texture unit, the
-// texture and sampler bindings of the units the passes use, the image units, the indexed and
-// generic uniform and storage buffer bindings the passes use, and the framebuffer bindings.
+// engine's state is the same after RenderAO as before: the program, the vertex array, the active
+// texture unit, the texture and sampler bindings of the units the passes use, the uniform buffer
+// binding, the framebuffer bindings and the draw buffers of the output framebuffer, the viewport
+// and the fixed-function state of a full-screen draw (blend, colour mask, depth, stencil, cull,
+// scissor, polygon mode, sRGB, dither, alpha-to-coverage, sample mask, rasterizer discard); on
+// the compute path also the image units and the storage buffer binding.
 #pragma once
 
 #include "RHI/GL/GLFunctions.h"
@@ -17,7 +20,9 @@ constexpr GLuint kTilesBinding = 0;       // shader storage buffer binding
 
 class GLStateGuard {
 public:
-    explicit GLStateGuard(const GLFunctions& gl);
+    // outputFramebuffer: the application's framebuffer whose draw buffers a draw may change
+    // (0: none).
+    GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFramebuffer);
     ~GLStateGuard();
     GLStateGuard(const GLStateGuard&) = delete;
     GLStateGuard& operator=(const GLStateGuard&) = delete;
@@ -32,17 +37,30 @@ private:
         GLint name = 0, level = 0, layer = 0, access = 0, format = 0;
         GLboolean layered = GL_FALSE;
     };
+    static constexpr int kCapabilityCount = 10;
+    static constexpr int kMaxDrawBuffers = 8;
     IndexedBuffer Save(GLenum genericBinding, GLenum indexedBinding, GLenum start, GLenum size,
                        GLuint index) const;
     void Restore(GLenum target, GLuint index, const IndexedBuffer& saved) const;
 
     const GLFunctions& gl_;
-    GLint program_ = 0, activeTexture_ = 0;
+    bool compute_;
+    GLuint outputFramebuffer_;
+    GLint program_ = 0, activeTexture_ = 0, vertexArray_ = 0;
     GLint drawFramebuffer_ = 0, readFramebuffer_ = 0;
     GLint texture2D_[kTextureUnitCount] = {}, texture2DArray_[kTextureUnitCount] = {},
           texture2DMultisample_[kTextureUnitCount] = {}, sampler_[kTextureUnitCount] = {};
     ImageUnit images_[kImageUnitCount];
     IndexedBuffer uniformBuffer_, storageBuffer_;
+    GLint viewport_[4] = {};
+    GLboolean capabilities_[kCapabilityCount] = {};
+    GLint blendSrcRgb_ = 0, blendDstRgb_ = 0, blendSrcAlpha_ = 0, blendDstAlpha_ = 0;
+    GLint blendEquationRgb_ = 0, blendEquationAlpha_ = 0;
+    GLfloat blendColour_[4] = {};
+    GLboolean colourMask_[4] = {};
+    GLint polygonMode_ = 0;
+    GLint drawBuffers_[kMaxDrawBuffers] = {};
+    GLint drawBufferCount_ = 0;
 };
 
 }  // namespace hbao::gl
