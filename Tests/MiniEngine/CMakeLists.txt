@@ -21,7 +21,7 @@ foreach(shader Scene.vert Scene.frag)
     list(APPEND HBAO_MINI_SHADER_HEADERS ${HBAO_MINI_SPIRV}/${shader}.h)
 endforeach()
 
-add_library(hbao_mini_engine_core STATIC CommandLine.cpp MiniEngine.cpp PngReader.cpp PngWriter.cpp
+add_library(hbao_mini_engine_core STATIC CommandLine.cpp FrameEngine.cpp MiniEngine.cpp PngReader.cpp PngWriter.cpp
             RenderDevice.cpp SceneRenderer.cpp ViewCamera.cpp ${HBAO_MINI_SHADER_HEADERS})
 target_include_directories(hbao_mini_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${HBAO_MINI_SPIRV})
@@ -34,17 +34,24 @@ target_compile_definitions(hbao_mini_engine_core PRIVATE
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
 
 add_executable(hbao_mini_engine main.cpp HeadlessRun.cpp WindowedMode.cpp)
-target_link_libraries(hbao_mini_engine PRIVATE hbao_mini_engine_core CLI11::CLI11 PkgConfig::IMGUI
+target_link_libraries(hbao_mini_engine PRIVATE hbao_mini_engine_core hbao_mini_gl_renderer
+                      CLI11::CLI11 PkgConfig::IMGUI
                       glfw hbao_warnings)
 target_compile_options(hbao_mini_engine PRIVATE -Wno-missing-field-initializers)
 # Debian's imgui.pc names the include folder but not its backends/ subfolder.
 target_include_directories(hbao_mini_engine SYSTEM PRIVATE /usr/include/imgui/backends)
 
-# The main job must keep working: a small run of it, under the validation layer, is a test too.
+# The main job must keep working: a small run of it, under the validation layer (and on OpenGL
+# with KHR_debug output: a GL error or warning fails it, exit 3), is a test too.
 add_test(NAME MiniEngine.RendersTheBundledScene
          COMMAND hbao_mini_engine --validation --width 160 --height 90 --frames 2
                  --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(MiniEngine.RendersTheBundledScene PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+add_test(NAME MiniEngine.RendersTheBundledSceneOnGL
+         COMMAND hbao_mini_engine --rhi gl --width 160 --height 90 --frames 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-gl)
+set_tests_properties(MiniEngine.RendersTheBundledSceneOnGL PROPERTIES TIMEOUT 300
                      ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
 # Bad input: every malformed glTF of Debian's assimp-testmodels, a truncated .glb, a zero-byte
@@ -110,6 +117,7 @@ hbao_bad_input(UnknownExecVariable "r.HBAO.NoSuchThing" --exec "r.HBAO.NoSuchThi
 hbao_bad_input(BadCvarOverride "r.HBAO.Bias" -cvar r.HBAO.Bias=2)
 hbao_bad_input(BadWidth "--width" --width 0)
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
+hbao_bad_input(WindowOnGL "the windowed mode renders with Vulkan only" --rhi gl --window)
 
 # A scene with no geometry renders, and its AO is 1 everywhere (the scene tests' empty-scene case
 # checks the image); here the main job must succeed on it.
@@ -137,7 +145,7 @@ endforeach()
 file(WRITE ${HBAO_MINI_GLSL}/SceneGL.glsl.h.new "${HBAO_MINI_GLSL_TEXT}")
 configure_file(${HBAO_MINI_GLSL}/SceneGL.glsl.h.new ${HBAO_MINI_GLSL}/SceneGL.glsl.h COPYONLY)
 
-add_library(hbao_mini_gl_renderer STATIC GLSceneRenderer.cpp)
+add_library(hbao_mini_gl_renderer STATIC GLSceneRenderer.cpp GLMiniEngine.cpp)
 target_include_directories(hbao_mini_gl_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${HBAO_MINI_GLSL})
 target_link_libraries(hbao_mini_gl_renderer PUBLIC hbao_gl_test_device hbao_gltf_scene

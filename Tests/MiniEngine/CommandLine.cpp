@@ -88,7 +88,7 @@ EngineOptions MakeEngineOptions(const MainOptions& o, bool swapchain,
     return e;
 }
 
-bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& commands) {
+bool RunExecCommands(FrameEngine& engine, const std::vector<std::string>& commands) {
     // A refused -cvar override or config line has been logged by the plugin; an engine would go
     // on with the old value, the main job stops so that a typo does not pass unnoticed.
     if (!engine.Problems().empty()) {
@@ -107,8 +107,8 @@ bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& command
     return true;
 }
 
-bool ReportValidationMessages(MiniEngine& engine) {
-    const auto& messages = engine.Device().validationMessages();
+bool ReportValidationMessages(const FrameEngine& engine) {
+    const std::vector<std::string> messages = engine.DriverMessages();
     for (const std::string& m : messages)
         std::fprintf(stderr, "validation: %s\n", m.c_str());
     if (!messages.empty())

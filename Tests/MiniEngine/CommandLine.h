@@ -52,10 +52,11 @@ EngineOptions MakeEngineOptions(const MainOptions& options, bool swapchain,
                                 std::vector<const char*> instanceExtensions);
 // Runs --exec commands through the plugin's console; false (and the reason on stderr) when one
 // is refused, or when the plugin refused a -cvar override or a config line at start-up.
-bool RunExecCommands(MiniEngine& engine, const std::vector<std::string>& commands);
+bool RunExecCommands(FrameEngine& engine, const std::vector<std::string>& commands);
 
-// Prints the validation layer's messages, if any, and says whether there were some (exit 3).
-bool ReportValidationMessages(MiniEngine& engine);
+// Prints the driver's messages (the validation layer's, or GL KHR_debug errors and warnings), if
+// any, and says whether there were some (exit 3).
+bool ReportValidationMessages(const FrameEngine& engine);
 
 // The courtyard loaded into a new engine with the validation layer on and the plugin's info
 // lines off: what the accuracy tests and tools start from.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "CommandLine.h"
+#include "GLMiniEngine.h"
 #include "PngWriter.h"
 
 namespace hbao::mini {
@@ -75,14 +76,21 @@ int RunHeadless(const MainOptions& o) {
 
     const Version v = GetLibraryVersion();
     std::printf("HBAO+ %u.%u.%u mini-engine\n", v.major, v.minor, v.patch);
-    MiniEngine engine(MakeEngineOptions(o, false, {}));
+    const EngineOptions options = MakeEngineOptions(o, false, {});
+    std::unique_ptr<FrameEngine> started;
+    if (o.rhi == "gl") {
+        started = std::make_unique<GLMiniEngine>(options);
+    } else {
+        started = std::make_unique<MiniEngine>(options);
+    }
+    FrameEngine& engine = *started;
     if (!RunExecCommands(engine, o.exec)) return 2;
     engine.LoadScene(scene);
     std::printf(
         "  device %s\n  scene %s: %zu triangles, %zu draws, %zu cameras\n"
         "  camera %s, %ux%u, %u frame(s), normals from the %s\n",
-        engine.Device().properties().deviceName, path.c_str(), scene.TriangleCount(),
-        scene.draws.size(), scene.cameras.size(), camera.name.c_str(), o.width, o.height, o.frames,
+        engine.DeviceName().c_str(), path.c_str(), scene.TriangleCount(), scene.draws.size(),
+        scene.cameras.size(), camera.name.c_str(), o.width, o.height, o.frames,
         o.normals == "gbuffer" ? "G-buffer" : "depth buffer");
 
     FrameRequest request;

@@ -4,54 +4,24 @@
 
 #include <cstdio>
 #include <cstring>
-#include <glm/gtc/type_ptr.hpp>
 
 namespace hbao::mini {
 
 MiniEngine::MiniEngine(const EngineOptions& options)
-    : device_(std::make_unique<RenderDevice>(options.device)),
-      arguments_(options.arguments),
-      printInfo_(options.printInfo) {
+    : device_(std::make_unique<RenderDevice>(options.device)) {
     vulkanDevice_.instance = device_->instance();
     vulkanDevice_.physicalDevice = device_->physicalDevice();
     vulkanDevice_.device = device_->device();
     vulkanDevice_.queueFamilyIndex = device_->queueFamily();
     vulkanDevice_.framesInFlight = 1;  // every frame is waited for
     vulkanDevice_.enableTimestamps = device_->timestampsSupported();
-    argv_.push_back("hbao_mini_engine");
-    for (const std::string& a : arguments_)
-        argv_.push_back(a.c_str());
-
-    plugin::StartupOptions startup;
-    startup.descriptorPath = options.descriptorPath;
-    startup.configDirectory = options.configDirectory;
-    startup.userConfig = options.userConfig;
-    startup.argc = static_cast<int>(argv_.size());
-    startup.argv = argv_.data();
-    startup.injectionPoint = plugin::InjectionPoint::BeforeTonemap;
-    const Result r = plugin_.StartUp(*this, startup);
-    if (!r) throw std::runtime_error(std::string("the HBAO+ plugin did not start: ") + r.detail);
+    StartPlugin(options);
 }
 
 MiniEngine::~MiniEngine() {
     if (device_) vkDeviceWaitIdle(device_->device());
     plugin_.ShutDown();
     renderer_.reset();
-}
-
-void MiniEngine::RegisterPostProcessPass(plugin::InjectionPoint, const char*) {
-    // The mini-engine has one post-process slot: RenderFrame calls the plugin after the scene.
-    passRegistered_ = true;
-}
-
-void MiniEngine::Log(plugin::LogLevel level, const char* message) {
-    if (level == plugin::LogLevel::Info) {
-        if (printInfo_) std::printf("  %s\n", message);
-        return;
-    }
-    problems_.emplace_back(message);
-    std::fprintf(stderr, "%s: %s\n", level == plugin::LogLevel::Error ? "error" : "warning",
-                 message);
 }
 
 void MiniEngine::LoadScene(const GltfScene& scene) {
@@ -72,18 +42,10 @@ vk::Texture AsTexture(const GpuImage& image, VkImageLayout layout) {
     return t;
 }
 
-Matrix4 AsMatrix(const glm::dmat4& m) {
-    Matrix4 out;
-    const glm::mat4 f(m);
-    std::memcpy(out.m, glm::value_ptr(f), sizeof(out.m));
-    out.layout = MatrixLayout::ColumnMajor;
-    return out;
-}
-
 }  // namespace
 
 Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) {
-    if (!renderer_ || !passRegistered_)
+    if (!renderer_ || !PassRegistered())
         return core::Fail(Status::NullArgument, "no scene loaded or no post-process pass");
     renderer_->Resize(request.width, request.height);
     renderer_->RecordScene(cb, request.camera);
@@ -100,7 +62,7 @@ Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) 
         AsTexture(t.secondDepth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL);
     if (request.gbufferNormals) {
         view.input.normals.enable = true;
-        view.input.normals.worldToView = AsMatrix(request.camera.view);
+        view.input.normals.worldToView = request.camera.WorldToViewForLibrary();
         view.input.normalTexture = AsTexture(t.normals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
     // The AO alone, the normals debug view, then the main view: AO multiplied over the lit image.

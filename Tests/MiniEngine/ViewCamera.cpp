@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 namespace hbao::mini {
 
@@ -39,6 +39,15 @@ Projection ViewCamera::ForLibrary() const {
     // An orthographic matrix cannot tell reversed from standard by itself.
     p.depthDirection = DepthDirection::Reversed;
     return p;
+}
+
+Matrix4 ViewCamera::WorldToViewForLibrary() const {
+    Matrix4 m;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            m.m[4 * c + r] = static_cast<float>(view[c][r]);
+    m.layout = MatrixLayout::ColumnMajor;
+    return m;
 }
 
 ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, double yfov, double aspect,

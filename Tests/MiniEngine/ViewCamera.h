@@ -25,6 +25,8 @@ struct ViewCamera {
     glm::dvec3 forward{0.0, 0.0, -1.0};
 
     Projection ForLibrary() const;
+    // The world-to-view matrix as the library's NormalDesc::worldToView takes it.
+    Matrix4 WorldToViewForLibrary() const;
 };
 
 // Perspective look-at camera; farPlane 0 gives an infinite far plane.

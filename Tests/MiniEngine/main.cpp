@@ -1,6 +1,6 @@
 // The mini-engine's command line, the project's main job: loads a glTF scene, renders it with
-// Vulkan, runs HBAO+ through the plugin's post-process stage and writes the AO, the AO over the
-// lit image and debug views as PNG, with per-pass GPU timings.
+// Vulkan (or OpenGL, --rhi gl), runs HBAO+ through the plugin's post-process stage and writes the
+// AO, the AO over the lit image and debug views as PNG, with per-pass GPU timings.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
     // -cvar overrides are the plugin's to read (ApplyCommandLine); CLI11 sees the rest.
     const SplitArguments split = SplitCvarArguments(argc, argv);
     CLI::App app{
-        "HBAO+ mini-engine: renders a glTF scene with Vulkan and runs HBAO+ on it "
+        "HBAO+ mini-engine: renders a glTF scene with Vulkan or OpenGL and runs HBAO+ on it "
         "through the plugin"};
     MainOptions o;
     app.add_option("--scene", o.scene, "glTF 2.0 file (.gltf or .glb)")
@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     app.add_option("--height", o.height, "image height")->check(CLI::Range(1u, 16384u));
     app.add_option("--frames", o.frames, "frames to render (timings are their median)")
         ->check(CLI::Range(1u, 100000u));
-    app.add_option("--rhi", o.rhi, "backend")->check(CLI::IsMember({"vulkan"}));
+    app.add_option("--rhi", o.rhi, "vulkan, or gl (a headless GL 4.5 context through EGL)")
+        ->check(CLI::IsMember({"vulkan", "gl"}));
     app.add_option("--gpu", o.gpu, "use the Vulkan device whose name contains this");
     app.add_option("--exec", o.exec,
                    "a console command run after start-up, e.g. \"r.HBAO.Radius 2\" (repeatable)");
@@ -51,6 +52,12 @@ int main(int argc, char** argv) {
     o.cvarArguments = split.cvars;
     o.framesGiven = app.count("--frames") > 0;
     try {
+        if (o.window && o.rhi == "gl") {
+            std::fprintf(stderr,
+                         "error: --window: the windowed mode renders with Vulkan only "
+                         "(--rhi gl is headless)\n");
+            return 2;
+        }
         if (o.window) return RunWindowed(o);
         return RunHeadless(o);
     } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 # The scene tests: manifest.json's cases rendered by the mini-engine and compared with goldens.
 add_executable(hbao_scene_tests SceneTests.cpp ImageCompare.cpp ImageCompareTests.cpp)
-target_link_libraries(hbao_scene_tests PRIVATE hbao_mini_engine_core nlohmann_json::nlohmann_json
+target_link_libraries(hbao_scene_tests PRIVATE hbao_mini_engine_core hbao_mini_gl_renderer
+                      nlohmann_json::nlohmann_json
                       GTest::gtest hbao_warnings)
 target_compile_definitions(hbao_scene_tests PRIVATE
     HBAO_SCENE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -8,6 +9,10 @@ target_compile_definitions(hbao_scene_tests PRIVATE
     HBAO_ASSIMP_MODELS="/usr/share/assimp/models"
     HBAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hbao_scene_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+# The same cases on OpenGL (llvmpipe through EGL, KHR_debug on) against Goldens/gl/.
+gtest_discover_tests(hbao_scene_tests DISCOVERY_TIMEOUT 60 EXTRA_ARGS --rhi gl TEST_PREFIX "GL."
+                     TEST_FILTER "Manifest/*"
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
 # The windowed mode (GLFW + Dear ImGui) under Xvfb, checked by its screenshot.

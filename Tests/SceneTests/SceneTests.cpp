@@ -1,12 +1,16 @@
 // The automated scene tests: one program runs every case of manifest.json through the
-// mini-engine (Vulkan renderer + the HBAO+ plugin, validation layer on) and compares each result
-// with the backend's golden PNG. A failing case leaves its actual image and a difference heat map
-// in the build tree. `--update-goldens` rewrites the goldens and the README's pictures instead:
-// goldens change only when someone runs that on purpose.
+// mini-engine (its Vulkan renderer + the HBAO+ plugin with the validation layer on, or with
+// `--rhi gl` its OpenGL renderer + the plugin's GL adapter with KHR_debug on) and compares each
+// result with the backend's golden PNG (Goldens/vulkan/, Goldens/gl/). A failing case leaves its
+// actual image and a difference heat map in the build tree. `--update-goldens` rewrites the goldens
+// and the README's pictures instead: goldens change only when someone runs that on purpose.
 #include <gtest/gtest.h>
 #include <hbao_plugin/ConsoleCommands.h>
 #include <hbao_plugin/ConsoleVariables.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +22,7 @@
 #include <vector>
 
 #include "CommandLine.h"
+#include "GLMiniEngine.h"
 #include "ImageCompare.h"
 #include "MiniEngine.h"
 #include "PngReader.h"
@@ -31,7 +36,9 @@ using mini::FrameResult;
 using mini::GltfScene;
 using mini::MiniEngine;
 
-constexpr const char* kBackend = "vulkan";
+// "vulkan" or "gl" (main's --rhi). The README's pictures are the Vulkan goldens side by side.
+std::string g_backend = "vulkan";
+constexpr const char* kPictureBackend = "vulkan";
 constexpr uint32_t kPairGap = 6;
 
 struct SceneCase {
@@ -60,8 +67,8 @@ struct Manifest {
 std::string ManifestPath() {
     return std::string(HBAO_SCENE_TESTS_DIR) + "/manifest.json";
 }
-std::filesystem::path GoldenPath(const std::string& name) {
-    return std::filesystem::path(HBAO_SCENE_TESTS_DIR) / "Goldens" / kBackend / (name + ".png");
+std::filesystem::path GoldenPath(const std::string& name, const std::string& backend = g_backend) {
+    return std::filesystem::path(HBAO_SCENE_TESTS_DIR) / "Goldens" / backend / (name + ".png");
 }
 std::filesystem::path PicturePath(const std::string& name) {
     return std::filesystem::path(HBAO_SCENE_TESTS_DIR) / "Pictures" / (name + ".png");
@@ -138,10 +145,25 @@ std::string ScenePath(const std::string& scene) {
 class Engine {
 public:
     static Engine& Get() {
-        static Engine engine;
+        static Engine engine(g_backend);
         return engine;
     }
-    MiniEngine* engine() { return engine_.get(); }
+    explicit Engine(const std::string& backend) : backend_(backend) {
+        mini::MainOptions options;
+        options.validation = true;
+        mini::EngineOptions e = mini::MakeEngineOptions(options, false, {});
+        e.printInfo = false;
+        try {
+            if (backend == "gl") {
+                engine_ = std::make_unique<mini::GLMiniEngine>(e);
+            } else {
+                engine_ = std::make_unique<MiniEngine>(e);
+            }
+        } catch (const std::exception& ex) {
+            error_ = ex.what();
+        }
+    }
+    mini::FrameEngine* engine() { return engine_.get(); }
     const std::string& error() const { return error_; }
 
     // Renders a case; false with *why on any refusal.
@@ -193,9 +215,10 @@ public:
                 out->texels[i] = {a, a, a, 1.0f};
             }
         }
-        const auto& messages = engine_->Device().validationMessages();
+        const std::vector<std::string> messages = engine_->DriverMessages();
         if (messages.size() > reportedMessages_) {
-            *why = "validation layer: " + messages[reportedMessages_];
+            *why = (backend_ == "gl" ? "GL debug output: " : "validation layer: ") +
+                   messages[reportedMessages_];
             reportedMessages_ = messages.size();
             return false;
         }
@@ -203,18 +226,8 @@ public:
     }
 
 private:
-    Engine() {
-        mini::MainOptions options;
-        options.validation = true;
-        mini::EngineOptions e = mini::MakeEngineOptions(options, false, {});
-        e.printInfo = false;
-        try {
-            engine_ = std::make_unique<MiniEngine>(e);
-        } catch (const std::exception& ex) {
-            error_ = ex.what();
-        }
-    }
-    std::unique_ptr<MiniEngine> engine_;
+    std::string backend_;
+    std::unique_ptr<mini::FrameEngine> engine_;
     std::string error_;
     std::string loadedScene_;
     GltfScene scene_;
@@ -285,6 +298,38 @@ TEST(SceneManifest, IsWellFormed) {
     }
 }
 
+// The same cases on both backends, rendered now: GL (llvmpipe through EGL) and Vulkan (lavapipe)
+// agree within 2/255 on every pixel (issue 7). Each backend is held to its own goldens with the
+// manifest's tolerance; this bounds how far the two may drift apart.
+TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
+    Engine vulkan("vulkan"), gl("gl");
+    double worst = 0.0;
+    std::string worstCase;
+    size_t differing = 0;
+    for (const SceneCase& c : TheManifest().cases) {
+        Image<Float4> a, b;
+        std::string why;
+        ASSERT_TRUE(vulkan.Render(c, &a, &why)) << c.name << " on Vulkan: " << why;
+        ASSERT_TRUE(gl.Render(c, &b, &why)) << c.name << " on GL: " << why;
+        ASSERT_EQ(a.texels.size(), b.texels.size()) << c.name;
+        double caseWorst = 0.0;
+        for (size_t i = 0; i < a.texels.size(); ++i) {
+            const Float4 &x = a.texels[i], &y = b.texels[i];
+            caseWorst = std::max({caseWorst, double(std::abs(x.r - y.r)),
+                                  double(std::abs(x.g - y.g)), double(std::abs(x.b - y.b))});
+        }
+        differing += caseWorst > 0.0;
+        if (caseWorst > worst) {
+            worst = caseWorst;
+            worstCase = c.name;
+        }
+        EXPECT_LE(caseWorst, 2.0 / 255.0 + 1e-6)
+            << c.name << ": GL and Vulkan differ by " << caseWorst * 255.0 << "/255";
+    }
+    std::printf("  %zu cases: %zu differ at all, the largest difference %.2f/255 (%s)\n",
+                TheManifest().cases.size(), differing, worst * 255.0, worstCase.c_str());
+}
+
 // Every r.HBAO.* variable is set to a value other than its default by at least one case: a new
 // variable without a scene test fails here.
 TEST(SceneManifest, SetsEveryConsoleVariableToANonDefaultValue) {
@@ -309,8 +354,10 @@ TEST(ScenePictures, AreTheGoldensSideBySide) {
     for (const Pair& p : TheManifest().pairs) {
         Image<Float4> left, right, picture;
         std::string why;
-        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.left).string(), &left, &why)) << why;
-        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.right).string(), &right, &why)) << why;
+        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.left, kPictureBackend).string(), &left, &why))
+            << why;
+        ASSERT_TRUE(mini::ReadPng(GoldenPath(p.right, kPictureBackend).string(), &right, &why))
+            << why;
         ASSERT_TRUE(mini::ReadPng(PicturePath(p.name).string(), &picture, &why)) << why;
         const Comparison c = Compare(picture, SideBySide(left, right, kPairGap), Tolerance{0, 0.0});
         EXPECT_TRUE(c.Passes(Tolerance{0, 0.0})) << p.name << ": " << c.Describe(Tolerance{0, 0.0});
@@ -335,6 +382,7 @@ int UpdateGoldens() {
         if (!WriteImage(GoldenPath(c.name), image)) ++failures;
         std::printf("golden %s\n", GoldenPath(c.name).string().c_str());
     }
+    if (g_backend != kPictureBackend) return failures == 0 ? 0 : 1;
     for (const Pair& p : m.pairs) {
         Image<Float4> left, right;
         std::string why;
@@ -354,8 +402,24 @@ int UpdateGoldens() {
 }  // namespace hbao::scenetests
 
 int main(int argc, char** argv) {
-    for (int i = 1; i < argc; ++i)
-        if (std::strcmp(argv[i], "--update-goldens") == 0) return hbao::scenetests::UpdateGoldens();
+    // --rhi vulkan|gl chooses the backend (and its goldens); the rest is GoogleTest's.
+    std::vector<char*> args;
+    bool update = false;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--rhi") == 0 && i + 1 < argc) {
+            hbao::scenetests::g_backend = argv[++i];
+            if (hbao::scenetests::g_backend != "vulkan" && hbao::scenetests::g_backend != "gl") {
+                std::fprintf(stderr, "error: --rhi %s: vulkan or gl\n", argv[i]);
+                return 2;
+            }
+            continue;
+        }
+        update |= std::strcmp(argv[i], "--update-goldens") == 0;
+        args.push_back(argv[i]);
+    }
+    if (update) return hbao::scenetests::UpdateGoldens();
+    argc = static_cast<int>(args.size());
+    argv = args.data();
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }
