@@ -384,7 +384,12 @@ TEST_F(GLConformance, MultisampledOutput) {
     Run(c);
 }
 
-// Every piece of state RenderAO touches, set to something distinctive first, is the same after.
+// Every piece of state RenderAO touches, set to something distinctive first, is the same after:
+// bindings (program, vertex array, textures of three targets and samplers on every unit the
+// passes use, image units, uniform and storage buffers indexed and generic, framebuffers) and
+// the fixed-function state the fragment path and the composite draw set (viewport, blend,
+// colour mask, depth, stencil, cull, scissor, polygon mode, the output's draw buffers). A
+// custom blend makes the compute path draw too.
 TEST_F(GLConformance, RestoresTheStateItTouches) {
     GLTestDevice& d = Device();
     const GLFunctions& gl = d.gl();
@@ -399,8 +404,12 @@ TEST_F(GLConformance, RestoresTheStateItTouches) {
     const GLuint framebuffer = d.CreateFramebuffer(out);
     const GLuint mine[3] = {d.CreateTexture2D(GL_R8, 4, 4), d.CreateTexture2D(GL_R8, 4, 4),
                             d.CreateTexture2D(GL_RGBA8, 4, 4)};
-    GLuint buffers[2], sampler = 0, program = gl.CreateProgram();
+    GLuint array = 0, buffers[2] = {}, sampler = 0, vertexArray = 0;
+    const GLuint program = gl.CreateProgram();
+    gl.GenTextures(1, &array);
     gl.GenBuffers(2, buffers);
+    gl.GenSamplers(1, &sampler);
+    gl.GenVertexArrays(1, &vertexArray);
     gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[0]);
     gl.BufferData(GL_UNIFORM_BUFFER, 256, nullptr, GL_STATIC_DRAW);
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[1]);
@@ -412,40 +421,86 @@ TEST_F(GLConformance, RestoresTheStateItTouches) {
     for (GLuint unit = 0; unit < 10; ++unit) {
         gl.ActiveTexture(GL_TEXTURE0 + unit);
         gl.BindTexture(GL_TEXTURE_2D, mine[unit % 2]);
+        gl.BindTexture(GL_TEXTURE_2D_ARRAY, array);
+        gl.BindSampler(unit, unit % 3 == 0 ? sampler : 0);
     }
     gl.ActiveTexture(GL_TEXTURE3);
-    gl.BindImageTexture(6, mine[2], 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
-    gl.BindImageTexture(5, mine[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
+    const bool compute = !ForceFragmentPath() && d.majorVersion() * 10 + d.minorVersion() >= 43;
+    if (compute) {
+        gl.BindImageTexture(6, mine[2], 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA8);
+        gl.BindImageTexture(5, mine[0], 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8);
+    }
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    const GLenum none = GL_NONE;
+    gl.DrawBuffers(1, &none);  // the output framebuffer draws nothing until RenderAO's draw
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-    (void)sampler;
+    gl.BindVertexArray(vertexArray);
+    gl.UseProgram(0);
+    gl.Viewport(3, 4, 50, 40);
+    for (GLenum cap : {GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST})
+        gl.Enable(cap);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE);
+    gl.BlendEquation(GL_FUNC_SUBTRACT);
+    gl.BlendColor(0.1f, 0.2f, 0.3f, 0.4f);
+    gl.ColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE);
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 
     struct Snapshot {
-        GLint program, active, draw, read, uboGeneric, ssboGeneric, ubo0, ssbo0;
-        GLint textures[10], image6, image5, image6Access, image5Format;
+        GLint ints[24];
+        GLint textures[10], arrays[10], samplers[10];
+        GLfloat blendColour[4];
+        GLboolean mask[4], enabled[5];
         bool operator==(const Snapshot& o) const { return std::memcmp(this, &o, sizeof(o)) == 0; }
     };
     const auto snapshot = [&] {
         Snapshot s{};
-        gl.GetIntegerv(GL_CURRENT_PROGRAM, &s.program);
-        gl.GetIntegerv(GL_ACTIVE_TEXTURE, &s.active);
-        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw);
-        gl.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &s.read);
-        gl.GetIntegerv(GL_UNIFORM_BUFFER_BINDING, &s.uboGeneric);
-        gl.GetIntegerv(GL_SHADER_STORAGE_BUFFER_BINDING, &s.ssboGeneric);
-        gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &s.ubo0);
-        gl.GetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &s.ssbo0);
-        GLint active = 0;
+        const GLenum queries[] = {GL_CURRENT_PROGRAM,
+                                  GL_ACTIVE_TEXTURE,
+                                  GL_DRAW_FRAMEBUFFER_BINDING,
+                                  GL_READ_FRAMEBUFFER_BINDING,
+                                  GL_UNIFORM_BUFFER_BINDING,
+                                  GL_SHADER_STORAGE_BUFFER_BINDING,
+                                  GL_VERTEX_ARRAY_BINDING,
+                                  GL_BLEND_SRC_RGB,
+                                  GL_BLEND_DST_RGB,
+                                  GL_BLEND_SRC_ALPHA,
+                                  GL_BLEND_DST_ALPHA,
+                                  GL_BLEND_EQUATION_RGB,
+                                  GL_BLEND_EQUATION_ALPHA,
+                                  GL_POLYGON_MODE};
+        int n = 0;
+        for (GLenum q : queries)
+            gl.GetIntegerv(q, &s.ints[n++]);
+        gl.GetIntegerv(GL_VIEWPORT, &s.ints[n]);
+        n += 4;
+        gl.GetIntegeri_v(GL_UNIFORM_BUFFER_BINDING, 0, &s.ints[n++]);
+        gl.GetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &s.ints[n++]);
+        if (compute) {
+            gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 6, &s.ints[n++]);
+            gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 5, &s.ints[n++]);
+            gl.GetIntegeri_v(GL_IMAGE_BINDING_ACCESS, 6, &s.ints[n++]);
+            gl.GetIntegeri_v(GL_IMAGE_BINDING_FORMAT, 5, &s.ints[n++]);
+        }
+        GLint active = 0, drawFramebuffer = 0;
         gl.GetIntegerv(GL_ACTIVE_TEXTURE, &active);
         for (GLuint unit = 0; unit < 10; ++unit) {
             gl.ActiveTexture(GL_TEXTURE0 + unit);
             gl.GetIntegerv(GL_TEXTURE_BINDING_2D, &s.textures[unit]);
+            gl.GetIntegerv(GL_TEXTURE_BINDING_2D_ARRAY, &s.arrays[unit]);
+            gl.GetIntegerv(GL_SAMPLER_BINDING, &s.samplers[unit]);
         }
         gl.ActiveTexture(static_cast<GLenum>(active));
-        gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 6, &s.image6);
-        gl.GetIntegeri_v(GL_IMAGE_BINDING_NAME, 5, &s.image5);
-        gl.GetIntegeri_v(GL_IMAGE_BINDING_ACCESS, 6, &s.image6Access);
-        gl.GetIntegeri_v(GL_IMAGE_BINDING_FORMAT, 5, &s.image5Format);
+        gl.GetFloatv(GL_BLEND_COLOR, s.blendColour);
+        gl.GetBooleanv(GL_COLOR_WRITEMASK, s.mask);
+        int e = 0;
+        for (GLenum cap : {GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST})
+            s.enabled[e++] = gl.IsEnabled(cap);
+        // The output framebuffer's draw buffer.
+        gl.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+        gl.GetIntegerv(GL_DRAW_BUFFER0, &s.ints[n++]);
+        gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(drawFramebuffer));
         return s;
     };
     const Snapshot before = snapshot();
@@ -455,15 +510,42 @@ TEST_F(GLConformance, RestoresTheStateItTouches) {
     gl::OutputData output;
     output.framebuffer = framebuffer;
     output.info = {c.width, c.height, 1};
-    const Result r = context_->RenderAO(input, c.parameters, output);
-    ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
-    const Snapshot after = snapshot();
-    EXPECT_TRUE(before == after) << "RenderAO left GL state changed";
-    EXPECT_EQ(after.textures[1], static_cast<GLint>(mine[1]));
-    EXPECT_EQ(after.image6, static_cast<GLint>(mine[2]));
-    EXPECT_EQ(after.ubo0, static_cast<GLint>(buffers[0]));
+    for (BlendMode mode : {BlendMode::OverwriteRGB, BlendMode::Custom}) {
+        output.desc.blendMode = mode;
+        const Result r = context_->RenderAO(input, c.parameters, output);
+        ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+        const Snapshot after = snapshot();
+        EXPECT_TRUE(before == after)
+            << "RenderAO (blend mode " << static_cast<int>(mode) << ") left GL state changed";
+        EXPECT_EQ(after.textures[1], static_cast<GLint>(mine[1]));
+        EXPECT_EQ(after.samplers[3], static_cast<GLint>(sampler));
+        EXPECT_EQ(after.ints[7], GL_SRC_ALPHA);
+        EXPECT_EQ(after.ints[14], 3) << "viewport x";
+        EXPECT_EQ(after.mask[0], GL_FALSE);
+    }
+    // The draw buffer being GL_NONE did not stop the output from being written.
+    const std::vector<float> written = d.Download(out, GL_RGBA, c.width, c.height);
+    float darkest = 1.0f;
+    for (size_t i = 0; i < written.size(); i += 4)
+        darkest = std::min(darkest, written[i]);
+    EXPECT_LT(darkest, 0.9f);
+
+    // Back to defaults for the other tests.
+    gl.PolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    for (GLenum cap : {GL_BLEND, GL_DEPTH_TEST, GL_STENCIL_TEST, GL_CULL_FACE, GL_SCISSOR_TEST})
+        gl.Disable(cap);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.BlendFunc(GL_ONE, GL_ZERO);
+    gl.BlendEquation(GL_FUNC_ADD);
+    for (GLuint unit = 0; unit < 10; ++unit)
+        gl.BindSampler(unit, 0);
+    gl.BindVertexArray(0);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     gl.DeleteProgram(program);
     gl.DeleteBuffers(2, buffers);
+    gl.DeleteSamplers(1, &sampler);
+    gl.DeleteVertexArrays(1, &vertexArray);
+    gl.DeleteTextures(1, &array);
     d.DeleteFramebuffer(framebuffer);
     for (GLuint t : {depth, out, mine[0], mine[1], mine[2]})
         d.DeleteTexture(t);

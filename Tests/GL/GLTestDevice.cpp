@@ -66,6 +66,10 @@ namespace {
     X(BufferData) \
     X(BindBufferBase) \
     X(BindBufferRange) \
+    X(BlendColor) \
+    X(GenSamplers) \
+    X(DeleteSamplers) \
+    X(BindSampler) \
     X(GetIntegeri_v) \
     X(DeleteBuffers) \
     X(DebugMessageCallback) \

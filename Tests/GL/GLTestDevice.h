@@ -71,6 +71,10 @@ struct GLFunctions {
     PFNGLBUFFERDATAPROC BufferData = nullptr;
     PFNGLBINDBUFFERBASEPROC BindBufferBase = nullptr;
     PFNGLBINDBUFFERRANGEPROC BindBufferRange = nullptr;
+    PFNGLBLENDCOLORPROC BlendColor = nullptr;
+    PFNGLGENSAMPLERSPROC GenSamplers = nullptr;
+    PFNGLDELETESAMPLERSPROC DeleteSamplers = nullptr;
+    PFNGLBINDSAMPLERPROC BindSampler = nullptr;
     PFNGLGETINTEGERI_VPROC GetIntegeri_v = nullptr;
     PFNGLDELETEBUFFERSPROC DeleteBuffers = nullptr;
     PFNGLDEBUGMESSAGECALLBACKPROC DebugMessageCallback = nullptr;
