@@ -82,6 +82,67 @@ void Report(const char* what, const Figures& f) {
                 f.worst, f.worst * 255.0, 100.0 * f.withinOne, f.count);
 }
 
+// A multisampled R32F texture holding every sample of `values` (width x height x samples):
+// one full-screen draw per sample with the sample mask selecting it, each fragment reading its
+// sample's value from a (width * samples) x height texture.
+GLuint UploadSamples(GLTestDevice& d, const reference::Image<float>& values) {
+    const GLFunctions& gl = d.gl();
+    const uint32_t w = values.width, h = values.height, n = values.sampleCount;
+    std::vector<float> flat(size_t{w} * n * h);
+    for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 0; x < w; ++x)
+            for (uint32_t s = 0; s < n; ++s)
+                flat[(size_t{y} * w + x) * n + s] = values.At(x, y, s);
+    const GLuint source = d.CreateTexture2D(GL_R32F, w * n, h, flat.data(), 1);
+    const GLuint target = d.CreateTexture2DMultisample(GL_R32F, w, h, n);
+    const GLuint framebuffer = d.CreateFramebuffer(target);
+    const char* vertex =
+        "#version 150 core\nvoid main() { vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);"
+        " gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+    const char* fragment =
+        "#version 150 core\nuniform sampler2D values; uniform int sampleIndex; uniform int count;"
+        " out vec4 colour; void main() { ivec2 p = ivec2(gl_FragCoord.xy);"
+        " colour = vec4(texelFetch(values, ivec2(p.x * count + sampleIndex, p.y), 0).r); }\n";
+    GLuint program = gl.CreateProgram();
+    const std::pair<GLenum, const char*> stages[] = {{GL_VERTEX_SHADER, vertex},
+                                                     {GL_FRAGMENT_SHADER, fragment}};
+    for (const auto& [stage, text] : stages) {
+        const GLuint shader = gl.CreateShader(stage);
+        gl.ShaderSource(shader, 1, &text, nullptr);
+        gl.CompileShader(shader);
+        gl.AttachShader(program, shader);
+        gl.DeleteShader(shader);
+    }
+    gl.LinkProgram(program);
+    GLuint vertexArray = 0;
+    gl.GenVertexArrays(1, &vertexArray);
+    gl.BindVertexArray(vertexArray);
+    gl.UseProgram(program);
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, source);
+    gl.Uniform1i(gl.GetUniformLocation(program, "values"), 0);
+    gl.Uniform1i(gl.GetUniformLocation(program, "count"), static_cast<GLint>(n));
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+    gl.Viewport(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    gl.Enable(GL_SAMPLE_MASK);
+    for (uint32_t s = 0; s < n; ++s) {
+        gl.SampleMaski(0, 1u << s);
+        gl.Uniform1i(gl.GetUniformLocation(program, "sampleIndex"), static_cast<GLint>(s));
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    gl.Disable(GL_SAMPLE_MASK);
+    gl.SampleMaski(0, ~0u);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
+    gl.UseProgram(0);
+    gl.BindVertexArray(0);
+    gl.DeleteVertexArrays(1, &vertexArray);
+    gl.DeleteProgram(program);
+    d.DeleteFramebuffer(framebuffer);
+    d.DeleteTexture(source);
+    return target;
+}
+
 struct Case {
     std::string name;
     scenes::Scene scene = scenes::Courtyard();
@@ -90,6 +151,7 @@ struct Case {
     Parameters parameters;
     RunOptions options;
     GLenum outputFormat = GL_RGBA32F;
+    uint32_t inputSamples = 1;   // > 1: a multisampled R32F depth whose samples 1.. are wrong
     uint32_t outputSamples = 1;  // > 1: a multisampled output, resolved to compare (its samples
                                  // all hold the pixel's value, so the resolve is that value)
 };
@@ -140,21 +202,25 @@ protected:
         options.render.width = c.width;
         options.render.height = c.height;
         options.outputSampleCount = c.outputSamples;
+        options.render.sampleCount = c.inputSamples;
         const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
         ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
         GLTestDevice& d = Device();
         const bool view = options.depthType == DepthType::ViewDepths;
         const GLenum depthFormat = view ? GL_R32F : GL_DEPTH_COMPONENT32F;
         const auto& depthData = view ? ref.scene.viewDepth : ref.scene.hardwareDepth;
-        const GLuint depth =
-            d.CreateTexture2D(depthFormat, c.width, c.height, depthData.texels.data(), 1);
+        const bool msaaInput = c.inputSamples > 1;
+        const GLuint depth = msaaInput ? UploadSamples(d, depthData)
+                                       : d.CreateTexture2D(depthFormat, c.width, c.height,
+                                                           depthData.texels.data(), 1);
+        const GLenum inputTarget = msaaInput ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
         GLuint second = 0, normals = 0;
         gl::InputData input;
         input.depth.type = options.depthType;
         input.depth.projection = scenes::ToProjection(c.camera);
         input.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
         input.depth.viewport = options.viewport;
-        input.depthTexture = {GL_TEXTURE_2D, depth, {c.width, c.height, 1}};
+        input.depthTexture = {inputTarget, depth, {c.width, c.height, c.inputSamples}};
         if (options.provideSecondLayer) {
             const auto& data = view ? ref.scene.secondViewDepth : ref.scene.secondHardwareDepth;
             second = d.CreateTexture2D(depthFormat, c.width, c.height, data.texels.data(), 1);
@@ -374,6 +440,15 @@ TEST_F(GLConformance, CustomBlendStates) {
     c.outputSamples = 4;
     c.outputFormat = GL_RGBA16F;
     c.options.viewport = Viewport{true, 5, 3, 80, 56, 0.0f, 1.0f};
+    Run(c);
+}
+
+// Multisampled inputs are read at sample 0: the other samples hold a wrong depth on purpose.
+TEST_F(GLConformance, MultisampledInputAndOutput) {
+    Case c = Base("msaa-in4-out4");
+    c.inputSamples = 4;
+    c.outputSamples = 4;
+    c.outputFormat = GL_RGBA16F;
     Run(c);
 }
 

@@ -70,6 +70,10 @@ namespace {
     X(GenSamplers) \
     X(DeleteSamplers) \
     X(BindSampler) \
+    X(SampleMaski) \
+    X(DrawArrays) \
+    X(GetUniformLocation) \
+    X(Uniform1i) \
     X(GetIntegeri_v) \
     X(DeleteBuffers) \
     X(DebugMessageCallback) \

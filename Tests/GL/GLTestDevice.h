@@ -75,6 +75,10 @@ struct GLFunctions {
     PFNGLGENSAMPLERSPROC GenSamplers = nullptr;
     PFNGLDELETESAMPLERSPROC DeleteSamplers = nullptr;
     PFNGLBINDSAMPLERPROC BindSampler = nullptr;
+    PFNGLSAMPLEMASKIPROC SampleMaski = nullptr;
+    PFNGLDRAWARRAYSPROC DrawArrays = nullptr;
+    PFNGLGETUNIFORMLOCATIONPROC GetUniformLocation = nullptr;
+    PFNGLUNIFORM1IPROC Uniform1i = nullptr;
     PFNGLGETINTEGERI_VPROC GetIntegeri_v = nullptr;
     PFNGLDELETEBUFFERSPROC DeleteBuffers = nullptr;
     PFNGLDEBUGMESSAGECALLBACKPROC DebugMessageCallback = nullptr;
