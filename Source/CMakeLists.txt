@@ -8,6 +8,7 @@ add_library(hbao_core STATIC
     Core/PassPlan.cpp
     Core/Projection.cpp
     Core/ResultBuilder.cpp
+    Core/ShaderVariants.cpp
     Core/TargetLayout.cpp
     Core/Status.cpp
     Core/Validation.cpp

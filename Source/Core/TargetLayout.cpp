@@ -76,4 +76,16 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     return layout;
 }
 
+bool SameTargets(const TargetLayout& a, const TargetLayout& b) {
+    if (a.count != b.count) return false;
+    for (uint32_t i = 0; i < a.count; ++i) {
+        const InternalTarget &x = a.targets[i], &y = b.targets[i];
+        if (x.id != y.id || x.format != y.format || x.width != y.width || x.height != y.height ||
+            x.layers != y.layers) {
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace hbao::core

@@ -48,4 +48,7 @@ struct TargetLayout {
 // 1/255 the backends must match the reference to.
 TargetLayout BuildTargetLayout(const PassPlan& plan);
 
+// The same targets in the same order: a backend's kept set serves this layout.
+bool SameTargets(const TargetLayout& a, const TargetLayout& b);
+
 }  // namespace hbao::core

@@ -13,9 +13,11 @@
 #include <new>
 #include <string>
 
+#include "Core/ContextAllocation.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
 #include "Core/ResultBuilder.h"
+#include "Core/ShaderVariants.h"
 #include "Core/Validation.h"
 #include "Core/VersionCheck.h"
 #include "RHI/GL/GLFunctions.h"
@@ -32,7 +34,7 @@ using core::TargetId;
 
 constexpr GLuint kWorkgroupSize = 8;
 constexpr size_t kMaxTargetSets = 4;
-constexpr int kSwitchCount = 17;
+constexpr int kSwitchCount = core::kSwitchCount;
 
 // The switches of Shaders/HBAOCommon.glsl in constant_id order; the shader reads NAME_VALUE.
 constexpr const char* kSwitchNames[kSwitchCount] = {
@@ -72,7 +74,7 @@ const char* OutputQualifier(GLint internalFormat) {
 }
 
 struct CachedProgram {
-    const char* file;  // points into a string literal
+    const char* file;  // Shaders/<file>.comp, or "Composite" (.frag); a core::PassShader name
     bool graphics;     // Composite.vert + this file as a fragment shader
     bool msaaInput, msaaOutput;
     GLint outputFormat;
@@ -159,55 +161,6 @@ core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output) {
     frame.output = output.desc;
     frame.outputTexture = output.info;
     return frame;
-}
-
-void FillSwitches(const core::FeatureSwitches& f, int32_t (&s)[kSwitchCount]) {
-    s[0] = static_cast<int32_t>(f.depthType);
-    s[1] = f.orthographic;
-    s[2] = f.dualLayer;
-    s[3] = f.clampToBorder;
-    s[4] = static_cast<int32_t>(f.stepCount);
-    s[5] = f.foregroundAO;
-    s[6] = f.backgroundAO;
-    s[7] = f.depthThreshold;
-    s[8] = static_cast<int32_t>(f.blurRadius);
-    s[9] = f.blurSharpnessProfile;
-    s[10] = f.inputNormals;
-    s[11] = static_cast<int32_t>(f.blendMode);
-    s[12] = static_cast<int32_t>(f.renderMask);
-    s[13] = 0;  // write output: set per pass
-    s[14] = 0;  // blur axis: set per pass
-    s[15] = static_cast<int32_t>(f.outputSampleCount);
-    s[16] = f.fp16Depth;
-}
-
-struct PassShader {
-    const char* file;
-    bool outputVariant;  // compiled per output format / sample count
-    bool inputVariant;   // compiled for multisampled inputs
-};
-
-PassShader ShaderFor(PassKind kind) {
-    switch (kind) {
-        case PassKind::LinearizeDepth:
-            return {"LinearizeDepth.comp", false, true};
-        case PassKind::DeinterleaveDepth:
-            return {"DeinterleaveDepth.comp", false, false};
-        case PassKind::ReconstructNormals:
-            return {"ReconstructNormals.comp", false, false};
-        case PassKind::CoarseAO:
-            return {"CoarseAO.comp", false, true};
-        case PassKind::ReinterleaveAO:
-            return {"ReinterleaveAO.comp", true, false};
-        case PassKind::BlurX:
-        case PassKind::BlurY:
-            return {"BlurAO.comp", true, false};
-        case PassKind::DebugNormals:
-            return {"DebugNormals.comp", true, true};
-        case PassKind::Composite:
-            return {nullptr, false, false};
-    }
-    return {nullptr, false, false};
 }
 
 bool IsTextureTarget(GLenum target) {
@@ -422,9 +375,10 @@ Result ContextImpl::GetProgram(const char* file, bool graphics, bool msaaInput, 
         }
     }
     std::string prologue = "#define HBAO_GL 1\n";
-    // Composite.frag is a fragment shader of its own; the passes' files become one on this path.
-    if (graphics && std::strcmp(file, "Composite.frag") != 0)
-        prologue += "#define HBAO_FRAGMENT 1\n";
+    // Composite.frag is a fragment shader of its own; the passes' .comp files become one on the
+    // fragment path.
+    const bool composite = std::strcmp(file, "Composite") == 0;
+    if (graphics && !composite) prologue += "#define HBAO_FRAGMENT 1\n";
     for (int i = 0; i < kSwitchCount; ++i) {
         prologue += "#define ";
         prologue += kSwitchNames[i];
@@ -441,8 +395,9 @@ Result ContextImpl::GetProgram(const char* file, bool graphics, bool msaaInput, 
         prologue += '\n';
     }
     GLuint stages[2] = {};
-    Result r =
-        Compile(graphics ? GL_FRAGMENT_SHADER : GL_COMPUTE_SHADER, file, prologue, &stages[0]);
+    const std::string source = std::string(file) + (composite ? ".frag" : ".comp");
+    Result r = Compile(graphics ? GL_FRAGMENT_SHADER : GL_COMPUTE_SHADER, source.c_str(), prologue,
+                       &stages[0]);
     if (r && graphics)
         r = Compile(GL_VERTEX_SHADER, "Composite.vert", "#define HBAO_GL 1\n", &stages[1]);
     if (!r) {
@@ -481,21 +436,10 @@ void ContextImpl::DestroyTargets(GLTargetSet& set) {
     set.tiles = 0;
 }
 
-bool SameLayout(const core::TargetLayout& a, const core::TargetLayout& b) {
-    if (a.count != b.count) return false;
-    for (uint32_t i = 0; i < a.count; ++i) {
-        const core::InternalTarget &x = a.targets[i], &y = b.targets[i];
-        if (x.id != y.id || x.format != y.format || x.width != y.width || x.height != y.height ||
-            x.layers != y.layers)
-            return false;
-    }
-    return true;
-}
-
 Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                         GLTargetSet** out) {
     for (GLTargetSet& set : targetSets_) {
-        if (SameLayout(set.layout, layout) && set.tileCount == tileCount) {
+        if (core::SameTargets(set.layout, layout) && set.tileCount == tileCount) {
             *out = &set;
             return Success();
         }
@@ -769,20 +713,19 @@ Result ContextImpl::Record(const InputData& input, const OutputData& output,
     const bool msaaInput = input.depthTexture.info.sampleCount > 1;
     const bool msaaOutput = output.info.sampleCount > 1 && outputTexture != 0;
     int32_t switches[kSwitchCount];
-    FillSwitches(plan.features, switches);
+    core::FillSwitchValues(plan.features, switches);
     CachedProgram programs[core::PassPlan::kMaxPasses] = {};
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
         const bool composite = pass.kind == PassKind::Composite;
-        const PassShader shader =
-            composite ? PassShader{"Composite.frag", false, false} : ShaderFor(pass.kind);
+        const core::PassShader shader =
+            composite ? core::PassShader{"Composite", false, false} : core::ShaderFor(pass.kind);
         int32_t passSwitches[kSwitchCount];
         std::memcpy(passSwitches, switches, sizeof(switches));
-        passSwitches[13] = pass.writesOutput;
-        passSwitches[14] = pass.kind == PassKind::BlurY ? 1 : 0;
+        core::SetPassSwitches(pass, passSwitches);
         // Image stores need the output's format qualifier; draws do not.
         const bool stores = compute_ && shader.outputVariant;
-        r = GetProgram(shader.file, composite || !compute_, shader.inputVariant && msaaInput,
+        r = GetProgram(shader.name, composite || !compute_, shader.inputVariant && msaaInput,
                        stores && msaaOutput, stores ? outputFormat : 0, passSwitches, &programs[i]);
         if (!r) return r;
     }
@@ -1112,13 +1055,7 @@ void ContextImpl::DestroyAll() {
 
 void ContextImpl::Release() {
     DestroyAll();
-    const CustomHeap heap = info_.heap;
-    this->~ContextImpl();
-    if (heap.deallocate != nullptr) {
-        heap.deallocate(this, heap.user);
-    } else {
-        ::operator delete(this);
-    }
+    core::DestroyContextObject(this, info_.heap);
 }
 
 const GLTargetSet* LastTargetSet(const Context* context) {
@@ -1126,25 +1063,7 @@ const GLTargetSet* LastTargetSet(const Context* context) {
 }
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context) {
-    if (context == nullptr) return Fail(Status::NullArgument, "context is null");
-    *context = nullptr;
-    Result r = core::CheckHeaderVersion(createInfo.headerVersion);
-    if (!r) return r;
-    r = core::ValidateCustomHeap(createInfo.heap);
-    if (!r) return r;
-    void* memory = createInfo.heap.allocate != nullptr
-                       ? createInfo.heap.allocate(sizeof(ContextImpl), alignof(ContextImpl),
-                                                  createInfo.heap.user)
-                       : ::operator new(sizeof(ContextImpl), std::nothrow);
-    if (memory == nullptr) return Fail(Status::MemoryAllocationFailed, "the context object");
-    auto* impl = new (memory) ContextImpl();
-    r = impl->Init(createInfo);
-    if (!r) {
-        impl->Release();
-        return r;
-    }
-    *context = impl;
-    return Success();
+    return core::CreateContextObject<ContextImpl>(createInfo, context);
 }
 
 }  // namespace hbao::gl

@@ -9,9 +9,11 @@
 #include <cstring>
 #include <new>
 
+#include "Core/ContextAllocation.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
 #include "Core/ResultBuilder.h"
+#include "Core/ShaderVariants.h"
 #include "Core/Validation.h"
 #include "Core/VersionCheck.h"
 #include "RHI/Vulkan/VulkanShaders.h"
@@ -26,7 +28,7 @@ using core::TargetId;
 
 constexpr uint32_t kWorkgroupSize = 8;
 constexpr size_t kMaxTargetSets = 4;
-constexpr int kSpecCount = 17;
+constexpr int kSpecCount = core::kSwitchCount;
 
 // Binding numbers of the one push-descriptor set every pass uses (see Shaders/*.comp).
 enum Binding : uint32_t {
@@ -493,22 +495,10 @@ void ContextImpl::CollectRetired(bool all) {
     }
 }
 
-bool SameLayout(const core::TargetLayout& a, const core::TargetLayout& b) {
-    if (a.count != b.count) return false;
-    for (uint32_t i = 0; i < a.count; ++i) {
-        const core::InternalTarget &x = a.targets[i], &y = b.targets[i];
-        if (x.id != y.id || x.format != y.format || x.width != y.width || x.height != y.height ||
-            x.layers != y.layers) {
-            return false;
-        }
-    }
-    return true;
-}
-
 Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                         TargetSet** out) {
     for (TargetSet& set : targetSets_) {
-        if (SameLayout(set.layout, layout) && set.tileCount == tileCount) {
+        if (core::SameTargets(set.layout, layout) && set.tileCount == tileCount) {
             *out = &set;
             return Success();
         }
@@ -615,56 +605,6 @@ core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output) {
     frame.output = output.desc;
     frame.outputTexture = output.target.info;
     return frame;
-}
-
-// The specialisation constants of Shaders/HBAOCommon.glsl, in constant_id order.
-void FillSpec(const core::FeatureSwitches& f, int32_t (&spec)[kSpecCount]) {
-    spec[0] = static_cast<int32_t>(f.depthType);
-    spec[1] = f.orthographic;
-    spec[2] = f.dualLayer;
-    spec[3] = f.clampToBorder;
-    spec[4] = static_cast<int32_t>(f.stepCount);
-    spec[5] = f.foregroundAO;
-    spec[6] = f.backgroundAO;
-    spec[7] = f.depthThreshold;
-    spec[8] = static_cast<int32_t>(f.blurRadius);
-    spec[9] = f.blurSharpnessProfile;
-    spec[10] = f.inputNormals;
-    spec[11] = static_cast<int32_t>(f.blendMode);
-    spec[12] = static_cast<int32_t>(f.renderMask);
-    spec[13] = 0;  // write output: set per pass
-    spec[14] = 0;  // blur axis: set per pass
-    spec[15] = static_cast<int32_t>(f.outputSampleCount);
-    spec[16] = f.fp16Depth;
-}
-
-struct PassRecording {
-    const char* shaderBase;
-    bool outputVariant;  // compiled per output format / sample count
-    bool inputVariant;   // compiled for multisampled inputs
-};
-
-PassRecording ShaderFor(PassKind kind) {
-    switch (kind) {
-        case PassKind::LinearizeDepth:
-            return {"LinearizeDepth", false, true};
-        case PassKind::DeinterleaveDepth:
-            return {"DeinterleaveDepth", false, false};
-        case PassKind::ReconstructNormals:
-            return {"ReconstructNormals", false, false};
-        case PassKind::CoarseAO:
-            return {"CoarseAO", false, true};
-        case PassKind::ReinterleaveAO:
-            return {"ReinterleaveAO", true, false};
-        case PassKind::BlurX:
-        case PassKind::BlurY:
-            return {"BlurAO", true, false};
-        case PassKind::DebugNormals:
-            return {"DebugNormals", true, true};
-        case PassKind::Composite:
-            return {nullptr, false, false};
-    }
-    return {nullptr, false, false};
 }
 
 }  // namespace
@@ -921,21 +861,20 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     const bool msaaInput = input.depthTexture.info.sampleCount > 1;
     const bool msaaOutput = output.target.info.sampleCount > 1;
     int32_t spec[kSpecCount];
-    FillSpec(plan.features, spec);
+    core::FillSwitchValues(plan.features, spec);
     VkPipeline pipelines[core::PassPlan::kMaxPasses] = {};
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
-        const PassRecording shader = ShaderFor(pass.kind);
-        if (shader.shaderBase == nullptr) continue;
+        const core::PassShader shader = core::ShaderFor(pass.kind);
+        if (shader.name == nullptr) continue;
         char name[48];
-        std::snprintf(name, sizeof(name), "%s%s%s%s%s", shader.shaderBase,
+        std::snprintf(name, sizeof(name), "%s%s%s%s%s", shader.name,
                       shader.outputVariant ? "_" : "", shader.outputVariant ? qualifier : "",
                       shader.inputVariant && msaaInput ? "_msin" : "",
                       shader.outputVariant && msaaOutput ? "_msout" : "");
         int32_t passSpec[kSpecCount];
         std::memcpy(passSpec, spec, sizeof(spec));
-        passSpec[13] = pass.writesOutput;
-        passSpec[14] = pass.kind == PassKind::BlurY ? 1 : 0;
+        core::SetPassSwitches(pass, passSpec);
         result = GetPipeline(name, passSpec, &pipelines[i]);
         if (!result) return result;
     }
@@ -1274,13 +1213,7 @@ void ContextImpl::DestroyAll() {
 
 void ContextImpl::Release() {
     DestroyAll();
-    const CustomHeap heap = info_.heap;
-    this->~ContextImpl();
-    if (heap.deallocate != nullptr) {
-        heap.deallocate(this, heap.user);
-    } else {
-        ::operator delete(this);
-    }
+    core::DestroyContextObject(this, info_.heap);
 }
 
 const TargetSet* LastTargetSet(const Context* context) {
@@ -1288,25 +1221,7 @@ const TargetSet* LastTargetSet(const Context* context) {
 }
 
 Result CreateContext(const ContextCreateInfo& createInfo, Context** context) {
-    if (context == nullptr) return Fail(Status::NullArgument, "context is null");
-    *context = nullptr;
-    Result r = core::CheckHeaderVersion(createInfo.headerVersion);
-    if (!r) return r;
-    r = core::ValidateCustomHeap(createInfo.heap);
-    if (!r) return r;
-    void* memory = createInfo.heap.allocate != nullptr
-                       ? createInfo.heap.allocate(sizeof(ContextImpl), alignof(ContextImpl),
-                                                  createInfo.heap.user)
-                       : ::operator new(sizeof(ContextImpl), std::nothrow);
-    if (memory == nullptr) return Fail(Status::MemoryAllocationFailed, "the context object");
-    auto* impl = new (memory) ContextImpl();
-    r = impl->Init(createInfo);
-    if (!r) {
-        impl->Release();
-        return r;
-    }
-    *context = impl;
-    return Success();
+    return core::CreateContextObject<ContextImpl>(createInfo, context);
 }
 
 }  // namespace hbao::vk
