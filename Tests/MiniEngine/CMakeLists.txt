@@ -33,7 +33,10 @@ target_compile_definitions(hbao_mini_engine_core PRIVATE
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
 
-add_executable(hbao_mini_engine main.cpp HeadlessRun.cpp WindowedMode.cpp)
+# The windowed mode: WindowedMode.cpp for both RHIs, a presenter each (WindowPresenter.h). Debian's
+# libimgui.a has the GLFW, Vulkan and OpenGL3 backends (the last with its own GL loader) built in.
+add_executable(hbao_mini_engine main.cpp HeadlessRun.cpp WindowedMode.cpp
+               VulkanWindowPresenter.cpp GLWindowPresenter.cpp)
 target_link_libraries(hbao_mini_engine PRIVATE hbao_mini_engine_core hbao_mini_gl_renderer
                       CLI11::CLI11 PkgConfig::IMGUI
                       glfw hbao_warnings)
@@ -117,7 +120,6 @@ hbao_bad_input(UnknownExecVariable "r.HBAO.NoSuchThing" --exec "r.HBAO.NoSuchThi
 hbao_bad_input(BadCvarOverride "r.HBAO.Bias" -cvar r.HBAO.Bias=2)
 hbao_bad_input(BadWidth "--width" --width 0)
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
-hbao_bad_input(WindowOnGL "the windowed mode renders with Vulkan only" --rhi gl --window)
 
 # A scene with no geometry renders, and its AO is 1 everywhere (the scene tests' empty-scene case
 # checks the image); here the main job must succeed on it.

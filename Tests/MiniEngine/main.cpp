@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     app.add_option("--height", o.height, "image height")->check(CLI::Range(1u, 16384u));
     app.add_option("--frames", o.frames, "frames to render (timings are their median)")
         ->check(CLI::Range(1u, 100000u));
-    app.add_option("--rhi", o.rhi, "vulkan, or gl (a headless GL 4.5 context through EGL)")
+    app.add_option("--rhi", o.rhi,
+                   "vulkan, or gl (a GL 4.5 context: headless through EGL, or the window's)")
         ->check(CLI::IsMember({"vulkan", "gl"}));
     app.add_option("--gpu", o.gpu, "use the Vulkan device whose name contains this");
     app.add_option("--exec", o.exec,
@@ -52,12 +53,6 @@ int main(int argc, char** argv) {
     o.cvarArguments = split.cvars;
     o.framesGiven = app.count("--frames") > 0;
     try {
-        if (o.window && o.rhi == "gl") {
-            std::fprintf(stderr,
-                         "error: --window: the windowed mode renders with Vulkan only "
-                         "(--rhi gl is headless)\n");
-            return 2;
-        }
         if (o.window) return RunWindowed(o);
         return RunHeadless(o);
     } catch (const std::exception& e) {

@@ -27,3 +27,12 @@ add_test(NAME MiniEngine.WindowedModeUnderXvfb
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/WindowedModeTest.cmake)
 set_tests_properties(MiniEngine.WindowedModeUnderXvfb PROPERTIES TIMEOUT 300
                      ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+# The same on OpenGL: a GL 4.5 core debug context of the window (GLX, llvmpipe), against the
+# headless --rhi gl frame (EGL, llvmpipe).
+add_test(NAME MiniEngine.WindowedModeUnderXvfbOnGL
+         COMMAND ${CMAKE_COMMAND} -DENGINE=$<TARGET_FILE:hbao_mini_engine>
+                 -DXVFB_RUN=${HBAO_XVFB_RUN} -DCHECK=$<TARGET_FILE:hbao_screenshot_check>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/windowed-gl -DRHI=gl
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/WindowedModeTest.cmake)
+set_tests_properties(MiniEngine.WindowedModeUnderXvfbOnGL PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
