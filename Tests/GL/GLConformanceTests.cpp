@@ -14,6 +14,7 @@
 #include <cstring>
 #include <string>
 
+#include "../Unit/ConformanceChecks.h"
 #include "../Unit/ReferenceHarness.h"
 #include "GLTestDevice.h"
 #include "RHI/GL/GLContext.h"
@@ -56,30 +57,6 @@ gl::Context* CreateTestContext(bool timestamps = false) {
     const Result r = gl::CreateContext(info, &context);
     EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
     return context;
-}
-
-struct Figures {
-    double worst = 0.0;
-    double withinOne = 1.0;
-    size_t count = 0;
-};
-
-Figures Compare(const std::vector<double>& gpu, const std::vector<double>& cpu) {
-    Figures f;
-    size_t within = 0;
-    for (size_t i = 0; i < gpu.size(); ++i) {
-        const double d = std::abs(gpu[i] - cpu[i]);
-        f.worst = std::max(f.worst, std::isnan(d) ? 1.0 : d);
-        within += d <= 1.0 / 255.0;
-    }
-    f.count = gpu.size();
-    f.withinOne = gpu.empty() ? 1.0 : double(within) / double(gpu.size());
-    return f;
-}
-
-void Report(const char* what, const Figures& f) {
-    std::printf("    %-12s max |diff| %.6f (%.2f/255), within 1/255: %.4f%% of %zu\n", what,
-                f.worst, f.worst * 255.0, 100.0 * f.withinOne, f.count);
 }
 
 // A multisampled R32F texture holding every sample of `values` (width x height x samples):
@@ -291,15 +268,10 @@ protected:
             }
         }
         const Figures f = Compare(gpuValues, cpuValues);
-        Report("output", f);
         if (c.parameters.depthStorage == DepthStorage::FP32) {
-            EXPECT_LE(f.worst, 4.0 / 255.0);
-            EXPECT_GE(f.withinOne, 0.999);
+            ExpectConforms("output", f);
         } else {
-            // FP16 storage: the Vulkan tests' reasoning and bound (float versus double depths
-            // straddling a half-float rounding boundary move a grazing sample).
-            EXPECT_LE(f.worst, 4.0 / 255.0);
-            EXPECT_GE(f.withinOne, 0.995);
+            ExpectConformsWithFp16Storage("output", f);
         }
         d.DeleteFramebuffer(framebuffer);
         for (GLuint t : {depth, second, normals, out})
@@ -320,21 +292,7 @@ protected:
         gl.BindTexture(GL_TEXTURE_2D_ARRAY, t->texture);
         gl.GetTexImage(GL_TEXTURE_2D_ARRAY, 0, GL_RED, GL_FLOAT, all.data());
         gl.BindTexture(GL_TEXTURE_2D_ARRAY, static_cast<GLuint>(previous));
-        const std::vector<double>& cpu = ref.passes.viewDepth[0].texels;
-        double worst = 0.0;
-        size_t skyMismatch = 0;
-        for (size_t i = 0; i < cpu.size(); ++i) {
-            const bool gpuSky = !(all[i] < 1e30f), cpuSky = reference::IsSky(cpu[i]);
-            if (gpuSky != cpuSky) {
-                ++skyMismatch;
-                continue;
-            }
-            if (!cpuSky) worst = std::max(worst, std::abs(all[i] - cpu[i]) / cpu[i]);
-        }
-        std::printf("    %-12s max relative diff %.2e, sky mismatches %zu\n", "ViewDepth", worst,
-                    skyMismatch);
-        EXPECT_EQ(skyMismatch, 0u);
-        EXPECT_LT(worst, 2e-4);
+        ExpectSameDepths("ViewDepth", all, ref.passes.viewDepth[0].texels);
     }
 
     gl::Context* context_ = nullptr;

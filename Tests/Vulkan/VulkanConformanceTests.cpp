@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "../Unit/ConformanceChecks.h"
 #include "../Unit/ReferenceHarness.h"
 #include "RHI/Vulkan/VulkanContext.h"
 #include "VulkanTestDevice.h"
@@ -41,54 +42,6 @@ vk::Context* CreateTestContext(bool timestamps = false) {
     const Result r = vk::CreateContext(info, &context);
     EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
     return context;
-}
-
-struct Figures {
-    double worst = 0.0;
-    double withinOne = 1.0;  // fraction of values within 1/255
-    size_t count = 0;
-};
-
-Figures Compare(const std::vector<double>& gpu, const std::vector<double>& cpu) {
-    Figures f;
-    size_t within = 0;
-    for (size_t i = 0; i < gpu.size(); ++i) {
-        const double d = std::abs(gpu[i] - cpu[i]);
-        f.worst = std::max(f.worst, std::isnan(d) ? 1.0 : d);
-        within += d <= 1.0 / 255.0;
-    }
-    f.count = gpu.size();
-    f.withinOne = gpu.empty() ? 1.0 : double(within) / double(gpu.size());
-    return f;
-}
-
-void Report(const char* what, const Figures& f) {
-    std::printf("    %-12s max |diff| %.6f (%.2f/255), within 1/255: %.4f%% of %zu\n", what,
-                f.worst, f.worst * 255.0, 100.0 * f.withinOne, f.count);
-}
-
-void ExpectConforms(const char* what, const Figures& f) {
-    Report(what, f);
-    EXPECT_LE(f.worst, 4.0 / 255.0) << what;
-    EXPECT_GE(f.withinOne, 0.999) << what;
-}
-
-// View depths: relative agreement, and sky in exactly the same places.
-void ExpectSameDepths(const char* what, const std::vector<float>& gpu,
-                      const std::vector<double>& cpu) {
-    double worst = 0.0;
-    size_t skyMismatch = 0;
-    for (size_t i = 0; i < gpu.size(); ++i) {
-        const bool gpuSky = !(gpu[i] < 1e30f), cpuSky = reference::IsSky(cpu[i]);
-        if (gpuSky != cpuSky) {
-            ++skyMismatch;
-            continue;
-        }
-        if (!cpuSky) worst = std::max(worst, std::abs(gpu[i] - cpu[i]) / cpu[i]);
-    }
-    std::printf("    %-12s max relative diff %.2e, sky mismatches %zu\n", what, worst, skyMismatch);
-    EXPECT_EQ(skyMismatch, 0u) << what;
-    EXPECT_LT(worst, 2e-4) << what;
 }
 
 struct Case {
@@ -241,14 +194,7 @@ protected:
         if (c.parameters.depthStorage == DepthStorage::FP32) {
             ExpectConforms("output", figures);
         } else {
-            // FP16 storage: the GPU rounds its float depths to half, the reference its double
-            // ones; where the two straddle a rounding boundary a sample moves by half an FP16
-            // step, which at grazing angles moves that pixel's coarse AO by several /255. The
-            // issue's tolerance is for FP32 storage; here the blurred output is held to 4/255
-            // everywhere and 1/255 on 99.5 % of values.
-            Report("output", figures);
-            EXPECT_LE(figures.worst, 4.0 / 255.0);
-            EXPECT_GE(figures.withinOne, 0.995);
+            ExpectConformsWithFp16Storage("output", figures);
         }
         for (TestImage* image : {&depth, &second, &normals, &out})
             if (image->image != VK_NULL_HANDLE) d.Destroy(*image);
