@@ -48,3 +48,14 @@ target_link_libraries(hbao_gl_vulkan_agreement_tests PRIVATE hbao_gl hbao_vulkan
                       GTest::gtest_main hbao_warnings)
 gtest_discover_tests(hbao_gl_vulkan_agreement_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# Steady state: no GL object made and no C++ allocation per RenderAO, on both paths.
+add_executable(hbao_gl_steady_state_tests GLSteadyStateTests.cpp ../Vulkan/AllocationCounter.cpp)
+target_include_directories(hbao_gl_steady_state_tests PRIVATE ../Vulkan)
+target_link_libraries(hbao_gl_steady_state_tests PRIVATE hbao_gl hbao_gl_test_device
+                      hbao_test_scenes GTest::gtest GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_gl_steady_state_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+gtest_discover_tests(hbao_gl_steady_state_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "FragmentPath."
+                     PROPERTIES TIMEOUT 300
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_PATH=fragment")
