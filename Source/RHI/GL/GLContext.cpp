@@ -758,6 +758,10 @@ Result ContextImpl::Record(const InputData& input, const OutputData& output,
     GLuint* slotQueries = queries_.empty() ? nullptr : &queries_[querySlot * perSlot];
     if (slotQueries != nullptr) {
         gl_.QueryCounter(slotQueries[0], GL_TIMESTAMP);
+        // Mesa's llvmpipe takes a queued timestamp only when it next flushes its batch, and runs a
+        // dispatch at once: without this the first pass's time fell in no interval (LinearizeDepth
+        // read 0 ms). One flush per call, and only while timing.
+        gl_.Flush();
         slotPasses_[querySlot].call = call;
         slotPasses_[querySlot].count = 0;
     }

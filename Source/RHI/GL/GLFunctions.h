@@ -69,6 +69,7 @@ namespace hbao::gl {
     X(PFNGLCOLORMASKPROC, ColorMask)                                                     \
     X(PFNGLPOLYGONMODEPROC, PolygonMode)                                                 \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                   \
+    X(PFNGLFLUSHPROC, Flush)                                                             \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                         \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                   \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                         \
