@@ -419,6 +419,7 @@ int main(int argc, char** argv) {
     }
     if (update) return hbao::scenetests::UpdateGoldens();
     argc = static_cast<int>(args.size());
+    args.push_back(nullptr);  // argv[argc] is null, as GoogleTest's flag parser relies on
     argv = args.data();
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
