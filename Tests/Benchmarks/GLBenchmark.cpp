@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "BaselineGLSL.h"
+#include "BenchmarkViews.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
 #include "GLTestDevice.h"
@@ -287,29 +288,11 @@ int main(int argc, char** argv) {
     std::vector<Row> rows;
     for (const std::string& size : sizes) {
         uint32_t w = 0, h = 0;
-        if (std::sscanf(size.c_str(), "%ux%u", &w, &h) != 2 || w == 0 || h == 0) {
-            std::fprintf(stderr, "error: --size %s: expected WxH\n", size.c_str());
-            return 2;
-        }
-        struct View {
-            const char* name;
-            glm::dvec3 eye, target;
-        };
-        const View views[] = {{"courtyard", {-2, 3, -6}, {0, 1, 4}},
-                              {"0%sky", {0, 8, -2}, {0, 0, 4}},
-                              {"75%sky", {0, 1, -6}, {0, 6.0, 4}}};
-        for (const View& v : views) {
-            const auto camera = hbao::scenes::LookAt(hbao::scenes::Convention::GL, v.eye, v.target,
-                                                     60, double(w) / h, 0.1, 200);
-            std::printf("ray-casting %s at %ux%u...\n", v.name, w, h);
-            std::fflush(stdout);
+        if (!hbao::testing::ParseBenchmarkSize(size, &w, &h)) return 2;
+        for (const hbao::testing::BenchmarkView& v : hbao::testing::kBenchmarkViews) {
+            hbao::scenes::Camera camera;
             const auto scene =
-                hbao::scenes::Render(hbao::scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f});
-            size_t sky = 0;
-            for (uint8_t hit : scene.hit.texels)
-                sky += hit == 0;
-            std::printf("  sky fraction %.1f%%\n",
-                        100.0 * double(sky) / double(scene.hit.texels.size()));
+                hbao::testing::RenderBenchmarkView(v, hbao::scenes::Convention::GL, w, h, &camera);
             const GLuint depth = d.CreateTexture2D(GL_DEPTH_COMPONENT32F, w, h,
                                                    scene.hardwareDepth.texels.data(), 1);
             const GLuint second = d.CreateTexture2D(GL_DEPTH_COMPONENT32F, w, h,
