@@ -23,7 +23,6 @@
 #include <cstring>
 #include <map>
 #include <memory>
-#include <regex>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -93,9 +92,24 @@ public:
         std::string common;
         if (!hbao::gl::BuildShaderSource("HBAOCommon.glsl", "", "", &common, &error_)) return;
         std::string source = "#version 430 core\n#define HBAO_GL 1\n";
-        const std::regex declaration(R"(HBAO_SWITCH\(\d+, \w+, (\w+), (\w+)\);)");
-        for (std::sregex_iterator i(common.begin(), common.end(), declaration), end; i != end; ++i)
-            source += "#define " + (*i)[1].str() + "_VALUE " + (*i)[2].str() + "\n";
+        // Each "HBAO_SWITCH(id, type, NAME, default);" line gives "#define NAME_VALUE default".
+        // (Plain string scanning: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.)
+        const std::string key = "HBAO_SWITCH(";
+        for (size_t at = common.find(key); at != std::string::npos;
+             at = common.find(key, at + key.size())) {
+            if (at > 0 && common[at - 1] != '\n') continue;  // the macro's own #define
+            const size_t close = common.find(");", at);
+            if (close == std::string::npos) break;
+            std::string fields[4];
+            size_t from = at + key.size();
+            for (int f = 0; f < 4; ++f) {
+                const size_t comma = f < 3 ? common.find(',', from) : close;
+                fields[f] = common.substr(from, comma - from);
+                fields[f].erase(0, fields[f].find_first_not_of(' '));
+                from = comma + 1;
+            }
+            source += "#define " + fields[2] + "_VALUE " + fields[3] + "\n";
+        }
         source += common;
         std::string body = glsl;
         for (size_t at = 0; (at = body.find("set = 0, ", at)) != std::string::npos;)
