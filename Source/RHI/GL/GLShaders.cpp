@@ -41,7 +41,7 @@ bool Append(std::string_view name, std::string* out, std::string* error, int dep
         const std::string_view line = text.substr(0, end);
         text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
         if (StartsWith(line, "#version") || StartsWith(line, "#extension GL_GOOGLE_include")) {
-            out->push_back('\n');  // keeps the line numbers of the driver's messages
+            out->push_back('\n');
             continue;
         }
         if (StartsWith(line, "#include <")) {  // C++ only (HBAOShared.h, under __cplusplus)
