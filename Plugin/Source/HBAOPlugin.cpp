@@ -125,6 +125,14 @@ const ViewSettings* HBAOPlugin::ViewToRender(const ViewSettings* override, bool 
     return settings.enable && hasDepth ? &settings : nullptr;
 }
 
+Result HBAOPlugin::LogFailure(const Result& r) const {
+    if (!r) {
+        engine_->Log(LogLevel::Error,
+                     (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
+    }
+    return r;
+}
+
 Result HBAOPlugin::RenderView(const GLView& view) {
     Result refusal;
     const ViewSettings* settings =
@@ -141,18 +149,12 @@ Result HBAOPlugin::RenderView(const GLView& view) {
         const Result r = gl::CreateContext(info, &gl_);
         if (!r) {
             glFailed_ = true;
-            engine_->Log(LogLevel::Error, (std::string("HBAO+: ") + r.detail).c_str());
-            return r;
+            return LogFailure(r);
         }
     }
     gl::OutputData output = view.output;
     output.desc.renderMask = settings->debugView;
-    const Result r = gl_->RenderAO(view.input, settings->parameters, output);
-    if (!r) {
-        engine_->Log(LogLevel::Error,
-                     (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
-    }
-    return r;
+    return LogFailure(gl_->RenderAO(view.input, settings->parameters, output));
 }
 
 Result HBAOPlugin::RenderView(const VulkanView& view) {
@@ -177,18 +179,13 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
         const Result r = vk::CreateContext(info, &vulkan_);
         if (!r) {
             vulkanFailed_ = true;
-            engine_->Log(LogLevel::Error, (std::string("HBAO+: ") + r.detail).c_str());
-            return r;
+            return LogFailure(r);
         }
     }
     vk::OutputData output = view.output;
     output.desc.renderMask = settings.debugView;
-    const Result r = vulkan_->RenderAO(view.commandBuffer, view.input, settings.parameters, output);
-    if (!r) {
-        engine_->Log(LogLevel::Error,
-                     (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
-    }
-    return r;
+    return LogFailure(
+        vulkan_->RenderAO(view.commandBuffer, view.input, settings.parameters, output));
 }
 
 Result HBAOPlugin::GetTimings(PassTimings* timings) {

@@ -82,6 +82,8 @@ private:
     bool glFailed_ = false;
     // The checks and snapshot every RenderView starts with; null: skip the view (with *refusal
     // Ok) or refuse it (with the reason).
+    // Logs a failed call of the context (its status and detail) and returns it as it is.
+    Result LogFailure(const Result& r) const;
     const ViewSettings* ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,
                                      Result* refusal) const;
 };

@@ -204,8 +204,8 @@ private:
     bool HasExtension(const char* name) const;
     Result ReadOutput(const OutputData& output, bool* computeWrites, GLint* format,
                       GLuint* texture);
-    Result Record(const InputData& input, const OutputData& output, const core::FrameSetup& setup,
-                  GLint outputFormat, GLuint outputTexture);
+    Result Record(GLStateGuard& guard, const InputData& input, const OutputData& output,
+                  const core::FrameSetup& setup, GLint outputFormat, GLuint outputTexture);
     Result FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                GLTargetSet** set);
     void DestroyTargets(GLTargetSet& set);
@@ -215,7 +215,8 @@ private:
     Result Compile(GLenum stage, const char* file, const std::string& prologue, GLuint* shader);
     // A full-screen triangle into `target` (the context's framebuffer, or the application's with
     // the output's blend state when `blend` is set).
-    Result Draw(const DrawTarget& target, const OutputDesc* blend, bool debugView);
+    Result Draw(GLStateGuard& guard, const DrawTarget& target, const OutputDesc* blend,
+                bool debugView);
     void DestroyAll();
 
     ContextCreateInfo info_{};
@@ -621,12 +622,14 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
                     "output.desc.renderMask is a debug view, which the GL backend writes only "
                     "where the compute passes reach the output (a GL_RGBA8/16F/32F texture)");
     }
-    r = Record(input, output, setup, outputFormat, outputTexture);
+    r = Record(guard, input, output, setup, outputFormat, outputTexture);
     if (!r) return r;
     return CheckErrors("RenderAO");
 }
 
-Result ContextImpl::Draw(const DrawTarget& target, const OutputDesc* blend, bool debugView) {
+Result ContextImpl::Draw(GLStateGuard& guard, const DrawTarget& target, const OutputDesc* blend,
+                         bool debugView) {
+    guard.SaveDrawState();
     if (target.own) {
         gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
         GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_NONE};
@@ -696,7 +699,7 @@ Result ContextImpl::Draw(const DrawTarget& target, const OutputDesc* blend, bool
     return Success();
 }
 
-Result ContextImpl::Record(const InputData& input, const OutputData& output,
+Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const OutputData& output,
                            const core::FrameSetup& setup, GLint outputFormat,
                            GLuint outputTexture) {
     const core::PassPlan& plan = setup.plan;
@@ -893,12 +896,13 @@ Result ContextImpl::Record(const InputData& input, const OutputData& output,
                 case PassKind::LinearizeDepth: {
                     const GLTarget* view = target(TargetId::ViewDepth);
                     slice(-1);
-                    r = Draw(internal(view, 0, dual ? view : nullptr, 1, width, height), nullptr,
-                             false);
+                    r = Draw(guard, internal(view, 0, dual ? view : nullptr, 1, width, height),
+                             nullptr, false);
                     const GLTarget* slices = target(TargetId::SliceDepth);
                     for (GLint k = 0; r && slices != nullptr && k < 16; ++k) {
                         slice(k);
-                        r = Draw(internal(slices, k, dual ? slices : nullptr, k + 16, quarterWidth,
+                        r = Draw(guard,
+                                 internal(slices, k, dual ? slices : nullptr, k + 16, quarterWidth,
                                           quarterHeight),
                                  nullptr, false);
                     }
@@ -907,7 +911,8 @@ Result ContextImpl::Record(const InputData& input, const OutputData& output,
                 case PassKind::CoarseAO:
                     for (GLint k = 0; r && k < 16; ++k) {
                         slice(k);
-                        r = Draw(internal(target(TargetId::SliceAO), k, nullptr, 0, quarterWidth,
+                        r = Draw(guard,
+                                 internal(target(TargetId::SliceAO), k, nullptr, 0, quarterWidth,
                                           quarterHeight),
                                  nullptr, false);
                     }
@@ -915,34 +920,36 @@ Result ContextImpl::Record(const InputData& input, const OutputData& output,
                 case PassKind::DeinterleaveDepth:
                     for (GLint k = 0; r && k < 16; ++k) {
                         slice(k);
-                        r = Draw(internal(target(TargetId::SliceDepth), k, nullptr, 0, quarterWidth,
+                        r = Draw(guard,
+                                 internal(target(TargetId::SliceDepth), k, nullptr, 0, quarterWidth,
                                           quarterHeight),
                                  nullptr, false);
                     }
                     break;
                 case PassKind::ReconstructNormals:
-                    r = Draw(internal(target(TargetId::Normals), 0, nullptr, 0, width, height),
+                    r = Draw(guard,
+                             internal(target(TargetId::Normals), 0, nullptr, 0, width, height),
                              nullptr, false);
                     break;
                 case PassKind::BlurX:
                 case PassKind::BlurY:
                 case PassKind::ReinterleaveAO: {
                     if (pass.writesOutput) {
-                        r = Draw(applicationOutput, &output.desc, false);
+                        r = Draw(guard, applicationOutput, &output.desc, false);
                     } else {
                         const TargetId into = pass.kind == PassKind::BlurX   ? TargetId::BlurredX
                                               : pass.kind == PassKind::BlurY ? TargetId::FinalAO
                                                                              : TargetId::AO;
-                        r = Draw(internal(target(into), 0, nullptr, 0, width, height), nullptr,
-                                 false);
+                        r = Draw(guard, internal(target(into), 0, nullptr, 0, width, height),
+                                 nullptr, false);
                     }
                     break;
                 }
                 case PassKind::DebugNormals:
-                    r = Draw(applicationOutput, &output.desc, true);
+                    r = Draw(guard, applicationOutput, &output.desc, true);
                     break;
                 case PassKind::Composite:
-                    r = Draw(applicationOutput, &output.desc, debugView);
+                    r = Draw(guard, applicationOutput, &output.desc, debugView);
                     break;
             }
             if (!r) return r;

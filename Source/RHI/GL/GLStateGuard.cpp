@@ -18,7 +18,6 @@ GLStateGuard::GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFra
     static_assert(sizeof(kCapabilities) / sizeof(kCapabilities[0]) == kCapabilityCount);
     gl_.GetIntegerv(GL_CURRENT_PROGRAM, &program_);
     gl_.GetIntegerv(GL_ACTIVE_TEXTURE, &activeTexture_);
-    gl_.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
     gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer_);
     gl_.GetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer_);
     for (GLuint unit = 0; unit < kTextureUnitCount; ++unit) {
@@ -44,6 +43,12 @@ GLStateGuard::GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFra
             Save(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_BINDING,
                  GL_SHADER_STORAGE_BUFFER_START, GL_SHADER_STORAGE_BUFFER_SIZE, kTilesBinding);
     }
+}
+
+void GLStateGuard::SaveDrawState() {
+    if (drawStateSaved_) return;
+    drawStateSaved_ = true;
+    gl_.GetIntegerv(GL_VERTEX_ARRAY_BINDING, &vertexArray_);
     gl_.GetIntegerv(GL_VIEWPORT, viewport_);
     for (int i = 0; i < kCapabilityCount; ++i)
         capabilities_[i] = gl_.IsEnabled(kCapabilities[i]);
@@ -60,13 +65,15 @@ GLStateGuard::GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFra
     polygonMode_ = modes[0];
     if (outputFramebuffer_ != 0) {
         // The output framebuffer's draw buffers: a draw into it selects attachment 0 alone.
+        GLint current = 0;
+        gl_.GetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &current);
         gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, outputFramebuffer_);
         GLint count = 0;
         gl_.GetIntegerv(GL_MAX_DRAW_BUFFERS, &count);
         drawBufferCount_ = std::min(count, kMaxDrawBuffers);
         for (GLint i = 0; i < drawBufferCount_; ++i)
             gl_.GetIntegerv(GL_DRAW_BUFFER0 + static_cast<GLenum>(i), &drawBuffers_[i]);
-        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(drawFramebuffer_));
+        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(current));
     }
 }
 
@@ -92,7 +99,7 @@ void GLStateGuard::Restore(GLenum target, GLuint index, const IndexedBuffer& sav
     gl_.BindBuffer(target, static_cast<GLuint>(saved.generic));  // after: indexed binds set it
 }
 
-GLStateGuard::~GLStateGuard() {
+void GLStateGuard::RestoreDrawState() const {
     if (outputFramebuffer_ != 0 && drawBufferCount_ > 0) {
         GLenum buffers[kMaxDrawBuffers];
         for (GLint i = 0; i < drawBufferCount_; ++i)
@@ -115,6 +122,11 @@ GLStateGuard::~GLStateGuard() {
         }
     }
     gl_.Viewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+    gl_.BindVertexArray(static_cast<GLuint>(vertexArray_));
+}
+
+GLStateGuard::~GLStateGuard() {
+    if (drawStateSaved_) RestoreDrawState();
     Restore(GL_UNIFORM_BUFFER, kConstantsBinding, uniformBuffer_);
     if (compute_) {
         Restore(GL_SHADER_STORAGE_BUFFER, kTilesBinding, storageBuffer_);
@@ -133,7 +145,6 @@ GLStateGuard::~GLStateGuard() {
         if (gl_.BindSampler != nullptr) gl_.BindSampler(unit, static_cast<GLuint>(sampler_[unit]));
     }
     gl_.ActiveTexture(static_cast<GLenum>(activeTexture_));
-    gl_.BindVertexArray(static_cast<GLuint>(vertexArray_));
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(drawFramebuffer_));
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(readFramebuffer_));
     gl_.UseProgram(static_cast<GLuint>(program_));

@@ -1,10 +1,12 @@
 // Saves every piece of GL state the context touches and puts it back on destruction, so the
-// engine's state is the same after RenderAO as before: the program, the vertex array, the active
-// texture unit, the texture and sampler bindings of the units the passes use, the uniform buffer
-// binding, the framebuffer bindings and the draw buffers of the output framebuffer, the viewport
-// and the fixed-function state of a full-screen draw (blend, colour mask, depth, stencil, cull,
-// scissor, polygon mode, sRGB, dither, alpha-to-coverage, sample mask, rasterizer discard); on
-// the compute path also the image units and the storage buffer binding.
+// engine's state is the same after RenderAO as before: the program, the active texture unit, the
+// texture and sampler bindings of the units the passes use, the uniform buffer binding and the
+// framebuffer bindings; on the compute path also the image units and the storage buffer binding.
+// A call that draws (the fragment path, the composite) first calls SaveDrawState for the rest: the
+// vertex array, the viewport, the output framebuffer's draw buffers and the fixed-function state
+// of a full-screen draw (blend, colour mask, depth, stencil, cull, scissor, polygon mode, sRGB,
+// dither, alpha-to-coverage, sample mask, rasterizer discard). A compute call that draws nothing
+// queries none of it.
 #pragma once
 
 #include "RHI/GL/GLFunctions.h"
@@ -25,6 +27,8 @@ public:
     GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFramebuffer);
     ~GLStateGuard();
     GLStateGuard(const GLStateGuard&) = delete;
+    // Before the first draw; later calls do nothing.
+    void SaveDrawState();
     GLStateGuard& operator=(const GLStateGuard&) = delete;
 
 private:
@@ -42,9 +46,11 @@ private:
     IndexedBuffer Save(GLenum genericBinding, GLenum indexedBinding, GLenum start, GLenum size,
                        GLuint index) const;
     void Restore(GLenum target, GLuint index, const IndexedBuffer& saved) const;
+    void RestoreDrawState() const;
 
     const GLFunctions& gl_;
     bool compute_;
+    bool drawStateSaved_ = false;
     GLuint outputFramebuffer_;
     GLint program_ = 0, activeTexture_ = 0, vertexArray_ = 0;
     GLint drawFramebuffer_ = 0, readFramebuffer_ = 0;
