@@ -58,6 +58,31 @@ public:
     void Log(plugin::LogLevel level, const char* message) override;
 
 protected:
+    enum class FrameImage { AO, DebugNormals, Composite };
+    // The frame's views, the same on every RHI: the AO alone, the normals debug view when asked,
+    // then the main view, AO multiplied over the lit image. `view` (a VulkanView or a GLView)
+    // holds the inputs; setOutput(view, image) points its output at that image's target.
+    template <typename View, typename SetOutput>
+    Result RenderViews(View view, const FrameRequest& request, SetOutput setOutput) {
+        plugin_.BeginFrame();
+        setOutput(view, FrameImage::AO);
+        Result r = plugin_.RenderView(view);
+        if (r && request.debugNormals) {
+            plugin::ViewSettings debug = plugin_.Console().Snapshot();
+            debug.debugView = RenderMask::DebugNormals;
+            View debugView = view;
+            debugView.settings = &debug;
+            setOutput(debugView, FrameImage::DebugNormals);
+            r = plugin_.RenderView(debugView);
+        }
+        if (r && request.composite) {
+            view.output.desc.blendMode = BlendMode::MultiplyRGB;
+            setOutput(view, FrameImage::Composite);
+            r = plugin_.RenderView(view);
+        }
+        return r;
+    }
+
     // Starts the plugin on this engine; the derived engine calls it once its device exists.
     // Throws std::runtime_error when the plugin refuses.
     void StartPlugin(const PluginStartup& startup);

@@ -105,7 +105,6 @@ FrameResult GLMiniEngine::RenderFrame(const FrameRequest& request) {
     const GLFrameTargets& t = renderer_->targets();
     const TextureInfo size{t.width, t.height, 1};
 
-    plugin_.BeginFrame();
     plugin::GLView view;
     view.input.depth.type = DepthType::HardwareDepths;
     view.input.depth.projection = request.camera.ForLibrary();
@@ -117,23 +116,12 @@ FrameResult GLMiniEngine::RenderFrame(const FrameRequest& request) {
         view.input.normals.worldToView = request.camera.WorldToViewForLibrary();
         view.input.normalTexture = {GL_TEXTURE_2D, t.normals, size};
     }
-    // As the Vulkan engine: the AO alone, the normals debug view, then AO multiplied over lit.
-    view.output.framebuffer = t.aoFramebuffer;
     view.output.info = size;
-    result.status = plugin_.RenderView(view);
-    if (result.status && request.debugNormals) {
-        plugin::ViewSettings debug = plugin_.Console().Snapshot();
-        debug.debugView = RenderMask::DebugNormals;
-        plugin::GLView debugView = view;
-        debugView.settings = &debug;
-        debugView.output.framebuffer = t.debugNormalsFramebuffer;
-        result.status = plugin_.RenderView(debugView);
-    }
-    if (result.status && request.composite) {
-        view.output.desc.blendMode = BlendMode::MultiplyRGB;
-        view.output.framebuffer = t.compositeFramebuffer;
-        result.status = plugin_.RenderView(view);
-    }
+    result.status = RenderViews(view, request, [&t](plugin::GLView& v, FrameImage image) {
+        v.output.framebuffer = image == FrameImage::AO             ? t.aoFramebuffer
+                               : image == FrameImage::DebugNormals ? t.debugNormalsFramebuffer
+                                                                   : t.compositeFramebuffer;
+    });
     if (device_) {
         device_->Finish();  // also records a GL error glGetError reports
     } else {

@@ -51,7 +51,6 @@ Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) 
     renderer_->RecordScene(cb, request.camera);
     const FrameTargets& t = renderer_->targets();
 
-    plugin_.BeginFrame();
     plugin::VulkanView view;
     view.commandBuffer = cb;
     view.input.depth.type = DepthType::HardwareDepths;
@@ -65,23 +64,12 @@ Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) 
         view.input.normals.worldToView = request.camera.WorldToViewForLibrary();
         view.input.normalTexture = AsTexture(t.normals, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     }
-    // The AO alone, the normals debug view, then the main view: AO multiplied over the lit image.
-    view.output.target = AsTexture(t.ao, VK_IMAGE_LAYOUT_GENERAL);
-    Result r = plugin_.RenderView(view);
-    if (r && request.debugNormals) {
-        plugin::ViewSettings debug = plugin_.Console().Snapshot();
-        debug.debugView = RenderMask::DebugNormals;
-        plugin::VulkanView debugView = view;
-        debugView.settings = &debug;
-        debugView.output.target = AsTexture(t.debugNormals, VK_IMAGE_LAYOUT_GENERAL);
-        r = plugin_.RenderView(debugView);
-    }
-    if (r && request.composite) {
-        view.output.desc.blendMode = BlendMode::MultiplyRGB;
-        view.output.target = AsTexture(t.composite, VK_IMAGE_LAYOUT_GENERAL);
-        r = plugin_.RenderView(view);
-    }
-    return r;
+    return RenderViews(view, request, [&t](plugin::VulkanView& v, FrameImage image) {
+        const GpuImage& target = image == FrameImage::AO             ? t.ao
+                                 : image == FrameImage::DebugNormals ? t.debugNormals
+                                                                     : t.composite;
+        v.output.target = AsTexture(target, VK_IMAGE_LAYOUT_GENERAL);
+    });
 }
 
 FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
