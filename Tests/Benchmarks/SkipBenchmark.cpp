@@ -316,7 +316,8 @@ int main(int argc, char** argv) {
     for (int done = 0; done < cpuCalls && r; done += batch) {
         d.Submit([&](VkCommandBuffer cb) {
             hbao::testing::StartCountingAllocations();
-            for (int i = 0; i < batch && r; ++i) {
+            // Exactly cpuCalls in all: one more would grow `micros` while counting.
+            for (int i = 0; i < batch && done + i < cpuCalls && r; ++i) {
                 const auto t0 = std::chrono::steady_clock::now();
                 r = context->RenderAO(cb, input, base, output);
                 const auto t1 = std::chrono::steady_clock::now();

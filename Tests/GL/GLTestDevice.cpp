@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -301,10 +302,43 @@ void APIENTRY GLTestDevice::OnMessage(GLenum source, GLenum type, GLuint id, GLe
                                 ", severity " + SeverityName(severity) + ": " + text);
 }
 
+namespace {
+
+// The first EGL device's display (EGL_EXT_platform_device), for drivers without Mesa's surfaceless
+// platform: NVIDIA's EGL on a headless datacentre GPU is one.
+EGLDisplay DeviceDisplay(PFNEGLGETPLATFORMDISPLAYEXTPROC getPlatformDisplay, std::string* error) {
+    auto queryDevices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    if (!queryDevices) {
+        *error = "eglGetProcAddress found no eglQueryDevicesEXT (EGL_EXT_device_enumeration)";
+        return EGL_NO_DISPLAY;
+    }
+    EGLDeviceEXT device = nullptr;
+    EGLint count = 0;
+    if (!queryDevices(1, &device, &count) || count < 1) {
+        *error =
+            count < 1 ? "eglQueryDevicesEXT found no EGL device" : EglFailure("eglQueryDevicesEXT");
+        return EGL_NO_DISPLAY;
+    }
+    EGLDisplay display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+    if (display == EGL_NO_DISPLAY)
+        *error = EglFailure("eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT)");
+    return display;
+}
+
+}  // namespace
+
 GLTestDevice::GLTestDevice(int major, int minor) {
     const char* clientExtensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (!HasExtension(clientExtensions, "EGL_MESA_platform_surfaceless")) {
-        error_ = "EGL has no EGL_MESA_platform_surfaceless (Debian: libegl-mesa0)";
+    // HBAO_GL_TEST_EGL_PLATFORM=device takes the device platform even where Mesa's is there, so
+    // the NVIDIA way can be tried here too.
+    const char* forced = std::getenv("HBAO_GL_TEST_EGL_PLATFORM");
+    const bool surfaceless = HasExtension(clientExtensions, "EGL_MESA_platform_surfaceless") &&
+                             !(forced != nullptr && std::string(forced) == "device");
+    if (!surfaceless && !HasExtension(clientExtensions, "EGL_EXT_platform_device")) {
+        error_ =
+            "EGL has neither EGL_MESA_platform_surfaceless (Debian: libegl-mesa0) nor "
+            "EGL_EXT_platform_device";
         return;
     }
     auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
@@ -313,12 +347,15 @@ GLTestDevice::GLTestDevice(int major, int minor) {
         error_ = "eglGetProcAddress found no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)";
         return;
     }
-    EGLDisplay display =
-        getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    if (display == EGL_NO_DISPLAY) {
-        error_ = EglFailure("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)");
-        return;
+    EGLDisplay display = EGL_NO_DISPLAY;
+    if (surfaceless) {
+        display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        if (display == EGL_NO_DISPLAY)
+            error_ = EglFailure("eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA)");
+    } else {
+        display = DeviceDisplay(getPlatformDisplay, &error_);
     }
+    if (display == EGL_NO_DISPLAY) return;
     display_ = display;
     EGLint eglMajor = 0, eglMinor = 0;
     if (!eglInitialize(display, &eglMajor, &eglMinor)) {
@@ -327,8 +364,7 @@ GLTestDevice::GLTestDevice(int major, int minor) {
     }
     initialized_ = true;
     const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
-    for (const char* needed :
-         {"EGL_KHR_create_context", "EGL_KHR_no_config_context", "EGL_KHR_surfaceless_context"}) {
+    for (const char* needed : {"EGL_KHR_create_context", "EGL_KHR_surfaceless_context"}) {
         if (!HasExtension(extensions, needed)) {
             error_ = std::string("the EGL display has no ") + needed;
             return;
@@ -347,11 +383,23 @@ GLTestDevice::GLTestDevice(int major, int minor) {
         attributes.push_back(EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT);
     }
     attributes.push_back(EGL_NONE);
-    EGLContext context =
-        eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes.data());
+    // Without EGL_KHR_no_config_context any OpenGL-renderable config will do: nothing is drawn to
+    // a surface of it.
+    EGLConfig config = EGL_NO_CONFIG_KHR;
+    if (!HasExtension(extensions, "EGL_KHR_no_config_context")) {
+        const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+        EGLint configs = 0;
+        if (!eglChooseConfig(display, wanted, &config, 1, &configs) || configs < 1) {
+            error_ = configs < 1 ? "the EGL display has no OpenGL config and no "
+                                   "EGL_KHR_no_config_context"
+                                 : EglFailure("eglChooseConfig(EGL_OPENGL_BIT)");
+            return;
+        }
+    }
+    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attributes.data());
     if (context == EGL_NO_CONTEXT) {
         error_ = EglFailure("eglCreateContext(OpenGL " + std::to_string(major) + "." +
-                            std::to_string(minor) + " core, debug, no config)");
+                            std::to_string(minor) + " core, debug)");
         return;
     }
     context_ = context;

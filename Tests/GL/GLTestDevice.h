@@ -1,5 +1,6 @@
 // A headless OpenGL device for the GL backend's tests: a core-profile debug context on EGL's
-// surfaceless platform (Mesa llvmpipe here, or whatever GPU Mesa finds), no surface and no config.
+// surfaceless platform (Mesa llvmpipe here, or whatever GPU Mesa finds), or on the first EGL device
+// where the driver has no surfaceless platform (NVIDIA); no surface.
 // Every GL entry point comes through eglGetProcAddress; no libGL or libOpenGL is linked. KHR_debug
 // is on and synchronous: every message of high or medium severity, and every error, deprecated-
 // or undefined-behaviour message, is recorded and fails the test. The helpers check glGetError

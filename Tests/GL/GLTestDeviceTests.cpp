@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -346,8 +347,7 @@ TEST(GLTestDeviceVersion, AskedFor32ComesUpCoreAndUsable) {
 TEST(GLTestDeviceVersion, AnImpossibleVersionFailsWithAClearError) {
     GLTestDevice device(99, 0);
     ASSERT_FALSE(device.ok());
-    EXPECT_NE(device.error().find("eglCreateContext(OpenGL 99.0 core, debug, no config) failed: "
-                                  "EGL error 0x"),
+    EXPECT_NE(device.error().find("eglCreateContext(OpenGL 99.0 core, debug) failed: EGL error 0x"),
               std::string::npos)
         << device.error();
     // The helpers of a device that did not come up do nothing.
@@ -357,6 +357,32 @@ TEST(GLTestDeviceVersion, AnImpossibleVersionFailsWithAClearError) {
     // A device made after the failed one comes up.
     GLTestDevice next;
     EXPECT_TRUE(next.ok()) << next.error();
+}
+
+// The EGL device platform, which NVIDIA's driver offers instead of Mesa's surfaceless one, gives a
+// working context too (Mesa offers both: HBAO_GL_TEST_EGL_PLATFORM=device picks it here).
+TEST(GLTestDevicePlatform, TheDevicePlatformGivesAWorkingContext) {
+    const char* before = std::getenv("HBAO_GL_TEST_EGL_PLATFORM");
+    const std::string saved = before != nullptr ? before : "";
+    ::setenv("HBAO_GL_TEST_EGL_PLATFORM", "device", 1);
+    {
+        GLTestDevice device;
+        ASSERT_TRUE(device.ok()) << device.error();
+        EXPECT_GE(device.majorVersion() * 10 + device.minorVersion(), 45);
+        std::vector<float> values(16);
+        for (size_t i = 0; i < values.size(); ++i)
+            values[i] = 0.25f * static_cast<float>(i);
+        const GLuint texture = device.CreateTexture2D(GL_R32F, 4, 4, values.data());
+        ASSERT_NE(texture, 0u);
+        EXPECT_EQ(device.Download(texture, GL_RED, 4, 4), values);
+        device.DeleteTexture(texture);
+        EXPECT_TRUE(device.messages().empty());
+    }
+    if (before != nullptr) {
+        ::setenv("HBAO_GL_TEST_EGL_PLATFORM", saved.c_str(), 1);
+    } else {
+        ::unsetenv("HBAO_GL_TEST_EGL_PLATFORM");
+    }
 }
 
 }  // namespace
