@@ -9,7 +9,7 @@ layout(HBAO_BINDING(4)) uniform sampler2D aoInput;     // BlurY: BlurX's result
 layout(HBAO_BINDING(9)) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
 layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D aoOutput;
 layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
 #endif

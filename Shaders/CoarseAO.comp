@@ -10,7 +10,7 @@ layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_BINDING(4)) uniform sampler2DArray sliceDepth;
 layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;  // full-resolution FP32
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(local_size_x = 8, local_size_y = 8, local_size_z = HBAO_COARSE_GROUP_SLICES) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceAO;
 layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
 #endif
@@ -111,7 +111,7 @@ void main() {
     ivec3 id = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
     ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
-    // A group of one slice covers exactly one tile; an unoccluded tile takes no samples at all.
+    // A group covers exactly one tile of each of its slices; an unoccluded tile takes no samples.
     // Slice texels past the image edge are never reinterleaved.
     bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tiles.x + gl_WorkGroupID.x]);
     float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0

@@ -5,7 +5,7 @@
 #include "HBAOOutput.glsl"
 
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 #endif
 layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_BINDING(5)) uniform sampler2D reconstructedNormals;

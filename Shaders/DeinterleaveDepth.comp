@@ -5,7 +5,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 
-layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(local_size_x = 8, local_size_y = 8, local_size_z = HBAO_COARSE_GROUP_SLICES) in;
 layout(HBAO_BINDING(4)) uniform sampler2DArray viewDepth;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceDepth;
 

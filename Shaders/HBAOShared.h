@@ -24,6 +24,13 @@ struct uvec4 {
 // Per-tile classification works on tiles of 32x32 full-resolution pixels: exactly one 8x8
 // workgroup of each quarter-resolution slice.
 #define HBAO_TILE_SIZE 32
+// Workgroups. Full-resolution passes take HBAO_GROUP_SIZE square groups; CoarseAO takes 8x8
+// texels of HBAO_COARSE_GROUP_SLICES slices, so one group still covers exactly one tile of each of
+// its slices. Groups of 256 threads rather than 64: a pass with little work a pixel (sky, the
+// second blur axis) is bound by how fast the GPU starts groups, not by its memory (H100, 1080p:
+// 23 us a pass of 8x8 groups however little they do).
+#define HBAO_GROUP_SIZE 16
+#define HBAO_COARSE_GROUP_SLICES 4
 
 // Per-call constants. Booleans are not here: they are specialisation constants (Vulkan) or
 // defines (GL), so a feature that is off costs nothing.

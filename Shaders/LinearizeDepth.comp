@@ -11,7 +11,7 @@
 layout(HBAO_BINDING(1)) uniform HBAO_INPUT_SAMPLER inputDepth;
 layout(HBAO_BINDING(2)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray viewDepth;
 layout(HBAO_IMAGE_BINDING(10, 5)) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
@@ -87,7 +87,8 @@ void main() {
         }
     }
     barrier();
-    // An 8x8 group lies inside one 32x32 tile: one global atomic per group.
+    // A group lies inside one tile (HBAO_TILE_SIZE % HBAO_GROUP_SIZE == 0): one global atomic per
+    // group.
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupNearest != 0xffffffffu) {
         uint tile = hbaoTileIndex(p);
         atomicMin(tileRange[tile], groupNearest);

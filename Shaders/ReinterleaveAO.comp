@@ -13,7 +13,7 @@ void main() {
     hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(value, hbao.aoWeights.z) : value), false);
 }
 #else
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D ao;
 
 void main() {

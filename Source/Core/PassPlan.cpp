@@ -1,5 +1,14 @@
 #include "Core/PassPlan.h"
 
+#include <algorithm>
+
+#include "Core/ResultBuilder.h"
+#include "HBAOShared.h"
+
+static_assert(HBAO_TILE_SIZE % HBAO_GROUP_SIZE == 0,
+              "LinearizeDepth: each group must lie inside one tile");
+static_assert(HBAO_SLICE_COUNT % HBAO_COARSE_GROUP_SLICES == 0, "CoarseAO: whole groups of slices");
+
 namespace hbao::core {
 
 const char* PassName(PassKind kind) {
@@ -46,7 +55,13 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
     const uint32_t quarterWidth = (width + 3) / 4;
     const uint32_t quarterHeight = (height + 3) / 4;
     auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
-        plan.passes[plan.count++] = PlannedPass{kind, w, h, layers, false};
+        // Per-slice passes: 8x8 texels (one tile) of HBAO_COARSE_GROUP_SLICES slices a group.
+        const bool perSlice = layers > 1;
+        const uint32_t side = perSlice ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE;
+        const uint32_t depth = perSlice ? HBAO_COARSE_GROUP_SLICES : 1;
+        plan.passes[plan.count++] = PlannedPass{
+            kind,   w,     h,
+            layers, false, {(w + side - 1) / side, (h + side - 1) / side, layers / depth}};
     };
 
     const bool reconstruct = !features.inputNormals;
@@ -82,6 +97,25 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         add(PassKind::Composite, width, height, 1);
     plan.passes[plan.count - 1].writesOutput = true;
     return plan;
+}
+
+Result CheckWorkgroupLimits(uint32_t maxInvocations, const uint32_t (&maxSize)[3]) {
+    constexpr uint32_t kFull = HBAO_GROUP_SIZE, kSlices = HBAO_COARSE_GROUP_SLICES;
+    constexpr uint32_t kInvocations = std::max(kFull * kFull, 8u * 8u * kSlices);
+    if (maxInvocations < kInvocations) {
+        return Fail(Status::MissingDeviceFeature,
+                    "maxComputeWorkGroupInvocations = %u; the shaders' workgroups need %u",
+                    maxInvocations, kInvocations);
+    }
+    const uint32_t needed[3] = {kFull, kFull, kSlices};
+    for (int axis = 0; axis < 3; ++axis) {
+        if (maxSize[axis] < needed[axis]) {
+            return Fail(Status::MissingDeviceFeature,
+                        "maxComputeWorkGroupSize[%d] = %u; the shaders' workgroups need %u", axis,
+                        maxSize[axis], needed[axis]);
+        }
+    }
+    return Success();
 }
 
 }  // namespace hbao::core

@@ -51,6 +51,7 @@ struct PlannedPass {
     uint32_t height;
     uint32_t layers;  // 16 for per-slice passes, else 1
     bool writesOutput;
+    uint32_t groups[3];  // compute workgroups to dispatch (HBAOShared.h's group sizes)
 };
 
 struct PassPlan {
@@ -66,5 +67,9 @@ struct PassPlan {
 
 // `features` must come from validated inputs; width/height are the viewport's.
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height);
+
+// MissingDeviceFeature, naming the limit, when a device cannot run the shaders' workgroups (256
+// invocations: more than Vulkan's guaranteed 128, less than every desktop GPU and lavapipe offer).
+Result CheckWorkgroupLimits(uint32_t maxInvocations, const uint32_t (&maxSize)[3]);
 
 }  // namespace hbao::core

@@ -1,9 +1,12 @@
 // The pass plan holds exactly the passes a frame needs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
 #include <vector>
 
 #include "Core/PassPlan.h"
+#include "HBAOShared.h"
 
 namespace hbao {
 namespace {
@@ -33,6 +36,19 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_EQ(coarse->width, 161u);
     EXPECT_EQ(coarse->height, 90u);
     EXPECT_EQ(coarse->layers, 16u);
+    // Workgroups: CoarseAO's cover one 32x32 tile of HBAO_COARSE_GROUP_SLICES slices each (the
+    // per-tile skip reads its tile from the group's x, y); full-resolution passes cover
+    // HBAO_GROUP_SIZE square pixels, enough groups for every thread.
+    EXPECT_EQ(coarse->groups[0], 21u) << "ceil(161 / 8)";
+    EXPECT_EQ(coarse->groups[1], 12u) << "ceil(90 / 8)";
+    EXPECT_EQ(coarse->groups[2], 16u / HBAO_COARSE_GROUP_SLICES);
+    const core::PlannedPass* blurX = plan.Find(PassKind::BlurX);
+    ASSERT_NE(blurX, nullptr);
+    EXPECT_EQ(blurX->groups[0], (641u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
+    EXPECT_EQ(blurX->groups[1], (359u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
+    EXPECT_EQ(blurX->groups[2], 1u);
+    EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->groups[0],
+              (644u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
     EXPECT_TRUE(plan.passes[plan.count - 1].writesOutput);
     for (uint32_t i = 0; i + 1 < plan.count; ++i)
         EXPECT_FALSE(plan.passes[i].writesOutput);
@@ -91,6 +107,30 @@ TEST(PassPlan, CompositeOnlyForCustomBlendOrMultisampledOutput) {
 TEST(PassPlan, EveryPassHasAName) {
     for (uint32_t k = 0; k <= static_cast<uint32_t>(PassKind::Composite); ++k)
         EXPECT_STRNE(core::PassName(static_cast<PassKind>(k)), "Unknown");
+}
+
+// A device whose compute limits are under the shaders' workgroups is refused naming the limit;
+// one at the limits is accepted.
+TEST(PassPlan, WorkgroupLimitsNameTheOneThatIsShort) {
+    const uint32_t invocations =
+        std::max(HBAO_GROUP_SIZE * HBAO_GROUP_SIZE, 8 * 8 * HBAO_COARSE_GROUP_SLICES);
+    const uint32_t enough[3] = {HBAO_GROUP_SIZE, HBAO_GROUP_SIZE, HBAO_COARSE_GROUP_SLICES};
+    EXPECT_TRUE(core::CheckWorkgroupLimits(invocations, enough).Ok());
+
+    Result r = core::CheckWorkgroupLimits(128, enough);
+    EXPECT_EQ(r.status, Status::MissingDeviceFeature);
+    EXPECT_NE(std::string(r.detail).find("maxComputeWorkGroupInvocations = 128"), std::string::npos)
+        << r.detail;
+    for (int axis = 0; axis < 3; ++axis) {
+        uint32_t size[3] = {enough[0], enough[1], enough[2]};
+        size[axis] -= 1;
+        r = core::CheckWorkgroupLimits(invocations, size);
+        EXPECT_EQ(r.status, Status::MissingDeviceFeature) << axis;
+        EXPECT_NE(
+            std::string(r.detail).find("maxComputeWorkGroupSize[" + std::to_string(axis) + "]"),
+            std::string::npos)
+            << r.detail;
+    }
 }
 
 }  // namespace

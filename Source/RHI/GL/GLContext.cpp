@@ -32,7 +32,6 @@ using core::PassKind;
 using core::Success;
 using core::TargetId;
 
-constexpr GLuint kWorkgroupSize = 8;
 constexpr size_t kMaxTargetSets = 4;
 constexpr int kSwitchCount = core::kSwitchCount;
 
@@ -885,8 +884,7 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
         }
         gl_.UseProgram(program.program);
         if (!program.graphics) {
-            gl_.DispatchCompute((pass.width + kWorkgroupSize - 1) / kWorkgroupSize,
-                                (pass.height + kWorkgroupSize - 1) / kWorkgroupSize, pass.layers);
+            gl_.DispatchCompute(pass.groups[0], pass.groups[1], pass.groups[2]);
         } else {
             // The fragment path: each pass as the draws that cover what its threads would.
             const auto slice = [&](GLint k) {

@@ -26,7 +26,6 @@ using core::PassKind;
 using core::Success;
 using core::TargetId;
 
-constexpr uint32_t kWorkgroupSize = 8;
 constexpr size_t kMaxTargetSets = 4;
 constexpr int kSpecCount = core::kSwitchCount;
 
@@ -268,6 +267,10 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
         return Fail(Status::MissingDeviceFeature, "the device supports Vulkan 1.%u; 1.1 is needed",
                     VK_API_VERSION_MINOR(properties_.apiVersion));
     }
+    const Result limits =
+        core::CheckWorkgroupLimits(properties_.limits.maxComputeWorkGroupInvocations,
+                                   properties_.limits.maxComputeWorkGroupSize);
+    if (!limits) return limits;
     VkPhysicalDeviceFeatures features{};
     vkGetPhysicalDeviceFeatures(info.physicalDevice, &features);
     storageImageMultisample_ = features.shaderStorageImageMultisample == VK_TRUE;
@@ -1121,8 +1124,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
         vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines[i]);
         pushDescriptorSet_(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, 0,
                            writeCount, writes);
-        vkCmdDispatch(commandBuffer, (pass.width + kWorkgroupSize - 1) / kWorkgroupSize,
-                      (pass.height + kWorkgroupSize - 1) / kWorkgroupSize, pass.layers);
+        vkCmdDispatch(commandBuffer, pass.groups[0], pass.groups[1], pass.groups[2]);
         if (queries_ != VK_NULL_HANDLE) {
             vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_,
                                 firstQuery + 1 + timedPasses);
