@@ -69,7 +69,8 @@ struct PassPlan {
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height);
 
 // MissingDeviceFeature, naming the limit, when a device cannot run the shaders' workgroups (256
-// invocations: more than Vulkan's guaranteed 128, less than every desktop GPU and lavapipe offer).
+// invocations: more than Vulkan's guaranteed 128, less than every desktop GPU and lavapipe offer;
+// GL 4.3 guarantees 1024, so only the Vulkan backend asks).
 Result CheckWorkgroupLimits(uint32_t maxInvocations, const uint32_t (&maxSize)[3]);
 
 }  // namespace hbao::core
