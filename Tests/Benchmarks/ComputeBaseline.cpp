@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "HBAOShared.h"
+
 namespace hbao::bench {
 
 namespace {
@@ -91,7 +93,8 @@ void ComputeBaseline::Record(VkCommandBuffer cb, VkBuffer constants, VkDeviceSiz
     push_(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, w);
     for (uint32_t i = 0; i < recorded_; ++i) {
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i);
-        vkCmdDispatch(cb, (width + 7) / 8, (height + 7) / 8, 1);
+        vkCmdDispatch(cb, (width + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE,
+                      (height + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE, 1);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);
         VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         m.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;

@@ -3,7 +3,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+// The same workgroups as HBAO+'s full-resolution passes, so neither side is timed at a worse size.
+layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 layout(set = 0, binding = 1) uniform sampler2D inputDepth;
 layout(set = 0, binding = 7, rgba8) uniform writeonly image2D outputImage;
 

@@ -176,7 +176,8 @@ public:
         gl.MemoryBarrier(GL_ALL_BARRIER_BITS);
         for (uint32_t i = 0; i < runs; ++i) {
             t_.QueryCounter(queries_[2 * i], GL_TIMESTAMP);
-            gl.DispatchCompute((width + 7) / 8, (height + 7) / 8, 1);
+            gl.DispatchCompute((width + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE,
+                               (height + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE, 1);
             t_.QueryCounter(queries_[2 * i + 1], GL_TIMESTAMP);
             gl.MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         }
