@@ -118,7 +118,7 @@ endforeach()
 add_library(hbao_compute_baselines STATIC Benchmarks/ComputeBaseline.cpp
             ${HBAO_BENCH_SPIRV}/ClassicHBAO.h ${HBAO_BENCH_SPIRV}/CopyDepth.h)
 target_include_directories(hbao_compute_baselines PUBLIC Benchmarks ${HBAO_BENCH_SPIRV})
-target_link_libraries(hbao_compute_baselines PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
+target_link_libraries(hbao_compute_baselines PUBLIC Vulkan::Vulkan PRIVATE hbao_shader_interface hbao_warnings)
 target_compile_options(hbao_compute_baselines PRIVATE -Wno-missing-field-initializers)
 add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp)
 target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
