@@ -30,11 +30,6 @@ def accuracy_section(path, lines):
     if os.path.exists(device):
         with open(device) as f:
             lines.append("Device: %s.\n" % f.read().strip())
-    if "llvmpipe" in data["device"]:
-        lines.append("On lavapipe the timestamps around classic HBAO's dispatches read about "
-                     "0.01 ms, which cannot be its cost (the Vulkan benchmark times the same "
-                     "shader at 19.9 ms at 640x360 there); only its errors are meaningful in this "
-                     "table. The cause is not found yet.\n")
     plot = os.path.join(os.path.dirname(path), "time_vs_error.png")
     subprocess.run([sys.executable, os.path.join(HERE, "plot_time_vs_error.py"), path,
                     "--out", plot], check=True, stdout=subprocess.DEVNULL)

@@ -93,6 +93,12 @@ void ComputeBaseline::Record(VkCommandBuffer cb, VkBuffer constants, VkDeviceSiz
     push_(cb, VK_PIPELINE_BIND_POINT_COMPUTE, layout_, 0, 3, w);
     for (uint32_t i = 0; i < recorded_; ++i) {
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i);
+        // lavapipe takes a timestamp at its next flush (a barrier) but runs a dispatch at once:
+        // without this, after a render pass the start stamp came after the dispatch (classic
+        // HBAO read 0.01 ms in the accuracy benchmark). On a GPU it waits for nothing.
+        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
+                             nullptr);
         vkCmdDispatch(cb, (width + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE,
                       (height + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE, 1);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);

@@ -330,6 +330,44 @@ TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
                 TheManifest().cases.size(), differing, worst * 255.0, worstCase.c_str());
 }
 
+// The first pass is timed from its own start when the scene was rendered just before in the same
+// command stream. lavapipe and llvmpipe take a timestamp only at their next flush but run a
+// dispatch at once, so without a flush after the start stamp (a barrier on Vulkan, glFlush on GL)
+// LinearizeDepth read 0.02 ms beside CoarseAO's 13 ms: a share of 0.001. Measured shares with the
+// flush: lavapipe 0.27, H100 0.15; the bound, 0.03, sits between with a margin both ways.
+TEST(FrameTimings, TheFirstPassIsTimedAfterTheSceneRender) {
+    for (const char* backend : {"vulkan", "gl"}) {
+        Engine engine(backend);
+        ASSERT_NE(engine.engine(), nullptr) << backend << ": " << engine.error();
+        GltfScene scene;
+        std::string why;
+        ASSERT_TRUE(mini::LoadScene(mini::BundledScenePath(), &scene, &why)) << why;
+        engine.engine()->LoadScene(scene);
+        FrameRequest request;
+        request.width = 320;
+        request.height = 180;
+        ASSERT_TRUE(mini::ChooseCamera(scene, "overview", 320.0 / 180.0, &request.camera, &why))
+            << why;
+        FrameResult frame;
+        for (int i = 0; i < 3; ++i) {
+            frame = engine.engine()->RenderFrame(request);
+            ASSERT_TRUE(frame.status.Ok()) << backend << ": " << frame.status.detail;
+        }
+        ASSERT_TRUE(frame.timings.valid) << backend;
+        double linearize = -1.0, coarse = -1.0;
+        for (uint32_t i = 0; i < frame.timings.count; ++i) {
+            const std::string pass = frame.timings.passes[i].pass;
+            if (pass == "LinearizeDepth") linearize = frame.timings.passes[i].milliseconds;
+            if (pass == "CoarseAO") coarse = frame.timings.passes[i].milliseconds;
+        }
+        ASSERT_GT(coarse, 0.0) << backend;
+        EXPECT_GT(linearize, 0.03 * coarse)
+            << backend << ": LinearizeDepth " << linearize << " ms, CoarseAO " << coarse << " ms";
+        std::printf("  %s: LinearizeDepth %.3f ms, CoarseAO %.3f ms (share %.3f)\n", backend,
+                    linearize, coarse, linearize / coarse);
+    }
+}
+
 // Every r.HBAO.* variable is set to a value other than its default by at least one case: a new
 // variable without a scene test fails here.
 TEST(SceneManifest, SetsEveryConsoleVariableToANonDefaultValue) {

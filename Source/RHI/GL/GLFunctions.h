@@ -70,6 +70,7 @@ namespace hbao::gl {
     X(PFNGLPOLYGONMODEPROC, PolygonMode)                                                 \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                   \
     X(PFNGLFLUSHPROC, Flush)                                                             \
+    X(PFNGLFINISHPROC, Finish)                                                           \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                         \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                   \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                         \

@@ -936,6 +936,13 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
         vkCmdResetQueryPool(commandBuffer, queries_, firstQuery, perSlot);
         vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_,
                             firstQuery);
+        // lavapipe takes a timestamp at its next flush, and runs a dispatch at once: after a
+        // render pass in the same command buffer the start stamp came after the first pass
+        // (LinearizeDepth read 0.02 ms in the mini-engine). A barrier is a flush there; on a GPU
+        // it waits for nothing, the entry barrier having drained the queue.
+        vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
+                             nullptr);
         slotPasses_[querySlot].call = call;
         slotPasses_[querySlot].count = 0;
     }
