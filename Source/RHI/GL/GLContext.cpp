@@ -222,8 +222,7 @@ private:
     GLFunctions gl_{};
     bool functionsLoaded_ = false;
     bool compute_ = true;
-    bool softwareRasterizer_ = false;  // llvmpipe or softpipe: see the first timestamp in Record
-    std::string glslHeader_;           // #version and extensions of this context's path
+    std::string glslHeader_;  // #version and extensions of this context's path
     GLint maxImageSamples_ = 0;
     GLuint sampler_ = 0;
     GLuint constants_ = 0;
@@ -335,10 +334,6 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                         "(GL_ARB_timer_query)",
                         major, minor);
         }
-        const GLubyte* renderer = gl_.GetString(GL_RENDERER);
-        const char* name = renderer != nullptr ? reinterpret_cast<const char*>(renderer) : "";
-        softwareRasterizer_ =
-            std::strstr(name, "llvmpipe") != nullptr || std::strstr(name, "softpipe") != nullptr;
         queries_.resize(size_t{info.maxCallsInFlight} * (core::PassPlan::kMaxPasses + 1));
         gl_.GenQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
         slotPasses_.resize(info.maxCallsInFlight);
@@ -765,17 +760,10 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
     GLuint* slotQueries = queries_.empty() ? nullptr : &queries_[querySlot * perSlot];
     if (slotQueries != nullptr) {
         gl_.QueryCounter(slotQueries[0], GL_TIMESTAMP);
-        // Mesa's llvmpipe takes a queued timestamp only when its rasterizer threads run the batch,
-        // but runs a dispatch at once on this thread: without a flush the first pass's time fell
-        // in no interval, and with a flush alone the stamp still raced the first pass after a
-        // scene was drawn (LinearizeDepth read 0.004 to 0.3 of CoarseAO's time). There the stamp
-        // is waited for; a software rasterizer has nothing else in flight to lose. A GPU gets the
-        // flush only. Once per call, and only while timing.
-        if (softwareRasterizer_) {
-            gl_.Finish();
-        } else {
-            gl_.Flush();
-        }
+        // Mesa's llvmpipe takes a queued timestamp only when it next flushes its batch, and runs a
+        // dispatch at once: without this the first pass's time fell in no interval (LinearizeDepth
+        // read 0 ms). One flush per call, and only while timing.
+        gl_.Flush();
         slotPasses_[querySlot].call = call;
         slotPasses_[querySlot].count = 0;
     }

@@ -70,7 +70,6 @@ namespace hbao::gl {
     X(PFNGLPOLYGONMODEPROC, PolygonMode)                                                 \
     X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                   \
     X(PFNGLFLUSHPROC, Flush)                                                             \
-    X(PFNGLFINISHPROC, Finish)                                                           \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                         \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                   \
     X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                         \
