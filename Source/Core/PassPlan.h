@@ -9,8 +9,10 @@
 namespace hbao::core {
 
 enum class PassKind : uint32_t {
-    LinearizeDepth,     // full res: hardware or view depths -> view depths (both layers)
-    DeinterleaveDepth,  // 16 quarter-res slices of view depth, FP16 or FP32
+    LinearizeDepth,  // full res: hardware or view depths -> view depths (both layers)
+    // 16 quarter-res slices of view depth, FP16 or FP32: a step of the CPU reference only; on the
+    // GPU, LinearizeDepth writes the slices, so no plan has this pass and no backend records it.
+    DeinterleaveDepth,
     // Full res: view-space normals from view depths, for the normals debug view only. CoarseAO
     // rebuilds (or decodes given) normals inline: no pass, no normal target (the original
     // allocated one even when normals were given).

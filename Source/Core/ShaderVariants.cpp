@@ -31,8 +31,6 @@ PassShader ShaderFor(PassKind kind) {
     switch (kind) {
         case PassKind::LinearizeDepth:
             return {"LinearizeDepth", false, true};
-        case PassKind::DeinterleaveDepth:
-            return {"DeinterleaveDepth", false, false};
         case PassKind::ReconstructNormals:
             return {"ReconstructNormals", false, false};
         case PassKind::CoarseAO:
@@ -44,6 +42,7 @@ PassShader ShaderFor(PassKind kind) {
             return {"BlurAO", true, false};
         case PassKind::DebugNormals:
             return {"DebugNormals", true, true};
+        case PassKind::DeinterleaveDepth:  // the reference's step: LinearizeDepth writes the slices
         case PassKind::Composite:
             return {nullptr, false, false};
     }

@@ -18,7 +18,7 @@ uint32_t BytesPerTexel(TargetFormat format);
 
 enum class TargetId : uint32_t {
     ViewDepth,   // LinearizeDepth -> everything after; one layer per depth layer
-    SliceDepth,  // DeinterleaveDepth -> CoarseAO; 16 slices per depth layer
+    SliceDepth,  // LinearizeDepth -> CoarseAO; 16 slices per depth layer
     Normals,     // ReconstructNormals -> CoarseAO, DebugNormals
     SliceAO,     // CoarseAO -> ReinterleaveAO
     AO,          // ReinterleaveAO -> BlurX or Composite

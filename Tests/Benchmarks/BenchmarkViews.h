@@ -1,11 +1,15 @@
-// The views every backend's benchmark measures, so their figures compare: the procedural
-// courtyard from three cameras (its usual view, one with no sky, one with three quarters sky),
-// ray cast at the benchmark's size in the backend's convention.
+// The views and configurations every backend's benchmark measures, so their figures compare: the
+// procedural courtyard from three cameras (its usual view, one with no sky, one with three
+// quarters sky), ray cast at the benchmark's size in the backend's convention.
 #pragma once
 
+#include <hbao/HBAO.h>
+
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "ProceduralScene.h"
 
@@ -19,6 +23,41 @@ struct BenchmarkView {
 inline constexpr BenchmarkView kBenchmarkViews[] = {{"courtyard", {-2, 3, -6}, {0, 1, 4}},
                                                     {"0%sky", {0, 8, -2}, {0, 0, 4}},
                                                     {"75%sky", {0, 1, -6}, {0, 6.0, 4}}};
+
+// The configurations timed on a view: the default (StepCount 4, blur 4, FP16, one layer, radius
+// 2) everywhere, and on the courtyard each of its settings changed in turn.
+struct BenchmarkConfig {
+    const char* name;
+    Parameters parameters;
+    bool dualLayer;  // the view's second depth layer is bound
+};
+inline std::vector<BenchmarkConfig> BenchmarkConfigs(const BenchmarkView& v) {
+    Parameters base;
+    base.radius = 2.0f;
+    std::vector<BenchmarkConfig> configs = {{"steps4-blur4-fp16", base, false}};
+    if (std::string(v.name) == "courtyard") {
+        Parameters p = base;
+        p.stepCount = StepCount::Eight;
+        configs.push_back({"steps8-blur4-fp16", p, false});
+        p = base;
+        p.blur.enable = false;
+        configs.push_back({"steps4-noblur-fp16", p, false});
+        p = base;
+        p.depthStorage = DepthStorage::FP32;
+        configs.push_back({"steps4-blur4-fp32", p, false});
+        p = base;
+        p.enableDualLayerAO = true;
+        configs.push_back({"steps4-blur4-fp16-dual", p, true});
+    }
+    return configs;
+}
+
+// The median of a benchmark's samples (the upper one of an even count); 0 when there are none.
+inline double Median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
 
 // false (with the message on stderr) when `size` is not WxH.
 inline bool ParseBenchmarkSize(const std::string& size, uint32_t* w, uint32_t* h) {

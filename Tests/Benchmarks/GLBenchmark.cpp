@@ -39,12 +39,7 @@
 namespace {
 
 using hbao::testing::GLTestDevice;
-
-double Median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
+using hbao::testing::Median;
 
 struct Row {
     std::string size, config, path;
@@ -323,29 +318,8 @@ int main(int argc, char** argv) {
             output.framebuffer = framebuffer;
             output.info = {w, h, 1};
 
-            struct Config {
-                const char* name;
-                hbao::Parameters p;
-                bool dual;
-            };
-            std::vector<Config> configs;
-            hbao::Parameters base;  // StepCount 4, blur 4, FP16, one layer
-            base.radius = 2.0f;
-            configs.push_back({"steps4-blur4-fp16", base, false});
-            if (std::string(v.name) == "courtyard") {
-                hbao::Parameters p = base;
-                p.stepCount = hbao::StepCount::Eight;
-                configs.push_back({"steps8-blur4-fp16", p, false});
-                p = base;
-                p.blur.enable = false;
-                configs.push_back({"steps4-noblur-fp16", p, false});
-                p = base;
-                p.depthStorage = hbao::DepthStorage::FP32;
-                configs.push_back({"steps4-blur4-fp32", p, false});
-                p = base;
-                p.enableDualLayerAO = true;
-                configs.push_back({"steps4-blur4-fp16-dual", p, true});
-            }
+            const std::vector<hbao::testing::BenchmarkConfig> configs =
+                hbao::testing::BenchmarkConfigs(v);
             // What one row gathers over its batches.
             struct Samples {
                 std::vector<double> totals;
@@ -353,8 +327,8 @@ int main(int argc, char** argv) {
                 double wallMs = 0.0;
                 int wallFrames = 0;
             };
-            for (const Config& c : configs) {
-                input.secondDepthTexture = c.dual
+            for (const hbao::testing::BenchmarkConfig& c : configs) {
+                input.secondDepthTexture = c.dualLayer
                                                ? hbao::gl::Texture{GL_TEXTURE_2D, second, {w, h, 1}}
                                                : hbao::gl::Texture{};
                 const std::string name = std::string(v.name) + "/" + c.name;
@@ -365,7 +339,7 @@ int main(int argc, char** argv) {
                     const auto warmStart = std::chrono::steady_clock::now();
                     do {
                         for (int f = 0; f < std::max(warmup, 1) && r; ++f)
-                            r = path.context->RenderAO(input, c.p, output);
+                            r = path.context->RenderAO(input, c.parameters, output);
                         d.Finish();
                     } while (r && std::chrono::steady_clock::now() - warmStart <
                                       std::chrono::milliseconds(300));
@@ -382,7 +356,7 @@ int main(int argc, char** argv) {
                         const uint64_t firstCall = context->GetStatistics().renderCalls;
                         const auto batchStart = std::chrono::steady_clock::now();
                         for (int f = 0; f < 1 + n && r; ++f)
-                            r = context->RenderAO(input, c.p, output);
+                            r = context->RenderAO(input, c.parameters, output);
                         d.Finish();
                         const std::chrono::duration<double, std::milli> batch =
                             std::chrono::steady_clock::now() - batchStart;
@@ -441,7 +415,8 @@ int main(int argc, char** argv) {
                 frame.depth = input.depth;
                 frame.depthTexture = frame.outputTexture = {w, h, 1};
                 hbao::core::FrameSetup setup;
-                const hbao::Result r = hbao::core::PrepareFrame(frame, base, &setup);
+                const hbao::Result r =
+                    hbao::core::PrepareFrame(frame, configs.front().parameters, &setup);
                 if (!r) {
                     std::fprintf(stderr, "error: PrepareFrame: %s\n", r.detail);
                     return 1;

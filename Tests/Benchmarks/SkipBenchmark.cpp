@@ -20,19 +20,15 @@
 #include <vector>
 
 #include "AllocationCounter.h"
+#include "BenchmarkViews.h"
 #include "ProceduralScene.h"
 #include "VulkanTestDevice.h"
 
 namespace {
 
+using hbao::testing::Median;
 using hbao::testing::TestImage;
 using hbao::testing::VulkanTestDevice;
-
-double Median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 struct Timing {
     double total = 0.0;

@@ -26,14 +26,9 @@
 
 namespace {
 
+using hbao::testing::Median;
 using hbao::testing::TestImage;
 using hbao::testing::VulkanTestDevice;
-
-double Median(std::vector<double> v) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 struct Row {
     std::string size, config;
@@ -132,44 +127,23 @@ int main(int argc, char** argv) {
             output.target = {
                 out.image, out.view, VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_LAYOUT_GENERAL, {w, h, 1}};
 
-            struct Config {
-                const char* name;
-                hbao::Parameters p;
-                bool dual;
-            };
-            std::vector<Config> configs;
-            hbao::Parameters base;  // StepCount 4, blur 4, FP16, one layer
-            base.radius = 2.0f;
-            configs.push_back({"steps4-blur4-fp16", base, false});
-            if (std::string(v.name) == "courtyard") {
-                hbao::Parameters p = base;
-                p.stepCount = hbao::StepCount::Eight;
-                configs.push_back({"steps8-blur4-fp16", p, false});
-                p = base;
-                p.blur.enable = false;
-                configs.push_back({"steps4-noblur-fp16", p, false});
-                p = base;
-                p.depthStorage = hbao::DepthStorage::FP32;
-                configs.push_back({"steps4-blur4-fp32", p, false});
-                p = base;
-                p.enableDualLayerAO = true;
-                configs.push_back({"steps4-blur4-fp16-dual", p, true});
-            }
-            for (const Config& c : configs) {
+            const std::vector<hbao::testing::BenchmarkConfig> configs =
+                hbao::testing::BenchmarkConfigs(v);
+            for (const hbao::testing::BenchmarkConfig& c : configs) {
                 input.secondDepthTexture =
-                    c.dual ? hbao::vk::Texture{second.image,
-                                               second.view,
-                                               VK_FORMAT_D32_SFLOAT,
-                                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                               {w, h, 1}}
-                           : hbao::vk::Texture{};
+                    c.dualLayer ? hbao::vk::Texture{second.image,
+                                                    second.view,
+                                                    VK_FORMAT_D32_SFLOAT,
+                                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                    {w, h, 1}}
+                                : hbao::vk::Texture{};
                 // Warm up for at least 0.3 s of wall time: after the CPU ray cast the GPU has
                 // been idle and its clocks take a while to come back up.
                 const auto warmStart = std::chrono::steady_clock::now();
                 do {
                     d.Submit([&](VkCommandBuffer cb) {
                         for (int f = 0; f < warmup && r; ++f)
-                            r = context->RenderAO(cb, input, c.p, output);
+                            r = context->RenderAO(cb, input, c.parameters, output);
                     });
                 } while (r && std::chrono::steady_clock::now() - warmStart <
                                   std::chrono::milliseconds(300));
@@ -178,7 +152,7 @@ int main(int argc, char** argv) {
                 const uint64_t firstCall = context->GetStatistics().renderCalls;
                 d.Submit([&](VkCommandBuffer cb) {
                     for (int f = 0; f < warmup + frames && r; ++f)
-                        r = context->RenderAO(cb, input, c.p, output);
+                        r = context->RenderAO(cb, input, c.parameters, output);
                 });
                 if (!r) {
                     std::fprintf(stderr, "error: RenderAO: %s\n", r.detail);
@@ -208,7 +182,7 @@ int main(int argc, char** argv) {
                 frame.depth = input.depth;
                 frame.depthTexture = frame.outputTexture = {w, h, 1};
                 hbao::core::FrameSetup setup;
-                hbao::core::PrepareFrame(frame, base, &setup);
+                hbao::core::PrepareFrame(frame, configs.front().parameters, &setup);
                 hbao::core::BuildFrameConstants(
                     setup, frame.output,
                     static_cast<hbao::shader::HBAOFrameConstants*>(ubo.mapped));

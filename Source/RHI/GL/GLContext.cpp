@@ -838,10 +838,6 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
                                                   : TargetId::ViewDepth);
                 }
                 break;
-            case PassKind::DeinterleaveDepth:
-                bindSampled(kSampledAUnit, GL_TEXTURE_2D_ARRAY, texture(TargetId::ViewDepth));
-                if (compute_) bindImage(kStorageImage, TargetId::SliceDepth);
-                break;
             case PassKind::ReconstructNormals:
                 bindSampled(kSampledAUnit, GL_TEXTURE_2D_ARRAY, texture(TargetId::ViewDepth));
                 if (compute_) bindImage(kStorageImage, TargetId::Normals);
@@ -881,6 +877,8 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
                 bindSampled(kSampledAUnit, GL_TEXTURE_2D, finalAO);
                 break;
             }
+            case PassKind::DeinterleaveDepth:  // never planned: LinearizeDepth writes the slices
+                break;
         }
         gl_.UseProgram(program.program);
         if (!program.graphics) {
@@ -890,6 +888,18 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
             const auto slice = [&](GLint k) {
                 if (program.sliceLocation >= 0) gl_.Uniform1i(program.sliceLocation, k);
             };
+            // A per-slice pass: one quarter-resolution draw into layer k of `first` (and k + 16
+            // of `second`, the second depth layer's slices) for each of the 16 slices.
+            const auto drawSlices = [&](const GLTarget* first, const GLTarget* second) {
+                Result drawn = Success();
+                for (GLint k = 0; drawn && k < 16; ++k) {
+                    slice(k);
+                    drawn =
+                        Draw(guard, internal(first, k, second, k + 16, quarterWidth, quarterHeight),
+                             nullptr, false);
+                }
+                return drawn;
+            };
             switch (pass.kind) {
                 case PassKind::LinearizeDepth: {
                     const GLTarget* view = target(TargetId::ViewDepth);
@@ -897,32 +907,11 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
                     r = Draw(guard, internal(view, 0, dual ? view : nullptr, 1, width, height),
                              nullptr, false);
                     const GLTarget* slices = target(TargetId::SliceDepth);
-                    for (GLint k = 0; r && slices != nullptr && k < 16; ++k) {
-                        slice(k);
-                        r = Draw(guard,
-                                 internal(slices, k, dual ? slices : nullptr, k + 16, quarterWidth,
-                                          quarterHeight),
-                                 nullptr, false);
-                    }
+                    if (r && slices != nullptr) r = drawSlices(slices, dual ? slices : nullptr);
                     break;
                 }
                 case PassKind::CoarseAO:
-                    for (GLint k = 0; r && k < 16; ++k) {
-                        slice(k);
-                        r = Draw(guard,
-                                 internal(target(TargetId::SliceAO), k, nullptr, 0, quarterWidth,
-                                          quarterHeight),
-                                 nullptr, false);
-                    }
-                    break;
-                case PassKind::DeinterleaveDepth:
-                    for (GLint k = 0; r && k < 16; ++k) {
-                        slice(k);
-                        r = Draw(guard,
-                                 internal(target(TargetId::SliceDepth), k, nullptr, 0, quarterWidth,
-                                          quarterHeight),
-                                 nullptr, false);
-                    }
+                    r = drawSlices(target(TargetId::SliceAO), nullptr);
                     break;
                 case PassKind::ReconstructNormals:
                     r = Draw(guard,
@@ -948,6 +937,8 @@ Result ContextImpl::Record(GLStateGuard& guard, const InputData& input, const Ou
                     break;
                 case PassKind::Composite:
                     r = Draw(guard, applicationOutput, &output.desc, debugView);
+                    break;
+                case PassKind::DeinterleaveDepth:
                     break;
             }
             if (!r) return r;

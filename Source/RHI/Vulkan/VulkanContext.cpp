@@ -1057,10 +1057,6 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                 bind(kStorageB, storage(slices ? TargetId::SliceDepth : TargetId::ViewDepth));
                 break;
             }
-            case PassKind::DeinterleaveDepth:
-                bind(kSampledA, viewDepth);
-                bind(kStorage, storage(TargetId::SliceDepth));
-                break;
             case PassKind::ReconstructNormals:
                 bind(kSampledA, viewDepth);
                 bind(kStorage, storage(TargetId::Normals));
@@ -1097,6 +1093,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
                 bind(kSampledB, normals);
                 bind(kOutput, outputImage);
                 break;
+            case PassKind::DeinterleaveDepth:  // never planned: LinearizeDepth writes the slices
             case PassKind::Composite:
                 break;
         }
