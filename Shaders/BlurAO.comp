@@ -5,13 +5,14 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
-layout(HBAO_BINDING(4)) uniform sampler2D aoInput;     // BlurY: BlurX's result
-layout(HBAO_BINDING(9)) uniform sampler2DArray sliceAO;  // BlurX: CoarseAO's slices
-layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;
+layout(HBAO_SAMPLED(BLURRED_X)) uniform sampler2D blurredX;  // read by BlurY
+layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;  // read by BlurX
+layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;
 #ifndef HBAO_FRAGMENT
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
-layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D aoOutput;
-layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
+layout(HBAO_STORAGE(BLURRED_X_OUT)) uniform writeonly image2D blurredXOut;  // BlurX's result
+layout(HBAO_STORAGE(FINAL_AO_OUT)) uniform writeonly image2D finalAOOut;  // BlurY's, for a composite
+layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
 
 // Every tap within the blur radius lies in an unoccluded tile: all AO is exactly 1, and so is the
@@ -29,7 +30,7 @@ bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
 // BlurX reinterleaves as it reads: pixel (x, y) is texel (x/4, y/4) of slice (x%4) + 4 (y%4).
 float hbaoAOAt(ivec2 t) {
     if (HBAO_BLUR_AXIS == 0) return texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
-    return texelFetch(aoInput, t, 0).r;
+    return texelFetch(blurredX, t, 0).r;
 }
 
 // The blurred AO of viewport pixel p, before the power exponent.
@@ -77,8 +78,10 @@ void main() {
     float result = hbaoBlurredAO(p);
     if (HBAO_WRITE_OUTPUT) {
         hbaoWriteOutput(p, vec3(pow(result, hbao.aoWeights.z)), false);
+    } else if (HBAO_BLUR_AXIS == 0) {
+        imageStore(blurredXOut, p, vec4(result));
     } else {
-        imageStore(aoOutput, p, vec4(result));
+        imageStore(finalAOOut, p, vec4(result));
     }
 }
 #endif

@@ -6,13 +6,13 @@
 #include "HBAOInputs.glsl"
 #include "HBAONormals.glsl"
 
-layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
-layout(HBAO_BINDING(4)) uniform sampler2DArray sliceDepth;
-layout(HBAO_BINDING(5)) uniform sampler2DArray viewDepth;  // full-resolution FP32
+layout(HBAO_SAMPLED(INPUT_NORMALS)) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(HBAO_SAMPLED(SLICE_DEPTH)) uniform sampler2DArray sliceDepth;
+layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
 #ifndef HBAO_FRAGMENT
 layout(local_size_x = 8, local_size_y = 8, local_size_z = HBAO_COARSE_GROUP_SLICES) in;
-layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray sliceAO;
-layout(std430, HBAO_BUFFER_BINDING(8, 0)) readonly buffer TileRanges { uint tileRange[]; };
+layout(HBAO_STORAGE(SLICE_AO_OUT)) uniform writeonly image2DArray sliceAO;
+layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
 
 // Rounds half away from zero, like the reference (GLSL's round() leaves halves open), after

@@ -4,7 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 
-layout(HBAO_BINDING(4)) uniform sampler2D finalAO;
+layout(HBAO_SAMPLED(FINAL_AO)) uniform sampler2D finalAO;
 layout(location = 0) out vec4 colour;
 
 void main() {

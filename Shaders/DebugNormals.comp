@@ -7,8 +7,8 @@
 #ifndef HBAO_FRAGMENT
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 #endif
-layout(HBAO_BINDING(3)) uniform HBAO_INPUT_SAMPLER inputNormals;
-layout(HBAO_BINDING(5)) uniform sampler2D reconstructedNormals;
+layout(HBAO_SAMPLED(INPUT_NORMALS)) uniform HBAO_INPUT_SAMPLER inputNormals;
+layout(HBAO_SAMPLED(NORMALS)) uniform sampler2D reconstructedNormals;
 
 void main() {
 #ifdef HBAO_FRAGMENT

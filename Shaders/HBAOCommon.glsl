@@ -4,26 +4,31 @@
 #ifndef HBAO_COMMON_GLSL
 #define HBAO_COMMON_GLSL
 
+#include "HBAOBindings.h"
 #include "HBAOShared.h"
+#include "HBAOSwitches.h"
 
-// One source for both APIs. Vulkan: one descriptor set, switches are specialisation constants.
-// GL (HBAO_GL, defined by Source/RHI/GL): bindings are texture, image and buffer units, whose
-// guaranteed counts are small (8 image units, 8 storage-buffer bindings in GL 4.3), so images and
-// buffers name their GL unit beside the Vulkan binding; switches are constants whose values the
-// GL backend defines before this file (HBAO_DUAL_LAYER_VALUE and so on).
+// One source for both APIs; resources are declared by their slot's name (HBAOBindings.h).
+// Vulkan: one descriptor set, binding = slot, switches are specialisation constants. GL (HBAO_GL,
+// defined by Source/RHI/GL): sampled slots are texture units of the same number, storage images
+// take their image unit, the constant block and the tile buffer binding 0 of their kinds;
+// switches are constants whose values the GL backend defines before this file
+// (HBAO_DUAL_LAYER_VALUE and so on).
 #ifdef HBAO_GL
-#define HBAO_BINDING(binding_) binding = binding_
-#define HBAO_IMAGE_BINDING(binding_, unit) binding = unit
-#define HBAO_BUFFER_BINDING(binding_, index) binding = index
-#define HBAO_SWITCH(id, type, name, value) const type name = name##_VALUE
+#define HBAO_SAMPLED(slot) binding = HBAO_SLOT_##slot
+#define HBAO_STORAGE(slot) binding = HBAO_IMAGE_UNIT_##slot
+#define HBAO_TILE_BUFFER binding = 0
+#define HBAO_CONSTANT_BUFFER binding = 0
+#define HBAO_SWITCH(id, type, name, value) const type name = name##_VALUE;
 #else
-#define HBAO_BINDING(binding_) set = 0, binding = binding_
-#define HBAO_IMAGE_BINDING(binding_, unit) set = 0, binding = binding_
-#define HBAO_BUFFER_BINDING(binding_, index) set = 0, binding = binding_
-#define HBAO_SWITCH(id, type, name, value) layout(constant_id = id) const type name = value
+#define HBAO_SAMPLED(slot) set = 0, binding = HBAO_SLOT_##slot
+#define HBAO_STORAGE(slot) set = 0, binding = HBAO_SLOT_##slot
+#define HBAO_TILE_BUFFER set = 0, binding = HBAO_SLOT_TILES
+#define HBAO_CONSTANT_BUFFER set = 0, binding = HBAO_SLOT_CONSTANTS
+#define HBAO_SWITCH(id, type, name, value) layout(constant_id = id) const type name = value;
 #endif
 
-layout(std140, HBAO_BINDING(0)) uniform HBAOConstantsBlock { HBAOFrameConstants hbao; };
+layout(std140, HBAO_CONSTANT_BUFFER) uniform HBAOConstantsBlock { HBAOFrameConstants hbao; };
 
 // The GL fragment path (GL 3.2-4.2, HBAO_FRAGMENT): every pass is a full-screen draw whose
 // fragment is the pixel (or slice texel) a compute thread would be; per-slice passes are one
@@ -33,26 +38,9 @@ layout(std140, HBAO_BINDING(0)) uniform HBAOConstantsBlock { HBAOFrameConstants 
 uniform int hbaoFragmentSlice;
 #endif
 
-// The switches: one pipeline (Vulkan) or program (GL) per combination that a frame uses, each
-// with the logic of the switches that are off compiled out. Ids match the specialisation table
-// of Source/RHI/Vulkan/VulkanContext.cpp; the GL backend defines NAME_VALUE for each.
-HBAO_SWITCH(0, int, HBAO_DEPTH_TYPE, 0);  // 0 hardware, 1 sub-range, 2 view depths
-HBAO_SWITCH(1, bool, HBAO_ORTHOGRAPHIC, false);
-HBAO_SWITCH(2, bool, HBAO_DUAL_LAYER, false);
-HBAO_SWITCH(3, bool, HBAO_CLAMP_TO_BORDER, false);
-HBAO_SWITCH(4, int, HBAO_STEP_COUNT, 4);
-HBAO_SWITCH(5, bool, HBAO_FOREGROUND_AO, false);
-HBAO_SWITCH(6, bool, HBAO_BACKGROUND_AO, false);
-HBAO_SWITCH(7, bool, HBAO_DEPTH_THRESHOLD, false);
-HBAO_SWITCH(8, int, HBAO_BLUR_RADIUS, 4);
-HBAO_SWITCH(9, bool, HBAO_SHARPNESS_PROFILE, false);
-HBAO_SWITCH(10, bool, HBAO_INPUT_NORMALS, false);
-HBAO_SWITCH(11, int, HBAO_BLEND_MODE, 0);   // 0 overwrite RGB, 1 multiply RGB
-HBAO_SWITCH(12, int, HBAO_RENDER_MASK, 0);  // RenderMask
-HBAO_SWITCH(13, bool, HBAO_WRITE_OUTPUT, false);
-HBAO_SWITCH(14, int, HBAO_BLUR_AXIS, 0);
-HBAO_SWITCH(15, int, HBAO_OUTPUT_SAMPLES, 1);
-HBAO_SWITCH(16, bool, HBAO_FP16_DEPTH, true);  // the slices are R16F
+// The switches (HBAOSwitches.h): one pipeline (Vulkan) or program (GL) per combination that a
+// frame uses, each with the logic of the switches that are off compiled out.
+HBAO_SPECIALISED_SWITCHES(HBAO_SWITCH)
 
 // Sky and every pixel without geometry is stored as +infinity; the test also catches NaN.
 #define HBAO_SKY uintBitsToFloat(0x7f800000u)

@@ -18,9 +18,9 @@ void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
     hbaoFragmentColour = vec4(colour, 1.0);
 }
 #elif defined(HBAO_OUTPUT_MS)
-layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
+layout(HBAO_STORAGE(OUTPUT), HBAO_OUTPUT_FORMAT) uniform coherent image2DMS hbaoOutput;
 #else
-layout(HBAO_IMAGE_BINDING(7, 7), HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
+layout(HBAO_STORAGE(OUTPUT), HBAO_OUTPUT_FORMAT) uniform coherent image2D hbaoOutput;
 #endif
 
 vec4 hbaoBlend(vec4 destination, vec3 colour, bool debugView) {

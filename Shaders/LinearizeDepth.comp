@@ -8,14 +8,14 @@
 #include "HBAOCommon.glsl"
 #include "HBAOInputs.glsl"
 
-layout(HBAO_BINDING(1)) uniform HBAO_INPUT_SAMPLER inputDepth;
-layout(HBAO_BINDING(2)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
+layout(HBAO_SAMPLED(INPUT_DEPTH)) uniform HBAO_INPUT_SAMPLER inputDepth;
+layout(HBAO_SAMPLED(INPUT_SECOND_DEPTH)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
 #ifndef HBAO_FRAGMENT
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
-layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2DArray viewDepth;
-layout(HBAO_IMAGE_BINDING(10, 5)) uniform writeonly image2DArray sliceDepth;
+layout(HBAO_STORAGE(VIEW_DEPTH_OUT)) uniform writeonly image2DArray viewDepth;
+layout(HBAO_STORAGE(SLICE_DEPTH_OUT)) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
-layout(std430, HBAO_BUFFER_BINDING(8, 0)) buffer TileRanges { uint tileRange[]; };
+layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
 #endif

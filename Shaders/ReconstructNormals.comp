@@ -3,7 +3,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAONormals.glsl"
 
-layout(HBAO_BINDING(4)) uniform sampler2DArray viewDepth;
+layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;
 
 #ifdef HBAO_FRAGMENT
 layout(location = 0) out vec4 hbaoNormal;
@@ -14,7 +14,7 @@ void main() {
 }
 #else
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
-layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D normals;
+layout(HBAO_STORAGE(NORMALS_OUT)) uniform writeonly image2D normals;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

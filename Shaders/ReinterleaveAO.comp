@@ -4,7 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
-layout(HBAO_BINDING(4)) uniform sampler2DArray sliceAO;
+layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;
 
 #ifdef HBAO_FRAGMENT
 void main() {
@@ -14,7 +14,7 @@ void main() {
 }
 #else
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
-layout(HBAO_IMAGE_BINDING(6, 6)) uniform writeonly image2D ao;
+layout(HBAO_STORAGE(AO_OUT)) uniform writeonly image2D ao;
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

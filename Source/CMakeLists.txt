@@ -5,12 +5,14 @@ add_library(hbao_core STATIC
     Core/FrameConstants.cpp
     Core/FrameSetup.cpp
     Core/Jitter.cpp
+    Core/PassBindings.cpp
     Core/PassPlan.cpp
     Core/Projection.cpp
     Core/ResultBuilder.cpp
     Core/ShaderVariants.cpp
     Core/TargetLayout.cpp
     Core/Status.cpp
+    Core/TimestampRing.cpp
     Core/Validation.cpp
     Core/VersionCheck.cpp)
 # Installed, only the public API headers travel; the core's own headers and the shader interface
@@ -34,7 +36,14 @@ add_library(hbao_reference STATIC
 target_link_libraries(hbao_reference PUBLIC hbao_core glm::glm PRIVATE hbao_warnings)
 
 # The Vulkan backend: the pass plan as compute dispatches.
-add_library(hbao_vulkan STATIC RHI/Vulkan/VulkanContext.cpp RHI/Vulkan/VulkanShaders.cpp)
+add_library(hbao_vulkan STATIC
+    RHI/Vulkan/VulkanComposite.cpp
+    RHI/Vulkan/VulkanContext.cpp
+    RHI/Vulkan/VulkanConversions.cpp
+    RHI/Vulkan/VulkanPipelines.cpp
+    RHI/Vulkan/VulkanRecording.cpp
+    RHI/Vulkan/VulkanShaders.cpp
+    RHI/Vulkan/VulkanTargets.cpp)
 target_link_libraries(hbao_vulkan PUBLIC hbao_core Vulkan::Vulkan
                       PRIVATE $<BUILD_INTERFACE:hbao_spirv_headers> $<BUILD_INTERFACE:hbao_warnings>)
 # `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-fills the rest on purpose.
@@ -43,8 +52,16 @@ target_compile_options(hbao_vulkan PRIVATE -Wno-missing-field-initializers)
 # The GL backend: the same pass plan as compute dispatches (GL 4.3+), from the same GLSL, compiled
 # at run time. It links no GL library: the application hands it the entry points. Only the
 # header GL/glcorearb.h (Debian libgl-dev) is needed to build it.
-add_library(hbao_gl STATIC RHI/GL/GLContext.cpp RHI/GL/GLFunctions.cpp RHI/GL/GLShaders.cpp
-                           RHI/GL/GLStateGuard.cpp)
+add_library(hbao_gl STATIC
+    RHI/GL/GLComposite.cpp
+    RHI/GL/GLContext.cpp
+    RHI/GL/GLConversions.cpp
+    RHI/GL/GLFunctions.cpp
+    RHI/GL/GLPipelines.cpp
+    RHI/GL/GLRecording.cpp
+    RHI/GL/GLShaders.cpp
+    RHI/GL/GLStateGuard.cpp
+    RHI/GL/GLTargets.cpp)
 target_include_directories(hbao_gl PRIVATE ${HBAO_GLCOREARB_INCLUDE_DIR})
 target_link_libraries(hbao_gl PUBLIC hbao_core
                       PRIVATE $<BUILD_INTERFACE:hbao_glsl_sources> $<BUILD_INTERFACE:hbao_warnings>)

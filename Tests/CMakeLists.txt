@@ -29,6 +29,7 @@ target_include_directories(hbao_test_scenes PUBLIC Scenes)
 target_link_libraries(hbao_test_scenes PUBLIC hbao_reference glm::glm PRIVATE hbao_warnings)
 
 add_executable(hbao_unit_tests
+    Unit/BackendContractTests.cpp
     Unit/BlurTests.cpp
     Unit/ConstantsTests.cpp
     Unit/HeaderTests.cpp

@@ -54,9 +54,8 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
     c->normalMatrix2 = Vec4(s.normalMatrix[2][0], s.normalMatrix[2][1], s.normalMatrix[2][2], 0.0);
     const float* k = output.customBlend.constantColor;
     c->blendConstant = Vec4(k[0], k[1], k[2], k[3]);
-    const uint32_t tilesX = (s.width + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE;
-    const uint32_t tilesY = (s.height + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE;
-    c->tiles = shader::uvec4{tilesX, tilesY, tilesX * tilesY, 0};
+    const TileGrid tiles = TileGridFor(s.width, s.height);
+    c->tiles = shader::uvec4{tiles.x, tiles.y, tiles.Count(), 0};
     for (int i = 0; i < kSliceCount; ++i) {
         const SliceJitter& j = (*s.jitters)[i];
         c->sliceJitter[i] = Vec4(j.cosAngle, j.sinAngle, j.startOffset, 0.0);

@@ -21,6 +21,9 @@ struct FrameDesc {
     // Whether the compute passes can write the output at all (GL: colour attachment 0 is a
     // texture of a format image stores write). Otherwise a graphics composite does it.
     bool computeWritesOutput = true;
+    // Whether the backend classifies tiles (the compute path's atomics). Otherwise no tile buffer
+    // is made and nothing is skipped.
+    bool classifiesTiles = true;
 };
 
 }  // namespace hbao::core

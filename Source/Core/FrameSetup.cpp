@@ -92,10 +92,38 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.outputSampleCount = frame.outputTexture.sampleCount;
     features.computeWritesMultisampledOutput = frame.computeWritesMultisampledOutput;
     features.computeWritesOutput = frame.computeWritesOutput;
+    features.classifiesTiles = frame.classifiesTiles;
     s.plan = BuildPassPlan(features, s.width, s.height);
 
     *setup = s;
     return Success();
+}
+
+Result PreparePreCreateFrame(const Parameters& parameters, uint32_t viewportWidth,
+                             uint32_t viewportHeight, const FrameDesc& backend, FrameSetup* setup) {
+    Result result = ValidateParameters(parameters);
+    if (!result) return result;
+    if (viewportWidth == 0 || viewportHeight == 0) {
+        return Fail(Status::InvalidViewportDimensions, "viewport %ux%u", viewportWidth,
+                    viewportHeight);
+    }
+    FrameDesc frame;
+    // Any valid perspective projection: the targets do not depend on it (a standard-depth
+    // projection with near 1 and far 100, row-major P).
+    const float n = 1.0f, f = 100.0f;
+    const float perspective[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, f / (f - n), -n * f / (f - n),
+                                   0, 0, 1, 0};
+    for (int i = 0; i < 16; ++i)
+        frame.depth.projection.matrix.m[i] = perspective[i];
+    frame.depth.projection.matrix.layout = MatrixLayout::RowMajor;
+    frame.computeWritesMultisampledOutput = backend.computeWritesMultisampledOutput;
+    frame.computeWritesOutput = backend.computeWritesOutput;
+    frame.classifiesTiles = backend.classifiesTiles;
+    frame.depthTexture = TextureInfo{viewportWidth, viewportHeight, 1};
+    frame.outputTexture = frame.depthTexture;
+    frame.hasSecondDepth = parameters.enableDualLayerAO;
+    frame.secondDepthTexture = frame.depthTexture;
+    return PrepareFrame(frame, parameters, setup);
 }
 
 }  // namespace hbao::core

@@ -52,6 +52,14 @@ struct FrameSetup {
 // Validates the frame and the parameters, then derives the setup. Allocates nothing.
 Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameSetup* setup);
 
+// The setup whose targets PreCreateTargets creates: an AO frame of `parameters` over a
+// viewportWidth x viewportHeight hardware-depth input (with a second layer for dual layer),
+// written to a single-sampled output of the same size with the default blend mode, on a backend
+// with the capabilities in `backend` (its computeWrites* and classifiesTiles fields; the rest is
+// ignored). A RenderAO of such a frame then finds its targets made.
+Result PreparePreCreateFrame(const Parameters& parameters, uint32_t viewportWidth,
+                             uint32_t viewportHeight, const FrameDesc& backend, FrameSetup* setup);
+
 // The view depth that a projected radius in pixels drops to radiusPixels at, used to turn the
 // radius-in-pixels rule into a per-tile test.
 inline double RadiusPixelsAt(const FrameSetup& setup, double viewDepth) {

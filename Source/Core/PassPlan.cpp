@@ -15,8 +15,6 @@ const char* PassName(PassKind kind) {
     switch (kind) {
         case PassKind::LinearizeDepth:
             return "LinearizeDepth";
-        case PassKind::DeinterleaveDepth:
-            return "DeinterleaveDepth";
         case PassKind::ReconstructNormals:
             return "ReconstructNormals";
         case PassKind::CoarseAO:
@@ -43,6 +41,11 @@ const PlannedPass* PassPlan::Find(PassKind kind) const {
     for (uint32_t i = 0; i < count; ++i)
         if (passes[i].kind == kind) return &passes[i];
     return nullptr;
+}
+
+TileGrid TileGridFor(uint32_t width, uint32_t height) {
+    return TileGrid{(width + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE,
+                    (height + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE};
 }
 
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height) {
@@ -96,6 +99,8 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
     if (customBlend || msaaByGraphics || !features.computeWritesOutput)
         add(PassKind::Composite, width, height, 1);
     plan.passes[plan.count - 1].writesOutput = true;
+    if (plan.Contains(PassKind::CoarseAO) && features.classifiesTiles)
+        plan.tileCount = TileGridFor(width, height).Count();
     return plan;
 }
 

@@ -9,16 +9,15 @@
 namespace hbao::core {
 
 enum class PassKind : uint32_t {
-    LinearizeDepth,  // full res: hardware or view depths -> view depths (both layers)
-    // 16 quarter-res slices of view depth, FP16 or FP32: a step of the CPU reference only; on the
-    // GPU, LinearizeDepth writes the slices, so no plan has this pass and no backend records it.
-    DeinterleaveDepth,
+    // Full res: hardware or view depths -> view depths (both layers), and the 16 quarter-res
+    // slices of view depth (FP16 or FP32) that CoarseAO samples.
+    LinearizeDepth,
     // Full res: view-space normals from view depths, for the normals debug view only. CoarseAO
     // rebuilds (or decodes given) normals inline: no pass, no normal target (the original
     // allocated one even when normals were given).
     ReconstructNormals,
     CoarseAO,        // per slice: 8 directions x StepCount steps
-    ReinterleaveAO,  // slices -> full res AO (+ view depth for the blur)
+    ReinterleaveAO,  // slices -> full res AO, when nothing blurs (BlurX reads the slices itself)
     BlurX,
     BlurY,
     DebugNormals,  // writes the normal debug view to the output
@@ -45,7 +44,15 @@ struct FeatureSwitches {
     uint32_t outputSampleCount = 1;
     bool computeWritesMultisampledOutput = false;  // a backend capability, see FrameDesc
     bool computeWritesOutput = true;               // likewise
+    bool classifiesTiles = true;                   // likewise: GL's fragment path has no atomics
 };
+
+// The per-tile classification grid: HBAO_TILE_SIZE full-resolution pixels square.
+struct TileGrid {
+    uint32_t x = 0, y = 0;
+    uint32_t Count() const { return x * y; }
+};
+TileGrid TileGridFor(uint32_t width, uint32_t height);
 
 struct PlannedPass {
     PassKind kind;
@@ -62,6 +69,9 @@ struct PassPlan {
     uint32_t count = 0;
     FeatureSwitches features;
     uint32_t width = 0, height = 0;  // the viewport's
+    // Tiles whose depth ranges LinearizeDepth records and CoarseAO and the blur read: 0 when the
+    // plan has no CoarseAO or the backend cannot classify tiles.
+    uint32_t tileCount = 0;
 
     bool Contains(PassKind kind) const;
     const PlannedPass* Find(PassKind kind) const;

@@ -34,6 +34,10 @@ const char* TargetName(TargetId id) {
     return "Unknown";
 }
 
+bool IsLayered(TargetId id) {
+    return id == TargetId::ViewDepth || id == TargetId::SliceDepth || id == TargetId::SliceAO;
+}
+
 const InternalTarget* TargetLayout::Find(TargetId id) const {
     for (uint32_t i = 0; i < count; ++i)
         if (targets[i].id == id) return &targets[i];

@@ -26,6 +26,9 @@ enum class TargetId : uint32_t {
     FinalAO,     // BlurY -> Composite
 };
 const char* TargetName(TargetId id);
+// Whether the target is an array (per-layer or per-slice), even when it has one layer: the
+// shaders read and write it as an array.
+bool IsLayered(TargetId id);
 
 struct InternalTarget {
     TargetId id;

@@ -13,17 +13,39 @@ TextureInfo InfoOf(const Image<float>& image) {
 
 // Runs one pass and records how long it took.
 template <typename Pass>
-void Timed(Intermediates& out, core::PassKind kind, Pass pass) {
+void Timed(Intermediates& out, Step step, Pass pass) {
     const auto start = std::chrono::steady_clock::now();
     pass();
     const std::chrono::duration<double, std::milli> elapsed =
         std::chrono::steady_clock::now() - start;
-    if (out.timingCount < core::PassPlan::kMaxPasses) {
-        out.timings[out.timingCount++] = PassTiming{kind, elapsed.count()};
-    }
+    if (out.timingCount < kStepCount) out.timings[out.timingCount++] = {step, elapsed.count()};
 }
 
 }  // namespace
+
+const char* StepName(Step step) {
+    switch (step) {
+        case Step::LinearizeDepth:
+            return "LinearizeDepth";
+        case Step::ReconstructNormals:
+            return "ReconstructNormals";
+        case Step::DebugNormals:
+            return "DebugNormals";
+        case Step::DeinterleaveDepth:
+            return "DeinterleaveDepth";
+        case Step::CoarseAO:
+            return "CoarseAO";
+        case Step::ReinterleaveAO:
+            return "ReinterleaveAO";
+        case Step::BlurX:
+            return "BlurX";
+        case Step::BlurY:
+            return "BlurY";
+        case Step::Composite:
+            return "Composite";
+    }
+    return "Unknown";
+}
 
 Result Render(const Inputs& inputs, const Parameters& parameters, const Output& output,
               Intermediates* intermediates) {
@@ -58,7 +80,7 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
 
     using core::PassKind;
     if (plan.Contains(PassKind::LinearizeDepth)) {
-        Timed(out, PassKind::LinearizeDepth, [&] {
+        Timed(out, Step::LinearizeDepth, [&] {
             out.viewDepth[0] = LinearizeDepth(setup, inputs.depth.type, *inputs.depthTexture);
             if (dualLayer) {
                 out.viewDepth[1] =
@@ -70,39 +92,39 @@ Result Render(const Inputs& inputs, const Parameters& parameters, const Output& 
     // CoarseAO); given normals are decoded by the step that reads them and timed with it.
     const bool reconstruct = !plan.features.inputNormals;
     if (reconstruct) {
-        Timed(out, PassKind::ReconstructNormals,
+        Timed(out, Step::ReconstructNormals,
               [&] { out.normals = ReconstructNormals(setup, out.viewDepth[0]); });
     }
     if (plan.Contains(PassKind::DebugNormals)) {
-        Timed(out, PassKind::DebugNormals, [&] {
+        Timed(out, Step::DebugNormals, [&] {
             if (!reconstruct) out.normals = DecodeNormals(setup, *inputs.normalTexture);
             CompositeDebugNormals(setup, output.desc.renderMask, out.normals, output.target);
         });
         return core::Success();
     }
 
-    Timed(out, PassKind::DeinterleaveDepth, [&] {
+    Timed(out, Step::DeinterleaveDepth, [&] {
         out.sliceDepth[0] = DeinterleaveDepth(setup, out.viewDepth[0]);
         if (dualLayer) out.sliceDepth[1] = DeinterleaveDepth(setup, out.viewDepth[1]);
     });
-    Timed(out, PassKind::CoarseAO, [&] {
+    Timed(out, Step::CoarseAO, [&] {
         if (!reconstruct) out.normals = DecodeNormals(setup, *inputs.normalTexture);
         out.sliceAO = CoarseAO(setup, out.sliceDepth[0], dualLayer ? &out.sliceDepth[1] : nullptr,
                                out.normals);
     });
     const bool blur = plan.Contains(PassKind::BlurX);
-    Timed(out, PassKind::ReinterleaveAO, [&] {
+    Timed(out, Step::ReinterleaveAO, [&] {
         out.ao = ReinterleaveAO(setup, out.sliceAO);
         if (!blur) out.finalAO = ApplyPower(setup, out.ao);
     });
     if (blur) {
-        Timed(out, PassKind::BlurX,
+        Timed(out, Step::BlurX,
               [&] { out.blurX = Blur(setup, out.ao, out.viewDepth[0], 0, false); });
-        Timed(out, PassKind::BlurY,
+        Timed(out, Step::BlurY,
               [&] { out.finalAO = Blur(setup, out.blurX, out.viewDepth[0], 1, true); });
     }
     // The reference writes the target on the CPU whatever the plan says about a graphics pass.
-    Timed(out, PassKind::Composite,
+    Timed(out, Step::Composite,
           [&] { CompositeAO(setup, output.desc, out.finalAO, output.target); });
     return core::Success();
 }

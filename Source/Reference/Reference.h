@@ -28,8 +28,24 @@ struct Output {
     Image<Float4>* target = nullptr;  // read (for blending) and written inside the viewport
 };
 
-struct PassTiming {
-    core::PassKind kind;
+// The reference's steps: the GPU passes, plus the deinterleave that the GPU fuses into
+// LinearizeDepth and a normal step the GPU runs inside CoarseAO.
+enum class Step : uint32_t {
+    LinearizeDepth,
+    ReconstructNormals,
+    DebugNormals,
+    DeinterleaveDepth,
+    CoarseAO,
+    ReinterleaveAO,
+    BlurX,
+    BlurY,
+    Composite,
+};
+constexpr uint32_t kStepCount = 9;
+const char* StepName(Step step);
+
+struct StepTiming {
+    Step step;
     double milliseconds;
 };
 
@@ -37,14 +53,14 @@ struct PassTiming {
 // leave their images empty.
 struct Intermediates {
     core::FrameSetup setup;
-    Image<double> viewDepth[2];         // LinearizeDepth: layer 0, layer 1 (dual layer)
-    SliceImages<double> sliceDepth[2];  // DeinterleaveDepth (FP16-rounded when FP16 storage)
-    Image<glm::dvec3> normals;          // reconstructed or decoded, canonical view space
-    SliceImages<double> sliceAO;        // CoarseAO, before the power exponent
-    Image<double> ao;                   // ReinterleaveAO, before the power exponent
-    Image<double> blurX;                // BlurX
-    Image<double> finalAO;              // after BlurY (or ReinterleaveAO) and the power
-    PassTiming timings[core::PassPlan::kMaxPasses] = {};  // CPU time of each pass run, in order
+    Image<double> viewDepth[2];           // LinearizeDepth: layer 0, layer 1 (dual layer)
+    SliceImages<double> sliceDepth[2];    // DeinterleaveDepth (FP16-rounded when FP16 storage)
+    Image<glm::dvec3> normals;            // reconstructed or decoded, canonical view space
+    SliceImages<double> sliceAO;          // CoarseAO, before the power exponent
+    Image<double> ao;                     // ReinterleaveAO, before the power exponent
+    Image<double> blurX;                  // BlurX
+    Image<double> finalAO;                // after BlurY (or ReinterleaveAO) and the power
+    StepTiming timings[kStepCount] = {};  // CPU time of each step run, in order
     uint32_t timingCount = 0;
 };
 

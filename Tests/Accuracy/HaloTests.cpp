@@ -9,7 +9,7 @@
 // least 0.1). With a radius larger than the figure's distance from the wall the figure itself
 // occludes the wall and both layers see it; the halo this test is about is the one at a radius
 // under that distance: R = 0.5 m.
-// Target (issue 6): dual layer cuts the error against ground truth in the halo region by at least
+// Target: dual layer cuts the error against ground truth in the halo region by at least
 // 25 %. The error asserted is the RMSE, the accuracy benchmark's measure. Measured on lavapipe at
 // 640x360: RMSE 0.0818 -> 0.0595 (27 % less). The mean absolute error falls less, 19 %
 // (0.0630 -> 0.0508), and is printed beside it: most of what remains is the under-occlusion of

@@ -32,6 +32,7 @@
 #include "BenchmarkViews.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
+#include "Core/ShaderVariants.h"
 #include "GLTestDevice.h"
 #include "ProceduralScene.h"
 #include "RHI/GL/GLShaders.h"
@@ -78,7 +79,7 @@ struct TimerQueries {
 };
 
 // A baseline compute shader of Tests/Benchmarks (Vulkan GLSL) as a GL 4.3 program: the GL
-// backend's HBAOCommon.glsl (HBAO_GL, every switch at the default it declares, as the Vulkan
+// backend's HBAOCommon.glsl (HBAO_GL, every switch at the default the list declares, as the Vulkan
 // baselines run without specialisation), then the shader's own text without its #version and
 // include lines and with the Vulkan-only "set = 0, " taken out of its layouts.
 class Baseline {
@@ -87,23 +88,14 @@ public:
         std::string common;
         if (!hbao::gl::BuildShaderSource("HBAOCommon.glsl", "", "", &common, &error_)) return;
         std::string source = "#version 430 core\n#define HBAO_GL 1\n";
-        // Each "HBAO_SWITCH(id, type, NAME, default);" line gives "#define NAME_VALUE default".
-        // (Plain string scanning: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.)
-        const std::string key = "HBAO_SWITCH(";
-        for (size_t at = common.find(key); at != std::string::npos;
-             at = common.find(key, at + key.size())) {
-            if (at > 0 && common[at - 1] != '\n') continue;  // the macro's own #define
-            const size_t close = common.find(");", at);
-            if (close == std::string::npos) break;
-            std::string fields[4];
-            size_t from = at + key.size();
-            for (int f = 0; f < 4; ++f) {
-                const size_t comma = f < 3 ? common.find(',', from) : close;
-                fields[f] = common.substr(from, comma - from);
-                fields[f].erase(0, fields[f].find_first_not_of(' '));
-                from = comma + 1;
-            }
-            source += "#define " + fields[2] + "_VALUE " + fields[3] + "\n";
+        // Every switch at its default, from the core's one list (Shaders/HBAOSwitches.h).
+        const hbao::core::SwitchValues defaults = hbao::core::DefaultSwitchValues();
+        for (uint32_t i = 0; i < hbao::core::kSwitchCount; ++i) {
+            const hbao::core::SwitchInfo& info = hbao::core::Switches()[i];
+            source += std::string("#define ") + info.name + "_VALUE " +
+                      (info.isBool ? (defaults.values[i] != 0 ? "true" : "false")
+                                   : std::to_string(defaults.values[i])) +
+                      "\n";
         }
         source += common;
         std::string body = glsl;

@@ -22,19 +22,14 @@ struct Texture {
     TextureInfo info;
 };
 
-struct InputData {
-    DepthDesc depth;
-    Texture depthTexture;
-    Texture secondDepthTexture;  // null view: no second layer
-    NormalDesc normals;
-    Texture normalTexture;
-};
+// A texture is absent (no second layer, no normals) when its view is null.
+using InputData = InputDataOf<Texture>;
 
-struct OutputData {
-    OutputDesc desc;
+struct OutputTarget {
     ID3D11RenderTargetView* renderTargetView = nullptr;
     TextureInfo info;
 };
+using OutputData = OutputDataOf<OutputTarget>;
 
 class Context : public ContextBase {
 public:

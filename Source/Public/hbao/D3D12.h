@@ -43,21 +43,16 @@ struct Texture {
     TextureInfo info;
 };
 
-struct InputData {
-    DepthDesc depth;
-    Texture depthTexture;
-    Texture secondDepthTexture;  // null resource: no second layer
-    NormalDesc normals;
-    Texture normalTexture;
-};
+// A texture is absent (no second layer, no normals) when its resource is null.
+using InputData = InputDataOf<Texture>;
 
-struct OutputData {
-    OutputDesc desc;
+struct OutputTarget {
     ID3D12Resource* resource = nullptr;
     CpuDescriptorHandle renderTargetView;
     uint32_t state = 0;
     TextureInfo info;
 };
+using OutputData = OutputDataOf<OutputTarget>;
 
 class Context : public ContextBase {
 public:

@@ -33,13 +33,8 @@ struct Texture {
     TextureInfo info;
 };
 
-struct InputData {
-    DepthDesc depth;
-    Texture depthTexture;
-    Texture secondDepthTexture;  // name 0: no second layer
-    NormalDesc normals;
-    Texture normalTexture;
-};
+// A texture is absent (no second layer, no normals) when its name is 0.
+using InputData = InputDataOf<Texture>;
 
 // The output goes to colour attachment 0 of the framebuffer (any framebuffer, the default one
 // included), over the viewport. The compute path writes it with image stores when that attachment
@@ -60,11 +55,6 @@ public:
     // clipDepthRange = MinusOneToOne).
     virtual Result RenderAO(const InputData& input, const Parameters& parameters,
                             const OutputData& output) = 0;
-    // The GPU time of each pass of the newest call whose queries are ready, without waiting;
-    // timings->valid is false when none is (or timestamps are off).
-    virtual Result GetTimings(PassTimings* timings) = 0;
-    // The same for one call (counted from 0), if its query set has not been reused and is ready.
-    virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
 
 protected:
     ~Context() override = default;

@@ -63,6 +63,12 @@ public:
     // GPU memory the context holds, in bytes.
     virtual uint64_t GetAllocatedGpuMemoryBytes() const = 0;
     virtual ContextStatistics GetStatistics() const = 0;
+    // The GPU time of each pass of the newest call whose timestamps are ready, without waiting;
+    // timings->valid is false when none is (or the context was made without timestamps).
+    virtual Result GetTimings(PassTimings* timings) = 0;
+    // The same for one call (counted from 0), if its timestamp slot has not been reused (one per
+    // call in flight) and it is ready.
+    virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
     virtual void Release() = 0;
 
 protected:

@@ -82,4 +82,16 @@ struct TextureInfo {
     uint32_t sampleCount = 1;
 };
 
+// One RenderAO call's inputs, the same on every RHI: each RHI header names its texture type
+// (hbao::vk::InputData = InputDataOf<vk::Texture>). A texture whose native handle is null is
+// absent.
+template <typename TextureT>
+struct InputDataOf {
+    DepthDesc depth;
+    TextureT depthTexture;
+    TextureT secondDepthTexture;  // absent: no second layer
+    NormalDesc normals;
+    TextureT normalTexture;  // read when normals.enable
+};
+
 }  // namespace hbao

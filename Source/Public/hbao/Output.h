@@ -60,4 +60,12 @@ struct OutputDesc {
     RenderMask renderMask = RenderMask::AmbientOcclusion;
 };
 
+// One RenderAO call's output, the same on every RHI: what to write, and where, in the RHI's own
+// terms (hbao::vk::OutputData = OutputDataOf<vk::Texture>).
+template <typename TargetT>
+struct OutputDataOf {
+    OutputDesc desc;
+    TargetT target;
+};
+
 }  // namespace hbao

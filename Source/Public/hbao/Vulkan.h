@@ -32,18 +32,9 @@ struct Texture {
     TextureInfo info;
 };
 
-struct InputData {
-    DepthDesc depth;
-    Texture depthTexture;
-    Texture secondDepthTexture;  // image VK_NULL_HANDLE: no second layer
-    NormalDesc normals;
-    Texture normalTexture;  // read when normals.enable
-};
-
-struct OutputData {
-    OutputDesc desc;
-    Texture target;
-};
+// A texture is absent (no second layer, no normals) when its view is VK_NULL_HANDLE.
+using InputData = InputDataOf<Texture>;
+using OutputData = OutputDataOf<Texture>;
 
 class Context : public ContextBase {
 public:
@@ -55,11 +46,6 @@ public:
     // Needs VK_KHR_push_descriptor and shaderStorageImageWriteWithoutFormat on the device.
     virtual Result RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
-    // The GPU time of each pass of the newest call whose results are ready, without waiting;
-    // timings->valid is false when none is (or timestamps are off).
-    virtual Result GetTimings(PassTimings* timings) = 0;
-    // The same for one call (counted from 0), if its slot has not been reused and it is ready.
-    virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
 
 protected:
     ~Context() override = default;

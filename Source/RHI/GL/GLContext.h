@@ -1,5 +1,5 @@
-// The GL context's implementation, visible to the backend's tests (which read the internal
-// targets back to compare each pass with the CPU reference).
+// The GL context's internal targets, visible to the backend's tests (which read them back to
+// compare each pass with the CPU reference).
 #pragma once
 
 #include <hbao/GL.h>
@@ -16,14 +16,12 @@ struct GLTarget {
     GLenumType internalFormat = 0;
 };
 
-// The size-dependent targets of one viewport size and feature set.
+// The size-dependent targets of one target layout (viewport size and feature set).
 struct GLTargetSet {
-    core::TargetLayout layout;
     std::vector<GLTarget> images;
     GLuintType tiles = 0;  // per-tile view-depth ranges (nearest keys, then farthest)
     uint32_t tileCount = 0;
     uint64_t tileBytes = 0;
-    uint64_t lastUsedCall = 0;
     const GLTarget* Find(core::TargetId id) const;
 };
 

@@ -9,16 +9,17 @@
 // queries none of it.
 #pragma once
 
+#include "HBAOBindings.h"
 #include "RHI/GL/GLFunctions.h"
 
 namespace hbao::gl {
 
-// The units the shaders bind (Shaders/HBAOCommon.glsl: samplers use their Vulkan binding number
-// as texture unit; images and the tile buffer name their own GL unit).
-constexpr GLuint kTextureUnitCount = 10;  // units 0..9
-constexpr GLuint kImageUnitCount = 8;     // units 0..7, GL 4.3's minimum
-constexpr GLuint kConstantsBinding = 0;   // uniform buffer binding
-constexpr GLuint kTilesBinding = 0;       // shader storage buffer binding
+// The units the shaders bind (Shaders/HBAOBindings.h: a sampled slot's texture unit is its slot
+// number; storage images and the tile buffer have GL units of their own).
+constexpr GLuint kTextureUnitCount = HBAO_SLOT_FINAL_AO + 1;  // the sampled slots: units 1..9
+constexpr GLuint kImageUnitCount = 8;                         // units 0..7, GL 4.3's minimum
+constexpr GLuint kConstantsBinding = 0;                       // uniform buffer binding
+constexpr GLuint kTilesBinding = 0;                           // shader storage buffer binding
 
 class GLStateGuard {
 public:

@@ -1,5 +1,5 @@
-// The Vulkan context's implementation, visible to the backend's tests (which read the internal
-// targets back to compare each pass with the CPU reference).
+// The Vulkan context's internal targets, visible to the backend's tests (which read them back to
+// compare each pass with the CPU reference).
 #pragma once
 
 #include <hbao/Vulkan.h>
@@ -18,9 +18,8 @@ struct TargetImage {
     VkDeviceSize bytes = 0;
 };
 
-// The size-dependent targets of one viewport size and feature set.
+// The size-dependent targets of one target layout (viewport size and feature set).
 struct TargetSet {
-    core::TargetLayout layout;
     std::vector<TargetImage> images;
     // Per-tile view-depth ranges (nearest keys, then farthest), written by LinearizeDepth.
     VkBuffer tiles = VK_NULL_HANDLE;
@@ -28,11 +27,8 @@ struct TargetSet {
     uint32_t tileCount = 0;
     VkDeviceSize tileBytes = 0;
     bool initialised = false;  // moved from UNDEFINED to GENERAL by a recorded barrier
-    uint64_t lastUsedCall = 0;
     const TargetImage* Find(core::TargetId id) const;
 };
-
-class ContextImpl;
 
 // The targets the last RenderAO recorded into, for tests; null when none.
 const TargetSet* LastTargetSet(const Context* context);

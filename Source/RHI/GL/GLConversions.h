@@ -1,0 +1,26 @@
+// Conversions between the core's terms and GL's: formats, texture targets, blend state and the
+// frame description.
+#pragma once
+
+#include <hbao/GL.h>
+
+#include "Core/FrameDesc.h"
+#include "Core/TargetLayout.h"
+#include "RHI/GL/GLFunctions.h"
+
+namespace hbao::gl {
+
+// The GLSL format qualifier of an output format image stores write; null for the others.
+const char* OutputQualifier(GLint internalFormat);
+
+struct TexelFormat {
+    GLenum internalFormat, format, type;
+};
+TexelFormat ToTexelFormat(core::TargetFormat format);
+bool IsTextureTarget(GLenum target);
+GLenum ToGL(BlendFactor factor);
+GLenum ToGL(BlendOp op);
+
+core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output);
+
+}  // namespace hbao::gl

@@ -1,0 +1,356 @@
+// RenderAO on GL: the core validates the frame and plans it; targets and programs are made before
+// anything is recorded; then each pass binds the slots of the core's binding table and runs as a
+// compute dispatch or, on the fragment path, as the full-screen draws that cover what its threads
+// would. Every piece of state it touches is restored when it returns (GLStateGuard).
+#include "Core/FrameConstants.h"
+#include "Core/ResultBuilder.h"
+#include "RHI/GL/GLContextImpl.h"
+#include "RHI/GL/GLConversions.h"
+
+namespace hbao::gl {
+
+using core::Fail;
+using core::PassKind;
+using core::Success;
+using core::TargetId;
+
+Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameters,
+                             const OutputData& output) {
+    Result r = CheckArguments(input, output);
+    if (!r) return r;
+    GLStateGuard guard(gl_, compute_, output.framebuffer);
+    r = CheckErrors("RenderAO's state queries (a GL error was pending?)");
+    if (!r) return r;
+    CallResources call;
+    call.input = &input;
+    call.output = &output;
+    r = ReadOutput(output, &call.outputImage);
+    if (!r) return r;
+    core::FrameDesc frame = Capabilities(call.outputImage.texture != 0);
+    const core::FrameDesc described = ToFrameDesc(input, output);
+    frame.depth = described.depth;
+    frame.depthTexture = described.depthTexture;
+    frame.hasSecondDepth = described.hasSecondDepth;
+    frame.secondDepthTexture = described.secondDepthTexture;
+    frame.normals = described.normals;
+    frame.normalTexture = described.normalTexture;
+    frame.output = described.output;
+    frame.outputTexture = described.outputTexture;
+    core::FrameSetup setup;
+    r = core::PrepareFrame(frame, parameters, &setup);
+    if (!r) return r;
+    const core::PassPlan& plan = setup.plan;
+    if (plan.Contains(PassKind::Composite) && plan.Contains(PassKind::DebugNormals)) {
+        return Fail(Status::UnsupportedTextureFormat,
+                    "output.desc.renderMask is a debug view, which the GL backend writes only "
+                    "where the compute passes reach the output (a GL_RGBA8/16F/32F texture)");
+    }
+    call.setup = &setup;
+    r = FindOrCreateTargets(core::BuildTargetLayout(plan), plan.tileCount, &call.targets);
+    if (!r) return r;
+    r = PreparePrograms(call);
+    if (!r) return r;
+
+    call.call = statistics_.renderCalls++;
+    core::BuildFrameConstants(setup, output.desc, &constantsData_);
+    gl_.BindBufferBase(GL_UNIFORM_BUFFER, kConstantsBinding, constants_);
+    gl_.BufferSubData(GL_UNIFORM_BUFFER, 0, sizeof(constantsData_), &constantsData_);
+    targets_.MarkUsed(call.targets, call.call);
+
+    RecordEntry(call);
+    for (uint32_t i = 0; i < plan.count; ++i) {
+        r = RecordPass(guard, call, i);
+        if (!r) return r;
+    }
+    return CheckErrors("RenderAO");
+}
+
+Result ContextImpl::CheckArguments(const InputData& input, const OutputData& output) {
+    struct Named {
+        const Texture* texture;
+        const char* name;
+        bool used;
+    };
+    const Named inputs[] = {
+        {&input.depthTexture, "depthTexture", true},
+        {&input.secondDepthTexture, "secondDepthTexture", input.secondDepthTexture.name != 0},
+        {&input.normalTexture, "normalTexture", input.normals.enable}};
+    for (const Named& n : inputs) {
+        if (!n.used) continue;
+        if (n.texture->name == 0) {
+            return Fail(Status::GLInvalidTextureObject, "input.%s.name is 0", n.name);
+        }
+        if (!IsTextureTarget(n.texture->target)) {
+            return Fail(Status::GLInvalidTextureTarget,
+                        "input.%s.target = 0x%04x: expected GL_TEXTURE_2D or "
+                        "GL_TEXTURE_2D_MULTISAMPLE",
+                        n.name, n.texture->target);
+        }
+        if (n.texture->target == GL_TEXTURE_2D_MULTISAMPLE && n.texture->info.sampleCount < 2) {
+            return Fail(Status::GLInvalidTextureTarget,
+                        "input.%s.target is GL_TEXTURE_2D_MULTISAMPLE but info.sampleCount is %u",
+                        n.name, n.texture->info.sampleCount);
+        }
+        if (n.texture->target == GL_TEXTURE_2D && n.texture->info.sampleCount > 1) {
+            return Fail(Status::GLInvalidTextureTarget,
+                        "input.%s.target is GL_TEXTURE_2D but info.sampleCount is %u", n.name,
+                        n.texture->info.sampleCount);
+        }
+        if (gl_.IsTexture(n.texture->name) != GL_TRUE) {
+            return Fail(Status::GLInvalidTextureObject, "input.%s.name = %u is not a texture",
+                        n.name, n.texture->name);
+        }
+    }
+    if (output.framebuffer != 0 && gl_.IsFramebuffer(output.framebuffer) != GL_TRUE) {
+        return Fail(Status::GLInvalidTextureObject,
+                    "output.framebuffer = %u is not a framebuffer object", output.framebuffer);
+    }
+
+    return Success();
+}
+
+// Whether the compute passes can write the output (colour attachment 0 a texture of a format
+// image stores write, multisampled within GL_MAX_IMAGE_SAMPLES), and if so which texture.
+Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
+    *image = OutputImage{};
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.framebuffer);
+    const GLenum status = gl_.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        return Fail(Status::GLInvalidTextureObject,
+                    "output.framebuffer %u is not complete (status 0x%04x%s)", output.framebuffer,
+                    status,
+                    output.framebuffer == 0 ? ": a context without a default framebuffer?" : "");
+    }
+    if (!compute_ || output.framebuffer == 0) return Success();
+    GLint type = GL_NONE, name = 0, level = 0, layered = GL_FALSE;
+    gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_NONE) {
+        return Fail(Status::GLInvalidTextureObject,
+                    "output.framebuffer %u has no colour attachment 0", output.framebuffer);
+    }
+    if (type != GL_TEXTURE) return Success();  // a renderbuffer: drawn into
+    gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+    gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                            GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, &level);
+    gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                            GL_FRAMEBUFFER_ATTACHMENT_LAYERED, &layered);
+    if (level != 0 || layered == GL_TRUE) return Success();
+    const bool msaa = output.info.sampleCount > 1;
+    const GLenum target = msaa ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(target, static_cast<GLuint>(name));
+    GLint internalFormat = 0;
+    gl_.GetTexLevelParameteriv(target, 0, GL_TEXTURE_INTERNAL_FORMAT, &internalFormat);
+    Result r = CheckErrors("reading the output attachment");
+    if (!r) {
+        return Fail(Status::GLInvalidTextureTarget,
+                    "output.framebuffer %u: colour attachment 0 is not a %s texture, as "
+                    "output.info.sampleCount = %u says (%s)",
+                    output.framebuffer, msaa ? "multisampled" : "2D", output.info.sampleCount,
+                    r.detail);
+    }
+    if (OutputQualifier(internalFormat) == nullptr) return Success();
+    if (msaa && output.info.sampleCount > static_cast<uint32_t>(maxImageSamples_)) {
+        return Success();
+    }
+    image->texture = static_cast<GLuint>(name);
+    image->format = internalFormat;
+    return Success();
+}
+
+void ContextImpl::RecordEntry(const CallResources& call) {
+    const GLTargetSet& targets = call.targets->set;
+    if (compute_) {
+        // Tile ranges restart each call: nearest at the largest key, farthest at the smallest.
+        if (targets.tiles != 0) {
+            const uint32_t nearest = 0xffffffffu, farthest = 0u;
+            const GLsizeiptr half = static_cast<GLsizeiptr>(targets.tileCount * sizeof(uint32_t));
+            gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, targets.tiles);
+            gl_.ClearBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, 0, half, GL_RED_INTEGER,
+                                   GL_UNSIGNED_INT, &nearest);
+            gl_.ClearBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, half, half, GL_RED_INTEGER,
+                                   GL_UNSIGNED_INT, &farthest);
+        }
+        // The application's writes to the inputs become visible to the compute passes.
+        gl_.MemoryBarrier(GL_ALL_BARRIER_BITS);
+    }
+    if (timestamps_.Enabled()) {
+        gl_.QueryCounter(queries_[timestamps_.Begin(call.call)], GL_TIMESTAMP);
+        // Mesa's llvmpipe takes a queued timestamp only when it next flushes its batch, and runs a
+        // dispatch at once: without this the first pass's time fell in no interval (LinearizeDepth
+        // read 0 ms). One flush per call, and only while timing.
+        gl_.Flush();
+    }
+}
+
+// The pass's slots from the core's table. The constant block is bound once a call; on the
+// fragment path only the sampled slots exist.
+void ContextImpl::BindPass(const CallResources& call, const core::PlannedPass& pass) {
+    const InputData& input = *call.input;
+    const GLTargetSet& targets = call.targets->set;
+    const core::PassBindingList list = core::ResolveBindings(
+        call.setup->plan, call.targets->layout, pass, input.secondDepthTexture.name != 0);
+    const GLenum inputTarget =
+        input.depthTexture.info.sampleCount > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+    for (uint32_t i = 0; i < list.count; ++i) {
+        const core::PassBinding& b = list.bindings[i];
+        const core::SlotInfo& slot = core::Slot(b.slot);
+        if (b.resource == core::Resource::StandIn) continue;  // an unread unit may hold anything
+        const GLTarget* t = b.resource == core::Resource::Target ? targets.Find(b.target) : nullptr;
+        switch (slot.access) {
+            case core::SlotAccess::UniformBuffer:
+                break;
+            case core::SlotAccess::StorageBuffer:
+                if (compute_)
+                    gl_.BindBufferBase(GL_SHADER_STORAGE_BUFFER, kTilesBinding, targets.tiles);
+                break;
+            case core::SlotAccess::Sampled: {
+                GLenum target = inputTarget;
+                GLuint texture = input.depthTexture.name;
+                if (b.resource == core::Resource::InputSecondDepth) {
+                    texture = input.secondDepthTexture.name;
+                } else if (b.resource == core::Resource::InputNormals) {
+                    target = input.normalTexture.target;
+                    texture = input.normalTexture.name;
+                } else if (t != nullptr) {
+                    target = core::IsLayered(t->desc.id) ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
+                    texture = t->texture;
+                }
+                gl_.ActiveTexture(GL_TEXTURE0 + slot.glBinding);
+                gl_.BindTexture(target, texture);
+                if (sampler_ != 0) gl_.BindSampler(slot.glBinding, sampler_);
+                break;
+            }
+            case core::SlotAccess::StorageImage:
+                if (!compute_) break;
+                if (t != nullptr) {
+                    gl_.BindImageTexture(slot.glBinding, t->texture, 0,
+                                         core::IsLayered(t->desc.id) ? GL_TRUE : GL_FALSE, 0,
+                                         GL_READ_WRITE, t->internalFormat);
+                } else if (b.resource == core::Resource::Output && call.outputImage.texture != 0) {
+                    gl_.BindImageTexture(slot.glBinding, call.outputImage.texture, 0, GL_FALSE, 0,
+                                         GL_READ_WRITE,
+                                         static_cast<GLenum>(call.outputImage.format));
+                }
+                break;
+        }
+    }
+}
+
+Result ContextImpl::RecordPass(GLStateGuard& guard, const CallResources& call, uint32_t index) {
+    const core::PassPlan& plan = call.setup->plan;
+    const core::PlannedPass& pass = plan.passes[index];
+    const CachedProgram& program = call.programs[index];
+    BindPass(call, pass);
+    gl_.UseProgram(program.program);
+    if (!program.graphics) {
+        gl_.DispatchCompute(pass.groups[0], pass.groups[1], pass.groups[2]);
+    } else {
+        const Result r = DrawPass(guard, call, pass, program);
+        if (!r) return r;
+    }
+    if (timestamps_.Enabled())
+        gl_.QueryCounter(queries_[timestamps_.AfterPass(call.call, pass.kind)], GL_TIMESTAMP);
+    if (compute_) {
+        // Each pass reads what the one before wrote; after the last, whatever the application
+        // does with the output sees it. (Draws need no barrier.)
+        const bool last = index + 1 == plan.count;
+        gl_.MemoryBarrier(last ? GL_ALL_BARRIER_BITS
+                               : GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                                     GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+    return Success();
+}
+
+// The fragment path (and the composite): each pass as the draws that cover what its threads
+// would.
+Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
+                             const core::PlannedPass& pass, const CachedProgram& program) {
+    const core::FrameSetup& setup = *call.setup;
+    const OutputData& output = *call.output;
+    const GLTargetSet& targets = call.targets->set;
+    const auto target = [&](TargetId id) { return targets.Find(id); };
+    const GLsizei width = static_cast<GLsizei>(setup.width),
+                  height = static_cast<GLsizei>(setup.height);
+    const GLsizei quarterWidth = static_cast<GLsizei>(setup.quarterWidth),
+                  quarterHeight = static_cast<GLsizei>(setup.quarterHeight);
+    // Draw targets: an internal target (one or two layers), or the application's output.
+    const auto internal = [&](const GLTarget* a, GLint layerA, const GLTarget* b, GLint layerB,
+                              GLsizei w, GLsizei h) {
+        DrawTarget t;
+        t.colour[0] = a;
+        t.colour[1] = b;
+        t.layer[0] = layerA;
+        t.layer[1] = layerB;
+        t.width = w;
+        t.height = h;
+        return t;
+    };
+    DrawTarget applicationOutput;
+    applicationOutput.own = false;
+    applicationOutput.framebuffer = output.framebuffer;
+    applicationOutput.x = static_cast<GLint>(setup.viewportX);
+    applicationOutput.y = static_cast<GLint>(setup.viewportY);
+    applicationOutput.width = width;
+    applicationOutput.height = height;
+    const bool dual = setup.plan.features.dualLayer;
+    const bool debugView = setup.plan.features.renderMask != RenderMask::AmbientOcclusion;
+    Result r = Success();
+    const auto slice = [&](GLint k) {
+        if (program.sliceLocation >= 0) gl_.Uniform1i(program.sliceLocation, k);
+    };
+    // A per-slice pass: one quarter-resolution draw into layer k of `first` (and k + 16
+    // of `second`, the second depth layer's slices) for each of the 16 slices.
+    const auto drawSlices = [&](const GLTarget* first, const GLTarget* second) {
+        Result drawn = Success();
+        for (GLint k = 0; drawn && k < 16; ++k) {
+            slice(k);
+            drawn = Draw(guard, internal(first, k, second, k + 16, quarterWidth, quarterHeight),
+                         nullptr, false);
+        }
+        return drawn;
+    };
+    switch (pass.kind) {
+        case PassKind::LinearizeDepth: {
+            const GLTarget* view = target(TargetId::ViewDepth);
+            slice(-1);
+            r = Draw(guard, internal(view, 0, dual ? view : nullptr, 1, width, height), nullptr,
+                     false);
+            const GLTarget* slices = target(TargetId::SliceDepth);
+            if (r && slices != nullptr) r = drawSlices(slices, dual ? slices : nullptr);
+            break;
+        }
+        case PassKind::CoarseAO:
+            r = drawSlices(target(TargetId::SliceAO), nullptr);
+            break;
+        case PassKind::ReconstructNormals:
+            r = Draw(guard, internal(target(TargetId::Normals), 0, nullptr, 0, width, height),
+                     nullptr, false);
+            break;
+        case PassKind::BlurX:
+        case PassKind::BlurY:
+        case PassKind::ReinterleaveAO: {
+            if (pass.writesOutput) {
+                r = Draw(guard, applicationOutput, &output.desc, false);
+            } else {
+                const TargetId into = pass.kind == PassKind::BlurX   ? TargetId::BlurredX
+                                      : pass.kind == PassKind::BlurY ? TargetId::FinalAO
+                                                                     : TargetId::AO;
+                r = Draw(guard, internal(target(into), 0, nullptr, 0, width, height), nullptr,
+                         false);
+            }
+            break;
+        }
+        case PassKind::DebugNormals:
+            r = Draw(guard, applicationOutput, &output.desc, true);
+            break;
+        case PassKind::Composite:
+            r = Draw(guard, applicationOutput, &output.desc, debugView);
+            break;
+    }
+    return r;
+}
+
+}  // namespace hbao::gl

@@ -1,0 +1,252 @@
+// RenderAO on Vulkan: the core validates the frame and plans it; everything the plan needs is
+// made before the first command, so a failure leaves the command buffer as it was; then each
+// pass is recorded with the slots of the core's binding table as push descriptors. Per-call
+// constants go to this call's slot of the constant ring, so several views per frame and several
+// frames in flight never overwrite each other.
+#include "Core/FrameConstants.h"
+#include "Core/ResultBuilder.h"
+#include "HBAOShared.h"
+#include "RHI/Vulkan/VulkanContextImpl.h"
+#include "RHI/Vulkan/VulkanConversions.h"
+
+namespace hbao::vk {
+
+using core::Fail;
+using core::PassKind;
+using core::Success;
+
+Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& input,
+                             const Parameters& parameters, const OutputData& output) {
+    Result r = CheckArguments(commandBuffer, input, output);
+    if (!r) return r;
+    core::FrameSetup setup;
+    r = core::PrepareFrame(ToFrameDesc(input, output, storageImageMultisample_), parameters,
+                           &setup);
+    if (!r) return r;
+    const core::PassPlan& plan = setup.plan;
+
+    CallResources call;
+    call.setup = &setup;
+    call.input = &input;
+    call.output = &output;
+    if (plan.Contains(PassKind::Composite)) {
+        if (output.desc.blendMode != BlendMode::Custom) {
+            return Fail(Status::MissingDeviceFeature,
+                        "output.target.info.sampleCount = %u needs shaderStorageImageMultisample",
+                        output.target.info.sampleCount);
+        }
+        r = PrepareComposite(output, &call.composite);
+        if (!r) return r;
+    }
+    r = FindOrCreateTargets(core::BuildTargetLayout(plan), plan.tileCount, &call.targets);
+    if (!r) return r;
+    r = PreparePipelines(plan, input, output, call.pipelines);
+    if (!r) return r;
+
+    call.call = statistics_.renderCalls++;
+    call.constantsOffset = (call.call % info_.maxCallsInFlight) * constantsStride_;
+    core::BuildFrameConstants(
+        setup, output.desc,
+        reinterpret_cast<shader::HBAOFrameConstants*>(constantsMapped_ + call.constantsOffset));
+    targets_.CollectRetired(statistics_.renderCalls,
+                            [this](TargetSet& set) { DestroyTargets(set); });
+    targets_.MarkUsed(call.targets, call.call);
+
+    RecordEntry(commandBuffer, call);
+    for (uint32_t i = 0; i < plan.count; ++i)
+        RecordPass(commandBuffer, call, i);
+    return Success();
+}
+
+Result ContextImpl::CheckArguments(VkCommandBuffer commandBuffer, const InputData& input,
+                                   const OutputData& output) const {
+    if (commandBuffer == VK_NULL_HANDLE) return Fail(Status::NullArgument, "commandBuffer");
+    if (input.depthTexture.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument, "input.depthTexture.view is VK_NULL_HANDLE");
+    }
+    if (output.target.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument, "output.target.view is VK_NULL_HANDLE");
+    }
+    if (input.normals.enable && input.normalTexture.view == VK_NULL_HANDLE) {
+        return Fail(Status::NullArgument,
+                    "input.normalTexture.view is VK_NULL_HANDLE but "
+                    "input.normals.enable is set");
+    }
+    const Texture* inputs[] = {&input.depthTexture, &input.secondDepthTexture,
+                               &input.normalTexture};
+    const char* inputNames[] = {"depthTexture", "secondDepthTexture", "normalTexture"};
+    for (int i = 0; i < 3; ++i) {
+        if (inputs[i]->view != VK_NULL_HANDLE && !IsReadableLayout(inputs[i]->layout)) {
+            return Fail(Status::InvalidImageLayout,
+                        "input.%s.layout = %d: expected a shader-readable layout "
+                        "(SHADER_READ_ONLY_OPTIMAL, DEPTH_(STENCIL_)READ_ONLY_OPTIMAL or GENERAL)",
+                        inputNames[i], static_cast<int>(inputs[i]->layout));
+        }
+    }
+    if (output.target.layout != VK_IMAGE_LAYOUT_GENERAL) {
+        return Fail(Status::InvalidImageLayout,
+                    "output.target.layout = %d: the output is a storage image and must be in "
+                    "VK_IMAGE_LAYOUT_GENERAL",
+                    static_cast<int>(output.target.layout));
+    }
+    if (OutputQualifier(output.target.format) == nullptr) {
+        return Fail(Status::UnsupportedTextureFormat,
+                    "output.target.format = %d: the compute path writes R8G8B8A8_UNORM, "
+                    "R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT",
+                    static_cast<int>(output.target.format));
+    }
+    return Success();
+}
+
+// Entry: the application's writes to the inputs (and output) become visible to compute; new
+// targets and the stand-ins move to GENERAL, where they stay; the tile ranges restart.
+void ContextImpl::RecordEntry(VkCommandBuffer commandBuffer, const CallResources& call) {
+    TargetSet& targets = call.targets->set;
+    VkImageMemoryBarrier transitions[core::TargetLayout::kMaxTargets + 1];
+    uint32_t transitionCount = 0;
+    auto toGeneral = [&](const TargetImage& image) {
+        VkImageMemoryBarrier& b = transitions[transitionCount++];
+        b = {VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+        b.srcAccessMask = 0;
+        b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        b.oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        b.newLayout = VK_IMAGE_LAYOUT_GENERAL;
+        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+        b.image = image.image;
+        b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, image.desc.layers};
+    };
+    if (!targets.initialised) {
+        for (const TargetImage& image : targets.images)
+            toGeneral(image);
+        targets.initialised = true;
+    }
+    if (!standInsInitialised_) {
+        toGeneral(standIn_);
+        standInsInitialised_ = true;
+    }
+    // Nearest at the largest key, farthest at the smallest. The entry barrier below orders these
+    // writes before the first pass.
+    if (targets.tiles != VK_NULL_HANDLE) {
+        const VkDeviceSize half = VkDeviceSize{targets.tileCount} * sizeof(uint32_t);
+        vkCmdFillBuffer(commandBuffer, targets.tiles, 0, half, 0xffffffffu);
+        vkCmdFillBuffer(commandBuffer, targets.tiles, half, half, 0u);
+    }
+    VkMemoryBarrier entry{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    entry.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+    entry.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &entry, 0, nullptr,
+                         transitionCount, transitions);
+    if (queries_ != VK_NULL_HANDLE) {
+        const uint32_t first = timestamps_.Begin(call.call);
+        vkCmdResetQueryPool(commandBuffer, queries_, first, core::TimestampRing::kStampsPerCall);
+        vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, first);
+        // lavapipe takes a timestamp at its next flush, and runs a dispatch at once: after a
+        // render pass in the same command buffer the start stamp came after the first pass
+        // (LinearizeDepth read 0.02 ms in the mini-engine). A barrier is a flush there; on a GPU
+        // it waits for nothing, the entry barrier having drained the queue.
+        vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
+                             nullptr);
+    }
+}
+
+void ContextImpl::RecordTimestamp(VkCommandBuffer commandBuffer, VkPipelineStageFlagBits stage,
+                                  uint64_t call, PassKind kind) {
+    if (queries_ == VK_NULL_HANDLE) return;
+    vkCmdWriteTimestamp(commandBuffer, stage, queries_, timestamps_.AfterPass(call, kind));
+}
+
+// The pass's slots from the core's table, each resolved to a descriptor.
+void ContextImpl::PushBindings(VkCommandBuffer commandBuffer, VkPipelineBindPoint bindPoint,
+                               VkPipelineLayout layout, const CallResources& call,
+                               const core::PlannedPass& pass) {
+    const core::PassPlan& plan = call.setup->plan;
+    const TargetSet& targets = call.targets->set;
+    const core::PassBindingList list = core::ResolveBindings(
+        plan, call.targets->layout, pass, call.input->secondDepthTexture.view != VK_NULL_HANDLE);
+    VkDescriptorImageInfo images[core::PassBindingList::kMaxBindings] = {};
+    VkDescriptorBufferInfo buffers[core::PassBindingList::kMaxBindings] = {};
+    VkWriteDescriptorSet writes[core::PassBindingList::kMaxBindings];
+    for (uint32_t i = 0; i < list.count; ++i) {
+        const core::PassBinding& b = list.bindings[i];
+        const core::SlotInfo& slot = core::Slot(b.slot);
+        const bool sampled = slot.access == core::SlotAccess::Sampled;
+        const VkSampler sampler = sampled ? sampler_ : VK_NULL_HANDLE;
+        const auto image = [&](VkImageView view, VkImageLayout imageLayout) {
+            images[i] = {sampler, view, sampled ? imageLayout : VK_IMAGE_LAYOUT_GENERAL};
+        };
+        switch (b.resource) {
+            case core::Resource::Constants:
+                buffers[i] = {constants_, call.constantsOffset, sizeof(shader::HBAOFrameConstants)};
+                break;
+            case core::Resource::Tiles:
+                buffers[i] = {targets.tiles, 0, VK_WHOLE_SIZE};
+                break;
+            case core::Resource::InputDepth:
+                image(call.input->depthTexture.view, call.input->depthTexture.layout);
+                break;
+            case core::Resource::InputSecondDepth:
+                image(call.input->secondDepthTexture.view, call.input->secondDepthTexture.layout);
+                break;
+            case core::Resource::InputNormals:
+                image(call.input->normalTexture.view, call.input->normalTexture.layout);
+                break;
+            case core::Resource::Target:
+                image(targets.Find(b.target)->view, VK_IMAGE_LAYOUT_GENERAL);
+                break;
+            case core::Resource::Output:
+                image(call.output->target.view, VK_IMAGE_LAYOUT_GENERAL);
+                break;
+            case core::Resource::StandIn:
+                if (slot.access == core::SlotAccess::StorageBuffer) {
+                    buffers[i] = {standInBuffer_, 0, VK_WHOLE_SIZE};
+                } else {
+                    image(
+                        slot.shape == core::SlotShape::Array2D ? standInArrayView_ : standIn_.view,
+                        VK_IMAGE_LAYOUT_GENERAL);
+                }
+                break;
+        }
+        const bool buffer = slot.access == core::SlotAccess::UniformBuffer ||
+                            slot.access == core::SlotAccess::StorageBuffer;
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
+                     nullptr,
+                     VK_NULL_HANDLE,
+                     b.slot,
+                     0,
+                     1,
+                     ToDescriptorType(slot.access),
+                     buffer ? nullptr : &images[i],
+                     buffer ? &buffers[i] : nullptr,
+                     nullptr};
+    }
+    pushDescriptorSet_(commandBuffer, bindPoint, layout, 0, list.count, writes);
+}
+
+void ContextImpl::RecordPass(VkCommandBuffer commandBuffer, const CallResources& call,
+                             uint32_t index) {
+    const core::PassPlan& plan = call.setup->plan;
+    const core::PlannedPass& pass = plan.passes[index];
+    if (pass.kind == PassKind::Composite) {
+        RecordComposite(commandBuffer, call, pass);
+        return;
+    }
+    vkCmdBindPipeline(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, call.pipelines[index]);
+    PushBindings(commandBuffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_, call, pass);
+    vkCmdDispatch(commandBuffer, pass.groups[0], pass.groups[1], pass.groups[2]);
+    RecordTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, call.call, pass.kind);
+    // Each pass reads what the one before wrote; after the last, whatever the application does
+    // with the output sees it.
+    const bool last = index + 1 == plan.count;
+    VkMemoryBarrier between{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    between.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    between.dstAccessMask = last ? VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT
+                                 : VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+    vkCmdPipelineBarrier(
+        commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+        last ? VK_PIPELINE_STAGE_ALL_COMMANDS_BIT : VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+        &between, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace hbao::vk

@@ -1,0 +1,344 @@
+// The backend contract the core holds for every backend: the binding table agrees with what each
+// shader declares, the switch list with the GLSL, the target cache keeps and retires sets as it
+// says, the timestamp ring converts stamps, and PreCreateTargets plans the targets a RenderAO of
+// the same parameters uses.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Core/FrameSetup.h"
+#include "Core/PassBindings.h"
+#include "Core/ShaderVariants.h"
+#include "Core/TargetCache.h"
+#include "Core/TimestampRing.h"
+#include "ProceduralScene.h"
+
+namespace hbao {
+namespace {
+
+using core::PassKind;
+using core::TargetId;
+
+constexpr PassKind kAllPasses[] = {PassKind::LinearizeDepth, PassKind::ReconstructNormals,
+                                   PassKind::CoarseAO,       PassKind::ReinterleaveAO,
+                                   PassKind::BlurX,          PassKind::BlurY,
+                                   PassKind::DebugNormals,   PassKind::Composite};
+
+// glslang's reflection of one module: the binding of every resource it declares (uniform blocks,
+// storage blocks, samplers and images), compiled as the build compiles it for Vulkan.
+std::set<uint32_t> DeclaredBindingsOf(const std::string& file, const std::string& defines) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hbao_bindings";
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path log = dir / (file + ".txt");
+    const std::string command = std::string(HBAO_GLSLANG_VALIDATOR) +
+                                " -V -q --target-env vulkan1.1 -I" + HBAO_SHADERS_DIR + " " +
+                                defines + " -o " + (dir / "module.spv").string() + " " +
+                                HBAO_SHADERS_DIR + "/" + file + " > " + log.string() + " 2>&1";
+    EXPECT_EQ(std::system(command.c_str()), 0) << "glslangValidator failed on " << file;
+    std::ifstream in(log);
+    std::set<uint32_t> bindings;
+    std::string line;
+    while (std::getline(in, line)) {
+        const size_t at = line.find(", binding ");
+        if (at == std::string::npos) continue;
+        const long binding = std::strtol(line.c_str() + at + 10, nullptr, 10);
+        if (binding >= 0) bindings.insert(static_cast<uint32_t>(binding));
+    }
+    return bindings;
+}
+
+TEST(BindingTable, EveryPassBindsExactlyTheSlotsItsShaderDeclares) {
+    for (PassKind kind : kAllPasses) {
+        const core::PassShader shader = core::ShaderFor(kind);
+        const std::string file =
+            shader.name != nullptr ? std::string(shader.name) + ".comp" : "Composite.frag";
+        const std::string defines = shader.outputVariant ? "-DHBAO_OUTPUT_FORMAT=rgba8" : "";
+        const std::set<uint32_t> declared = DeclaredBindingsOf(file, defines);
+        std::set<uint32_t> table;
+        const core::PassBindingList list = core::DeclaredBindings(kind);
+        for (uint32_t i = 0; i < list.count; ++i) {
+            EXPECT_TRUE(table.insert(list.bindings[i].slot).second)
+                << core::PassName(kind) << " binds slot " << list.bindings[i].slot << " twice";
+        }
+        EXPECT_EQ(table, declared) << core::PassName(kind) << " (" << file << ")";
+    }
+}
+
+TEST(BindingTable, SlotsNameOneResourceEach) {
+    std::set<uint32_t> textureUnits, imageUnits;
+    for (uint32_t s = 0; s < core::kSlotCount; ++s) {
+        const core::SlotInfo& slot = core::Slot(s);
+        EXPECT_EQ(slot.slot, s);
+        if (slot.access == core::SlotAccess::Sampled) {
+            EXPECT_TRUE(textureUnits.insert(slot.glBinding).second) << slot.name;
+            EXPECT_LT(slot.glBinding, 16u) << slot.name << ": GL 3.2 guarantees 16 units";
+        }
+        if (slot.access == core::SlotAccess::StorageImage) {
+            EXPECT_TRUE(imageUnits.insert(slot.glBinding).second) << slot.name;
+            EXPECT_LT(slot.glBinding, 8u) << slot.name << ": GL 4.3 guarantees 8 image units";
+        }
+    }
+    // A target is bound only where its slot's shape fits it.
+    for (PassKind kind : kAllPasses) {
+        const core::PassBindingList list = core::DeclaredBindings(kind);
+        for (uint32_t i = 0; i < list.count; ++i) {
+            const core::PassBinding& b = list.bindings[i];
+            if (b.resource != core::Resource::Target) continue;
+            const bool arrayShape = core::Slot(b.slot).shape == core::SlotShape::Array2D;
+            EXPECT_EQ(arrayShape, core::IsLayered(b.target))
+                << core::PassName(kind) << " slot " << core::Slot(b.slot).name << " holds "
+                << core::TargetName(b.target);
+        }
+    }
+}
+
+// A frame of the courtyard, as a backend describes one.
+core::FrameDesc Frame(uint32_t width, uint32_t height, bool secondDepth) {
+    const scenes::Camera camera = scenes::LookAt(scenes::Convention::Vulkan, {-2, 3, -6}, {0, 1, 4},
+                                                 60, double(width) / height, 0.1, 100);
+    core::FrameDesc frame;
+    frame.depth.projection = scenes::ToProjection(camera);
+    frame.depthTexture = {width, height, 1};
+    frame.outputTexture = frame.depthTexture;
+    frame.hasSecondDepth = secondDepth;
+    frame.secondDepthTexture = frame.depthTexture;
+    return frame;
+}
+
+TEST(BindingTable, ResolvesAbsentResourcesToFallbacksAndStandIns) {
+    Parameters p;
+    core::FrameSetup setup;
+    ASSERT_TRUE(core::PrepareFrame(Frame(64, 48, false), p, &setup).Ok());
+    const core::TargetLayout layout = core::BuildTargetLayout(setup.plan);
+    const core::PlannedPass* linearize = setup.plan.Find(PassKind::LinearizeDepth);
+    ASSERT_NE(linearize, nullptr);
+    const core::PassBindingList list = core::ResolveBindings(setup.plan, layout, *linearize, false);
+    for (uint32_t i = 0; i < list.count; ++i) {
+        const core::PassBinding& b = list.bindings[i];
+        if (b.slot == HBAO_SLOT_INPUT_SECOND_DEPTH) {
+            EXPECT_EQ(b.resource, core::Resource::InputDepth) << "no second layer: the depth";
+        }
+        if (b.slot == HBAO_SLOT_TILES) {
+            EXPECT_EQ(b.resource, core::Resource::Tiles);
+        }
+    }
+    // Without the composite the blur's second axis writes the output, so FinalAO is a stand-in.
+    const core::PlannedPass* blurY = setup.plan.Find(PassKind::BlurY);
+    ASSERT_NE(blurY, nullptr);
+    const core::PassBindingList blur = core::ResolveBindings(setup.plan, layout, *blurY, false);
+    bool sawFinal = false;
+    for (uint32_t i = 0; i < blur.count; ++i) {
+        if (blur.bindings[i].slot != HBAO_SLOT_FINAL_AO_OUT) continue;
+        sawFinal = true;
+        EXPECT_EQ(blur.bindings[i].resource, core::Resource::StandIn);
+    }
+    EXPECT_TRUE(sawFinal);
+    // A custom blend composites: the composite reads BlurY's result.
+    core::FrameDesc custom = Frame(64, 48, false);
+    custom.output.blendMode = BlendMode::Custom;
+    ASSERT_TRUE(core::PrepareFrame(custom, p, &setup).Ok());
+    const core::TargetLayout customLayout = core::BuildTargetLayout(setup.plan);
+    const core::PlannedPass* composite = setup.plan.Find(PassKind::Composite);
+    ASSERT_NE(composite, nullptr);
+    const core::PassBindingList c =
+        core::ResolveBindings(setup.plan, customLayout, *composite, false);
+    ASSERT_EQ(c.count, 2u);
+    EXPECT_EQ(c.bindings[1].resource, core::Resource::Target);
+    EXPECT_EQ(c.bindings[1].target, TargetId::FinalAO);
+    // Without a blur it reads ReinterleaveAO's.
+    p.blur.enable = false;
+    ASSERT_TRUE(core::PrepareFrame(custom, p, &setup).Ok());
+    const core::TargetLayout unblurred = core::BuildTargetLayout(setup.plan);
+    const core::PassBindingList u =
+        core::ResolveBindings(setup.plan, unblurred, *setup.plan.Find(PassKind::Composite), false);
+    EXPECT_EQ(u.bindings[1].target, TargetId::AO);
+}
+
+TEST(SwitchList, IdsCountUpAndDefaultsMatchTheGLSL) {
+    std::ifstream in(std::string(HBAO_SHADERS_DIR) + "/HBAOSwitches.h");
+    std::stringstream text;
+    text << in.rdbuf();
+    for (uint32_t i = 0; i < core::kSwitchCount; ++i) {
+        const core::SwitchInfo& s = core::Switches()[i];
+        EXPECT_EQ(s.id, i) << s.name;
+        const std::string type = s.isBool ? "bool" : "int";
+        const std::string value =
+            s.isBool ? (s.defaultValue != 0 ? "true" : "false") : std::to_string(s.defaultValue);
+        const std::string entry =
+            "X(" + std::to_string(i) + ", " + type + ", " + s.name + ", " + value + ")";
+        EXPECT_NE(text.str().find(entry), std::string::npos) << entry;
+    }
+    // A pass's own switches.
+    core::PlannedPass blurY{PassKind::BlurY, 8, 8, 1, true, {1, 1, 1}};
+    const core::SwitchValues v = core::PassSwitchValues(core::FeatureSwitches{}, blurY);
+    EXPECT_EQ(v[core::SwitchId::HBAO_BLUR_AXIS], 1);
+    EXPECT_EQ(v[core::SwitchId::HBAO_WRITE_OUTPUT], 1);
+}
+
+TEST(SwitchList, VariantNamesFollowTheModuleList) {
+    char name[core::kVariantNameSize];
+    core::ShaderVariantName(core::ShaderFor(PassKind::DebugNormals), "rgba16f", true, true, name);
+    EXPECT_STREQ(name, "DebugNormals_rgba16f_msin_msout");
+    core::ShaderVariantName(core::ShaderFor(PassKind::BlurX), "rgba8", true, false, name);
+    EXPECT_STREQ(name, "BlurAO_rgba8") << "BlurAO reads no application input";
+    core::ShaderVariantName(core::ShaderFor(PassKind::CoarseAO), "rgba8", true, true, name);
+    EXPECT_STREQ(name, "CoarseAO_msin") << "CoarseAO stores no output";
+}
+
+// A stand-in for a backend's native objects: which sets exist.
+struct FakeSet {
+    int id = -1;
+};
+
+TEST(TargetCache, KeepsFourSetsAndRetiresTheLeastRecentlyUsedAfterTheDelay) {
+    core::TargetCache<FakeSet> cache;
+    cache.Init(2);
+    std::set<int> alive;
+    int next = 0;
+    const auto create = [&](const core::TargetLayout&, uint32_t, FakeSet* set) {
+        set->id = next++;
+        alive.insert(set->id);
+        return Result{};
+    };
+    const auto destroy = [&](FakeSet& set) { alive.erase(set.id); };
+    const auto layoutOf = [](uint32_t width) {
+        core::TargetLayout layout;
+        layout.targets[layout.count++] = {TargetId::AO, core::TargetFormat::R16F, width, 8, 1};
+        return layout;
+    };
+    uint64_t call = 0;
+    core::TargetCache<FakeSet>::Entry* entry = nullptr;
+    for (uint32_t w = 1; w <= 4; ++w) {
+        ASSERT_TRUE(cache.FindOrCreate(layoutOf(w), 0, call, create, destroy, &entry).Ok());
+        cache.MarkUsed(entry, call++);
+    }
+    EXPECT_EQ(alive.size(), 4u);
+    // Used again: found, not created.
+    ASSERT_TRUE(cache.FindOrCreate(layoutOf(1), 0, call, create, destroy, &entry).Ok());
+    EXPECT_EQ(entry->set.id, 0);
+    cache.MarkUsed(entry, call++);
+    // A fifth size retires the least recently used (width 2, id 1), which lives two more calls.
+    ASSERT_TRUE(cache.FindOrCreate(layoutOf(5), 0, call, create, destroy, &entry).Ok());
+    cache.MarkUsed(entry, call++);
+    EXPECT_EQ(cache.LastUsed(), entry);
+    EXPECT_EQ(cache.LastUsed()->set.id, 4);
+    EXPECT_EQ(alive.size(), 5u);
+    cache.CollectRetired(call, destroy);
+    EXPECT_TRUE(alive.count(1)) << "still within the delay";
+    cache.CollectRetired(call + 1, destroy);
+    EXPECT_FALSE(alive.count(1)) << "destroyed once the delay passed";
+    // A different tile count is a different set.
+    ASSERT_TRUE(cache.FindOrCreate(layoutOf(5), 4, call, create, destroy, &entry).Ok());
+    EXPECT_EQ(entry->set.id, 5);
+    cache.Clear(destroy);
+    EXPECT_TRUE(alive.empty());
+    EXPECT_EQ(cache.LastUsed(), nullptr);
+}
+
+TEST(TargetCache, WithoutDelayDestroysAtOnceAndAFailedCreateIsFreed) {
+    core::TargetCache<FakeSet> cache;
+    cache.Init(0);
+    int created = 0, destroyed = 0;
+    const auto destroy = [&](FakeSet&) { ++destroyed; };
+    core::TargetCache<FakeSet>::Entry* entry = nullptr;
+    for (uint32_t w = 1; w <= 5; ++w) {
+        core::TargetLayout layout;
+        layout.targets[layout.count++] = {TargetId::AO, core::TargetFormat::R16F, w, 1, 1};
+        ASSERT_TRUE(cache
+                        .FindOrCreate(
+                            layout, 0, w,
+                            [&](const core::TargetLayout&, uint32_t, FakeSet*) {
+                                ++created;
+                                return Result{};
+                            },
+                            destroy, &entry)
+                        .Ok());
+        cache.MarkUsed(entry, w);
+    }
+    EXPECT_EQ(created, 5);
+    EXPECT_EQ(destroyed, 1) << "the fifth size destroyed the first at once";
+    core::TargetLayout failing;
+    failing.targets[failing.count++] = {TargetId::AO, core::TargetFormat::R16F, 99, 1, 1};
+    const Result r = cache.FindOrCreate(
+        failing, 0, 6,
+        [](const core::TargetLayout&, uint32_t, FakeSet*) {
+            Result fail;
+            fail.status = Status::MemoryAllocationFailed;
+            return fail;
+        },
+        destroy, &entry);
+    EXPECT_EQ(r.status, Status::MemoryAllocationFailed);
+    EXPECT_EQ(destroyed, 3) << "the least recently used made room, then the partial set was freed";
+}
+
+TEST(TimestampRing, SlotsHoldTheirCallAndConvertMaskedTicks) {
+    core::TimestampRing ring;
+    ring.Init(2);
+    EXPECT_EQ(ring.QueryCount(), 2 * core::TimestampRing::kStampsPerCall);
+    EXPECT_EQ(ring.Begin(0), 0u);
+    EXPECT_EQ(ring.AfterPass(0, PassKind::LinearizeDepth), 1u);
+    EXPECT_EQ(ring.AfterPass(0, PassKind::CoarseAO), 2u);
+    EXPECT_EQ(ring.Begin(1), core::TimestampRing::kStampsPerCall);
+    uint32_t first = 0, count = 0;
+    ASSERT_TRUE(ring.Find(0, &first, &count));
+    EXPECT_EQ(first, 0u);
+    EXPECT_EQ(count, 3u);
+    EXPECT_FALSE(ring.Find(1, &first, &count)) << "no pass recorded yet";
+    // A 32-bit counter that wraps between the first two stamps.
+    const uint64_t stamps[3] = {0xfffffff0ull, 0x10ull, 0x30ull};
+    PassTimings t;
+    ring.Convert(0, stamps, 1000.0, 0xffffffffull, &t);
+    EXPECT_TRUE(t.valid);
+    EXPECT_EQ(t.count, 2u);
+    EXPECT_STREQ(t.passes[0].pass, "LinearizeDepth");
+    EXPECT_DOUBLE_EQ(t.passes[0].milliseconds, 0x20 * 1000.0 * 1e-6);
+    EXPECT_DOUBLE_EQ(t.passes[1].milliseconds, 0x20 * 1000.0 * 1e-6);
+    EXPECT_DOUBLE_EQ(t.totalMilliseconds, 0x40 * 1000.0 * 1e-6);
+    // Call 2 reuses call 0's slot.
+    ring.Begin(2);
+    EXPECT_FALSE(ring.Find(0, &first, &count));
+}
+
+TEST(PreCreatePlan, MatchesTheTargetsOfARenderAOWithTheSameParameters) {
+    struct Variant {
+        const char* name;
+        void (*change)(Parameters&);
+    };
+    const Variant variants[] = {
+        {"defaults", [](Parameters&) {}},
+        {"no blur", [](Parameters& p) { p.blur.enable = false; }},
+        {"dual layer", [](Parameters& p) { p.enableDualLayerAO = true; }},
+        {"FP32 storage", [](Parameters& p) { p.depthStorage = DepthStorage::FP32; }},
+        {"blur 2", [](Parameters& p) { p.blur.radius = BlurRadius::Two; }},
+        {"eight steps", [](Parameters& p) { p.stepCount = StepCount::Eight; }},
+    };
+    for (bool classifies : {true, false}) {
+        for (const Variant& v : variants) {
+            Parameters p;
+            v.change(p);
+            core::FrameDesc backend;
+            backend.classifiesTiles = classifies;
+            core::FrameSetup pre, frame;
+            ASSERT_TRUE(core::PreparePreCreateFrame(p, 80, 45, backend, &pre).Ok()) << v.name;
+            core::FrameDesc described = Frame(80, 45, p.enableDualLayerAO);
+            described.classifiesTiles = classifies;
+            ASSERT_TRUE(core::PrepareFrame(described, p, &frame).Ok()) << v.name;
+            EXPECT_TRUE(core::SameTargets(core::BuildTargetLayout(pre.plan),
+                                          core::BuildTargetLayout(frame.plan)))
+                << v.name;
+            EXPECT_EQ(pre.plan.tileCount, frame.plan.tileCount) << v.name;
+        }
+    }
+    core::FrameSetup setup;
+    EXPECT_EQ(core::PreparePreCreateFrame(Parameters{}, 0, 45, core::FrameDesc{}, &setup).status,
+              Status::InvalidViewportDimensions);
+}
+
+}  // namespace
+}  // namespace hbao
