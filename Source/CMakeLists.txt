@@ -5,6 +5,7 @@ add_library(hbao_core STATIC
     Core/FrameConstants.cpp
     Core/FrameSetup.cpp
     Core/Jitter.cpp
+    Core/ParameterTable.cpp
     Core/PassPlan.cpp
     Core/Projection.cpp
     Core/ResultBuilder.cpp

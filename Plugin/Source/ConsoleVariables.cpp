@@ -1,3 +1,4 @@
+#include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ConsoleVariables.h>
 
 #include <algorithm>
@@ -10,8 +11,6 @@
 namespace hbao::plugin {
 namespace {
 
-constexpr double kUnbounded = 3.4e38;
-
 constexpr Choice kStepCounts[] = {{"4", 4}, {"8", 8}};
 constexpr Choice kBlurRadii[] = {{"2", 2}, {"4", 4}};
 constexpr Choice kDepthStorages[] = {{"FP16", 0}, {"FP32", 1}};
@@ -19,214 +18,83 @@ constexpr Choice kClampModes[] = {{"Edge", 0}, {"Border", 1}};
 constexpr Choice kDebugViews[] = {
     {"AO", 0}, {"Normals", 1}, {"NormalX", 2}, {"NormalY", 3}, {"NormalZ", 4}};
 
-// The table is the single declaration of each variable; the macros only spell out the accessor
-// lambdas, which differ by the field they touch.
-#define HBAO_FIELD(field) [](const ViewSettings& s) { return static_cast<double>(s.field); }
-#define HBAO_SET_FLOAT(field) [](ViewSettings& s, double v) { s.field = static_cast<float>(v); }
-#define HBAO_SET_BOOL(field) [](ViewSettings& s, double v) { s.field = v != 0.0; }
-#define HBAO_SET_ENUM(field, Type) \
-    [](ViewSettings& s, double v) { s.field = static_cast<Type>(static_cast<uint32_t>(v)); }
+template <ParameterId id>
+double GetParameter(const ViewSettings& s) {
+    return FindParameterRange(id)->get(s.parameters);
+}
+template <ParameterId id>
+void SetParameter(ViewSettings& s, double v) {
+    FindParameterRange(id)->set(s.parameters, v);
+}
 
-const ConsoleVariable kVariables[] = {
-    {"r.HBAO.Enable",
-     ValueType::Bool,
-     "Render HBAO+ at all; off skips the whole stage.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(enable),
-     HBAO_SET_BOOL(enable)},
-    {"r.HBAO.Radius",
-     ValueType::Float,
-     "AO radius in metres.",
-     0,
-     kUnbounded,
-     true,
-     {},
-     HBAO_FIELD(parameters.radius),
-     HBAO_SET_FLOAT(parameters.radius)},
-    {"r.HBAO.Bias",
-     ValueType::Float,
-     "Ignores samples at grazing angles; hides low-tessellation artefacts.",
-     0,
-     0.5,
-     false,
-     {},
-     HBAO_FIELD(parameters.bias),
-     HBAO_SET_FLOAT(parameters.bias)},
-    {"r.HBAO.SmallScaleAO",
-     ValueType::Float,
-     "Weight of the nearest sample of each direction.",
-     0,
-     2,
-     false,
-     {},
-     HBAO_FIELD(parameters.smallScaleAO),
-     HBAO_SET_FLOAT(parameters.smallScaleAO)},
-    {"r.HBAO.LargeScaleAO",
-     ValueType::Float,
-     "Weight of the other samples.",
-     0,
-     2,
-     false,
-     {},
-     HBAO_FIELD(parameters.largeScaleAO),
-     HBAO_SET_FLOAT(parameters.largeScaleAO)},
-    {"r.HBAO.PowerExponent",
-     ValueType::Float,
-     "Final AO = pow(AO, PowerExponent).",
-     1,
-     4,
-     false,
-     {},
-     HBAO_FIELD(parameters.powerExponent),
-     HBAO_SET_FLOAT(parameters.powerExponent)},
-    {"r.HBAO.StepCount", ValueType::Choice, "Steps per sampling direction.", 0, 0, false,
-     kStepCounts, HBAO_FIELD(parameters.stepCount), HBAO_SET_ENUM(parameters.stepCount, StepCount)},
-    {"r.HBAO.DepthStorage", ValueType::Choice, "Precision of the depths the AO pass samples.", 0, 0,
-     false, kDepthStorages, HBAO_FIELD(parameters.depthStorage),
-     HBAO_SET_ENUM(parameters.depthStorage, DepthStorage)},
-    {"r.HBAO.DepthClampMode", ValueType::Choice,
-     "Off-screen samples: Edge repeats the edge depth, Border occludes nothing.", 0, 0, false,
-     kClampModes, HBAO_FIELD(parameters.depthClampMode),
-     HBAO_SET_ENUM(parameters.depthClampMode, DepthClampMode)},
-    {"r.HBAO.Blur",
-     ValueType::Bool,
-     "Depth-aware blur of the AO.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.blur.enable),
-     HBAO_SET_BOOL(parameters.blur.enable)},
-    {"r.HBAO.BlurRadius", ValueType::Choice, "Blur taps on each side.", 0, 0, false, kBlurRadii,
-     HBAO_FIELD(parameters.blur.radius), HBAO_SET_ENUM(parameters.blur.radius, BlurRadius)},
-    {"r.HBAO.BlurSharpness",
-     ValueType::Float,
-     "How strongly the blur stops at depth edges; 0 blurs across them.",
-     0,
-     16,
-     false,
-     {},
-     HBAO_FIELD(parameters.blur.sharpness),
-     HBAO_SET_FLOAT(parameters.blur.sharpness)},
-    {"r.HBAO.BlurSharpnessProfile",
-     ValueType::Bool,
-     "Vary the blur sharpness with depth.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.blur.sharpnessProfile.enable),
-     HBAO_SET_BOOL(parameters.blur.sharpnessProfile.enable)},
-    {"r.HBAO.BlurSharpnessProfile.ForegroundScale",
-     ValueType::Float,
-     "Sharpness multiplier at the profile's foreground depth.",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.blur.sharpnessProfile.foregroundSharpnessScale),
-     HBAO_SET_FLOAT(parameters.blur.sharpnessProfile.foregroundSharpnessScale)},
-    {"r.HBAO.BlurSharpnessProfile.ForegroundViewDepth",
-     ValueType::Float,
-     "View depth where the profile starts.",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.blur.sharpnessProfile.foregroundViewDepth),
-     HBAO_SET_FLOAT(parameters.blur.sharpnessProfile.foregroundViewDepth)},
-    {"r.HBAO.BlurSharpnessProfile.BackgroundViewDepth",
-     ValueType::Float,
-     "View depth where the profile ends (greater than the foreground depth).",
-     0,
-     kUnbounded,
-     true,
-     {},
-     HBAO_FIELD(parameters.blur.sharpnessProfile.backgroundViewDepth),
-     HBAO_SET_FLOAT(parameters.blur.sharpnessProfile.backgroundViewDepth)},
-    {"r.HBAO.ForegroundAO",
-     ValueType::Bool,
-     "Shrink the radius for close geometry.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.foregroundAO.enable),
-     HBAO_SET_BOOL(parameters.foregroundAO.enable)},
-    {"r.HBAO.ForegroundAO.ViewDepth",
-     ValueType::Float,
-     "View depth nearer than which the radius shrinks (> 0 when enabled).",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.foregroundAO.foregroundViewDepth),
-     HBAO_SET_FLOAT(parameters.foregroundAO.foregroundViewDepth)},
-    {"r.HBAO.BackgroundAO",
-     ValueType::Bool,
-     "Widen the radius for distant geometry.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.backgroundAO.enable),
-     HBAO_SET_BOOL(parameters.backgroundAO.enable)},
-    {"r.HBAO.BackgroundAO.ViewDepth",
-     ValueType::Float,
-     "View depth beyond which the radius widens (> 0 when enabled).",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.backgroundAO.backgroundViewDepth),
-     HBAO_SET_FLOAT(parameters.backgroundAO.backgroundViewDepth)},
-    {"r.HBAO.DepthThreshold",
-     ValueType::Bool,
-     "Fade AO out beyond a view depth.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.depthThreshold.enable),
-     HBAO_SET_BOOL(parameters.depthThreshold.enable)},
-    {"r.HBAO.DepthThreshold.MaxViewDepth",
-     ValueType::Float,
-     "View depth where AO has faded out (> 0 when enabled).",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.depthThreshold.maxViewDepth),
-     HBAO_SET_FLOAT(parameters.depthThreshold.maxViewDepth)},
-    {"r.HBAO.DepthThreshold.Sharpness",
-     ValueType::Float,
-     "How quickly AO fades near it.",
-     0,
-     kUnbounded,
-     false,
-     {},
-     HBAO_FIELD(parameters.depthThreshold.sharpness),
-     HBAO_SET_FLOAT(parameters.depthThreshold.sharpness)},
-    {"r.HBAO.DualLayer",
-     ValueType::Bool,
-     "Use the second depth layer to remove halos behind foreground objects.",
-     0,
-     1,
-     false,
-     {},
-     HBAO_FIELD(parameters.enableDualLayerAO),
-     HBAO_SET_BOOL(parameters.enableDualLayerAO)},
-    {"r.HBAO.DebugView", ValueType::Choice, "Show the AO or the view-space normals.", 0, 0, false,
-     kDebugViews, HBAO_FIELD(debugView), HBAO_SET_ENUM(debugView, RenderMask)},
-};
+// A variable for a field of Parameters: its type, help and range are the core table's, so the
+// console accepts what validation accepts; its default is Parameters{}'s, which the table holds.
+template <ParameterId id>
+ConsoleVariable ForParameter(const char* name, std::span<const Choice> choices = {}) {
+    const ParameterRange& range = *FindParameterRange(id);
+    const ValueType type = range.type == ParameterType::Bool   ? ValueType::Bool
+                           : range.type == ParameterType::Enum ? ValueType::Choice
+                                                               : ValueType::Float;
+    return {name,
+            type,
+            range.help,
+            range.low,
+            range.high,
+            IsLowOpenWhereStored(range),
+            choices,
+            &GetParameter<id>,
+            &SetParameter<id>,
+            id};
+}
 
-#undef HBAO_FIELD
-#undef HBAO_SET_FLOAT
-#undef HBAO_SET_BOOL
-#undef HBAO_SET_ENUM
+// Every variable, in the order the documentation lists them. Built on first use: the ranges come
+// from the core's table, which another translation unit holds.
+std::span<const ConsoleVariable> Variables() {
+    using Id = ParameterId;
+    static const ConsoleVariable variables[] = {
+        {"r.HBAO.Enable",
+         ValueType::Bool,
+         "Render HBAO+ at all; off skips the whole stage.",
+         0,
+         1,
+         false,
+         {},
+         [](const ViewSettings& s) { return s.enable ? 1.0 : 0.0; },
+         [](ViewSettings& s, double v) { s.enable = v != 0.0; }},
+        ForParameter<Id::Radius>("r.HBAO.Radius"),
+        ForParameter<Id::Bias>("r.HBAO.Bias"),
+        ForParameter<Id::SmallScaleAO>("r.HBAO.SmallScaleAO"),
+        ForParameter<Id::LargeScaleAO>("r.HBAO.LargeScaleAO"),
+        ForParameter<Id::PowerExponent>("r.HBAO.PowerExponent"),
+        ForParameter<Id::StepCount>("r.HBAO.StepCount", kStepCounts),
+        ForParameter<Id::DepthStorage>("r.HBAO.DepthStorage", kDepthStorages),
+        ForParameter<Id::DepthClampMode>("r.HBAO.DepthClampMode", kClampModes),
+        ForParameter<Id::BlurEnable>("r.HBAO.Blur"),
+        ForParameter<Id::BlurRadius>("r.HBAO.BlurRadius", kBlurRadii),
+        ForParameter<Id::BlurSharpness>("r.HBAO.BlurSharpness"),
+        ForParameter<Id::BlurSharpnessProfileEnable>("r.HBAO.BlurSharpnessProfile"),
+        ForParameter<Id::BlurSharpnessProfileForegroundScale>(
+            "r.HBAO.BlurSharpnessProfile.ForegroundScale"),
+        ForParameter<Id::BlurSharpnessProfileForegroundViewDepth>(
+            "r.HBAO.BlurSharpnessProfile.ForegroundViewDepth"),
+        ForParameter<Id::BlurSharpnessProfileBackgroundViewDepth>(
+            "r.HBAO.BlurSharpnessProfile.BackgroundViewDepth"),
+        ForParameter<Id::ForegroundAOEnable>("r.HBAO.ForegroundAO"),
+        ForParameter<Id::ForegroundAOViewDepth>("r.HBAO.ForegroundAO.ViewDepth"),
+        ForParameter<Id::BackgroundAOEnable>("r.HBAO.BackgroundAO"),
+        ForParameter<Id::BackgroundAOViewDepth>("r.HBAO.BackgroundAO.ViewDepth"),
+        ForParameter<Id::DepthThresholdEnable>("r.HBAO.DepthThreshold"),
+        ForParameter<Id::DepthThresholdMaxViewDepth>("r.HBAO.DepthThreshold.MaxViewDepth"),
+        ForParameter<Id::DepthThresholdSharpness>("r.HBAO.DepthThreshold.Sharpness"),
+        ForParameter<Id::EnableDualLayerAO>("r.HBAO.DualLayer"),
+        {"r.HBAO.DebugView", ValueType::Choice, "Show the AO or the view-space normals.", 0, 0,
+         false, kDebugViews, [](const ViewSettings& s) { return static_cast<double>(s.debugView); },
+         [](ViewSettings& s, double v) {
+             s.debugView = static_cast<RenderMask>(static_cast<uint32_t>(v));
+         }},
+    };
+    return variables;
+}
 
 bool ParseNumber(std::string_view text, double* value) {
     const std::string s(text);
@@ -263,7 +131,8 @@ std::string AcceptedValues(const ConsoleVariable& v) {
         }
         default:
             return std::string(v.minimumExclusive ? "(" : "[") + FormatNumber(v.minimum) + ", " +
-                   (v.maximum >= kUnbounded ? std::string("inf)") : FormatNumber(v.maximum) + "]");
+                   (v.maximum >= kUnboundedParameter ? std::string("inf)")
+                                                     : FormatNumber(v.maximum) + "]");
     }
 }
 
@@ -271,7 +140,7 @@ std::string ConsoleVariableTable() {
     std::string table =
         "| variable | type | default | accepts | what it does |\n|---|---|---|---|---|\n";
     const ViewSettings defaults;
-    for (const ConsoleVariable& v : kVariables) {
+    for (const ConsoleVariable& v : Variables()) {
         const char* type = v.type == ValueType::Bool    ? "bool"
                            : v.type == ValueType::Int   ? "int"
                            : v.type == ValueType::Float ? "float"
@@ -286,11 +155,11 @@ std::string ConsoleVariableTable() {
 }
 
 std::span<const ConsoleVariable> ConsoleVariables() {
-    return kVariables;
+    return Variables();
 }
 
 const ConsoleVariable* FindConsoleVariable(std::string_view name) {
-    for (const ConsoleVariable& v : kVariables)
+    for (const ConsoleVariable& v : Variables())
         if (EqualsIgnoringCase(v.name, name)) return &v;
     return nullptr;
 }

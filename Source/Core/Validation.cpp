@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <span>
+#include <string>
+
+#include <hbao/ParameterRanges.h>
 
 #include "Core/ResultBuilder.h"
 
@@ -21,7 +25,36 @@ Result CheckRange(const char* field, float value, double low, double high, bool 
     return Success();
 }
 
-constexpr double kUnbounded = 3.4e38;
+// An enum field's values as a refusal lists them: "2 or 4".
+std::string ListValues(std::span<const uint32_t> values) {
+    std::string list;
+    for (size_t i = 0; i < values.size(); ++i) {
+        list += i == 0 ? "" : i + 1 == values.size() ? " or " : ", ";
+        list += std::to_string(values[i]);
+    }
+    return list;
+}
+
+Result CheckParameter(const ParameterRange& range, const Parameters& p) {
+    const double value = range.get(p);
+    switch (range.type) {
+        case ParameterType::Bool:
+            return Success();
+        case ParameterType::Enum:
+            for (uint32_t accepted : range.values)
+                if (value == accepted) return Success();
+            return Fail(Status::InvalidEnumValue, "%s = %u (%s)", range.path,
+                        static_cast<unsigned>(value), ListValues(range.values).c_str());
+        case ParameterType::Float:
+            break;
+    }
+    // The field a bound comes from precedes this one in the table, so it has passed its own check.
+    const double low = range.greaterThan == ParameterId::None
+                           ? range.low
+                           : FindParameterRange(range.greaterThan)->get(p);
+    const bool lowOpen = range.lowOpen || range.greaterThan != ParameterId::None;
+    return CheckRange(range.path, static_cast<float>(value), low, range.high, lowOpen);
+}
 
 bool IsValidFactor(BlendFactor factor) {
     return static_cast<uint32_t>(factor) <=
@@ -105,68 +138,10 @@ bool IsValidSampleCount(uint32_t sampleCount) {
 namespace hbao {
 
 Result ValidateParameters(const Parameters& p) {
-    using core::CheckRange;
-    Result r;
-    if (!(r = CheckRange("parameters.radius", p.radius, 0.0, core::kUnbounded, true))) return r;
-    if (!(r = CheckRange("parameters.bias", p.bias, 0.0, 0.5))) return r;
-    if (!(r = CheckRange("parameters.smallScaleAO", p.smallScaleAO, 0.0, 2.0))) return r;
-    if (!(r = CheckRange("parameters.largeScaleAO", p.largeScaleAO, 0.0, 2.0))) return r;
-    if (!(r = CheckRange("parameters.powerExponent", p.powerExponent, 1.0, 4.0))) return r;
-    if (p.foregroundAO.enable &&
-        !(r = CheckRange("parameters.foregroundAO.foregroundViewDepth",
-                         p.foregroundAO.foregroundViewDepth, 0.0, core::kUnbounded, true))) {
-        return r;
-    }
-    if (p.backgroundAO.enable &&
-        !(r = CheckRange("parameters.backgroundAO.backgroundViewDepth",
-                         p.backgroundAO.backgroundViewDepth, 0.0, core::kUnbounded, true))) {
-        return r;
-    }
-    if (p.depthStorage != DepthStorage::FP16 && p.depthStorage != DepthStorage::FP32) {
-        return core::Fail(Status::InvalidEnumValue, "parameters.depthStorage = %u",
-                          static_cast<unsigned>(p.depthStorage));
-    }
-    if (p.depthClampMode != DepthClampMode::ClampToEdge &&
-        p.depthClampMode != DepthClampMode::ClampToBorder) {
-        return core::Fail(Status::InvalidEnumValue, "parameters.depthClampMode = %u",
-                          static_cast<unsigned>(p.depthClampMode));
-    }
-    if (p.depthThreshold.enable) {
-        if (!(r = CheckRange("parameters.depthThreshold.maxViewDepth",
-                             p.depthThreshold.maxViewDepth, 0.0, core::kUnbounded, true))) {
-            return r;
-        }
-        if (!(r = CheckRange("parameters.depthThreshold.sharpness", p.depthThreshold.sharpness, 0.0,
-                             core::kUnbounded))) {
-            return r;
-        }
-    }
-    if (p.blur.enable) {
-        if (p.blur.radius != BlurRadius::Two && p.blur.radius != BlurRadius::Four) {
-            return core::Fail(Status::InvalidEnumValue, "parameters.blur.radius = %u (2 or 4)",
-                              static_cast<unsigned>(p.blur.radius));
-        }
-        if (!(r = CheckRange("parameters.blur.sharpness", p.blur.sharpness, 0.0, 16.0))) return r;
-        const BlurSharpnessProfile& profile = p.blur.sharpnessProfile;
-        if (profile.enable) {
-            if (!(r = CheckRange("parameters.blur.sharpnessProfile.foregroundSharpnessScale",
-                                 profile.foregroundSharpnessScale, 0.0, core::kUnbounded))) {
-                return r;
-            }
-            if (!(r = CheckRange("parameters.blur.sharpnessProfile.foregroundViewDepth",
-                                 profile.foregroundViewDepth, 0.0, core::kUnbounded))) {
-                return r;
-            }
-            if (!(r = CheckRange("parameters.blur.sharpnessProfile.backgroundViewDepth",
-                                 profile.backgroundViewDepth, profile.foregroundViewDepth,
-                                 core::kUnbounded, true))) {
-                return r;
-            }
-        }
-    }
-    if (p.stepCount != StepCount::Four && p.stepCount != StepCount::Eight) {
-        return core::Fail(Status::InvalidEnumValue, "parameters.stepCount = %u (4 or 8)",
-                          static_cast<unsigned>(p.stepCount));
+    for (const ParameterRange& range : ParameterRanges()) {
+        if (!IsParameterInUse(p, range.id)) continue;
+        const Result r = core::CheckParameter(range, p);
+        if (!r) return r;
     }
     return core::Success();
 }

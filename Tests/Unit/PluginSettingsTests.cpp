@@ -1,15 +1,19 @@
 // The r.HBAO.* console variables and the ini files of Config/.
 #include <gtest/gtest.h>
+#include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ConfigFile.h>
 #include <hbao_plugin/ConsoleRegistry.h>
 #include <hbao_plugin/ConsoleVariables.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace hbao::plugin {
 namespace {
@@ -128,7 +132,75 @@ TEST(ConsoleVariables, NamesAreCaseInsensitiveAndValuesPrintBack) {
     }
 }
 
-// The shipped defaults are exactly the library's defaults.
+// Each field of Parameters has one variable, which takes the core table's range, default and help
+// and writes that field: the console refuses what validation would, and nothing else.
+TEST(ConsoleVariables, EachParameterFieldHasOneWithTheTablesRange) {
+    std::vector<int> variablesPerField(kParameterCount, 0);
+    for (const ConsoleVariable& v : ConsoleVariables()) {
+        const ParameterRange* field = FindParameterRange(v.parameter);
+        if (field == nullptr) continue;
+        SCOPED_TRACE(v.name);
+        ++variablesPerField[static_cast<uint32_t>(field->id)];
+        EXPECT_STREQ(v.help, field->help);
+        EXPECT_EQ(v.get(ViewSettings{}), field->defaultValue);
+        EXPECT_EQ(v.minimum, field->low);
+        EXPECT_EQ(v.maximum, field->high);
+        EXPECT_EQ(v.minimumExclusive, IsLowOpenWhereStored(*field));
+        switch (field->type) {
+            case ParameterType::Bool:
+                EXPECT_EQ(v.type, ValueType::Bool);
+                break;
+            case ParameterType::Enum: {
+                EXPECT_EQ(v.type, ValueType::Choice);
+                std::vector<double> choices, values;
+                for (const Choice& c : v.choices)
+                    choices.push_back(c.value);
+                for (uint32_t value : field->values)
+                    values.push_back(value);
+                EXPECT_EQ(choices, values);
+                break;
+            }
+            case ParameterType::Float: {
+                EXPECT_EQ(v.type, ValueType::Float);
+                const auto accepts = [&](float value) {
+                    ViewSettings s;
+                    char text[32];
+                    std::snprintf(text, sizeof(text), "%.9g", value);
+                    return SetConsoleVariable(s, v.name, text).ok;
+                };
+                const auto low = static_cast<float>(field->low);
+                EXPECT_EQ(accepts(low), !IsLowOpenWhereStored(*field));
+                EXPECT_FALSE(accepts(std::nextafter(low, -1e30f)));
+                EXPECT_TRUE(accepts(std::nextafter(low, 1e30f)));
+                if (field->high < kUnboundedParameter) {
+                    const auto high = static_cast<float>(field->high);
+                    EXPECT_TRUE(accepts(high));
+                    EXPECT_FALSE(accepts(std::nextafter(high, 1e30f)));
+                }
+                break;
+            }
+        }
+        // The variable writes its own field and no other.
+        ViewSettings s;
+        // In float, as the field holds it.
+        double other = field->type == ParameterType::Bool
+                           ? 1.0 - field->defaultValue
+                           : static_cast<double>(static_cast<float>(field->defaultValue) + 0.5f);
+        for (uint32_t value : field->values)
+            if (value != field->defaultValue) other = value;
+        ASSERT_NE(other, field->defaultValue);
+        v.set(s, other);
+        for (const ParameterRange& each : ParameterRanges()) {
+            EXPECT_EQ(each.get(s.parameters), each.id == field->id ? other : each.defaultValue)
+                << each.path;
+        }
+    }
+    for (const ParameterRange& field : ParameterRanges())
+        EXPECT_EQ(variablesPerField[static_cast<uint32_t>(field.id)], 1) << field.path;
+}
+
+// The shipped defaults are exactly the library's defaults, as the core's parameter table holds
+// them.
 TEST(ConfigFile, DefaultIniHoldsTheLibraryDefaults) {
     ConsoleRegistry registry;
     const LoadReport r =
@@ -140,7 +212,9 @@ TEST(ConfigFile, DefaultIniHoldsTheLibraryDefaults) {
     std::ifstream in(kConfigDir + "/DefaultHBAO.ini");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     for (const ConsoleVariable& v : ConsoleVariables()) {
-        EXPECT_EQ(v.get(loaded), v.get(defaults)) << v.name;
+        const ParameterRange* field = FindParameterRange(v.parameter);
+        EXPECT_EQ(v.get(loaded), field != nullptr ? field->defaultValue : v.get(defaults))
+            << v.name;
         EXPECT_EQ(registry.WhoSet(v.name), SetBy::ConfigFile) << v.name;
         // The file documents every variable, so it is the place to look one up.
         EXPECT_NE(text.find(std::string("\n") + v.name + " = "), std::string::npos) << v.name;

@@ -1,7 +1,10 @@
 // Every status code that bad input can cause, each reached by a real bad input, with the field
-// named in the detail; and every parameter accepted at the ends of its range.
+// named in the detail; every parameter accepted at the ends of its range; and the parameter table
+// that validation and the integrations read ranges and defaults from.
 #include <gtest/gtest.h>
+#include <hbao/ParameterRanges.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -371,6 +374,125 @@ TEST(Validation, ViewportSubRectangleIsAccepted) {
     EXPECT_EQ(setup.quarterHeight, 15u);
     EXPECT_DOUBLE_EQ(setup.depthRangeMin, 0.25);
     EXPECT_DOUBLE_EQ(setup.depthRangeMax, 0.75);
+}
+
+// Parameters.h's initialisers and the table's defaults are written apart: each must equal the
+// other, and a default must be storable, and valid wherever validation reads it by default.
+TEST(ParameterTable, DefaultsAreTheStructsAndLieInTheirRanges) {
+    const Parameters defaults;
+    ASSERT_EQ(ParameterRanges().size(), kParameterCount);
+    for (uint32_t i = 0; i < kParameterCount; ++i) {
+        const auto id = static_cast<ParameterId>(i);
+        const ParameterRange* range = FindParameterRange(id);
+        ASSERT_NE(range, nullptr) << i;
+        EXPECT_EQ(range->id, id) << range->path;
+        EXPECT_EQ(&ParameterRanges()[i], range) << range->path;
+        const double value = range->get(defaults);
+        EXPECT_EQ(value, range->defaultValue) << range->path;
+        EXPECT_LE(value, range->high) << range->path;
+        EXPECT_TRUE(IsLowOpenWhereStored(*range) ? value > range->low : value >= range->low)
+            << range->path;
+        if (range->type == ParameterType::Enum) {
+            EXPECT_NE(std::find(range->values.begin(), range->values.end(), value),
+                      range->values.end())
+                << range->path;
+        }
+        if (IsParameterInUse(defaults, id) && range->type == ParameterType::Float) {
+            EXPECT_TRUE(range->lowOpen ? value > range->low : value >= range->low) << range->path;
+        }
+    }
+    EXPECT_EQ(FindParameterRange(ParameterId::None), nullptr);
+    EXPECT_TRUE(ValidateParameters(defaults).Ok());
+}
+
+// The view depths that must be > 0 once their feature is on default to 0.
+void GiveEnabledFeaturesTheirDepths(Parameters& p) {
+    if (p.depthThreshold.enable) p.depthThreshold.maxViewDepth = 10.0f;
+    if (p.foregroundAO.enable) p.foregroundAO.foregroundViewDepth = 1.0f;
+    if (p.backgroundAO.enable) p.backgroundAO.backgroundViewDepth = 1.0f;
+}
+
+// Turns on every feature the field belongs to, so that validation reads it.
+Parameters WithFieldInUse(ParameterId id) {
+    Parameters p;
+    for (const ParameterRange* gate = FindParameterRange(FindParameterRange(id)->enabledBy);
+         gate != nullptr; gate = FindParameterRange(gate->enabledBy)) {
+        gate->set(p, 1.0);
+    }
+    GiveEnabledFeaturesTheirDepths(p);
+    EXPECT_TRUE(IsParameterInUse(p, id));
+    EXPECT_TRUE(ValidateParameters(p).Ok()) << FindParameterRange(id)->path;
+    return p;
+}
+
+// Validation refuses just outside each bound of the table and accepts each end that is included,
+// naming the field, for every field.
+TEST(ParameterTable, ValidationFollowsEveryEntry) {
+    for (const ParameterRange& range : ParameterRanges()) {
+        SCOPED_TRACE(range.path);
+        const auto check = [&](double value, Status expected) {
+            Parameters p = WithFieldInUse(range.id);
+            range.set(p, value);
+            if (range.type == ParameterType::Bool) GiveEnabledFeaturesTheirDepths(p);
+            const Result r = ValidateParameters(p);
+            EXPECT_EQ(r.status, expected) << value << ": " << r.detail;
+            if (!r.Ok()) {
+                EXPECT_EQ(std::string(r.detail).find(range.path), 0u) << r.detail;
+            }
+        };
+        switch (range.type) {
+            case ParameterType::Bool:
+                check(0.0, Status::Ok);
+                check(1.0, Status::Ok);
+                break;
+            case ParameterType::Enum:
+                // Every value from the lowest to one past the highest is accepted exactly when
+                // the table lists it.
+                for (uint32_t v = static_cast<uint32_t>(range.low);
+                     v <= static_cast<uint32_t>(range.high) + 1; ++v) {
+                    const bool listed = std::find(range.values.begin(), range.values.end(), v) !=
+                                        range.values.end();
+                    check(v, listed ? Status::Ok : Status::InvalidEnumValue);
+                }
+                break;
+            case ParameterType::Float: {
+                const double low = std::nextafter(static_cast<float>(range.low), -1e30f);
+                check(range.low, range.lowOpen ? Status::ParameterOutOfRange : Status::Ok);
+                check(low, Status::ParameterOutOfRange);
+                if (range.high < kUnboundedParameter) {
+                    check(range.high, Status::Ok);
+                    check(std::nextafter(static_cast<float>(range.high), 1e30f),
+                          Status::ParameterOutOfRange);
+                }
+                check(std::numeric_limits<double>::quiet_NaN(), Status::ParameterNotFinite);
+                break;
+            }
+        }
+    }
+}
+
+// The refusals read as they always have: the field, the value and the accepted range or values.
+TEST(ParameterTable, RefusalsSayTheFieldAndTheRange) {
+    Parameters p;
+    p.bias = 0.7f;
+    EXPECT_STREQ(ValidateParameters(p).detail, "parameters.bias = 0.7 is outside [0, 0.5]");
+    p = Parameters{};
+    p.radius = 0.0f;
+    EXPECT_STREQ(ValidateParameters(p).detail, "parameters.radius = 0 is outside (0, 3.4e+38]");
+    p = Parameters{};
+    p.blur.sharpnessProfile = BlurSharpnessProfile{true, 4.0f, 5.0f, 5.0f};
+    EXPECT_STREQ(
+        ValidateParameters(p).detail,
+        "parameters.blur.sharpnessProfile.backgroundViewDepth = 5 is outside (5, 3.4e+38]");
+    p = Parameters{};
+    p.stepCount = static_cast<StepCount>(6);
+    EXPECT_STREQ(ValidateParameters(p).detail, "parameters.stepCount = 6 (4 or 8)");
+    // A feature inside a disabled one is not read either.
+    p = Parameters{};
+    p.blur.enable = false;
+    p.blur.sharpnessProfile = BlurSharpnessProfile{true, -1.0f, -1.0f, -1.0f};
+    EXPECT_FALSE(IsParameterInUse(p, ParameterId::BlurSharpnessProfileBackgroundViewDepth));
+    EXPECT_TRUE(ValidateParameters(p).Ok());
 }
 
 TEST(Status, EveryCodeHasADistinctNameAndAMessage) {

@@ -3,6 +3,7 @@
 // message that gives the range, and the old value is kept.
 #pragma once
 
+#include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ViewSettings.h>
 
 #include <span>
@@ -28,6 +29,9 @@ struct ConsoleVariable {
     std::span<const Choice> choices;
     double (*get)(const ViewSettings&);
     void (*set)(ViewSettings&, double);
+    // The field of Parameters it holds, whose range and default it takes; None for the plugin's
+    // own switches.
+    ParameterId parameter = ParameterId::None;
 };
 
 // Console names compare without regard to case ("r.hbao.radius" is r.HBAO.Radius).

@@ -1,0 +1,83 @@
+// Every field of Parameters with its default, its accepted values and when it is checked, in one
+// table: ValidateParameters checks by it, and an integration (the plugin's console variables, an
+// editor's sliders) declares its controls from it, so no range is written twice.
+#pragma once
+
+#include <hbao/Parameters.h>
+
+#include <cstdint>
+#include <span>
+
+namespace hbao {
+
+// One per field of Parameters, in the order of the struct (which is the order ValidateParameters
+// reports the first bad field in).
+enum class ParameterId : uint32_t {
+    Radius,
+    Bias,
+    SmallScaleAO,
+    LargeScaleAO,
+    PowerExponent,
+    ForegroundAOEnable,
+    ForegroundAOViewDepth,
+    BackgroundAOEnable,
+    BackgroundAOViewDepth,
+    DepthStorage,
+    DepthClampMode,
+    DepthThresholdEnable,
+    DepthThresholdMaxViewDepth,
+    DepthThresholdSharpness,
+    BlurEnable,
+    BlurRadius,
+    BlurSharpness,
+    BlurSharpnessProfileEnable,
+    BlurSharpnessProfileForegroundScale,
+    BlurSharpnessProfileForegroundViewDepth,
+    BlurSharpnessProfileBackgroundViewDepth,
+    StepCount,
+    EnableDualLayerAO,
+    None,  // no field: an entry checked whatever the other fields hold, or no lower-bound field
+};
+inline constexpr uint32_t kParameterCount = static_cast<uint32_t>(ParameterId::None);
+
+enum class ParameterType : uint32_t { Bool, Float, Enum };
+
+// The upper bound of a field that has none; finite so that a refusal can print it.
+inline constexpr double kUnboundedParameter = 3.4e38;
+
+struct ParameterRange {
+    ParameterId id;
+    const char* path;  // as a refusal names it: "parameters.blur.sharpness"
+    double (*get)(const Parameters&);
+    void (*set)(Parameters&, double);  // Enum and Bool values are converted, not checked
+    ParameterType type;
+    double defaultValue;  // what Parameters{} holds; an Enum's underlying value, a Bool's 0 or 1
+    double low;           // Float: [low, high], or (low, high] when lowOpen; Enum: the values' span
+    double high;
+    bool lowOpen;
+    // The Bool field that turns this one's feature on: while it is off (or its own feature is),
+    // the field is not looked at. None: always checked.
+    ParameterId enabledBy;
+    // Float: the field must also be greater than this other field's value.
+    ParameterId greaterThan;
+    std::span<const uint32_t> values;  // Enum: every value accepted
+    const char* help;                  // one line, as a console or a tooltip shows it
+};
+
+// Every field, indexed by ParameterId.
+std::span<const ParameterRange> ParameterRanges();
+// nullptr for ParameterId::None or a value past it.
+const ParameterRange* FindParameterRange(ParameterId id);
+
+// Whether ValidateParameters looks at the field in these parameters: every Bool field that
+// enables it, directly or through an enclosing feature, is on.
+bool IsParameterInUse(const Parameters& parameters, ParameterId id);
+
+// A field read only while its feature is on keeps its default while the feature is off, and that
+// default may be the open low bound ("> 0 when enabled", default 0). A control that stores the
+// field must accept that default too, so its low bound is closed there.
+constexpr bool IsLowOpenWhereStored(const ParameterRange& range) {
+    return range.lowOpen && range.defaultValue != range.low;
+}
+
+}  // namespace hbao
