@@ -13,15 +13,21 @@ add_library(hbao_core STATIC
     Core/Status.cpp
     Core/Validation.cpp
     Core/VersionCheck.cpp)
-# Installed, only the public API headers travel; the core's own headers and the shader interface
-# are for the backends built here.
+# Only the public API headers are the core's interface, in the build tree as installed: the plugin
+# and an engine see what an installed package gives them and nothing more.
 target_include_directories(hbao_core
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Public>
-           $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-    PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(hbao_core PUBLIC $<BUILD_INTERFACE:hbao_shader_interface>
-                      PRIVATE $<BUILD_INTERFACE:hbao_warnings>)
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(hbao_core PRIVATE $<BUILD_INTERFACE:hbao_shader_interface>
+                                        $<BUILD_INTERFACE:hbao_warnings>)
+
+# The core's own headers ("Core/...", "Reference/...", "RHI/...") and the shader interface they
+# include, for what is built beside them: the backends, the reference and the tests that read
+# their internals. Never installed or exported.
+add_library(hbao_core_internal INTERFACE)
+target_include_directories(hbao_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbao_core_internal INTERFACE hbao_core hbao_shader_interface)
 
 # The CPU reference of the whole pipeline, in double precision.
 add_library(hbao_reference STATIC
@@ -31,12 +37,14 @@ add_library(hbao_reference STATIC
     Reference/Depth.cpp
     Reference/Normals.cpp
     Reference/Pipeline.cpp)
-target_link_libraries(hbao_reference PUBLIC hbao_core glm::glm PRIVATE hbao_warnings)
+# Its headers include the core's, so whoever uses the reference reads the core's internals too.
+target_link_libraries(hbao_reference PUBLIC hbao_core_internal glm::glm PRIVATE hbao_warnings)
 
 # The Vulkan backend: the pass plan as compute dispatches.
 add_library(hbao_vulkan STATIC RHI/Vulkan/VulkanContext.cpp RHI/Vulkan/VulkanShaders.cpp)
 target_link_libraries(hbao_vulkan PUBLIC hbao_core Vulkan::Vulkan
-                      PRIVATE $<BUILD_INTERFACE:hbao_spirv_headers> $<BUILD_INTERFACE:hbao_warnings>)
+                      PRIVATE $<BUILD_INTERFACE:hbao_core_internal>
+                              $<BUILD_INTERFACE:hbao_spirv_headers> $<BUILD_INTERFACE:hbao_warnings>)
 # `VkXxxCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-fills the rest on purpose.
 target_compile_options(hbao_vulkan PRIVATE -Wno-missing-field-initializers)
 
@@ -47,4 +55,5 @@ add_library(hbao_gl STATIC RHI/GL/GLContext.cpp RHI/GL/GLFunctions.cpp RHI/GL/GL
                            RHI/GL/GLStateGuard.cpp)
 target_include_directories(hbao_gl PRIVATE ${HBAO_GLCOREARB_INCLUDE_DIR})
 target_link_libraries(hbao_gl PUBLIC hbao_core
-                      PRIVATE $<BUILD_INTERFACE:hbao_glsl_sources> $<BUILD_INTERFACE:hbao_warnings>)
+                      PRIVATE $<BUILD_INTERFACE:hbao_core_internal>
+                              $<BUILD_INTERFACE:hbao_glsl_sources> $<BUILD_INTERFACE:hbao_warnings>)

@@ -23,6 +23,19 @@ if(HBAO_SANITIZE_THREAD)
     return()
 endif()
 
+# Layering: no include goes up a layer (Source/, then Plugin/ on the installed headers only, then
+# Tests/, the mini-engine on the plugin and the public API only). The check also runs on a planted
+# tree with one upward include per rule: it must fail there and name every one by file:line.
+set(HBAO_LAYERING_CHECK ${HBAO_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/CheckLayering.py)
+add_test(NAME Layering.NoIncludeGoesUpALayer COMMAND ${HBAO_LAYERING_CHECK} ${PROJECT_SOURCE_DIR})
+add_test(NAME Layering.CheckFailsOnPlantedUpwardIncludes
+         COMMAND ${HBAO_LAYERING_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/Planted)
+set_tests_properties(Layering.CheckFailsOnPlantedUpwardIncludes PROPERTIES WILL_FAIL TRUE)
+add_test(NAME Layering.CheckNamesEveryPlantedUpwardInclude
+         COMMAND ${HBAO_LAYERING_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/Planted)
+set_tests_properties(Layering.CheckNamesEveryPlantedUpwardInclude PROPERTIES PASS_REGULAR_EXPRESSION
+    "Source/Core/Upward.cpp:3:.*Upward.cpp:4:.*Upward.cpp:5:.*Plugin/Source/Plugin.cpp:4:.*Plugin.cpp:5:.*Plugin.cpp:6:.*Tests/MiniEngine/Engine.h:4:.*Engine.h:5:.*Engine.h:6:.*\n9 include")
+
 # Procedural scenes: exact ray-cast depth buffers in any projection convention.
 add_library(hbao_test_scenes STATIC Scenes/ProceduralScene.cpp)
 target_include_directories(hbao_test_scenes PUBLIC Scenes)

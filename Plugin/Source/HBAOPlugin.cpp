@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "Core/ResultBuilder.h"
+#include "PluginResult.h"
 
 namespace hbao::plugin {
 
@@ -27,35 +27,34 @@ HBAOPlugin::~HBAOPlugin() {
     ShutDown();
 }
 
-Result HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& options) {
-    if (engine_ != nullptr)
-        return core::Fail(Status::NullArgument, "the plugin is already started");
-    const auto refuse = [&engine](Status status, const std::string& why) {
+StartupResult HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& options) {
+    if (engine_ != nullptr) return {StartupStatus::AlreadyStarted, "the plugin is already started"};
+    const auto refuse = [&engine](StartupStatus status, const std::string& why) {
         engine.Log(LogLevel::Error, ("HBAO+ does not start: " + why).c_str());
-        return core::Fail(status, "%s", why.c_str());
+        return StartupResult{status, why};
     };
     const DescriptorResult descriptor = LoadPluginDescriptor(options.descriptorPath, &descriptor_);
-    if (!descriptor.ok) return refuse(Status::InvalidPluginDescriptor, descriptor.message);
+    if (!descriptor.ok) return refuse(StartupStatus::InvalidPluginDescriptor, descriptor.message);
     const Rhi rhi = engine.GetRhi();
     const bool listed = std::any_of(
         descriptor_.modules.begin(), descriptor_.modules.end(), [rhi](const PluginModule& m) {
             return std::find(m.rhis.begin(), m.rhis.end(), RhiName(rhi)) != m.rhis.end();
         });
     if (!listed) {
-        return refuse(Status::InvalidEnumValue, std::string("the engine renders with ") +
-                                                    RhiName(rhi) +
-                                                    ", which plugin.json does not list");
+        return refuse(StartupStatus::RhiNotListed, std::string("the engine renders with ") +
+                                                       RhiName(rhi) +
+                                                       ", which plugin.json does not list");
     }
     if (rhi != Rhi::Vulkan && rhi != Rhi::OpenGL) {
-        return refuse(Status::MissingDeviceFeature,
+        return refuse(StartupStatus::BackendNotBuilt,
                       std::string("the ") + RhiName(rhi) + " backend is not built yet");
     }
     if (rhi == Rhi::Vulkan && engine.GetVulkanDevice() == nullptr) {
-        return refuse(Status::NullArgument, "the engine gave no Vulkan device");
+        return refuse(StartupStatus::MissingEngineDevice, "the engine gave no Vulkan device");
     }
     if (rhi == Rhi::OpenGL &&
         (engine.GetGLDevice() == nullptr || engine.GetGLDevice()->getProcAddress == nullptr)) {
-        return refuse(Status::NullArgument,
+        return refuse(StartupStatus::MissingEngineDevice,
                       "the engine gave no GL device (GetGLDevice()->getProcAddress)");
     }
 
@@ -84,7 +83,7 @@ Result HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& options)
                 std::to_string(descriptor_.versionMinor) + "." +
                 std::to_string(descriptor_.versionPatch) + " started on " + RhiName(rhi))
                    .c_str());
-    return core::Success();
+    return {};
 }
 
 void HBAOPlugin::ShutDown() {
@@ -108,17 +107,16 @@ void HBAOPlugin::BeginFrame() {
 
 const ViewSettings* HBAOPlugin::ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,
                                              Result* refusal) const {
-    *refusal = core::Success();
+    *refusal = Success();
     if (engine_ == nullptr) {
-        *refusal = core::Fail(Status::NullArgument, "the plugin is not started");
+        *refusal = Fail(Status::NullArgument, "the plugin is not started");
         return nullptr;
     }
     if (rhi != rhi_) {
-        *refusal =
-            core::Fail(Status::InvalidEnumValue,
-                       "a %s view, but the engine renders with %s: call RenderView with a "
-                       "%s view",
-                       RhiName(rhi), RhiName(rhi_), rhi_ == Rhi::OpenGL ? "GLView" : "VulkanView");
+        *refusal = Fail(Status::InvalidEnumValue,
+                        "a %s view, but the engine renders with %s: call RenderView with a "
+                        "%s view",
+                        RhiName(rhi), RhiName(rhi_), rhi_ == Rhi::OpenGL ? "GLView" : "VulkanView");
         return nullptr;
     }
     const ViewSettings& settings = override != nullptr ? *override : frame_;
@@ -139,7 +137,7 @@ Result HBAOPlugin::RenderView(const GLView& view) {
         ViewToRender(view.settings, view.input.depthTexture.name != 0, Rhi::OpenGL, &refusal);
     if (settings == nullptr) return refusal;
     if (gl_ == nullptr) {
-        if (glFailed_) return core::Fail(Status::GLCallFailed, "context creation failed");
+        if (glFailed_) return Fail(Status::GLCallFailed, "context creation failed");
         const GLDevice& d = *engine_->GetGLDevice();
         gl::ContextCreateInfo info;
         info.getProcAddress = d.getProcAddress;
@@ -165,7 +163,7 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
     const ViewSettings& settings = *found;
     if (vulkan_ == nullptr) {
         // Created on first use, then kept: size-dependent state lives inside the context.
-        if (vulkanFailed_) return core::Fail(Status::VulkanCallFailed, "context creation failed");
+        if (vulkanFailed_) return Fail(Status::VulkanCallFailed, "context creation failed");
         const VulkanDevice& d = *engine_->GetVulkanDevice();
         vk::ContextCreateInfo info;
         info.instance = d.instance;
@@ -189,11 +187,11 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
 }
 
 Result HBAOPlugin::GetTimings(PassTimings* timings) {
-    if (timings == nullptr) return core::Fail(Status::NullArgument, "timings is null");
+    if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
     if (vulkan_ != nullptr) return vulkan_->GetTimings(timings);
     if (gl_ != nullptr) return gl_->GetTimings(timings);
     *timings = PassTimings{};
-    return core::Success();
+    return Success();
 }
 
 }  // namespace hbao::plugin

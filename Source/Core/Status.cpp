@@ -73,9 +73,6 @@ constexpr StatusText kStatusTexts[] = {
     {"UnsupportedTextureFormat", "A texture's format is not one the library can use there."},
     {"InvalidImageLayout", "An image is not in a layout the library can use it in."},
     {"MissingDeviceFeature", "The device lacks a feature or extension the backend needs."},
-    {"InvalidPluginDescriptor",
-     "plugin.json is malformed or names a version the library does "
-     "not serve."},
     {"VulkanCallFailed", "A Vulkan call failed."},
     {"GLCallFailed", "A GL call raised an error."},
     {"D3DCallFailed", "A D3D call failed."},

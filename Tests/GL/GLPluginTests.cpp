@@ -106,7 +106,7 @@ TEST(GLPlugin, StartRenderConsoleChangeDisableAndShutDown) {
     const char* argv[] = {"engine", "-cvar", "r.HBAO.Radius=2"};
     options.argc = 3;
     options.argv = argv;
-    const Result started = plugin.StartUp(engine, options);
+    const plugin::StartupResult started = plugin.StartUp(engine, options);
     ASSERT_TRUE(started.Ok()) << started.detail;
     ASSERT_FALSE(engine.log.empty());
     EXPECT_NE(engine.log.back().find("started on OpenGL"), std::string::npos) << engine.log.back();
@@ -188,9 +188,9 @@ TEST(GLPlugin, RefusesToStartWithoutAGLDevice) {
     GLTestEngine engine;
     engine.GiveNoDevice();
     HBAOPlugin plugin;
-    const Result r = plugin.StartUp(engine, Options());
-    EXPECT_EQ(r.status, Status::NullArgument);
-    EXPECT_NE(std::string(r.detail).find("no GL device"), std::string::npos) << r.detail;
+    const plugin::StartupResult r = plugin.StartUp(engine, Options());
+    EXPECT_EQ(r.status, plugin::StartupStatus::MissingEngineDevice);
+    EXPECT_NE(r.detail.find("no GL device"), std::string::npos) << r.detail;
     EXPECT_FALSE(plugin.Started());
     ASSERT_FALSE(engine.log.empty());
     EXPECT_NE(engine.log.back().find("HBAO+ does not start"), std::string::npos);

@@ -25,7 +25,7 @@ add_library(hbao_mini_engine_core STATIC CommandLine.cpp FrameEngine.cpp MiniEng
             RenderDevice.cpp SceneRenderer.cpp ViewCamera.cpp ${HBAO_MINI_SHADER_HEADERS})
 target_include_directories(hbao_mini_engine_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${HBAO_MINI_SPIRV})
-target_link_libraries(hbao_mini_engine_core PUBLIC hbao_gltf_scene hbao_plugin hbao_reference
+target_link_libraries(hbao_mini_engine_core PUBLIC hbao_gltf_scene hbao_plugin
                       Vulkan::Vulkan glm::glm PRIVATE PkgConfig::STB hbao_warnings)
 target_compile_options(hbao_mini_engine_core PRIVATE -Wno-missing-field-initializers)
 target_compile_definitions(hbao_mini_engine_core PRIVATE
@@ -151,7 +151,7 @@ add_library(hbao_mini_gl_renderer STATIC GLSceneRenderer.cpp GLMiniEngine.cpp)
 target_include_directories(hbao_mini_gl_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${HBAO_MINI_GLSL})
 target_link_libraries(hbao_mini_gl_renderer PUBLIC hbao_gl_test_device hbao_gltf_scene
-                      hbao_reference hbao_mini_engine_core glm::glm PRIVATE hbao_warnings)
+                      hbao_mini_engine_core glm::glm PRIVATE hbao_warnings)
 
 # GLSceneRenderer against SceneRenderer (llvmpipe against lavapipe) on the courtyard, its second
 # depth layer and its resize.

@@ -19,8 +19,15 @@ void FrameEngine::StartPlugin(const PluginStartup& startup) {
     options.argc = static_cast<int>(argv_.size());
     options.argv = argv_.data();
     options.injectionPoint = plugin::InjectionPoint::BeforeTonemap;
-    const Result r = plugin_.StartUp(*this, options);
+    const plugin::StartupResult r = plugin_.StartUp(*this, options);
     if (!r) throw std::runtime_error(std::string("the HBAO+ plugin did not start: ") + r.detail);
+}
+
+Result FrameEngine::NothingToRender() {
+    Result r;
+    r.status = Status::NullArgument;
+    std::snprintf(r.detail, sizeof(r.detail), "no scene loaded or no post-process pass");
+    return r;
 }
 
 void FrameEngine::RegisterPostProcessPass(plugin::InjectionPoint, const char*) {

@@ -87,6 +87,9 @@ protected:
     // Throws std::runtime_error when the plugin refuses.
     void StartPlugin(const PluginStartup& startup);
     bool PassRegistered() const { return passRegistered_; }
+    // The refusal of a frame asked for before a scene is loaded or the post-process pass is
+    // registered.
+    static Result NothingToRender();
 
     plugin::HBAOPlugin plugin_;
 

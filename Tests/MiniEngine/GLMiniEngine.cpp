@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "Core/ResultBuilder.h"
-
 namespace hbao::mini {
 
 GLMiniEngine::GLMiniEngine(const PluginStartup& startup)
@@ -97,7 +95,7 @@ void GLMiniEngine::LoadScene(const GltfScene& scene) {
 FrameResult GLMiniEngine::RenderFrame(const FrameRequest& request) {
     FrameResult result;
     if (!renderer_ || !PassRegistered()) {
-        result.status = core::Fail(Status::NullArgument, "no scene loaded or no post-process pass");
+        result.status = NothingToRender();
         return result;
     }
     renderer_->Resize(request.width, request.height);

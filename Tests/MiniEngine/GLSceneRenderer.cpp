@@ -380,7 +380,7 @@ FrameImages GLSceneRenderer::ReadBack() const {
     };
     const auto rgba = [&](GLuint texture, const char* name) {
         readRgba8(texture, name);
-        reference::Image<reference::Float4> image(w, h);
+        Image<Float4> image(w, h);
         const uint8_t* p = bytes.data();
         for (size_t i = 0; i < texels; ++i)
             image.texels[i] = {p[4 * i] / 255.0f, p[4 * i + 1] / 255.0f, p[4 * i + 2] / 255.0f,
@@ -393,7 +393,7 @@ FrameImages GLSceneRenderer::ReadBack() const {
         gl_.GetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, d.data());
         gl_.BindTexture(GL_TEXTURE_2D, 0);
         Check(gl_, std::string("glGetTexImage (") + name + ")");
-        reference::Image<double> image(w, h);
+        Image<double> image(w, h);
         for (size_t i = 0; i < texels; ++i)
             image.texels[i] = d[i];
         return image;
@@ -401,7 +401,7 @@ FrameImages GLSceneRenderer::ReadBack() const {
 
     FrameImages images;
     readRgba8(t.ao, "ao");
-    images.ao = reference::Image<double>(w, h);
+    images.ao = Image<double>(w, h);
     for (size_t i = 0; i < texels; ++i)
         images.ao.texels[i] = bytes[4 * i] / 255.0;
     images.lit = rgba(t.lit, "lit");

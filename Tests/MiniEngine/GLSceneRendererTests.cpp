@@ -26,8 +26,6 @@ namespace {
 
 using hbao::testing::GLFunctions;
 using hbao::testing::GLTestDevice;
-using reference::Float4;
-using reference::Image;
 
 constexpr uint32_t kWidth = 160, kHeight = 90;
 

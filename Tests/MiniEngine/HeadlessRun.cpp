@@ -19,9 +19,8 @@ namespace {
 
 // Linear view depth scaled to [0,1] over the visible range (nearest black, farthest white, sky
 // white).
-reference::Image<double> ViewDepthImage(const reference::Image<double>& depth,
-                                        const ViewCamera& camera) {
-    reference::Image<double> z = LinearViewDepths(depth, camera);
+Image<double> ViewDepthImage(const Image<double>& depth, const ViewCamera& camera) {
+    Image<double> z = LinearViewDepths(depth, camera);
     double nearest = 1e300, farthest = 0.0;
     for (double t : z.texels) {
         if (!std::isfinite(t)) continue;

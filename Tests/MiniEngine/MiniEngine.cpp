@@ -1,7 +1,5 @@
 #include "MiniEngine.h"
 
-#include "Core/ResultBuilder.h"
-
 #include <cstdio>
 #include <cstring>
 
@@ -45,8 +43,7 @@ vk::Texture AsTexture(const GpuImage& image, VkImageLayout layout) {
 }  // namespace
 
 Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) {
-    if (!renderer_ || !PassRegistered())
-        return core::Fail(Status::NullArgument, "no scene loaded or no post-process pass");
+    if (!renderer_ || !PassRegistered()) return NothingToRender();
     renderer_->Resize(request.width, request.height);
     renderer_->RecordScene(cb, request.camera);
     const FrameTargets& t = renderer_->targets();

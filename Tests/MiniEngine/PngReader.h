@@ -3,13 +3,12 @@
 
 #include <string>
 
-#include "Reference/Image.h"
+#include "Image.h"
 
 namespace hbao::mini {
 
 // RGBA in [0,1] (grey files give r = g = b). False, with the reason in *error, when the file is
 // missing or not a PNG.
-bool ReadPng(const std::string& path, reference::Image<reference::Float4>* image,
-             std::string* error);
+bool ReadPng(const std::string& path, Image<Float4>* image, std::string* error);
 
 }  // namespace hbao::mini

@@ -26,7 +26,7 @@ bool Write(const std::string& path, uint32_t w, uint32_t h, int channels,
 
 }  // namespace
 
-bool WriteGrey(const std::string& path, const reference::Image<double>& image) {
+bool WriteGrey(const std::string& path, const Image<double>& image) {
     std::vector<uint8_t> bytes(static_cast<size_t>(image.width) * image.height);
     for (uint32_t y = 0; y < image.height; ++y)
         for (uint32_t x = 0; x < image.width; ++x)
@@ -34,11 +34,11 @@ bool WriteGrey(const std::string& path, const reference::Image<double>& image) {
     return Write(path, image.width, image.height, 1, bytes);
 }
 
-bool WriteRgb(const std::string& path, const reference::Image<reference::Float4>& image) {
+bool WriteRgb(const std::string& path, const Image<Float4>& image) {
     std::vector<uint8_t> bytes(static_cast<size_t>(image.width) * image.height * 3);
     for (uint32_t y = 0; y < image.height; ++y) {
         for (uint32_t x = 0; x < image.width; ++x) {
-            const reference::Float4& t = image.At(x, y);
+            const Float4& t = image.At(x, y);
             uint8_t* out = &bytes[(static_cast<size_t>(y) * image.width + x) * 3];
             out[0] = ToByte(t.r);
             out[1] = ToByte(t.g);

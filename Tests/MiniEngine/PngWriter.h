@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "Reference/Image.h"
+#include "Image.h"
 
 namespace hbao::mini {
 
 // Values are clamped to [0,1]. Returns false (and says why on stderr) when the file cannot be
 // written.
-bool WriteGrey(const std::string& path, const reference::Image<double>& image);
-bool WriteRgb(const std::string& path, const reference::Image<reference::Float4>& image);
+bool WriteGrey(const std::string& path, const Image<double>& image);
+bool WriteRgb(const std::string& path, const Image<Float4>& image);
 
 }  // namespace hbao::mini

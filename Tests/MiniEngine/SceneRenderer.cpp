@@ -332,11 +332,12 @@ void SceneRenderer::RecordReadback(VkCommandBuffer cb) {
         VkImageLayout layout;
         Section section;
     };
-    const Source sources[] = {{&t.ao, VK_IMAGE_LAYOUT_GENERAL, kAO},
-                              {&t.lit, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kLit},
-                              {&t.composite, VK_IMAGE_LAYOUT_GENERAL, kComposite},
-                              {&t.debugNormals, VK_IMAGE_LAYOUT_GENERAL, kDebugNormals},
-                              {&t.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kDepth},
+    const Source sources[] = {
+        {&t.ao, VK_IMAGE_LAYOUT_GENERAL, kAO},
+        {&t.lit, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kLit},
+        {&t.composite, VK_IMAGE_LAYOUT_GENERAL, kComposite},
+        {&t.debugNormals, VK_IMAGE_LAYOUT_GENERAL, kDebugNormals},
+        {&t.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kDepth},
         {&t.secondDepth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kSecondDepth}};
     for (const Source& s : sources) {
         const VkImageAspectFlags aspect =
@@ -362,7 +363,7 @@ FrameImages SceneRenderer::ReadBack() const {
     const size_t texels = size_t{w} * h;
     const auto* bytes = static_cast<const uint8_t*>(readback_.mapped);
     const auto rgba = [&](Section s) {
-        reference::Image<reference::Float4> image(w, h);
+        Image<Float4> image(w, h);
         const uint8_t* p = bytes + texels * 4 * s;
         for (size_t i = 0; i < texels; ++i)
             image.texels[i] = {p[4 * i] / 255.0f, p[4 * i + 1] / 255.0f, p[4 * i + 2] / 255.0f,
@@ -370,7 +371,7 @@ FrameImages SceneRenderer::ReadBack() const {
         return image;
     };
     FrameImages images;
-    images.ao = reference::Image<double>(w, h);
+    images.ao = Image<double>(w, h);
     const uint8_t* ao = bytes + texels * 4 * kAO;
     for (size_t i = 0; i < texels; ++i)
         images.ao.texels[i] = ao[4 * i] / 255.0;
@@ -378,7 +379,7 @@ FrameImages SceneRenderer::ReadBack() const {
     images.composite = rgba(kComposite);
     images.debugNormals = rgba(kDebugNormals);
     const auto depthSection = [&](Section s) {
-        reference::Image<double> image(w, h);
+        Image<double> image(w, h);
         const auto* d = reinterpret_cast<const float*>(bytes + texels * 4 * s);
         for (size_t i = 0; i < texels; ++i)
             image.texels[i] = d[i];

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "GltfScene.h"
-#include "Reference/Image.h"
+#include "Image.h"
 #include "RenderDevice.h"
 #include "ViewCamera.h"
 
@@ -27,10 +27,10 @@ struct FrameTargets {
 
 // What a frame read back: 8-bit images as HBAO+ and the renderer left them, as floats in [0,1].
 struct FrameImages {
-    reference::Image<double> ao;
-    reference::Image<reference::Float4> lit, composite, debugNormals;
-    reference::Image<double> depth;        // the hardware depth buffer (reversed-Z)
-    reference::Image<double> secondDepth;  // the second layer's (static geometry only)
+    Image<double> ao;
+    Image<Float4> lit, composite, debugNormals;
+    Image<double> depth;        // the hardware depth buffer (reversed-Z)
+    Image<double> secondDepth;  // the second layer's (static geometry only)
 };
 
 class SceneRenderer {

@@ -94,11 +94,9 @@ ViewCamera Jittered(const ViewCamera& camera, double dxPixels, double dyPixels, 
     return c;
 }
 
-reference::Image<double> LinearViewDepths(const reference::Image<double>& depth,
-                                          const ViewCamera& camera) {
+Image<double> LinearViewDepths(const Image<double>& depth, const ViewCamera& camera) {
     const glm::dmat4 clipToView = glm::inverse(camera.projection);
-    reference::Image<double> z(depth.width, depth.height, 1,
-                               std::numeric_limits<double>::infinity());
+    Image<double> z(depth.width, depth.height, 1, std::numeric_limits<double>::infinity());
     for (uint32_t y = 0; y < depth.height; ++y) {
         for (uint32_t x = 0; x < depth.width; ++x) {
             const double d = depth.At(x, y);

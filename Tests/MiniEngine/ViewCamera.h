@@ -12,7 +12,7 @@
 #include <string>
 
 #include "GltfScene.h"
-#include "Reference/Image.h"
+#include "Image.h"
 
 namespace hbao::mini {
 
@@ -42,8 +42,7 @@ ViewCamera Jittered(const ViewCamera& camera, double dxPixels, double dyPixels, 
                     uint32_t height);
 // Linear view depths (positive, world units) from the camera's reversed-Z depth buffer; the
 // cleared far plane (0) gives +infinity.
-reference::Image<double> LinearViewDepths(const reference::Image<double>& depth,
-                                          const ViewCamera& camera);
+Image<double> LinearViewDepths(const Image<double>& depth, const ViewCamera& camera);
 // Frames the scene's bounds from the front, a little above, at a 60-degree field of view.
 ViewCamera AutoCamera(const GltfScene& scene, double aspect);
 

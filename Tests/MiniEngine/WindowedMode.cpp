@@ -232,14 +232,13 @@ double g_scroll = 0.0;
 
 void WriteScreenshot(const std::string& path, uint32_t width, uint32_t height,
                      const uint8_t* texels, bool bgr, bool bottomUp) {
-    reference::Image<reference::Float4> image(width, height);
+    Image<Float4> image(width, height);
     for (uint32_t y = 0; y < height; ++y) {
         const uint8_t* row = texels + size_t{4} * width * (bottomUp ? height - 1 - y : y);
         for (uint32_t x = 0; x < width; ++x) {
             const uint8_t* p = row + size_t{4} * x;
             const float a = p[0] / 255.0f, b = p[1] / 255.0f, c = p[2] / 255.0f;
-            image.At(x, y) =
-                bgr ? reference::Float4{c, b, a, 1.0f} : reference::Float4{a, b, c, 1.0f};
+            image.At(x, y) = bgr ? Float4{c, b, a, 1.0f} : Float4{a, b, c, 1.0f};
         }
     }
     if (!WriteRgb(path, image)) throw std::runtime_error("--screenshot: cannot write " + path);

@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <string>
 
-#include "Reference/Image.h"
+#include "Image.h"  // the mini-engine's, the type its frames and PNGs come in
 
 namespace hbao::scenetests {
 
-using reference::Float4;
-using reference::Image;
+using mini::Float4;
+using mini::Image;
 
 struct Tolerance {
     int maxAbsDifference = 5;        // in 1/255

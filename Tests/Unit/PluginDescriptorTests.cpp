@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 #include <hbao/Version.h>
 #include <hbao_plugin/PluginDescriptor.h>
+#include <hbao_plugin/StartupStatus.h>
 
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -95,6 +97,25 @@ TEST(PluginDescriptor, MalformedJsonAndMissingFilesAreRefused) {
     r = LoadPluginDescriptor("/nonexistent/plugin.json", &d);
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened");
+}
+
+// A broken descriptor is the plugin's refusal, not a library status: it has its own code, name and
+// message.
+TEST(StartupStatus, EveryCodeHasADistinctNameAndAMessage) {
+    std::set<std::string> names;
+    for (int32_t i = 0; i < static_cast<int32_t>(StartupStatus::Count); ++i) {
+        const auto s = static_cast<StartupStatus>(i);
+        EXPECT_TRUE(names.insert(StartupStatusName(s)).second) << StartupStatusName(s);
+        EXPECT_EQ(std::string(StartupStatusMessage(s)).back(), '.') << "a whole sentence";
+    }
+    EXPECT_STREQ(StartupStatusName(static_cast<StartupStatus>(-1)), "UnknownStartupStatus");
+    EXPECT_STREQ(StartupStatusName(StartupStatus::Count), "UnknownStartupStatus");
+    EXPECT_STREQ(StartupStatusName(StartupStatus::InvalidPluginDescriptor),
+                 "InvalidPluginDescriptor");
+    EXPECT_STREQ(StartupStatusMessage(StartupStatus::InvalidPluginDescriptor),
+                 "plugin.json is malformed or names a version the library does not serve.");
+    EXPECT_TRUE(StartupResult{}.Ok());
+    EXPECT_FALSE((StartupResult{StartupStatus::AlreadyStarted, "started"}));
 }
 
 }  // namespace

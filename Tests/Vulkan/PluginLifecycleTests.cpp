@@ -109,7 +109,7 @@ TEST(PluginLifecycle, StartFramesResizeConsoleChangeAndShutDown) {
     const char* argv[] = {"engine", "-cvar", "r.HBAO.Radius=2.5"};
     options.argc = 3;
     options.argv = argv;
-    const Result started = plugin.StartUp(engine, options);
+    const plugin::StartupResult started = plugin.StartUp(engine, options);
     ASSERT_TRUE(started.Ok()) << started.detail;
     EXPECT_EQ(engine.registered, (std::vector<std::string>{"HBAO+@1"}));
     EXPECT_EQ(plugin.Console().WhoSet("r.HBAO.Radius"), plugin::SetBy::CommandLine);
@@ -246,8 +246,8 @@ TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
     HBAOPlugin plugin;
     plugin::StartupOptions options = Options();
     options.descriptorPath = "/nonexistent/plugin.json";
-    Result r = plugin.StartUp(engine, options);
-    EXPECT_EQ(r.status, Status::InvalidPluginDescriptor);
+    plugin::StartupResult r = plugin.StartUp(engine, options);
+    EXPECT_EQ(r.status, plugin::StartupStatus::InvalidPluginDescriptor);
     EXPECT_FALSE(plugin.Started());
     ASSERT_FALSE(engine.log.empty());
     EXPECT_NE(engine.log.back().find("HBAO+ does not start: /nonexistent/plugin.json"),
@@ -256,8 +256,8 @@ TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
 
     TestEngine d3d(d, plugin::Rhi::D3D12);
     r = plugin.StartUp(d3d, Options());
-    EXPECT_EQ(r.status, Status::MissingDeviceFeature);
-    EXPECT_NE(std::string(r.detail).find("D3D12 backend is not built yet"), std::string::npos);
+    EXPECT_EQ(r.status, plugin::StartupStatus::BackendNotBuilt);
+    EXPECT_NE(r.detail.find("D3D12 backend is not built yet"), std::string::npos);
     EXPECT_FALSE(plugin.Started());
     EXPECT_FALSE(plugin.RenderView(plugin::VulkanView{}).Ok()) << "not started";
 }

@@ -6,6 +6,7 @@
 #include <hbao_plugin/ConsoleRegistry.h>
 #include <hbao_plugin/EngineAdapter.h>
 #include <hbao_plugin/PluginDescriptor.h>
+#include <hbao_plugin/StartupStatus.h>
 
 #include <string>
 
@@ -50,7 +51,7 @@ public:
 
     // Refuses to start (and says why through the adapter's log) when the descriptor is broken
     // or incompatible, the engine's RHI is not one the descriptor lists or has no backend yet.
-    Result StartUp(EngineAdapter& engine, const StartupOptions& options);
+    StartupResult StartUp(EngineAdapter& engine, const StartupOptions& options);
     void ShutDown();
     bool Started() const { return engine_ != nullptr; }
 

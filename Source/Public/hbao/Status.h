@@ -44,7 +44,6 @@ enum class Status : int32_t {
     UnsupportedTextureFormat,  // a view's format cannot be read or written as the library needs
     InvalidImageLayout,        // an image is not in a layout the library can use it in
     MissingDeviceFeature,      // the device lacks a feature or extension the backend needs
-    InvalidPluginDescriptor,   // plugin.json is malformed or its version is not served
     VulkanCallFailed,
     GLCallFailed,
     D3DCallFailed,

@@ -1,0 +1,2 @@
+// The library including its own headers is fine.
+#pragma once
