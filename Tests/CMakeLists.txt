@@ -102,8 +102,9 @@ target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initia
 
 add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanConformanceTests.cpp
                Vulkan/VulkanSteadyStateTests.cpp Vulkan/AllocationCounter.cpp)
-target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device hbao_plugin
-                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_core_internal
+                      hbao_vulkan_test_device hbao_plugin hbao_test_scenes hbao_reference
+                      GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 target_compile_definitions(hbao_vulkan_tests PRIVATE
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
@@ -162,8 +163,8 @@ file(WRITE ${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h.new "${hbao_gl_bench_text}")
 configure_file(${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h.new ${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h COPYONLY)
 add_executable(hbao_gl_benchmark Benchmarks/GLBenchmark.cpp)
 target_include_directories(hbao_gl_benchmark PRIVATE ${HBAO_GL_BENCH_GLSL})
-target_link_libraries(hbao_gl_benchmark PRIVATE hbao_gl hbao_gl_test_device hbao_test_scenes
-                      CLI11::CLI11 hbao_warnings)
+target_link_libraries(hbao_gl_benchmark PRIVATE hbao_gl hbao_core_internal hbao_gl_test_device
+                      hbao_test_scenes CLI11::CLI11 hbao_warnings)
 # Smoke only: it builds and runs (both paths, every configuration, no KHR_debug message).
 add_test(NAME GLBenchmark.Runs
          COMMAND hbao_gl_benchmark --size 64x36 --frames 3 --warmup 1

@@ -18,6 +18,7 @@
 #include "CommandLine.h"
 #include "ConvergedEstimator.h"
 #include "GroundTruth.h"
+#include "MiniImageCopy.h"
 #include "PngWriter.h"
 #include "ProceduralMeshes.h"
 
@@ -26,7 +27,7 @@ namespace {
 using namespace hbao;
 using accuracy::CvarList;
 using accuracy::ErrorStats;
-using reference::Image;
+using mini::Image;
 
 struct View {
     std::string scene, camera;  // scene: "courtyard", "assimp:...", "procedural:..."
@@ -75,8 +76,8 @@ mini::GltfScene LoadViewScene(const std::string& scene) {
 }
 
 // |a - b| as a heat map: black 0, then blue, magenta, red, yellow at `full` and beyond.
-Image<reference::Float4> ErrorHeatMap(const Image<double>& a, const Image<double>& b, double full) {
-    Image<reference::Float4> map(a.width, a.height);
+Image<mini::Float4> ErrorHeatMap(const Image<double>& a, const Image<double>& b, double full) {
+    Image<mini::Float4> map(a.width, a.height);
     for (size_t i = 0; i < a.texels.size(); ++i) {
         const float t =
             static_cast<float>(std::min(1.0, std::abs(a.texels[i] - b.texels[i]) / full));
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
                 accuracy::PluginFrame base =
                     accuracy::RenderWithPlugin(engine, camera, width, height, common, 1, false);
                 Image<uint8_t> covered(width, height, 1, 0);
-                Image<float> depth(width, height);
+                reference::Image<float> depth(width, height);  // the estimator's input type
                 for (size_t i = 0; i < covered.texels.size(); ++i) {
                     covered.texels[i] = base.images.depth.texels[i] > 0.0;
                     depth.texels[i] = static_cast<float>(base.images.depth.texels[i]);
@@ -200,11 +201,12 @@ int main(int argc, char** argv) {
                     groundtruth::RunConvergedEstimator(inputs, settings);
                 if (!converged.result)
                     throw std::runtime_error(std::string("converged: ") + converged.result.detail);
-                const ErrorStats convergedVsTruth = accuracy::Compare(converged.ao, gt, &covered);
+                const Image<double> convergedAO = groundtruth::ToMiniImage(converged.ao);
+                const ErrorStats convergedVsTruth = accuracy::Compare(convergedAO, gt, &covered);
                 std::printf("  converged estimator vs ground truth: RMSE %.4f\n",
                             convergedVsTruth.rmse);
                 mini::WriteGrey(out + "/" + tag + "-ground-truth.png", gt);
-                mini::WriteGrey(out + "/" + tag + "-converged.png", converged.ao);
+                mini::WriteGrey(out + "/" + tag + "-converged.png", convergedAO);
 
                 for (const Config& config : configs) {
                     Image<double> ao;
@@ -228,7 +230,7 @@ int main(int argc, char** argv) {
                         ms = frame.medianTotalMs;
                     }
                     const ErrorStats vsTruth = accuracy::Compare(ao, gt, &covered);
-                    const ErrorStats vsConverged = accuracy::Compare(ao, converged.ao, &covered);
+                    const ErrorStats vsConverged = accuracy::Compare(ao, convergedAO, &covered);
                     std::printf("  %-26s %8.3f ms  vs truth RMSE %.4f  vs converged RMSE %.4f\n",
                                 config.name.c_str(), ms, vsTruth.rmse, vsConverged.rmse);
                     if (config.name == "steps4-blur4-FP16" ||

@@ -10,13 +10,14 @@
 #include <utility>
 #include <vector>
 
+#include "Image.h"
 #include "MiniEngine.h"
-#include "Reference/Image.h"
 #include "ViewCamera.h"
 
 namespace hbao::accuracy {
 
-using reference::Image;
+// The mini-engine's image type: the frames it reads back come in it.
+using mini::Image;
 using CvarList = std::vector<std::pair<std::string, std::string>>;
 
 struct ErrorStats {

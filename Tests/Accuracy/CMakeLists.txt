@@ -3,7 +3,7 @@
 add_library(hbao_accuracy_tools STATIC AccuracyTools.cpp)
 target_include_directories(hbao_accuracy_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbao_accuracy_tools PUBLIC hbao_mini_engine_core hbao_compute_baselines
-                      hbao_core PRIVATE hbao_warnings)
+                      hbao_core_internal PRIVATE hbao_warnings)
 target_compile_options(hbao_accuracy_tools PRIVATE -Wno-missing-field-initializers)
 
 add_executable(hbao_accuracy_tests HaloTests.cpp TemporalStabilityTests.cpp)

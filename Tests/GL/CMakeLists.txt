@@ -16,8 +16,9 @@ gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
 
 # The GL backend against the CPU reference, its state restoration and its refusals.
 add_executable(hbao_gl_conformance_tests GLConformanceTests.cpp)
-target_link_libraries(hbao_gl_conformance_tests PRIVATE hbao_gl hbao_gl_test_device
-                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+target_link_libraries(hbao_gl_conformance_tests PRIVATE hbao_gl hbao_core_internal
+                      hbao_gl_test_device hbao_test_scenes hbao_reference GTest::gtest
+                      GTest::gtest_main hbao_warnings)
 # Three times: the compute path (llvmpipe's GL 4.5), the fragment path forced on the same
 # context, and the fragment path on a real GL 3.2 context (Mesa's version overrides: GLSL 1.50,
 # where the path needs its three extensions).

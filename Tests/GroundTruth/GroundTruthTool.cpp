@@ -16,6 +16,7 @@
 #include "ConvergedEstimator.h"
 #include "GroundTruth.h"
 #include "MiniEngine.h"
+#include "MiniImageCopy.h"
 #include "PngWriter.h"
 #include "Reference/Reference.h"
 
@@ -327,11 +328,12 @@ int main(int argc, char** argv) {
     PrintDifference("geometry pixels", Compare(truth.ao, converged.ao, &geometry));
 
     const std::filesystem::path dir = std::filesystem::absolute(o.out);
-    Image<double> difference(o.width, o.height);
+    mini::Image<double> difference(o.width, o.height);
     for (size_t i = 0; i < difference.texels.size(); ++i)
         difference.texels[i] = 0.5 + 2.0 * (converged.ao.texels[i] - truth.ao.texels[i]);
-    bool ok = mini::WriteGrey((dir / "ground_truth.png").string(), ToDouble(truth.ao));
-    ok = mini::WriteGrey((dir / "converged.png").string(), converged.ao) && ok;
+    bool ok =
+        mini::WriteGrey((dir / "ground_truth.png").string(), gt::ToMiniImage(ToDouble(truth.ao)));
+    ok = mini::WriteGrey((dir / "converged.png").string(), gt::ToMiniImage(converged.ao)) && ok;
     ok = mini::WriteGrey((dir / "difference.png").string(), difference) && ok;
     if (!ok) return 1;
     std::printf(
