@@ -34,7 +34,7 @@ set_tests_properties(Layering.CheckFailsOnPlantedUpwardIncludes PROPERTIES WILL_
 add_test(NAME Layering.CheckNamesEveryPlantedUpwardInclude
          COMMAND ${HBAO_LAYERING_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/Planted)
 set_tests_properties(Layering.CheckNamesEveryPlantedUpwardInclude PROPERTIES PASS_REGULAR_EXPRESSION
-    "Source/Core/Upward.cpp:3:.*Upward.cpp:4:.*Upward.cpp:5:.*Plugin/Source/Plugin.cpp:4:.*Plugin.cpp:5:.*Plugin.cpp:6:.*Tests/MiniEngine/Engine.h:4:.*Engine.h:5:.*Engine.h:6:.*\n9 include")
+    "Source/Core/Upward.cpp:4:.*Upward.cpp:5:.*Upward.cpp:6:.*Plugin/Source/Plugin.cpp:3:.*Plugin.cpp:5:.*Plugin.cpp:6:.*Tests/MiniEngine/Engine.h:4:.*Engine.h:5:.*Engine.h:6:.*\n9 include")
 
 # Procedural scenes: exact ray-cast depth buffers in any projection convention.
 add_library(hbao_test_scenes STATIC Scenes/ProceduralScene.cpp)
