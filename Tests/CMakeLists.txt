@@ -23,6 +23,19 @@ if(HBAO_SANITIZE_THREAD)
     return()
 endif()
 
+# Layering: no include goes up a layer (Source/, then Plugin/ on the installed headers only, then
+# Tests/, the mini-engine on the plugin and the public API only). The check also runs on a planted
+# tree with one upward include per rule: it must fail there and name every one by file:line.
+set(HBAO_LAYERING_CHECK ${HBAO_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/CheckLayering.py)
+add_test(NAME Layering.NoIncludeGoesUpALayer COMMAND ${HBAO_LAYERING_CHECK} ${PROJECT_SOURCE_DIR})
+add_test(NAME Layering.CheckFailsOnPlantedUpwardIncludes
+         COMMAND ${HBAO_LAYERING_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/Planted)
+set_tests_properties(Layering.CheckFailsOnPlantedUpwardIncludes PROPERTIES WILL_FAIL TRUE)
+add_test(NAME Layering.CheckNamesEveryPlantedUpwardInclude
+         COMMAND ${HBAO_LAYERING_CHECK} ${CMAKE_CURRENT_SOURCE_DIR}/Layering/Planted)
+set_tests_properties(Layering.CheckNamesEveryPlantedUpwardInclude PROPERTIES PASS_REGULAR_EXPRESSION
+    "Source/Core/Upward.cpp:4:.*Upward.cpp:5:.*Upward.cpp:6:.*Plugin/Source/Plugin.cpp:3:.*Plugin.cpp:5:.*Plugin.cpp:6:.*Tests/MiniEngine/Engine.h:4:.*Engine.h:5:.*Engine.h:6:.*\n9 include")
+
 # Procedural scenes: exact ray-cast depth buffers in any projection convention.
 add_library(hbao_test_scenes STATIC Scenes/ProceduralScene.cpp)
 target_include_directories(hbao_test_scenes PUBLIC Scenes)
@@ -90,8 +103,9 @@ target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initia
 
 add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanConformanceTests.cpp
                Vulkan/VulkanSteadyStateTests.cpp Vulkan/AllocationCounter.cpp)
-target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device hbao_plugin
-                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_core_internal
+                      hbao_vulkan_test_device hbao_plugin hbao_test_scenes hbao_reference
+                      GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_options(hbao_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 target_compile_definitions(hbao_vulkan_tests PRIVATE
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
@@ -150,8 +164,8 @@ file(WRITE ${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h.new "${hbao_gl_bench_text}")
 configure_file(${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h.new ${HBAO_GL_BENCH_GLSL}/BaselineGLSL.h COPYONLY)
 add_executable(hbao_gl_benchmark Benchmarks/GLBenchmark.cpp)
 target_include_directories(hbao_gl_benchmark PRIVATE ${HBAO_GL_BENCH_GLSL})
-target_link_libraries(hbao_gl_benchmark PRIVATE hbao_gl hbao_gl_test_device hbao_test_scenes
-                      CLI11::CLI11 hbao_warnings)
+target_link_libraries(hbao_gl_benchmark PRIVATE hbao_gl hbao_core_internal hbao_gl_test_device
+                      hbao_test_scenes CLI11::CLI11 hbao_warnings)
 # Smoke only: it builds and runs (both paths, every configuration, no KHR_debug message).
 add_test(NAME GLBenchmark.Runs
          COMMAND hbao_gl_benchmark --size 64x36 --frames 3 --warmup 1
