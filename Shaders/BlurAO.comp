@@ -40,10 +40,10 @@ float hbaoBlurredAO(ivec2 p) {
     float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     float result = 1.0;
     if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, axis)) {
-        float sharpness = hbao.blur.y;
+        float sharpness = hbao.blurSharpness;
         if (HBAO_SHARPNESS_PROFILE) {
-            float t = clamp((z0 - hbao.blurProfile.x) * hbao.blurProfile.z, 0.0, 1.0);
-            sharpness = mix(hbao.blur.z, hbao.blur.y, t);
+            float t = clamp((z0 - hbao.profileForegroundDepth) * hbao.profileInvSpan, 0.0, 1.0);
+            sharpness = mix(hbao.blurForegroundSharpness, hbao.blurSharpness, t);
         }
         float total = hbaoAOAt(p), weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
@@ -54,7 +54,7 @@ float hbaoBlurredAO(ivec2 p) {
                 float z = texelFetch(viewDepth, ivec3(t, 0), 0).r;
                 if (hbaoIsSky(z)) continue;
                 float delta = (z - slope * float(r) - z0) * sharpness;
-                float w = exp2(-float(r * r) * hbao.blur.x - delta * delta);
+                float w = exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
                 total += w * hbaoAOAt(t);
                 weights += w;
             }
@@ -69,7 +69,7 @@ float hbaoBlurredAO(ivec2 p) {
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));
     float result = hbaoBlurredAO(p);
-    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(result, hbao.aoWeights.z) : result), false);
+    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(result, hbao.powerExponent) : result), false);
 }
 #else
 void main() {
@@ -77,7 +77,7 @@ void main() {
     if (any(greaterThanEqual(p, hbaoFullSize()))) return;
     float result = hbaoBlurredAO(p);
     if (HBAO_WRITE_OUTPUT) {
-        hbaoWriteOutput(p, vec3(pow(result, hbao.aoWeights.z)), false);
+        hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
     } else if (HBAO_BLUR_AXIS == 0) {
         imageStore(blurredXOut, p, vec4(result));
     } else {

@@ -28,7 +28,7 @@ float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRad
     float length2 = dot(v, v);
     if (!(length2 > 0.0)) return 0.0;
     float cosine = dot(normal, v) * inversesqrt(length2);
-    return clamp(cosine - hbao.aoRadius.w, 0.0, 1.0) * clamp(1.0 - length2 * invRadius2, 0.0, 1.0);
+    return clamp(cosine - hbao.bias, 0.0, 1.0) * clamp(1.0 - length2 * invRadius2, 0.0, 1.0);
 }
 
 float hbaoCoarseAO(ivec2 q, int slice) {
@@ -44,29 +44,30 @@ float hbaoCoarseAO(ivec2 q, int slice) {
         HBAO_INPUT_NORMALS
             ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
             : hbaoReconstructNormal(viewDepth, full, texelFetch(viewDepth, ivec3(full, 0), 0).r);
-    float radiusPixels = hbao.aoRadius.z / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
-    float invRadius2 = hbao.aoRadius.y;
+    float radiusPixels = hbao.radiusToScreen / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
+    float invRadius2 = hbao.invRadiusSquared;
     if (HBAO_BACKGROUND_AO) {
-        float s = max(1.0, hbao.aoDepthScaling.x / radiusPixels);
+        float s = max(1.0, hbao.backgroundRadiusPixels / radiusPixels);
         radiusPixels *= s;
         invRadius2 /= s * s;
     }
     if (HBAO_FOREGROUND_AO) {
-        float s = min(1.0, hbao.aoDepthScaling.y / radiusPixels);
+        float s = min(1.0, hbao.foregroundRadiusPixels / radiusPixels);
         radiusPixels *= s;
         invRadius2 /= s * s;
     }
     if (radiusPixels < 1.0) return 1.0;  // nothing resolvable: no samples
 
-    vec4 jitter = hbao.sliceJitter[slice];
+    HBAOSliceJitter jitter = hbao.sliceJitter[slice];
     float stepSize = (radiusPixels * 0.25) / float(HBAO_STEP_COUNT + 1);
     ivec2 quarter = hbaoQuarterSize(), fullSize = hbaoFullSize();
     float smallScale = 0.0, largeScale = 0.0;
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
         float angle = 6.28318530717958647692 * float(d) / float(HBAO_DIRECTION_COUNT);
         float c = cos(angle), s = sin(angle);
-        vec2 direction = vec2(c * jitter.x - s * jitter.y, s * jitter.x + c * jitter.y);
-        float ray = 1.0 + jitter.z * stepSize;
+        vec2 direction = vec2(c * jitter.cosAngle - s * jitter.sinAngle,
+                              s * jitter.cosAngle + c * jitter.sinAngle);
+        float ray = 1.0 + jitter.startOffset * stepSize;
         for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
             ivec2 sq = q + hbaoRoundOffset(ray * direction);
             ivec2 sp = 4 * sq + ij;
@@ -92,8 +93,8 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             }
         }
     }
-    float ao = (smallScale * hbao.aoWeights.x + largeScale * hbao.aoWeights.y) * hbao.aoWeights.w;
-    if (HBAO_DEPTH_THRESHOLD) ao *= clamp((1.0 - z / hbao.aoDepthScaling.z) * hbao.aoDepthScaling.w, 0.0, 1.0);
+    float ao = (smallScale * hbao.smallScaleWeight + largeScale * hbao.largeScaleWeight) * hbao.sampleWeight;
+    if (HBAO_DEPTH_THRESHOLD) ao *= clamp((1.0 - z / hbao.thresholdMaxViewDepth) * hbao.thresholdSharpness, 0.0, 1.0);
     return clamp(1.0 - 2.0 * ao, 0.0, 1.0);
 }
 
@@ -113,7 +114,7 @@ void main() {
     ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
     // A group covers exactly one tile of each of its slices; an unoccluded tile takes no samples.
     // Slice texels past the image edge are never reinterleaved.
-    bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tiles.x + gl_WorkGroupID.x]);
+    bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tileGrid.x + gl_WorkGroupID.x]);
     float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0
                                                                   : hbaoCoarseAO(id.xy, id.z);
     imageStore(sliceAO, id, vec4(ao));

@@ -10,5 +10,5 @@ layout(location = 0) out vec4 colour;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - hbaoViewportOrigin();
     // The AO target holds the value before the power exponent, as the blur leaves it.
-    colour = vec4(pow(texelFetch(finalAO, p, 0).r, hbao.aoWeights.z));
+    colour = vec4(pow(texelFetch(finalAO, p, 0).r, hbao.powerExponent));
 }

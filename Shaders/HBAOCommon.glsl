@@ -54,14 +54,14 @@ float hbaoSliceDepth(float z) { return HBAO_FP16_DEPTH && !(z < 65520.0) ? HBAO_
 
 // The canonical view-space position of a viewport pixel (possibly off-screen) at view depth z.
 vec3 hbaoViewPosition(ivec2 pixel, float z) {
-    vec2 uv = (vec2(pixel) + 0.5) * hbao.fullResolution.zw;
+    vec2 uv = (vec2(pixel) + 0.5) * hbao.invFullSize;
     float k = HBAO_ORTHOGRAPHIC ? 1.0 : z;
-    return vec3((uv * hbao.uvToView.xy + hbao.uvToView.zw) * k, z);
+    return vec3((uv * hbao.uvToViewScale + hbao.uvToViewOffset) * k, z);
 }
 
-ivec2 hbaoViewportOrigin() { return ivec2(hbao.viewportOrigin.xy); }
-ivec2 hbaoFullSize() { return ivec2(hbao.fullResolution.xy); }
-ivec2 hbaoQuarterSize() { return ivec2(hbao.quarterResolution.xy); }
+ivec2 hbaoViewportOrigin() { return ivec2(hbao.viewportOrigin); }
+ivec2 hbaoFullSize() { return ivec2(hbao.fullSize); }
+ivec2 hbaoQuarterSize() { return ivec2(hbao.quarterSize); }
 
 // Per-tile classification. View depths are kept as order-preserving uint keys so that atomicMin
 // and atomicMax find a tile's nearest and farthest depth; a tile without geometry keeps the reset
@@ -74,8 +74,8 @@ float hbaoKeyDepth(uint key) {
     return uintBitsToFloat((key & 0x80000000u) != 0u ? key & 0x7fffffffu : ~key);
 }
 uint hbaoTileIndex(ivec2 pixel) {
-    ivec2 t = clamp(pixel / HBAO_TILE_SIZE, ivec2(0), ivec2(hbao.tiles.xy) - 1);
-    return uint(t.y) * hbao.tiles.x + uint(t.x);
+    ivec2 t = clamp(pixel / HBAO_TILE_SIZE, ivec2(0), ivec2(hbao.tileGrid) - 1);
+    return uint(t.y) * hbao.tileGrid.x + uint(t.x);
 }
 
 // True when no pixel of a tile whose nearest view depth has this key can be occluded: the tile is
@@ -85,18 +85,18 @@ uint hbaoTileIndex(ivec2 pixel) {
 bool hbaoTileUnoccluded(uint nearestKey) {
     if (nearestKey == 0xffffffffu) return true;
     float z = hbaoKeyDepth(nearestKey);
-    if (HBAO_DEPTH_THRESHOLD && z >= hbao.aoDepthScaling.z) return true;
-    float radiusPixels = hbao.aoRadius.z / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
-    if (HBAO_BACKGROUND_AO) radiusPixels = max(radiusPixels, hbao.aoDepthScaling.x);
-    if (HBAO_FOREGROUND_AO) radiusPixels = min(radiusPixels, hbao.aoDepthScaling.y);
+    if (HBAO_DEPTH_THRESHOLD && z >= hbao.thresholdMaxViewDepth) return true;
+    float radiusPixels = hbao.radiusToScreen / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
+    if (HBAO_BACKGROUND_AO) radiusPixels = max(radiusPixels, hbao.backgroundRadiusPixels);
+    if (HBAO_FOREGROUND_AO) radiusPixels = min(radiusPixels, hbao.foregroundRadiusPixels);
     return radiusPixels < 1.0;
 }
 
 // Input normals: canonical view normal from the texel; a zero normal faces the camera.
 vec3 hbaoDecodeNormal(vec3 texel) {
-    vec3 n = texel * hbao.normalMatrix0.w + hbao.normalMatrix1.w;
-    vec3 v = vec3(dot(hbao.normalMatrix0.xyz, n), dot(hbao.normalMatrix1.xyz, n),
-                  dot(hbao.normalMatrix2.xyz, n));
+    vec3 n = texel * hbao.normalDecodeScale + hbao.normalDecodeBias;
+    vec3 v = vec3(dot(hbao.normalRow0, n), dot(hbao.normalRow1, n),
+                  dot(hbao.normalRow2, n));
     float len = length(v);
     return len > 0.0 ? v / len : vec3(0.0, 0.0, -1.0);
 }

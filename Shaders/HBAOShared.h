@@ -1,18 +1,26 @@
 // The constant layout shared by the C++ core and every GLSL shader: one definition, compiled as
-// C++ by the core (which fills it) and as GLSL by the shaders (which read it as a std140 uniform
-// block). Every member is a 16-byte vector so std140 and C++ agree without padding rules; a test
-// compares the offsets glslang reports with offsetof.
+// C++ by the core (which fills it, Source/Core/FrameConstants.cpp) and as GLSL by the shaders
+// (which read it as a std140 uniform block, by member name). Members are ordered so that std140
+// puts each where C++ does without padding rules: every vec3 and every pair of vec2 starts a
+// 16-byte row; a test compares the offsets glslang reports with offsetof.
 #ifndef HBAO_SHARED_H
 #define HBAO_SHARED_H
 
 #ifdef __cplusplus
 #include <cstdint>
 namespace hbao::shader {
+using uint = uint32_t;
+struct vec2 {
+    float x, y;
+};
+struct vec3 {
+    float x, y, z;
+};
 struct vec4 {
     float x, y, z, w;
 };
-struct uvec4 {
-    uint32_t x, y, z, w;
+struct uvec2 {
+    uint32_t x, y;
 };
 #define HBAO_STRUCT(name) struct alignas(16) name
 #else
@@ -32,30 +40,79 @@ struct uvec4 {
 #define HBAO_GROUP_SIZE 16
 #define HBAO_COARSE_GROUP_SLICES 4
 
+// One slice's jitter: its directions rotated by an angle, its steps started at an offset.
+HBAO_STRUCT(HBAOSliceJitter) {
+    float cosAngle;
+    float sinAngle;
+    float startOffset;  // in steps, [0, 1)
+    float padding;
+};
+
 // Per-call constants. Booleans are not here: they are specialisation constants (Vulkan) or
 // defines (GL), so a feature that is off costs nothing.
 HBAO_STRUCT(HBAOFrameConstants) {
-    vec4 fullResolution;     // width, height, 1/width, 1/height of the viewport
-    vec4 quarterResolution;  // ceil(width/4), ceil(height/4) and their inverses
-    uvec4 viewportOrigin;    // x, y of the viewport in the textures; output sample count; steps
-    vec4 depthLinearize;     // scale, value at d' = skyDepth (see ProjectionInfo), range min,
-                             // 1/(max - min)
-    vec4 depthSky;           // skySign, skySign * skyDepth: sky when skySign * d' >= .y;
-                             // far-plane view depth; smallest valid view depth
-    vec4 uvToView;           // scale x, scale y, offset x, offset y
-    vec4 aoRadius;           // R^2, 1/R^2, radius-to-screen, bias
-    vec4 aoWeights;          // small-scale weight, large-scale weight, power exponent,
-                             // 1 / (8 * StepCount)
-    vec4 aoDepthScaling;     // background radius px, foreground radius px, threshold max depth,
-                             // threshold sharpness
-    vec4 blur;               // falloff 1/(2 sigma^2), sharpness, foreground sharpness, radius
-    vec4 blurProfile;        // foreground depth, background depth, 1/(background - foreground)
-    vec4 normalMatrix0;      // rows of the world-to-canonical-view 3x3; .w: decode scale
-    vec4 normalMatrix1;      // .w: decode bias
-    vec4 normalMatrix2;
-    vec4 blendConstant;                  // custom blend constant colour
-    uvec4 tiles;  // tiles in x and y (HBAO_TILE_SIZE full-res pixels square), tile count, 0
-    vec4 sliceJitter[HBAO_SLICE_COUNT];  // cos, sin of the rotation, start offset, 0
+    // The viewport: its size, a slice's (a quarter of it, rounded up), and its origin in the
+    // textures.
+    vec2 fullSize;
+    vec2 invFullSize;
+    vec2 quarterSize;
+    vec2 invQuarterSize;
+    uvec2 viewportOrigin;
+    uint outputSampleCount;
+    uint stepCount;
+
+    // Hardware depth d -> d' = (d - depthRangeMin) * invDepthRangeSpan -> view depth. The
+    // linearisation is expanded around the far end: depthScale * (d' - skyDepth) + depthAtSky
+    // (ProjectionInfo). Sky where skySign * d' >= skyThreshold (skySign * skyDepth).
+    float depthScale;
+    float depthAtSky;
+    float depthRangeMin;
+    float invDepthRangeSpan;
+    float skySign;
+    float skyThreshold;
+    float farViewDepth;  // view-depth inputs at or beyond it are sky
+    float minViewDepth;  // the smallest valid view depth (orthographic: unbounded)
+    // Canonical view position of uv at depth z: (uv * uvToViewScale + uvToViewOffset) * z.
+    vec2 uvToViewScale;
+    vec2 uvToViewOffset;
+
+    // The estimator.
+    float radiusSquared;  // R^2, view-space units
+    float invRadiusSquared;
+    float radiusToScreen;  // radius in pixels = radiusToScreen / z (orthographic: / 1)
+    float bias;
+    float smallScaleWeight;  // SmallScaleAO * 2 / (1 - bias)
+    float largeScaleWeight;  // LargeScaleAO / (1 - bias)
+    float powerExponent;
+    float sampleWeight;            // 1 / (HBAO_DIRECTION_COUNT * StepCount)
+    float backgroundRadiusPixels;  // the least radius in pixels, with BackgroundAO
+    float foregroundRadiusPixels;  // the most, with ForegroundAO
+    float thresholdMaxViewDepth;   // DepthThreshold: no AO from this view depth on
+    float thresholdSharpness;
+
+    // The blur.
+    float blurFalloff;  // 1 / (2 sigma^2), sigma = (radius + 1) / 2
+    float blurSharpness;
+    float blurForegroundSharpness;  // at and before profileForegroundDepth
+    float blurRadius;
+    float profileForegroundDepth;
+    float profileBackgroundDepth;
+    float profileInvSpan;  // 1 / (background - foreground); 0 without the profile
+    float padding0;
+
+    // Input normals: canonical view normal = normalize(rows * (texel * scale + bias)).
+    vec3 normalRow0;
+    float normalDecodeScale;
+    vec3 normalRow1;
+    float normalDecodeBias;
+    vec3 normalRow2;
+    float padding1;
+
+    vec4 blendConstant;  // the custom blend state's constant colour
+    uvec2 tileGrid;      // tiles in x and y (HBAO_TILE_SIZE full-resolution pixels square)
+    uint tileCount;
+    uint padding2;
+    HBAOSliceJitter sliceJitter[HBAO_SLICE_COUNT];
 };
 
 #ifdef __cplusplus

@@ -23,15 +23,15 @@ shared uint groupNearest, groupFarthest;
 float hbaoLinearize(float d) {
     if (HBAO_DEPTH_TYPE == 2) {
         bool behind = !HBAO_ORTHOGRAPHIC && !(d > 0.0);
-        return (!(abs(d) < HBAO_SKY) || behind || !(d < hbao.depthSky.z)) ? HBAO_SKY : d;
+        return (!(abs(d) < HBAO_SKY) || behind || !(d < hbao.farViewDepth)) ? HBAO_SKY : d;
     }
     if (!(abs(d) < HBAO_SKY)) return HBAO_SKY;  // NaN or infinite
     // Sky is decided on the stored depth, so a cleared buffer is sky exactly.
-    float normalized = (d - hbao.depthLinearize.z) * hbao.depthLinearize.w;
-    if (hbao.depthSky.x * normalized >= hbao.depthSky.y) return HBAO_SKY;
+    float normalized = (d - hbao.depthRangeMin) * hbao.invDepthRangeSpan;
+    if (hbao.skySign * normalized >= hbao.skyThreshold) return HBAO_SKY;
     // Expanded around the far end (d' = skyDepth = depthSky.x * depthSky.y) to avoid cancellation.
-    float pivot = hbao.depthSky.x * hbao.depthSky.y;
-    float linear = hbao.depthLinearize.x * (normalized - pivot) + hbao.depthLinearize.y;
+    float pivot = hbao.skySign * hbao.skyThreshold;
+    float linear = hbao.depthScale * (normalized - pivot) + hbao.depthAtSky;
     float z = HBAO_ORTHOGRAPHIC ? linear : (linear > 0.0 ? 1.0 / linear : HBAO_SKY);
     if (!HBAO_ORTHOGRAPHIC && !(z > 0.0)) return HBAO_SKY;
     return hbaoIsSky(z) ? HBAO_SKY : z;
@@ -92,7 +92,7 @@ void main() {
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupNearest != 0xffffffffu) {
         uint tile = hbaoTileIndex(p);
         atomicMin(tileRange[tile], groupNearest);
-        atomicMax(tileRange[hbao.tiles.z + tile], groupFarthest);
+        atomicMax(tileRange[hbao.tileCount + tile], groupFarthest);
     }
 }
 #endif

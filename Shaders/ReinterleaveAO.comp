@@ -10,7 +10,7 @@ layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));
     float value = texelFetch(sliceAO, ivec3(p >> 2, (p.x & 3) + 4 * (p.y & 3)), 0).r;
-    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(value, hbao.aoWeights.z) : value), false);
+    hbaoWriteOutput(p, vec3(HBAO_WRITE_OUTPUT ? pow(value, hbao.powerExponent) : value), false);
 }
 #else
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
@@ -21,7 +21,7 @@ void main() {
     if (any(greaterThanEqual(p, hbaoFullSize()))) return;
     float value = texelFetch(sliceAO, ivec3(p >> 2, (p.x & 3) + 4 * (p.y & 3)), 0).r;
     if (HBAO_WRITE_OUTPUT) {
-        hbaoWriteOutput(p, vec3(pow(value, hbao.aoWeights.z)), false);
+        hbaoWriteOutput(p, vec3(pow(value, hbao.powerExponent)), false);
     } else {
         imageStore(ao, p, vec4(value));
     }

@@ -13,10 +13,10 @@ layout(set = 0, binding = 7, rgba8) uniform writeonly image2D outputImage;
 float viewDepthAt(ivec2 p) {
     p = clamp(p, ivec2(0), hbaoFullSize() - 1);
     float d = texelFetch(inputDepth, p, 0).r;
-    float n = (d - hbao.depthLinearize.z) * hbao.depthLinearize.w;
-    if (hbao.depthSky.x * n >= hbao.depthSky.y) return HBAO_SKY;
-    float pivot = hbao.depthSky.x * hbao.depthSky.y;
-    float linear = hbao.depthLinearize.x * (n - pivot) + hbao.depthLinearize.y;
+    float n = (d - hbao.depthRangeMin) * hbao.invDepthRangeSpan;
+    if (hbao.skySign * n >= hbao.skyThreshold) return HBAO_SKY;
+    float pivot = hbao.skySign * hbao.skyThreshold;
+    float linear = hbao.depthScale * (n - pivot) + hbao.depthAtSky;
     return linear > 0.0 ? 1.0 / linear : HBAO_SKY;
 }
 
@@ -38,7 +38,7 @@ void main() {
         vec3 u = c - hbaoViewPosition(p - ivec2(0, 1), viewDepthAt(p - ivec2(0, 1)));
         vec3 n = normalize(cross(dot(l, l) < dot(r, r) ? l : r, dot(u, u) < dot(d, d) ? u : d));
         if (dot(n, c) > 0.0) n = -n;
-        float radiusPixels = hbao.aoRadius.z / z;
+        float radiusPixels = hbao.radiusToScreen / z;
         if (radiusPixels >= 1.0) {
             uint h = hash(uint(p.x) + 4099u * uint(p.y));
             float rotation = float(h & 0xffffu) / 65536.0 * 6.2831853 / 8.0;
@@ -55,12 +55,12 @@ void main() {
                     if (hbaoIsSky(sz)) continue;
                     vec3 v = hbaoViewPosition(sp, sz) - c;
                     float v2 = dot(v, v);
-                    sum += clamp(dot(n, v) * inversesqrt(v2) - hbao.aoRadius.w, 0.0, 1.0) *
-                           clamp(1.0 - v2 * hbao.aoRadius.y, 0.0, 1.0);
+                    sum += clamp(dot(n, v) * inversesqrt(v2) - hbao.bias, 0.0, 1.0) *
+                           clamp(1.0 - v2 * hbao.invRadiusSquared, 0.0, 1.0);
                 }
             }
-            ao = clamp(1.0 - 2.0 * sum * hbao.aoWeights.y * hbao.aoWeights.w, 0.0, 1.0);
+            ao = clamp(1.0 - 2.0 * sum * hbao.largeScaleWeight * hbao.sampleWeight, 0.0, 1.0);
         }
     }
-    imageStore(outputImage, p, vec4(pow(ao, hbao.aoWeights.z)));
+    imageStore(outputImage, p, vec4(pow(ao, hbao.powerExponent)));
 }

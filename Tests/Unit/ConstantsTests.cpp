@@ -17,24 +17,77 @@ namespace {
 
 using shader::HBAOFrameConstants;
 
+// How the test shader reads a member, so that reflection lists it.
+enum class Kind { Scalar, Vec2, Vec3, Vec4 };
+
 struct Member {
     const char* name;
     size_t offset;
+    Kind kind;
 };
 
-#define HBAO_MEMBER(name)                         \
-    Member {                                      \
-#name, offsetof(HBAOFrameConstants, name) \
+#define HBAO_MEMBER(name, kind)                         \
+    Member {                                            \
+#name, offsetof(HBAOFrameConstants, name), kind \
     }
 const Member kMembers[] = {
-    HBAO_MEMBER(fullResolution), HBAO_MEMBER(quarterResolution), HBAO_MEMBER(viewportOrigin),
-    HBAO_MEMBER(depthLinearize), HBAO_MEMBER(depthSky),          HBAO_MEMBER(uvToView),
-    HBAO_MEMBER(aoRadius),       HBAO_MEMBER(aoWeights),         HBAO_MEMBER(aoDepthScaling),
-    HBAO_MEMBER(blur),           HBAO_MEMBER(blurProfile),       HBAO_MEMBER(normalMatrix0),
-    HBAO_MEMBER(normalMatrix1),  HBAO_MEMBER(normalMatrix2),     HBAO_MEMBER(blendConstant),
-    HBAO_MEMBER(tiles),          HBAO_MEMBER(sliceJitter),
+    HBAO_MEMBER(fullSize, Kind::Vec2),
+    HBAO_MEMBER(invFullSize, Kind::Vec2),
+    HBAO_MEMBER(quarterSize, Kind::Vec2),
+    HBAO_MEMBER(invQuarterSize, Kind::Vec2),
+    HBAO_MEMBER(viewportOrigin, Kind::Vec2),
+    HBAO_MEMBER(outputSampleCount, Kind::Scalar),
+    HBAO_MEMBER(stepCount, Kind::Scalar),
+    HBAO_MEMBER(depthScale, Kind::Scalar),
+    HBAO_MEMBER(depthAtSky, Kind::Scalar),
+    HBAO_MEMBER(depthRangeMin, Kind::Scalar),
+    HBAO_MEMBER(invDepthRangeSpan, Kind::Scalar),
+    HBAO_MEMBER(skySign, Kind::Scalar),
+    HBAO_MEMBER(skyThreshold, Kind::Scalar),
+    HBAO_MEMBER(farViewDepth, Kind::Scalar),
+    HBAO_MEMBER(minViewDepth, Kind::Scalar),
+    HBAO_MEMBER(uvToViewScale, Kind::Vec2),
+    HBAO_MEMBER(uvToViewOffset, Kind::Vec2),
+    HBAO_MEMBER(radiusSquared, Kind::Scalar),
+    HBAO_MEMBER(invRadiusSquared, Kind::Scalar),
+    HBAO_MEMBER(radiusToScreen, Kind::Scalar),
+    HBAO_MEMBER(bias, Kind::Scalar),
+    HBAO_MEMBER(smallScaleWeight, Kind::Scalar),
+    HBAO_MEMBER(largeScaleWeight, Kind::Scalar),
+    HBAO_MEMBER(powerExponent, Kind::Scalar),
+    HBAO_MEMBER(sampleWeight, Kind::Scalar),
+    HBAO_MEMBER(backgroundRadiusPixels, Kind::Scalar),
+    HBAO_MEMBER(foregroundRadiusPixels, Kind::Scalar),
+    HBAO_MEMBER(thresholdMaxViewDepth, Kind::Scalar),
+    HBAO_MEMBER(thresholdSharpness, Kind::Scalar),
+    HBAO_MEMBER(blurFalloff, Kind::Scalar),
+    HBAO_MEMBER(blurSharpness, Kind::Scalar),
+    HBAO_MEMBER(blurForegroundSharpness, Kind::Scalar),
+    HBAO_MEMBER(blurRadius, Kind::Scalar),
+    HBAO_MEMBER(profileForegroundDepth, Kind::Scalar),
+    HBAO_MEMBER(profileBackgroundDepth, Kind::Scalar),
+    HBAO_MEMBER(profileInvSpan, Kind::Scalar),
+    HBAO_MEMBER(padding0, Kind::Scalar),
+    HBAO_MEMBER(normalRow0, Kind::Vec3),
+    HBAO_MEMBER(normalDecodeScale, Kind::Scalar),
+    HBAO_MEMBER(normalRow1, Kind::Vec3),
+    HBAO_MEMBER(normalDecodeBias, Kind::Scalar),
+    HBAO_MEMBER(normalRow2, Kind::Vec3),
+    HBAO_MEMBER(padding1, Kind::Scalar),
+    HBAO_MEMBER(blendConstant, Kind::Vec4),
+    HBAO_MEMBER(tileGrid, Kind::Vec2),
+    HBAO_MEMBER(tileCount, Kind::Scalar),
+    HBAO_MEMBER(padding2, Kind::Scalar),
 };
 #undef HBAO_MEMBER
+
+// The slice jitter array's members, at element 0.
+const Member kJitterMembers[] = {
+    {"cosAngle", offsetof(shader::HBAOSliceJitter, cosAngle), Kind::Scalar},
+    {"sinAngle", offsetof(shader::HBAOSliceJitter, sinAngle), Kind::Scalar},
+    {"startOffset", offsetof(shader::HBAOSliceJitter, startOffset), Kind::Scalar},
+    {"padding", offsetof(shader::HBAOSliceJitter, padding), Kind::Scalar},
+};
 
 TEST(Constants, GlslStd140LayoutMatchesCpp) {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "hbao_layout_test";
@@ -50,9 +103,23 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
                "layout(local_size_x = 1) in;\nvoid main() {\n  vec4 s = vec4(0);\n";
         // Reflection lists only the members a shader uses: use them all.
         for (const Member& m : kMembers) {
-            const bool array = std::string(m.name) == "sliceJitter";
-            out << "  s += vec4(hbao." << m.name << (array ? "[15]" : "") << ");\n";
+            switch (m.kind) {
+                case Kind::Scalar:
+                    out << "  s.x += float(hbao." << m.name << ");\n";
+                    break;
+                case Kind::Vec2:
+                    out << "  s.xy += vec2(hbao." << m.name << ");\n";
+                    break;
+                case Kind::Vec3:
+                    out << "  s.xyz += hbao." << m.name << ";\n";
+                    break;
+                case Kind::Vec4:
+                    out << "  s += hbao." << m.name << ";\n";
+                    break;
+            }
         }
+        for (const Member& m : kJitterMembers)
+            out << "  s.x += hbao.sliceJitter[15]." << m.name << ";\n";
         out << "  result = s;\n}\n";
     }
     const std::filesystem::path log = dir / "reflection.txt";
@@ -61,10 +128,11 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
                                 shader.string() + " > " + log.string() + " 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << "glslangValidator failed; see " << log;
 
-    // Lines look like "hbao.aoRadius: offset 96, type 8b52, ..." and
-    // "HBAOConstantsBlock: offset -1, type ffffffff, size 528, ...".
+    // Lines look like "hbao.bias: offset 108, type 1406, ...", "hbao.sliceJitter.cosAngle:
+    // offset 256, ..., topLevelArrayStride 16" and "HBAOConstantsBlock: offset -1, type ffffffff,
+    // size 512, ...".
     std::ifstream in(log);
-    std::map<std::string, long> offsets;
+    std::map<std::string, long> offsets, strides;
     long blockSize = -1;
     std::string reflection, line;
     const auto numberAfter = [](const std::string& text, const std::string& key) {
@@ -74,7 +142,9 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
     while (std::getline(in, line)) {
         reflection += line + "\n";
         if (line.rfind("hbao.", 0) == 0) {
-            offsets[line.substr(5, line.find(':') - 5)] = numberAfter(line, "offset ");
+            const std::string name = line.substr(5, line.find(':') - 5);
+            offsets[name] = numberAfter(line, "offset ");
+            strides[name] = numberAfter(line, "topLevelArrayStride ");
         } else if (line.rfind("HBAOConstantsBlock:", 0) == 0) {
             blockSize = numberAfter(line, "size ");
         }
@@ -82,6 +152,14 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
     for (const Member& m : kMembers) {
         ASSERT_TRUE(offsets.count(m.name)) << m.name << " missing from:\n" << reflection;
         EXPECT_EQ(offsets[m.name], static_cast<long>(m.offset)) << m.name;
+    }
+    for (const Member& m : kJitterMembers) {
+        const std::string name = std::string("sliceJitter.") + m.name;
+        ASSERT_TRUE(offsets.count(name)) << name << " missing from:\n" << reflection;
+        EXPECT_EQ(offsets[name],
+                  static_cast<long>(offsetof(HBAOFrameConstants, sliceJitter) + m.offset))
+            << name;
+        EXPECT_EQ(strides[name], static_cast<long>(sizeof(shader::HBAOSliceJitter))) << name;
     }
     EXPECT_EQ(blockSize, static_cast<long>(sizeof(HBAOFrameConstants))) << reflection;
 }
@@ -102,18 +180,21 @@ TEST(Constants, AreFilledFromTheFrameSetup) {
     ASSERT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
     HBAOFrameConstants c{};
     core::BuildFrameConstants(setup, frame.output, &c);
-    EXPECT_EQ(c.fullResolution.x, 90.0f);
-    EXPECT_EQ(c.quarterResolution.y, 16.0f);
+    EXPECT_EQ(c.fullSize.x, 90.0f);
+    EXPECT_EQ(c.quarterSize.y, 16.0f);
     EXPECT_EQ(c.viewportOrigin.x, 4u);
-    EXPECT_EQ(c.viewportOrigin.w, 8u);
-    EXPECT_FLOAT_EQ(c.aoRadius.x, 9.0f);  // (1.5 m * 2 units/m)^2
-    EXPECT_FLOAT_EQ(c.aoRadius.w, 0.2f);
-    EXPECT_FLOAT_EQ(c.aoWeights.x, 2.0f / 0.8f);
-    EXPECT_FLOAT_EQ(c.aoWeights.w, 1.0f / 64.0f);
-    EXPECT_FLOAT_EQ(c.depthLinearize.x, static_cast<float>(setup.projection.depthScale));
-    EXPECT_EQ(c.depthSky.x, -1.0f) << "reversed: sky where d' <= 0";
-    EXPECT_FLOAT_EQ(c.blur.y, 8.0f) << "blur sharpness 16 / 2 units per metre";
-    EXPECT_FLOAT_EQ(c.sliceJitter[3].z, static_cast<float>(core::SliceJitters()[3].startOffset));
+    EXPECT_EQ(c.stepCount, 8u);
+    EXPECT_FLOAT_EQ(c.radiusSquared, 9.0f);  // (1.5 m * 2 units/m)^2
+    EXPECT_FLOAT_EQ(c.bias, 0.2f);
+    EXPECT_FLOAT_EQ(c.smallScaleWeight, 2.0f / 0.8f);
+    EXPECT_FLOAT_EQ(c.sampleWeight, 1.0f / 64.0f);
+    EXPECT_FLOAT_EQ(c.depthScale, static_cast<float>(setup.projection.depthScale));
+    EXPECT_EQ(c.skySign, -1.0f) << "reversed: sky where d' <= 0";
+    EXPECT_FLOAT_EQ(c.blurSharpness, 8.0f) << "blur sharpness 16 / 2 units per metre";
+    EXPECT_EQ(c.tileGrid.x, 3u) << "90 pixels: three 32-pixel tiles";
+    EXPECT_EQ(c.tileCount, 6u);
+    EXPECT_FLOAT_EQ(c.sliceJitter[3].startOffset,
+                    static_cast<float>(core::SliceJitters()[3].startOffset));
 }
 
 }  // namespace
