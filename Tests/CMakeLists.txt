@@ -70,7 +70,7 @@ add_test(NAME Packaging.ConsumerBuildsAgainstTheInstalledPackage
 set_tests_properties(Packaging.ConsumerBuildsAgainstTheInstalledPackage PROPERTIES TIMEOUT 300)
 endif()
 
-# The Vulkan backend's conformance tests: lavapipe (or the GPU present) with the validation layer.
+# The Vulkan backend's own tests: lavapipe (or the GPU present) with the validation layer.
 set(HBAO_TEST_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/test_spirv)
 file(MAKE_DIRECTORY ${HBAO_TEST_SPIRV})
 foreach(shader WriteSamples ReadSamples)
@@ -87,7 +87,7 @@ target_include_directories(hbao_vulkan_test_device PUBLIC Vulkan PRIVATE ${HBAO_
 target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao_warnings)
 target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
 
-add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanConformanceTests.cpp
+add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanContextTests.cpp
                Vulkan/VulkanSteadyStateTests.cpp Vulkan/AllocationCounter.cpp)
 target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_vulkan_test_device hbao_plugin
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
@@ -100,6 +100,10 @@ target_compile_definitions(hbao_vulkan_tests PRIVATE
 # tests only. The unit tests keep it on for everything of ours that runs without a driver.
 gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# Every backend against the CPU reference (Tests/Conformance), and the numerical stress suite,
+# through the backends under test.
+add_subdirectory(Conformance)
 
 # The Vulkan benchmark (figures, not a test) and its two baseline shaders.
 set(HBAO_BENCH_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/bench_spirv)

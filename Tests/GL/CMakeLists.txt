@@ -14,20 +14,19 @@ target_link_libraries(hbao_gl_tests PRIVATE hbao_gl_test_device GTest::gtest GTe
 gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
-# The GL backend against the CPU reference, its state restoration and its refusals.
-add_executable(hbao_gl_conformance_tests GLConformanceTests.cpp)
-target_link_libraries(hbao_gl_conformance_tests PRIVATE hbao_gl hbao_gl_test_device
+# The GL backend's state restoration, refusals and entry-point loading, on both paths and on a
+# real GL 3.2 context (Mesa's version overrides: GLSL 1.50, where the fragment path needs its three
+# extensions).
+add_executable(hbao_gl_context_tests GLContextTests.cpp)
+target_link_libraries(hbao_gl_context_tests PRIVATE hbao_gl hbao_gl_test_device
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
-# Three times: the compute path (llvmpipe's GL 4.5), the fragment path forced on the same
-# context, and the fragment path on a real GL 3.2 context (Mesa's version overrides: GLSL 1.50,
-# where the path needs its three extensions).
-gtest_discover_tests(hbao_gl_conformance_tests DISCOVERY_TIMEOUT 60
+gtest_discover_tests(hbao_gl_context_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
-gtest_discover_tests(hbao_gl_conformance_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "FragmentPath."
+gtest_discover_tests(hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "FragmentPath."
                      PROPERTIES TIMEOUT 300
                                 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_PATH=fragment")
 gtest_discover_tests(
-    hbao_gl_conformance_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "GL32."
+    hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "GL32."
     PROPERTIES TIMEOUT 300
                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_CONTEXT=3.2;MESA_GL_VERSION_OVERRIDE=3.2;MESA_GLSL_VERSION_OVERRIDE=150")
 

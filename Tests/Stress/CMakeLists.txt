@@ -1,11 +1,11 @@
-# Numerical-stability stress tests of the Vulkan backend and the CPU reference: extreme depth
-# ranges, MetersToViewSpaceUnits scales, NaN / Inf / out-of-range depths, huge and sub-pixel radii,
-# viewports from 1x1 to 8192x8192. Lavapipe with the validation layer, like the Vulkan tests. The
-# program prints a table of every case and its worst error at the end.
+# Numerical-stability stress tests of the backends under test (Tests/Conformance: Vulkan on
+# lavapipe with the validation layer, GL compute and fragment on llvmpipe with KHR_debug) and the
+# CPU reference: extreme depth ranges, MetersToViewSpaceUnits scales, NaN / Inf / out-of-range
+# depths, huge and sub-pixel radii, viewports from 1x1 to 8192x8192. The program prints a table of
+# every case and its worst error at the end.
 add_executable(hbao_stress_tests NumericalStressTests.cpp)
-target_link_libraries(hbao_stress_tests PRIVATE hbao_vulkan hbao_vulkan_test_device
-                      hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
-target_compile_options(hbao_stress_tests PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(hbao_stress_tests PRIVATE hbao_backends_under_test hbao_test_scenes
+                      hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 if(HBAO_SANITIZE)
     # 4096x4096 is skipped under the sanitizers unless HBAO_STRESS_LARGE=1 (~110 s and ~11 GB
     # there); 8192x8192 always (it runs only with HBAO_STRESS_LARGE=1 in other builds).
@@ -21,7 +21,7 @@ if(HBAO_SANITIZE)
     set(hbao_stress_env
         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:quarantine_size_mb=8:thread_local_quarantine_size_kb=64")
 endif()
-set(hbao_stress_large "Stress.Texture4096:Stress.Texture8192")
+set(hbao_stress_large "*.Texture4096/*:*.Texture8192/*")
 gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${hbao_stress_large}"
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${hbao_stress_env}")
 gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_stress_large}"

@@ -1,5 +1,6 @@
-// Numerical-stability stress tests of the Vulkan backend (lavapipe or the GPU present, with the
-// Khronos validation layer: any message fails the test) and of the CPU reference:
+// Numerical-stability stress tests of every backend under test (Tests/Conformance: Vulkan on
+// lavapipe or the GPU present with the Khronos validation layer, GL on llvmpipe with KHR_debug; any
+// message fails the test) and of the CPU reference:
 //   1. near planes from 1e-4 to 10 and far planes from 1e2 to 1e7 and infinite, in the D3D, GL,
 //      Vulkan, reversed-Z and reversed-infinite conventions, against the same scene at 0.1 / 100;
 //      FP16 against FP32 depth storage with the scene far from the camera;
@@ -13,8 +14,6 @@
 // baseline (max |diff| in 1/255), the fraction of pixels over its bound, and whether every output
 // was finite, in range, and exactly 1 on sky. The bounds and why they hold are next to each test.
 #include <gtest/gtest.h>
-#include <hbao/Vulkan.h>
-
 #include <algorithm>
 #include <cfloat>
 #include <chrono>
@@ -24,15 +23,17 @@
 #include <cstring>
 #include <limits>
 #include <ostream>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "BackendUnderTest.h"
 #include "ProceduralScene.h"
 #include "Reference/Passes.h"
 #include "Reference/Reference.h"
-#include "VulkanTestDevice.h"
 
 namespace hbao::testing {
 namespace {
@@ -178,30 +179,18 @@ public:
 };
 
 // ---------------------------------------------------------------------------------------------
-// The device, one context for the whole program, and the runs.
+// The backends (each keeps one context for the whole program), and the runs.
 
-VulkanTestDevice& Device() {
-    static VulkanTestDevice device;
-    return device;
+// The backend of the running test; Stress::SetUp sets it.
+BackendUnderTest*& Current() {
+    static BackendUnderTest* backend = nullptr;
+    return backend;
 }
 
-vk::Context*& ContextSlot() {
-    static vk::Context* context = nullptr;
-    return context;
-}
-
-vk::Context* Context() {
-    vk::Context*& context = ContextSlot();
-    if (context == nullptr && Device().ok()) {
-        vk::ContextCreateInfo info;
-        info.instance = Device().instance();
-        info.physicalDevice = Device().physicalDevice();
-        info.device = Device().device();
-        info.queueFamilyIndex = Device().queueFamily();
-        const Result r = vk::CreateContext(info, &context);
-        EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
-    }
-    return context;
+// The backends the tests ran on, for the table's title.
+std::set<std::string>& Described() {
+    static std::set<std::string> described;
+    return described;
 }
 
 std::string BoundText(const Row& r) {
@@ -210,10 +199,6 @@ std::string BoundText(const Row& r) {
 }
 
 void TablePrinter::TearDown() {
-    if (ContextSlot() != nullptr) {
-        ContextSlot()->Release();
-        ContextSlot() = nullptr;
-    }
     const std::vector<Row>& rows = Rows();
     int testWidth = 4, nameWidth = 4, baseWidth = 8;
     for (const Row& r : rows) {
@@ -224,12 +209,15 @@ void TablePrinter::TearDown() {
     size_t failed = 0;
     for (const Row& r : rows)
         failed += !r.pass;
+    std::string on;
+    for (const std::string& d : Described())
+        on += (on.empty() ? "" : "; ") + d;
     std::printf(
         "\n=== Numerical stress: %zu cases on %s, %zu failing ===\n"
         "worst: max |output - baseline| in 1/255; over: share of pixels beyond the bound; bound "
         "in 1/255 (exact: must equal the baseline, -: reported, not asserted); health: every "
         "output finite, in [0,1], exactly 1 on sky, nothing written outside the viewport\n",
-        rows.size(), Device().ok() ? Device().deviceName().c_str() : "no device", failed);
+        rows.size(), on.empty() ? "no backend" : on.c_str(), failed);
     std::printf("%-*s  %-*s  %-*s  %9s  %8s  %5s  %-6s  %-4s  %s\n", testWidth, "test", nameWidth,
                 "case", baseWidth, "baseline", "worst/255", "over", "bound", "health", "ok",
                 "note");
@@ -249,8 +237,8 @@ struct Register {
 // A depth texture as the application hands it over.
 struct DepthInput {
     uint32_t width = 0, height = 0;
-    std::vector<float> texels;               // row-major, one float a texel
-    VkFormat format = VK_FORMAT_D32_SFLOAT;  // or VK_FORMAT_R32_SFLOAT
+    std::vector<float> texels;              // row-major, one float a texel
+    DepthFormat format = DepthFormat::D32;  // or DepthFormat::R32F
     DepthDesc desc;
 };
 
@@ -262,47 +250,6 @@ Rect ViewportOf(const DepthInput& in) {
     const Viewport& v = in.desc.viewport;
     return v.enable ? Rect{v.topLeftX, v.topLeftY, v.width, v.height}
                     : Rect{0, 0, in.width, in.height};
-}
-
-// What the depth image holds, read back through its depth aspect (the test device reads colour
-// images only): what a D32 upload of NaN or out-of-range values turned into on this driver.
-std::vector<float> ReadDepthAspect(const TestImage& image, VkImageLayout layout) {
-    VulkanTestDevice& d = Device();
-    const size_t bytes = size_t{image.width} * image.height * 4;
-    VulkanTestDevice::HelperBuffer buffer =
-        d.CreateHostBuffer(bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    d.Submit([&](VkCommandBuffer cb) {
-        VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-        b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
-        b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-        b.oldLayout = layout;
-        b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = image.image;
-        b.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                             0, 0, nullptr, 0, nullptr, 1, &b);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
-        region.imageExtent = {image.width, image.height, 1};
-        vkCmdCopyImageToBuffer(cb, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer.buffer,
-                               1, &region);
-        b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-        b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT;
-        b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        b.newLayout = layout;
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
-                             0, 0, nullptr, 0, nullptr, 1, &b);
-        VkMemoryBarrier host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-        host.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-        host.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
-                             &host, 0, nullptr, 0, nullptr);
-    });
-    std::vector<float> out(bytes / 4);
-    std::memcpy(out.data(), buffer.mapped, bytes);
-    d.DestroyHostBuffer(buffer);
-    return out;
 }
 
 // The reference's CoarseAO turns each sample offset into an int (std::round, then 4 * offset + i)
@@ -339,7 +286,7 @@ ReferencePreview PreviewReference(const DepthInput& in, const std::vector<float>
 }
 
 struct RunOptions {
-    VkFormat outputFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+    OutputFormat outputFormat = OutputFormat::RGBA32F;
     bool reference = true;  // also run the CPU reference (on what the GPU read)
 };
 
@@ -378,10 +325,9 @@ Health CheckAO(const std::vector<double>& ao, const std::vector<uint8_t>& sky) {
 Outcome RunCase(const DepthInput& in, const Parameters& parameters,
                 const RunOptions& options = {}) {
     Outcome o;
-    VulkanTestDevice& d = Device();
-    vk::Context* context = Context();
-    if (!d.ok() || context == nullptr) {
-        ADD_FAILURE() << "no device or context: " << d.error();
+    BackendUnderTest* backend = Current();
+    if (backend == nullptr || backend->Context() == nullptr) {
+        ADD_FAILURE() << "no backend or context";
         return o;
     }
     const Rect vp = ViewportOf(in);
@@ -391,40 +337,25 @@ Outcome RunCase(const DepthInput& in, const Parameters& parameters,
 
     // The GPU.
     const auto start = std::chrono::steady_clock::now();
-    const bool d32 = in.format == VK_FORMAT_D32_SFLOAT;
-    const VkImageLayout depthLayout = d32 ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL
-                                          : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-    TestImage depth = d.CreateImage(in.format, in.width, in.height, VK_IMAGE_USAGE_SAMPLED_BIT);
-    d.Upload(depth, in.texels.data(), in.texels.size() * 4, depthLayout);
-    TestImage out =
-        d.CreateImage(options.outputFormat, in.width, in.height, VK_IMAGE_USAGE_STORAGE_BIT);
-    d.Clear(out, kClear, VK_IMAGE_LAYOUT_GENERAL);
-    vk::InputData input;
-    input.depth = in.desc;
-    input.depthTexture = {depth.image, depth.view, in.format, depthLayout,
-                          TextureInfo{in.width, in.height, 1}};
-    vk::OutputData output;
-    output.target = {out.image, out.view, options.outputFormat, VK_IMAGE_LAYOUT_GENERAL,
-                     TextureInfo{in.width, in.height, 1}};
-    Result result;
-    d.Submit(
-        [&](VkCommandBuffer cb) { result = context->RenderAO(cb, input, parameters, output); });
+    TestFrame frame;
+    frame.depth = in.desc;
+    frame.depthImage = {in.width, in.height, 1, in.format, &in.texels};
+    frame.outputFormat = options.outputFormat;
+    frame.outputClear = {kClear[0], kClear[1], kClear[2], kClear[3]};
+    const Result result = backend->Render(frame, parameters);
     EXPECT_TRUE(result.Ok()) << StatusName(result.status) << ": " << result.detail;
     std::vector<float> rgba;
-    if (result.Ok()) {
-        rgba = d.Download(out.image, options.outputFormat, in.width, in.height, 0,
-                          VK_IMAGE_LAYOUT_GENERAL);
-    }
-    o.storedDepth = d32 ? ReadDepthAspect(depth, depthLayout) : in.texels;
-    d.Destroy(depth);
-    d.Destroy(out);
+    if (result.Ok()) rgba = backend->ReadOutput();
+    // What a D32 upload of NaN or out-of-range values turned into on this driver.
+    o.storedDepth = in.format == DepthFormat::D32 ? backend->ReadStoredDepth() : in.texels;
+    backend->ReleaseFrame();
     o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!result.Ok()) return o;
 
     // Outside the viewport the clear colour stays; inside, the red channel is the AO (OverwriteRGB
     // writes the AO to r, g and b and keeps alpha).
     // UNORM8 holds the clear colour to half a step (0.5 becomes 128/255).
-    const float tolerance = options.outputFormat == VK_FORMAT_R8G8B8A8_UNORM ? 1.0f / 255 : 0.0f;
+    const float tolerance = options.outputFormat == OutputFormat::RGBA8 ? 1.0f / 255 : 0.0f;
     o.gpu.resize(pixels);
     for (uint32_t y = 0; y < in.height; ++y) {
         for (uint32_t x = 0; x < in.width; ++x) {
@@ -565,7 +496,7 @@ scenes::Camera StressCamera(Convention convention, double nearPlane, double farP
 }
 
 DepthInput HardwareInput(const scenes::RenderedScene& rendered, const scenes::Camera& camera,
-                         VkFormat format = VK_FORMAT_D32_SFLOAT) {
+                         DepthFormat format = DepthFormat::D32) {
     DepthInput in;
     in.width = rendered.hardwareDepth.width;
     in.height = rendered.hardwareDepth.height;
@@ -577,7 +508,7 @@ DepthInput HardwareInput(const scenes::RenderedScene& rendered, const scenes::Ca
 }
 
 DepthInput ViewInput(const scenes::RenderedScene& rendered, const scenes::Camera& camera) {
-    DepthInput in = HardwareInput(rendered, camera, VK_FORMAT_R32_SFLOAT);
+    DepthInput in = HardwareInput(rendered, camera, DepthFormat::R32F);
     in.texels = rendered.viewDepth.texels;
     in.desc.type = DepthType::ViewDepths;
     return in;
@@ -602,20 +533,68 @@ double RelativeDepthError(const Outcome& o, const scenes::RenderedScene& exact) 
     return worst;
 }
 
+// Every test runs on the backend its parameter names, with that backend's one context.
 class Stress : public ::testing::Test {
 protected:
+    virtual std::string BackendName() const = 0;
     void SetUp() override {
-        ASSERT_TRUE(Device().ok()) << Device().error();
-        ASSERT_NE(Context(), nullptr);
-        Device().ClearValidationMessages();
+        Current() = nullptr;
+        BackendUnderTest& backend = Backend(BackendName());
+        ASSERT_EQ(backend.DeviceError(), "");
+        const std::string notHere = backend.NotRunnableHere();
+        if (!notHere.empty()) GTEST_SKIP() << notHere;
+        if (backend.Context() == nullptr) {
+            const Result r = backend.CreateContext({});
+            ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+        }
+        backend.TakeMessages();
+        Described().insert(backend.Describe());
+        Current() = &backend;
     }
     void TearDown() override {
+        if (Current() == nullptr) return;
+        Current()->ReleaseFrame();
         std::string messages;
-        for (const std::string& m : Device().validationMessages())
+        const std::vector<std::string> all = Current()->TakeMessages();
+        for (const std::string& m : all)
             messages += m + "\n";
-        EXPECT_TRUE(Device().validationMessages().empty()) << messages;
+        EXPECT_TRUE(all.empty()) << messages;
+        Current() = nullptr;
     }
 };
+
+// A test over a list of values, on every backend of StressBackends().
+template <typename T>
+class StressOf : public Stress, public ::testing::WithParamInterface<std::tuple<std::string, T>> {
+protected:
+    std::string BackendName() const override { return std::get<0>(this->GetParam()); }
+    const T& Param() const { return std::get<1>(this->GetParam()); }
+};
+
+// A test on every backend of StressBackends().
+class OnBackend : public Stress, public ::testing::WithParamInterface<std::string> {
+protected:
+    std::string BackendName() const override { return GetParam(); }
+};
+
+// The stress suite runs on Vulkan and on both GL paths of the 4.5 context; the GL 3.2 context
+// runs the fragment path the forced one already covers.
+std::vector<std::string> StressBackends() {
+    return {"Vulkan", "GLCompute", "GLFragment"};
+}
+
+// "Backend_" + the value's own name.
+template <typename T, typename Name>
+auto WithBackend(Name name) {
+    return [name](const ::testing::TestParamInfo<std::tuple<std::string, T>>& info) {
+        return std::get<0>(info.param) + "_" +
+               std::string(name(::testing::TestParamInfo<T>(std::get<1>(info.param), info.index)));
+    };
+}
+
+std::string BackendOnly(const ::testing::TestParamInfo<std::string>& info) {
+    return info.param;
+}
 
 // ---------------------------------------------------------------------------------------------
 // 1. Depth ranges.
@@ -696,10 +675,10 @@ void RecordBaseline(const std::string& name, const Outcome& base) {
     Record(row);
 }
 
-class DepthRange : public Stress, public ::testing::WithParamInterface<Convention> {};
+class DepthRange : public StressOf<Convention> {};
 
 TEST_P(DepthRange, NearAndFarSweep) {
-    const Convention convention = GetParam();
+    const Convention convention = Param();
     const double aspect = double(kW) / kH;
     const scenes::Scene scene = StressScene();
     const scenes::RenderOptions ro{kW, kH, 1, 0.0f, 1.0f};
@@ -722,14 +701,16 @@ TEST_P(DepthRange, NearAndFarSweep) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Conventions, DepthRange,
-                         ::testing::Values(Convention::D3D, Convention::GL, Convention::Vulkan,
-                                           Convention::ReversedZ),
-                         [](const ::testing::TestParamInfo<Convention>& param) {
-                             std::string name = ConventionName(param.param);
-                             name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Conventions, DepthRange,
+    ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                       ::testing::Values(Convention::D3D, Convention::GL, Convention::Vulkan,
+                                         Convention::ReversedZ)),
+    WithBackend<Convention>([](const ::testing::TestParamInfo<Convention>& param) {
+        std::string name = ConventionName(param.param);
+        name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+        return name;
+    }));
 
 // The scene far from the camera: scaled by k (MetersToViewSpaceUnits = k keeps the AO the same),
 // far planes 1e5 to 1e7, near 1 (far / near up to 1e7) or 0.1 k. FP32 storage is held by the bands
@@ -747,10 +728,10 @@ void PrintTo(const FarCase& c, std::ostream* os) {
     *os << ConventionName(c.convention) << ", near " << (c.nearPerScale > 0 ? "scaled" : "1");
 }
 
-class FarScene : public Stress, public ::testing::WithParamInterface<FarCase> {};
+class FarScene : public StressOf<FarCase> {};
 
 TEST_P(FarScene, Fp16VersusFp32) {
-    const FarCase fc = GetParam();
+    const FarCase fc = Param();
     const double aspect = double(kW) / kH;
     const scenes::RenderOptions ro{kW, kH, 1, 0.0f, 1.0f};
     Parameters p32 = Fp32(kRadius), p16 = p32;
@@ -806,14 +787,17 @@ TEST_P(FarScene, Fp16VersusFp32) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Cases, FarScene,
-    ::testing::Values(FarCase{Convention::ReversedZ, 0.0}, FarCase{Convention::D3D, 0.1},
-                      FarCase{Convention::D3D, 0.0}),
-    [](const ::testing::TestParamInfo<FarCase>& param) {
-        return std::string(param.param.convention == Convention::ReversedZ ? "reversedz" : "d3d") +
-               (param.param.nearPerScale > 0 ? "_near_scaled" : "_near1");
-    });
+INSTANTIATE_TEST_SUITE_P(Cases, FarScene,
+                         ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                                            ::testing::Values(FarCase{Convention::ReversedZ, 0.0},
+                                                              FarCase{Convention::D3D, 0.1},
+                                                              FarCase{Convention::D3D, 0.0})),
+                         WithBackend<FarCase>([](const ::testing::TestParamInfo<FarCase>& param) {
+                             return std::string(param.param.convention == Convention::ReversedZ
+                                                    ? "reversedz"
+                                                    : "d3d") +
+                                    (param.param.nearPerScale > 0 ? "_near_scaled" : "_near1");
+                         }));
 
 // ---------------------------------------------------------------------------------------------
 // 2. MetersToViewSpaceUnits from 1e-3 to 1e4, the scene, the camera and its near and far planes
@@ -836,10 +820,10 @@ void PrintTo(const ScaleCase& c, std::ostream* os) {
         << (c.storage == DepthStorage::FP16 ? ", FP16" : ", FP32");
 }
 
-class MetersToViewSpaceUnits : public Stress, public ::testing::WithParamInterface<ScaleCase> {};
+class MetersToViewSpaceUnits : public StressOf<ScaleCase> {};
 
 TEST_P(MetersToViewSpaceUnits, ScaledSceneKeepsTheAO) {
-    const ScaleCase sc = GetParam();
+    const ScaleCase sc = Param();
     const double aspect = double(kW) / kH;
     const scenes::RenderOptions ro{kW, kH, 1, 0.0f, 1.0f};
     Parameters p = Fp32(kRadius);
@@ -905,18 +889,20 @@ TEST_P(MetersToViewSpaceUnits, ScaledSceneKeepsTheAO) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, MetersToViewSpaceUnits,
-    ::testing::Values(
-        ScaleCase{Convention::D3D, DepthType::HardwareDepths, DepthStorage::FP32},
-        ScaleCase{Convention::ReversedZ, DepthType::HardwareDepths, DepthStorage::FP32},
-        ScaleCase{Convention::D3D, DepthType::ViewDepths, DepthStorage::FP32},
-        ScaleCase{Convention::D3D, DepthType::HardwareDepths, DepthStorage::FP16},
-        ScaleCase{Convention::ReversedZ, DepthType::HardwareDepths, DepthStorage::FP16}),
-    [](const ::testing::TestParamInfo<ScaleCase>& param) {
+    ::testing::Combine(
+        ::testing::ValuesIn(StressBackends()),
+        ::testing::Values(
+            ScaleCase{Convention::D3D, DepthType::HardwareDepths, DepthStorage::FP32},
+            ScaleCase{Convention::ReversedZ, DepthType::HardwareDepths, DepthStorage::FP32},
+            ScaleCase{Convention::D3D, DepthType::ViewDepths, DepthStorage::FP32},
+            ScaleCase{Convention::D3D, DepthType::HardwareDepths, DepthStorage::FP16},
+            ScaleCase{Convention::ReversedZ, DepthType::HardwareDepths, DepthStorage::FP16})),
+    WithBackend<ScaleCase>([](const ::testing::TestParamInfo<ScaleCase>& param) {
         std::string name = param.param.convention == Convention::D3D ? "d3d" : "reversedz";
         name += param.param.type == DepthType::ViewDepths ? "_view" : "_hw";
         name += param.param.storage == DepthStorage::FP16 ? "_fp16" : "_fp32";
         return name;
-    });
+    }));
 
 // ---------------------------------------------------------------------------------------------
 // 3. Bad texels: NaN, +-Inf, negative values, 0 and 1 (and a few more) scattered over the left
@@ -930,7 +916,7 @@ INSTANTIATE_TEST_SUITE_P(
 struct BadCase {
     const char* name;
     DepthType type;
-    VkFormat format;
+    DepthFormat format;
     Convention convention;
 };
 
@@ -938,10 +924,10 @@ void PrintTo(const BadCase& c, std::ostream* os) {
     *os << c.name;
 }
 
-class BadDepths : public Stress, public ::testing::WithParamInterface<BadCase> {};
+class BadDepths : public StressOf<BadCase> {};
 
 TEST_P(BadDepths, StayLocalAndFinite) {
-    const BadCase bc = GetParam();
+    const BadCase bc = Param();
     const uint32_t w = 160, h = 112;
     const scenes::RenderOptions ro{w, h, 1, 0.0f, 1.0f};
     const scenes::Camera camera = StressCamera(bc.convention, 0.1, 100.0, double(w) / h);
@@ -990,7 +976,7 @@ TEST_P(BadDepths, StayLocalAndFinite) {
             (o.referenceSkipped ? std::string("reference skipped (it would overflow int)")
                                 : "gpu-ref " + Format("%.2f", vsRef.worst * 255) + "/255 (" +
                                       std::to_string(vsRef.over) + " px > 1/255)");
-        if (bc.format == VK_FORMAT_D32_SFLOAT && v < std::size(values)) {
+        if (bc.format == DepthFormat::D32 && v < std::size(values)) {
             note += ", D32 stores " + Format("%g", double(stored));
         }
         Row row{"",
@@ -1012,22 +998,25 @@ TEST_P(BadDepths, StayLocalAndFinite) {
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadDepths,
-    ::testing::Values(
-        BadCase{"d32 hw d3d", DepthType::HardwareDepths, VK_FORMAT_D32_SFLOAT, Convention::D3D},
-        BadCase{"d32 hw reversed", DepthType::HardwareDepths, VK_FORMAT_D32_SFLOAT,
-                Convention::ReversedZ},
-        BadCase{"r32f hw d3d", DepthType::HardwareDepths, VK_FORMAT_R32_SFLOAT, Convention::D3D},
-        BadCase{"r32f hw reversed", DepthType::HardwareDepths, VK_FORMAT_R32_SFLOAT,
-                Convention::ReversedZ},
-        BadCase{"r32f view d3d", DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT, Convention::D3D},
-        BadCase{"r32f view reversed-inf", DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT,
-                Convention::ReversedInfinite}),
-    [](const ::testing::TestParamInfo<BadCase>& param) {
+    ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                       ::testing::Values(BadCase{"d32 hw d3d", DepthType::HardwareDepths,
+                                                 DepthFormat::D32, Convention::D3D},
+                                         BadCase{"d32 hw reversed", DepthType::HardwareDepths,
+                                                 DepthFormat::D32, Convention::ReversedZ},
+                                         BadCase{"r32f hw d3d", DepthType::HardwareDepths,
+                                                 DepthFormat::R32F, Convention::D3D},
+                                         BadCase{"r32f hw reversed", DepthType::HardwareDepths,
+                                                 DepthFormat::R32F, Convention::ReversedZ},
+                                         BadCase{"r32f view d3d", DepthType::ViewDepths,
+                                                 DepthFormat::R32F, Convention::D3D},
+                                         BadCase{"r32f view reversed-inf", DepthType::ViewDepths,
+                                                 DepthFormat::R32F, Convention::ReversedInfinite})),
+    WithBackend<BadCase>([](const ::testing::TestParamInfo<BadCase>& param) {
         std::string name = param.param.name;
         std::replace(name.begin(), name.end(), ' ', '_');
         std::replace(name.begin(), name.end(), '-', '_');
         return name;
-    });
+    }));
 
 // ---------------------------------------------------------------------------------------------
 // 4. Radii: huge (up to the range end, 3.4e38) and under a pixel.
@@ -1041,10 +1030,10 @@ INSTANTIATE_TEST_SUITE_P(
 // the 1e6 m result is reported, not asserted; beyond ~1e9 m the GPU's int sample offsets overflow
 // (4 * offset in CoarseAO.comp, then the float-to-int conversion itself) and the value drifts.
 
-class Radius : public Stress, public ::testing::WithParamInterface<DepthClampMode> {};
+class Radius : public StressOf<DepthClampMode> {};
 
 TEST_P(Radius, HugeStaysFiniteAndInRange) {
-    const DepthClampMode clamp = GetParam();
+    const DepthClampMode clamp = Param();
     const bool border = clamp == DepthClampMode::ClampToBorder;
     const scenes::RenderOptions ro{kW, kH, 1, 0.0f, 1.0f};
     const scenes::Camera camera = StressCamera(Convention::D3D, 0.1, 100.0, double(kW) / kH);
@@ -1096,12 +1085,14 @@ TEST_P(Radius, HugeStaysFiniteAndInRange) {
     EXPECT_EQ(ValidateParameters(p).status, Status::ParameterNotFinite);
 }
 
-INSTANTIATE_TEST_SUITE_P(ClampModes, Radius,
-                         ::testing::Values(DepthClampMode::ClampToEdge,
-                                           DepthClampMode::ClampToBorder),
-                         [](const ::testing::TestParamInfo<DepthClampMode>& param) {
-                             return param.param == DepthClampMode::ClampToEdge ? "edge" : "border";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    ClampModes, Radius,
+    ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                       ::testing::Values(DepthClampMode::ClampToEdge,
+                                         DepthClampMode::ClampToBorder)),
+    WithBackend<DepthClampMode>([](const ::testing::TestParamInfo<DepthClampMode>& param) {
+        return param.param == DepthClampMode::ClampToEdge ? "edge" : "border";
+    }));
 
 // The reference's CoarseAO on inputs whose projected radius overflows its int sample offsets, in
 // a child process (a death test), expected to finish with finite output in [0,1]. These found a
@@ -1185,7 +1176,7 @@ INSTANTIATE_TEST_SUITE_P(Inputs, ReferenceOverflow,
 // Under a pixel of projected radius CoarseAO takes no sample (the documented early-out): AO is 1
 // exactly, and so is every blur of it. The nearest sample lies a quarter-resolution texel (4
 // pixels) away, so up to about 3.5 pixels no sample is within the radius either: exactly 1 too.
-TEST_F(Stress, SubPixelRadiusGivesExactlyOne) {
+TEST_P(OnBackend, SubPixelRadiusGivesExactlyOne) {
     const double aspect = double(kW) / kH;
     const scenes::RenderOptions ro{kW, kH, 1, 0.0f, 1.0f};
     const scenes::Camera camera = StressCamera(Convention::D3D, 0.1, 100.0, aspect);
@@ -1295,10 +1286,10 @@ void CheckGpuHealth(const std::string& name, const Outcome& o, const char* basel
     Record(row);
 }
 
-class WholeTexture : public Stress, public ::testing::WithParamInterface<Size> {};
+class WholeTexture : public StressOf<Size> {};
 
 TEST_P(WholeTexture, MatchesTheReference) {
-    const Size s = GetParam();
+    const Size s = Param();
     const Outcome o = RunCase(SceneOfSize(s.width, s.height), Fp32(kRadius));
     ASSERT_TRUE(o.ran);
     CheckAgainstReference("texture " + std::to_string(s.width) + "x" + std::to_string(s.height), o);
@@ -1309,10 +1300,12 @@ std::string SizeName(const ::testing::TestParamInfo<Size>& param) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, WholeTexture,
-                         ::testing::Values(Size{1, 1}, Size{1, 37}, Size{53, 1}, Size{2, 3},
-                                           Size{3, 2}, Size{5, 7}, Size{33, 17}, Size{127, 65},
-                                           Size{4, 4}, Size{31, 33}),
-                         SizeName);
+                         ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                                            ::testing::Values(Size{1, 1}, Size{1, 37}, Size{53, 1},
+                                                              Size{2, 3}, Size{3, 2}, Size{5, 7},
+                                                              Size{33, 17}, Size{127, 65},
+                                                              Size{4, 4}, Size{31, 33})),
+                         WithBackend<Size>(SizeName));
 
 // A viewport sub-rectangle: the scene rendered at the viewport's size is pasted into a larger
 // texture whose other texels hold depth 0 (the near plane: strong occlusion if read). The output
@@ -1325,10 +1318,10 @@ void PrintTo(const SubRect& r, std::ostream* os) {
     *os << r.width << "x" << r.height << " at " << r.x << "," << r.y;
 }
 
-class ViewportRect : public Stress, public ::testing::WithParamInterface<SubRect> {};
+class ViewportRect : public StressOf<SubRect> {};
 
 TEST_P(ViewportRect, MatchesTheReference) {
-    const SubRect r = GetParam();
+    const SubRect r = Param();
     const uint32_t tw = 96, th = 64;
     const DepthInput scene = SceneOfSize(r.width, r.height);
     DepthInput in = scene;
@@ -1351,16 +1344,18 @@ TEST_P(ViewportRect, MatchesTheReference) {
     EXPECT_EQ(d.worst, 0.0) << "the viewport's output depends on texels outside it";
 }
 
-INSTANTIATE_TEST_SUITE_P(Rects, ViewportRect,
-                         ::testing::Values(SubRect{17, 9, 1, 1}, SubRect{95, 0, 1, 37},
-                                           SubRect{0, 63, 53, 1}, SubRect{40, 30, 2, 3},
-                                           SubRect{89, 59, 7, 5}, SubRect{31, 23, 33, 17},
-                                           SubRect{1, 1, 95, 63}, SubRect{0, 0, 96, 64}),
-                         [](const ::testing::TestParamInfo<SubRect>& param) {
-                             const SubRect& r = param.param;
-                             return std::to_string(r.width) + "x" + std::to_string(r.height) +
-                                    "_at_" + std::to_string(r.x) + "_" + std::to_string(r.y);
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Rects, ViewportRect,
+    ::testing::Combine(::testing::ValuesIn(StressBackends()),
+                       ::testing::Values(SubRect{17, 9, 1, 1}, SubRect{95, 0, 1, 37},
+                                         SubRect{0, 63, 53, 1}, SubRect{40, 30, 2, 3},
+                                         SubRect{89, 59, 7, 5}, SubRect{31, 23, 33, 17},
+                                         SubRect{1, 1, 95, 63}, SubRect{0, 0, 96, 64})),
+    WithBackend<SubRect>([](const ::testing::TestParamInfo<SubRect>& param) {
+        const SubRect& r = param.param;
+        return std::to_string(r.width) + "x" + std::to_string(r.height) + "_at_" +
+               std::to_string(r.x) + "_" + std::to_string(r.y);
+    }));
 
 // 4096x4096: 28 s in the release build on the 2-core CI machine (ray casting 6 s, lavapipe 5 s,
 // the reference the rest), 2.7 GB peak. Under AddressSanitizer the reference comparison took 107 s
@@ -1368,7 +1363,7 @@ INSTANTIATE_TEST_SUITE_P(Rects, ViewportRect,
 // machine. So the sanitizer builds check the GPU's output alone at this size (finite, in [0,1],
 // sky exactly 1, nothing written outside the image), and the release build (or
 // HBAO_STRESS_LARGE=1) also compares it with the reference.
-TEST_F(Stress, Texture4096) {
+TEST_P(OnBackend, Texture4096) {
     const bool withReference = !Sanitized() || LargeEnabled();
     const auto start = std::chrono::steady_clock::now();
     const DepthInput in = SceneOfSize(4096, 4096);
@@ -1388,15 +1383,19 @@ TEST_F(Stress, Texture4096) {
     }
 }
 
+INSTANTIATE_TEST_SUITE_P(Backends, OnBackend, ::testing::ValuesIn(StressBackends()), BackendOnly);
+
 // 8192x8192 in every build: a buffer of sky, which needs no ray casting and no reference (its AO
 // is exactly 1 everywhere), so the targets, dispatch extents and tile buffer of the largest size
 // are allocated and run within CI's time. The ray-cast scene at this size against the reference
 // took 140-170 s (30 s of it on the GPU) and 10.7 GB in the release build: that part runs with
 // HBAO_STRESS_LARGE=1, and never under the sanitizers (four times the 11 GB that 4096x4096's
 // reference comparison takes there).
-TEST_F(Stress, Texture8192) {
+class LargestTexture : public OnBackend {};
+
+TEST_P(LargestTexture, Texture8192) {
     RunOptions options;
-    options.outputFormat = VK_FORMAT_R8G8B8A8_UNORM;  // 256 MB instead of 1 GB to read back
+    options.outputFormat = OutputFormat::RGBA8;  // 256 MB instead of 1 GB to read back
     options.reference = false;
     const scenes::Camera camera = StressCamera(Convention::D3D, 0.1, 100.0, 1.0);
     DepthInput sky;
@@ -1424,6 +1423,11 @@ TEST_F(Stress, Texture8192) {
     }
 }
 
+// On Vulkan only: GPU memory of this size on llvmpipe's GL as well would double the largest test's
+// peak beside the other tests (CI runs them two at a time), and the GL paths' targets and
+// dispatch extents are the same code at 4096x4096 (Texture4096 runs there).
+INSTANTIATE_TEST_SUITE_P(Backends, LargestTexture, ::testing::Values("Vulkan"), BackendOnly);
+
 // ---------------------------------------------------------------------------------------------
 // 6. All-sky buffers: exactly 1 everywhere, whatever the convention, type and storage. (Finite,
 // in range and sky = 1 are checked by every run above.)
@@ -1432,7 +1436,7 @@ struct SkyCase {
     const char* name;
     Convention convention;
     DepthType type;
-    VkFormat format;
+    DepthFormat format;
     float value;
     float minDepth = 0.0f, maxDepth = 1.0f;  // HardwareDepthsSubRange
 };
@@ -1441,7 +1445,7 @@ void PrintTo(const SkyCase& c, std::ostream* os) {
     *os << c.name;
 }
 
-class AllSky : public Stress, public ::testing::WithParamInterface<SkyCase> {};
+class AllSky : public StressOf<SkyCase> {};
 
 scenes::Camera SkyCamera(Convention c) {
     switch (c) {
@@ -1458,7 +1462,7 @@ scenes::Camera SkyCamera(Convention c) {
 }
 
 TEST_P(AllSky, GivesExactlyOne) {
-    const SkyCase sc = GetParam();
+    const SkyCase sc = Param();
     const scenes::Camera camera = SkyCamera(sc.convention);
     DepthInput in;
     in.width = kW;
@@ -1502,47 +1506,49 @@ TEST_P(AllSky, GivesExactlyOne) {
 
 INSTANTIATE_TEST_SUITE_P(
     Buffers, AllSky,
-    ::testing::Values(
-        SkyCase{"d3d d32 1", Convention::D3D, DepthType::HardwareDepths, VK_FORMAT_D32_SFLOAT,
-                1.0f},
-        SkyCase{"gl d32 1", Convention::GL, DepthType::HardwareDepths, VK_FORMAT_D32_SFLOAT, 1.0f},
-        SkyCase{"vulkan d32 1", Convention::Vulkan, DepthType::HardwareDepths, VK_FORMAT_D32_SFLOAT,
-                1.0f},
-        SkyCase{"reversed d32 0", Convention::ReversedZ, DepthType::HardwareDepths,
-                VK_FORMAT_D32_SFLOAT, 0.0f},
-        SkyCase{"reversed-inf d32 0", Convention::ReversedInfinite, DepthType::HardwareDepths,
-                VK_FORMAT_D32_SFLOAT, 0.0f},
-        SkyCase{"gl-inf d32 1", Convention::InfiniteFar, DepthType::HardwareDepths,
-                VK_FORMAT_D32_SFLOAT, 1.0f},
-        SkyCase{"ortho d32 1", Convention::Orthographic, DepthType::HardwareDepths,
-                VK_FORMAT_D32_SFLOAT, 1.0f},
-        SkyCase{"d3d r32f 1.5", Convention::D3D, DepthType::HardwareDepths, VK_FORMAT_R32_SFLOAT,
-                1.5f},
-        SkyCase{"d3d r32f NaN", Convention::D3D, DepthType::HardwareDepths, VK_FORMAT_R32_SFLOAT,
-                kNaN},
-        SkyCase{"reversed r32f -1", Convention::ReversedZ, DepthType::HardwareDepths,
-                VK_FORMAT_R32_SFLOAT, -1.0f},
-        SkyCase{"d3d subrange 0.75", Convention::D3D, DepthType::HardwareDepthsSubRange,
-                VK_FORMAT_D32_SFLOAT, 0.75f, 0.25f, 0.75f},
-        SkyCase{"reversed subrange 0.25", Convention::ReversedZ, DepthType::HardwareDepthsSubRange,
-                VK_FORMAT_D32_SFLOAT, 0.25f, 0.25f, 0.75f},
-        SkyCase{"view +Inf", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT,
-                kFloatInf},
-        SkyCase{"view NaN", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT, kNaN},
-        SkyCase{"view 0", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT, 0.0f},
-        SkyCase{"view -1", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT, -1.0f},
-        SkyCase{"view beyond far 101", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT,
-                101.0f},
-        SkyCase{"view FLT_MAX", Convention::D3D, DepthType::ViewDepths, VK_FORMAT_R32_SFLOAT,
-                FLT_MAX},
-        SkyCase{"view reversed-inf +Inf", Convention::ReversedInfinite, DepthType::ViewDepths,
-                VK_FORMAT_R32_SFLOAT, kFloatInf}),
-    [](const ::testing::TestParamInfo<SkyCase>& param) {
+    ::testing::Combine(
+        ::testing::ValuesIn(StressBackends()),
+        ::testing::Values(
+            SkyCase{"d3d d32 1", Convention::D3D, DepthType::HardwareDepths, DepthFormat::D32,
+                    1.0f},
+            SkyCase{"gl d32 1", Convention::GL, DepthType::HardwareDepths, DepthFormat::D32, 1.0f},
+            SkyCase{"vulkan d32 1", Convention::Vulkan, DepthType::HardwareDepths, DepthFormat::D32,
+                    1.0f},
+            SkyCase{"reversed d32 0", Convention::ReversedZ, DepthType::HardwareDepths,
+                    DepthFormat::D32, 0.0f},
+            SkyCase{"reversed-inf d32 0", Convention::ReversedInfinite, DepthType::HardwareDepths,
+                    DepthFormat::D32, 0.0f},
+            SkyCase{"gl-inf d32 1", Convention::InfiniteFar, DepthType::HardwareDepths,
+                    DepthFormat::D32, 1.0f},
+            SkyCase{"ortho d32 1", Convention::Orthographic, DepthType::HardwareDepths,
+                    DepthFormat::D32, 1.0f},
+            SkyCase{"d3d r32f 1.5", Convention::D3D, DepthType::HardwareDepths, DepthFormat::R32F,
+                    1.5f},
+            SkyCase{"d3d r32f NaN", Convention::D3D, DepthType::HardwareDepths, DepthFormat::R32F,
+                    kNaN},
+            SkyCase{"reversed r32f -1", Convention::ReversedZ, DepthType::HardwareDepths,
+                    DepthFormat::R32F, -1.0f},
+            SkyCase{"d3d subrange 0.75", Convention::D3D, DepthType::HardwareDepthsSubRange,
+                    DepthFormat::D32, 0.75f, 0.25f, 0.75f},
+            SkyCase{"reversed subrange 0.25", Convention::ReversedZ,
+                    DepthType::HardwareDepthsSubRange, DepthFormat::D32, 0.25f, 0.25f, 0.75f},
+            SkyCase{"view +Inf", Convention::D3D, DepthType::ViewDepths, DepthFormat::R32F,
+                    kFloatInf},
+            SkyCase{"view NaN", Convention::D3D, DepthType::ViewDepths, DepthFormat::R32F, kNaN},
+            SkyCase{"view 0", Convention::D3D, DepthType::ViewDepths, DepthFormat::R32F, 0.0f},
+            SkyCase{"view -1", Convention::D3D, DepthType::ViewDepths, DepthFormat::R32F, -1.0f},
+            SkyCase{"view beyond far 101", Convention::D3D, DepthType::ViewDepths,
+                    DepthFormat::R32F, 101.0f},
+            SkyCase{"view FLT_MAX", Convention::D3D, DepthType::ViewDepths, DepthFormat::R32F,
+                    FLT_MAX},
+            SkyCase{"view reversed-inf +Inf", Convention::ReversedInfinite, DepthType::ViewDepths,
+                    DepthFormat::R32F, kFloatInf})),
+    WithBackend<SkyCase>([](const ::testing::TestParamInfo<SkyCase>& param) {
         std::string name = param.param.name;
         for (char& c : name)
             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
         return name;
-    });
+    }));
 
 }  // namespace
 }  // namespace hbao::testing

@@ -1,0 +1,683 @@
+// Every GPU backend against the CPU reference, end to end and pass by pass (wherever the backend
+// exposes its internal targets), through BackendUnderTest: Vulkan on lavapipe with the validation
+// layer, GL on llvmpipe with KHR_debug on its compute path, its fragment path forced and its
+// fragment path on a GL 3.2 context. Any validation or debug message fails the test. Tolerances
+// (Tests/Unit/ConformanceChecks.h): with FP32 depth storage |GPU - reference| <= 1/255 on at least
+// 99.9 % of values and <= 4/255 everywhere; with FP16 storage the output within 4/255 everywhere
+// and 1/255 on 99.5 % (the passes after LinearizeDepth only reported). Each case prints its
+// figures.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "../Unit/ConformanceChecks.h"
+#include "../Unit/ReferenceHarness.h"
+#include "BackendUnderTest.h"
+
+namespace hbao::testing {
+namespace {
+
+using core::TargetId;
+using reference::Float4;
+using scenes::Convention;
+
+// One RenderAO of a case, on the GPU and the reference.
+struct CaseRun {
+    std::string name;
+    scenes::Scene scene = scenes::Courtyard();
+    scenes::Camera camera;
+    uint32_t width = 96, height = 64;
+    Parameters parameters;
+    RunOptions options;
+    OutputFormat outputFormat = OutputFormat::RGBA32F;
+    uint32_t inputSamples = 1;   // > 1: an R32F multisampled depth whose samples 1.. are wrong
+    uint32_t outputSamples = 1;  // > 1: a multisampled output, every sample checked
+};
+
+struct Case {
+    std::string name;
+    std::vector<CaseRun> runs;
+};
+
+scenes::Camera Courtyard(Convention c, double aspect) {
+    return scenes::LookAt(c, {-2, 3, -6}, {0, 1, 4}, 60, aspect, 0.1, 100);
+}
+
+Parameters Fp32() {
+    Parameters p;
+    p.radius = 2.5f;
+    p.depthStorage = DepthStorage::FP32;
+    return p;
+}
+
+CaseRun Named(const char* name, Convention convention) {
+    CaseRun r;
+    r.name = name;
+    r.camera = Courtyard(convention, 1.5);
+    r.parameters = Fp32();
+    return r;
+}
+
+// The cases, each one RenderAO or a short sequence of them. The first group is run with the
+// Courtyard seen in several conventions at 96x64; the second with the GL convention.
+std::vector<Case> MakeCases() {
+    std::vector<Case> cases;
+    const auto add = [&cases](const char* name, std::vector<CaseRun> runs) {
+        cases.push_back({name, std::move(runs)});
+    };
+    add("DefaultsWithFp32Storage", {Named("defaults-fp32", Convention::D3D)});
+    {
+        CaseRun c = Named("steps8-blur2-profile", Convention::Vulkan);
+        c.parameters.stepCount = StepCount::Eight;
+        c.parameters.blur.radius = BlurRadius::Two;
+        c.parameters.blur.sharpness = 8.0f;
+        c.parameters.blur.sharpnessProfile = BlurSharpnessProfile{true, 3.0f, 2.0f, 20.0f};
+        add("EightStepsBlurTwoSharpnessProfile", {c});
+    }
+    {
+        CaseRun c = Named("noblur-multiply", Convention::GL);
+        c.parameters.blur.enable = false;
+        c.parameters.powerExponent = 3.0f;
+        c.options.output.blendMode = BlendMode::MultiplyRGB;
+        add("NoBlurMultiplyBlend", {c});
+    }
+    {
+        CaseRun c;
+        c.name = "dual-layer";
+        c.scene = scenes::FigureBeforeWall();
+        c.camera = scenes::LookAt(Convention::D3D, {0, 0.6, -1}, {0, 0.4, 6}, 60, 1.5, 0.1, 100);
+        c.parameters = Fp32();
+        c.parameters.radius = 1.5f;
+        c.parameters.enableDualLayerAO = true;
+        c.options.provideSecondLayer = true;
+        add("DualLayerFigureBeforeWall", {c});
+    }
+    {
+        CaseRun c = Named("normals-fg-bg-threshold-border", Convention::ReversedZ);
+        c.parameters.foregroundAO = ForegroundAO{true, 6.0f};
+        c.parameters.backgroundAO = BackgroundAO{true, 12.0f};
+        c.parameters.depthThreshold = DepthThreshold{true, 20.0f, 3.0f};
+        c.parameters.depthClampMode = DepthClampMode::ClampToBorder;
+        c.options.inputNormals = true;
+        add("InputNormalsAndDepthFeatures", {c});
+    }
+    {
+        CaseRun c;
+        c.name = "ortho-view-depths";
+        c.camera =
+            scenes::LookAt(Convention::Orthographic, {-6, 6, -6}, {0, 0, 3}, 0, 1.5, 0.1, 40, 14.0);
+        c.parameters = Fp32();
+        c.parameters.radius = 1.0f;
+        c.options.depthType = DepthType::ViewDepths;
+        add("OrthographicViewDepths", {c});
+    }
+    {
+        CaseRun c = Named("fp16-rgba8", Convention::InfiniteFar);
+        c.parameters = Parameters{};
+        c.parameters.radius = 2.5f;
+        c.outputFormat = OutputFormat::RGBA8;
+        add("DefaultFp16StorageAndRgba8Output", {c});
+    }
+    {
+        std::vector<CaseRun> runs;
+        for (bool given : {false, true}) {
+            CaseRun c = Named(given ? "debug-normals-given" : "debug-normals", Convention::D3D);
+            c.parameters = Parameters{};
+            c.options.inputNormals = given;
+            c.options.output.renderMask =
+                given ? RenderMask::DebugNormalY : RenderMask::DebugNormals;
+            runs.push_back(c);
+        }
+        add("DebugNormalViews", runs);
+    }
+    // Custom blend states go through the graphics composite (on every path): the default
+    // (dst * AO), a write mask, and constant / reverse-subtract / max on a multisampled output
+    // without blur, over a viewport.
+    const auto customBlends = [](CaseRun c, OutputFormat msaaFormat) {
+        std::vector<CaseRun> runs;
+        c.name = "custom-multiply";
+        c.options.output.blendMode = BlendMode::Custom;
+        runs.push_back(c);
+        c.name = "custom-red-only";
+        c.options.output.customBlend.blendEnable = false;
+        c.options.output.customBlend.writeMask = 0x1;
+        runs.push_back(c);
+        c.name = "custom-constant-msaa-noblur";
+        c.options.output.customBlend = CustomBlendState{true,
+                                                        BlendFactor::ConstantColor,
+                                                        BlendFactor::One,
+                                                        BlendOp::ReverseSubtract,
+                                                        BlendFactor::Zero,
+                                                        BlendFactor::One,
+                                                        BlendOp::Max,
+                                                        0xF,
+                                                        {0.5f, 0.25f, 1.0f, 0.0f}};
+        c.parameters.blur.enable = false;
+        c.outputSamples = 4;
+        c.outputFormat = msaaFormat;
+        c.options.viewport = Viewport{true, 5, 3, 80, 56, 0.0f, 1.0f};
+        runs.push_back(c);
+        return runs;
+    };
+    add("CustomBlendComposite", customBlends(Named("", Convention::D3D), OutputFormat::RGBA32F));
+    {
+        CaseRun c = Named("msaa-in4-out4", Convention::D3D);
+        c.inputSamples = 4;
+        c.outputSamples = 4;
+        c.options.output.blendMode = BlendMode::MultiplyRGB;
+        CaseRun d = c;
+        d.name = "msaa-debug-normals-out4";
+        d.inputSamples = 1;
+        d.options.output.renderMask = RenderMask::DebugNormalX;
+        add("MultisampledInputAndOutputMultiply", {c, d});
+    }
+    // Only the viewport is processed and written; the rest of the output keeps its clear colour
+    // (the reference leaves it too, and the whole image is compared).
+    {
+        CaseRun c = Named("viewport", Convention::D3D);
+        c.camera = Courtyard(Convention::D3D, 75.0 / 50.0);
+        c.options.viewport = Viewport{true, 13, 7, 75, 50, 0.0f, 1.0f};
+        add("ViewportSubRectangle", {c});
+    }
+    // Tiles of sky, beyond the depth threshold and with a sub-pixel radius are skipped by
+    // CoarseAO and the blur; the result must be the reference's all the same.
+    {
+        CaseRun c = Named("tile-skipping", Convention::D3D);
+        c.width = 320;
+        c.height = 192;
+        c.camera =
+            scenes::LookAt(Convention::D3D, {0, 1.5, -6}, {0, 4, 4}, 60, 320.0 / 192, 0.1, 100);
+        c.parameters.depthThreshold = DepthThreshold{true, 9.0f, 4.0f};
+        CaseRun d = c;
+        d.name = "tile-skipping-radius";
+        d.parameters = Fp32();
+        d.parameters.radius = 0.05f;  // under a pixel beyond a few metres
+        add("TileSkippingChangesNothing", {c, d});
+    }
+    {
+        std::vector<CaseRun> runs;
+        for (auto [w, h] : {std::pair{1u, 1u}, {3u, 7u}, {641u, 359u}}) {
+            CaseRun c = Named("", Convention::D3D);
+            c.name = "odd-" + std::to_string(w) + "x" + std::to_string(h);
+            c.width = w;
+            c.height = h;
+            c.camera = Courtyard(Convention::D3D, double(w) / h);
+            runs.push_back(c);
+        }
+        add("OddSizes", runs);
+    }
+
+    // The Courtyard in the GL convention at 96x64, one feature at a time.
+    const auto base = [](const char* name) {
+        CaseRun c = Named(name, Convention::GL);
+        c.camera = Courtyard(Convention::GL, 96.0 / 64.0);
+        return c;
+    };
+    add("DefaultParametersGLConvention", {base("default-fp32")});
+    {
+        CaseRun c = base("no-blur");
+        c.parameters.blur.enable = false;
+        add("NoBlur", {c});
+    }
+    {
+        CaseRun c = base("steps8-border");
+        c.parameters.stepCount = StepCount::Eight;
+        c.parameters.depthClampMode = DepthClampMode::ClampToBorder;
+        add("StepCountEightAndClampToBorder", {c});
+    }
+    {
+        CaseRun c = base("fp16");
+        c.parameters.depthStorage = DepthStorage::FP16;
+        add("Fp16Storage", {c});
+    }
+    {
+        CaseRun c = base("dual-layer");
+        c.parameters.enableDualLayerAO = true;
+        c.options.provideSecondLayer = true;
+        add("DualLayerCourtyard", {c});
+    }
+    {
+        CaseRun c = base("input-normals");
+        c.options.inputNormals = true;
+        add("InputNormals", {c});
+    }
+    {
+        CaseRun c = base("view-depths");
+        c.options.depthType = DepthType::ViewDepths;
+        add("ViewDepthsInput", {c});
+    }
+    {
+        CaseRun c = base("fg-bg-threshold");
+        c.parameters.foregroundAO.enable = true;
+        c.parameters.foregroundAO.foregroundViewDepth = 4.0f;
+        c.parameters.backgroundAO.enable = true;
+        c.parameters.backgroundAO.backgroundViewDepth = 12.0f;
+        c.parameters.depthThreshold.enable = true;
+        c.parameters.depthThreshold.maxViewDepth = 20.0f;
+        c.parameters.depthThreshold.sharpness = 50.0f;
+        add("ForegroundBackgroundAndDepthThreshold", {c});
+    }
+    {
+        CaseRun c = base("viewport-multiply");
+        c.options.viewport = Viewport{true, 9, 5, 70, 51, 0.0f, 1.0f};
+        c.options.output.blendMode = BlendMode::MultiplyRGB;
+        c.outputFormat = OutputFormat::RGBA16F;
+        add("ViewportSubRectangleAndMultiplyBlend", {c});
+    }
+    {
+        CaseRun c = base("rgba8-power");
+        c.parameters.powerExponent = 2.0f;
+        c.outputFormat = OutputFormat::RGBA8;
+        add("Rgba8OutputAndPowerExponent", {c});
+    }
+    {
+        CaseRun c = base("debug-normals");
+        c.options.output.renderMask = RenderMask::DebugNormals;
+        add("DebugNormalsView", {c});
+    }
+    add("CustomBlendStatesGLConvention", customBlends(base(""), OutputFormat::RGBA16F));
+    // Multisampled inputs are read at sample 0: the other samples hold a wrong depth on purpose.
+    {
+        CaseRun c = base("msaa-in4-out4");
+        c.inputSamples = 4;
+        c.outputSamples = 4;
+        c.outputFormat = OutputFormat::RGBA16F;
+        add("MultisampledInputAndOutput", {c});
+    }
+    {
+        CaseRun c = base("msaa-out4");
+        c.outputSamples = 4;
+        c.outputFormat = OutputFormat::RGBA16F;
+        add("MultisampledOutput", {c});
+    }
+    return cases;
+}
+
+const std::vector<Case>& Cases() {
+    static const std::vector<Case> cases = MakeCases();
+    return cases;
+}
+
+std::vector<std::string> CaseNames() {
+    std::vector<std::string> names;
+    for (const Case& c : Cases())
+        names.push_back(c.name);
+    return names;
+}
+
+const Case& CaseNamed(const std::string& name) {
+    for (const Case& c : Cases())
+        if (c.name == name) return c;
+    throw std::invalid_argument("no case " + name);
+}
+
+// The frame of a run, pointing into the reference's rendered scene.
+TestFrame FrameOf(const CaseRun& c, const RunOptions& options, const ReferenceRun& ref) {
+    const bool view = options.depthType == DepthType::ViewDepths;
+    TestFrame f;
+    f.depth.type = options.depthType;
+    f.depth.projection = scenes::ToProjection(c.camera);
+    f.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
+    f.depth.viewport = options.viewport;
+    const DepthFormat format = view || c.inputSamples > 1 ? DepthFormat::R32F : DepthFormat::D32;
+    f.depthImage = {c.width, c.height, c.inputSamples, format,
+                    view ? &ref.scene.viewDepth.texels : &ref.scene.hardwareDepth.texels};
+    if (options.provideSecondLayer) {
+        f.secondDepthImage = {
+            c.width, c.height, 1, view ? DepthFormat::R32F : DepthFormat::D32,
+            view ? &ref.scene.secondViewDepth.texels : &ref.scene.secondHardwareDepth.texels};
+    }
+    if (options.inputNormals) {
+        f.normals.enable = true;
+        f.normals.worldToView = scenes::ToMatrix4(c.camera.view);
+        f.normals.decodeScale = 2.0f;
+        f.normals.decodeBias = -1.0f;
+        f.normalTexels = &ref.scene.worldNormals.texels;
+    }
+    f.output = options.output;
+    f.outputFormat = c.outputFormat;
+    f.outputSamples = c.outputSamples;
+    f.outputClear = options.outputClear;
+    return f;
+}
+
+RunOptions OptionsOf(const CaseRun& c) {
+    RunOptions options = c.options;
+    options.render.width = c.width;
+    options.render.height = c.height;
+    options.render.sampleCount = c.inputSamples;
+    options.outputSampleCount = c.outputSamples;
+    return options;
+}
+
+// A context on the backend of the test's parameter for each test; the validation or debug
+// messages of the whole test must be none.
+class BackendTest : public ::testing::Test {
+protected:
+    virtual std::string BackendName() const = 0;
+    void SetUp() override {
+        backend_ = &Backend(BackendName());
+        ASSERT_EQ(backend_->DeviceError(), "");
+        const std::string notHere = backend_->NotRunnableHere();
+        if (!notHere.empty()) GTEST_SKIP() << notHere;
+        backend_->TakeMessages();
+        const Result r = backend_->CreateContext({});
+        ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    }
+    void TearDown() override {
+        backend_->ReleaseFrame();
+        backend_->ReleaseContext();
+        std::string messages;
+        const std::vector<std::string> all = backend_->TakeMessages();
+        for (const std::string& m : all)
+            messages += m + "\n";
+        EXPECT_TRUE(all.empty()) << messages;
+    }
+
+    // Runs the case on the GPU and the reference; compares every pass the backend exposes and
+    // the output.
+    void RunAndCompare(const CaseRun& c) {
+        std::printf("  case %s (%ux%u) on %s\n", c.name.c_str(), c.width, c.height,
+                    backend_->Describe().c_str());
+        const RunOptions options = OptionsOf(c);
+        const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+        ASSERT_TRUE(ref.result.Ok()) << ref.result.detail;
+        const Result result = backend_->Render(FrameOf(c, options, ref), c.parameters);
+        ASSERT_TRUE(result.Ok()) << StatusName(result.status) << ": " << result.detail;
+        CompareAll(ref, c);
+
+        // The output: every pixel (and sample) of the image against the reference's output.
+        const uint32_t samples = c.outputSamples;
+        const std::vector<float> gpuOut = backend_->ReadOutput();
+        ASSERT_EQ(gpuOut.size(), size_t{c.width} * c.height * samples * 4);
+        std::vector<double> gpuValues, cpuValues;
+        for (uint32_t y = 0; y < c.height; ++y) {
+            for (uint32_t x = 0; x < c.width; ++x) {
+                for (uint32_t s = 0; s < samples; ++s) {
+                    const Float4& t = ref.output.At(x, y, s);
+                    const float* g = &gpuOut[((size_t{y} * c.width + x) * samples + s) * 4];
+                    for (int ch = 0; ch < 4; ++ch) {
+                        gpuValues.push_back(g[ch]);
+                        cpuValues.push_back(ch == 0 ? t.r : ch == 1 ? t.g : ch == 2 ? t.b : t.a);
+                    }
+                }
+            }
+        }
+        const Figures figures = Compare(gpuValues, cpuValues);
+        if (c.parameters.depthStorage == DepthStorage::FP32) {
+            ExpectConforms("output", figures);
+        } else {
+            ExpectConformsWithFp16Storage("output", figures);
+        }
+        backend_->ReleaseFrame();
+    }
+
+    void CompareAll(const ReferenceRun& ref, const CaseRun& c) {
+        // With FP16 storage the passes after LinearizeDepth are only reported.
+        const auto check = [&c](const char* what, const Figures& f) {
+            if (c.parameters.depthStorage == DepthStorage::FP32) {
+                ExpectConforms(what, f);
+            } else {
+                Report(what, f);
+            }
+        };
+        BackendUnderTest& b = *backend_;
+        const reference::Intermediates& p = ref.passes;
+        CompareTiles(p.viewDepth[0]);
+        if (const core::InternalTarget* t = b.FindTarget(TargetId::ViewDepth)) {
+            for (uint32_t layer = 0; layer < t->layers; ++layer)
+                ExpectSameDepths("ViewDepth", b.ReadTarget(TargetId::ViewDepth, layer),
+                                 p.viewDepth[layer].texels);
+        }
+        if (const core::InternalTarget* t = b.FindTarget(TargetId::SliceDepth);
+            t && c.parameters.depthStorage == DepthStorage::FP32) {
+            for (uint32_t layer = 0; layer < t->layers; ++layer) {
+                if (layer % 16 != 0 && layer != t->layers - 1) continue;
+                const std::vector<float> gpu = b.ReadTarget(TargetId::SliceDepth, layer);
+                std::vector<double> cpu(gpu.size());
+                const auto& slices = p.sliceDepth[layer / 16];
+                for (uint32_t y = 0; y < t->height; ++y)
+                    for (uint32_t x = 0; x < t->width; ++x)
+                        cpu[size_t{y} * t->width + x] = slices.At(layer % 16, x, y);
+                ExpectSameDepths("SliceDepth", gpu, cpu);
+            }
+        }
+        if (const core::InternalTarget* t = b.FindTarget(TargetId::Normals)) {
+            const std::vector<float> gpu = b.ReadTarget(TargetId::Normals, 0);
+            double worst = 0.0;
+            size_t off = 0, count = 0;
+            for (uint32_t i = 0; i < t->width * t->height; ++i) {
+                if (reference::IsSky(p.viewDepth[0].texels[i])) continue;
+                double diff = 0.0;
+                for (int ch = 0; ch < 3; ++ch)
+                    diff =
+                        std::max(diff, double(std::abs(gpu[4 * i + ch] - p.normals.texels[i][ch])));
+                worst = std::max(worst, diff);
+                if (diff > 2e-3 && off < 4 && std::getenv("HBAO_TEST_VERBOSE")) {
+                    std::printf("      (%u,%u) z %.4f gpu (%.4f %.4f %.4f) cpu (%.4f %.4f %.4f)\n",
+                                i % t->width, i / t->width, p.viewDepth[0].texels[i], gpu[4 * i],
+                                gpu[4 * i + 1], gpu[4 * i + 2], p.normals.texels[i].x,
+                                p.normals.texels[i].y, p.normals.texels[i].z);
+                }
+                off += diff > 2e-3;
+                ++count;
+            }
+            std::printf("    %-12s max |diff| %.2e, %zu of %zu beyond 2e-3\n", "Normals", worst,
+                        off, count);
+            // RGBA16F storage keeps 2e-3. At a depth edge whose two one-sided differences are
+            // almost equally short, float and double may pick different sides (0.10 % of the
+            // pixels at 641x359, measured); the AO passes' tolerance is what counts, and this
+            // bounds how often the choice differs: 0.2 %.
+            EXPECT_LE(off, count / 500);
+        }
+        if (const core::InternalTarget* t = b.FindTarget(TargetId::SliceAO)) {
+            std::vector<double> gpuAll, cpuAll;
+            for (uint32_t slice = 0; slice < 16; ++slice) {
+                const std::vector<float> gpu = b.ReadTarget(TargetId::SliceAO, slice);
+                for (uint32_t y = 0; y < t->height; ++y) {
+                    for (uint32_t x = 0; x < t->width; ++x) {
+                        const uint32_t fx = 4 * x + slice % 4, fy = 4 * y + slice / 4;
+                        if (fx >= c.width || fy >= c.height) continue;
+                        gpuAll.push_back(gpu[size_t{y} * t->width + x]);
+                        cpuAll.push_back(p.sliceAO.At(slice, x, y));
+                    }
+                }
+            }
+            check("CoarseAO", Compare(gpuAll, cpuAll));
+        }
+        if (b.FindTarget(TargetId::AO) != nullptr) {
+            const std::vector<float> gpu = b.ReadTarget(TargetId::AO, 0);
+            check("Reinterleave", Compare({gpu.begin(), gpu.end()}, p.ao.texels));
+        }
+        if (b.FindTarget(TargetId::BlurredX) != nullptr) {
+            const std::vector<float> gpu = b.ReadTarget(TargetId::BlurredX, 0);
+            check("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
+        }
+    }
+
+    // The tile ranges LinearizeDepth records: nearest and farthest non-sky view depth of every
+    // 32x32 tile, or the reset values for a tile of sky.
+    void CompareTiles(const reference::Image<double>& depth) {
+        std::vector<uint32_t> keys;
+        uint32_t tileCount = 0;
+        if (!backend_->ReadTiles(&keys, &tileCount)) return;
+        const uint32_t tilesX = (depth.width + 31) / 32, tilesY = (depth.height + 31) / 32;
+        ASSERT_EQ(tileCount, tilesX * tilesY);
+        const auto decode = [](uint32_t key) {
+            const uint32_t bits = (key & 0x80000000u) ? key & 0x7fffffffu : ~key;
+            float f;
+            std::memcpy(&f, &bits, 4);
+            return double(f);
+        };
+        size_t skyTiles = 0, wrong = 0;
+        for (uint32_t ty = 0; ty < tilesY; ++ty) {
+            for (uint32_t tx = 0; tx < tilesX; ++tx) {
+                double nearest = INFINITY, farthest = -INFINITY;
+                for (uint32_t y = ty * 32; y < std::min(depth.height, ty * 32 + 32); ++y)
+                    for (uint32_t x = tx * 32; x < std::min(depth.width, tx * 32 + 32); ++x)
+                        if (!reference::IsSky(depth.At(x, y))) {
+                            nearest = std::min(nearest, depth.At(x, y));
+                            farthest = std::max(farthest, depth.At(x, y));
+                        }
+                const uint32_t tile = ty * tilesX + tx;
+                if (std::isinf(nearest)) {
+                    ++skyTiles;
+                    wrong += keys[tile] != 0xffffffffu || keys[tileCount + tile] != 0u;
+                } else {
+                    wrong += std::abs(decode(keys[tile]) - nearest) > 2e-4 * std::abs(nearest);
+                    wrong += std::abs(decode(keys[tileCount + tile]) - farthest) >
+                             2e-4 * std::abs(farthest);
+                }
+            }
+        }
+        std::printf("    %-12s %u tiles, %zu all sky, %zu wrong\n", "Tiles", tileCount, skyTiles,
+                    wrong);
+        EXPECT_EQ(wrong, 0u);
+    }
+
+    ContextBase& Context() { return *backend_->Context(); }
+
+    BackendUnderTest* backend_ = nullptr;
+};
+
+using BackendAndCase = std::tuple<std::string, std::string>;
+
+class Conformance : public BackendTest, public ::testing::WithParamInterface<BackendAndCase> {
+protected:
+    std::string BackendName() const override { return std::get<0>(GetParam()); }
+    const Case& TheCase() const { return CaseNamed(std::get<1>(GetParam())); }
+};
+
+TEST_P(Conformance, MatchesTheReference) {
+    for (const CaseRun& run : TheCase().runs) {
+        RunAndCompare(run);
+        if (HasFatalFailure()) return;
+    }
+}
+
+// PreCreateTargets with a run's parameters and viewport size creates every size-dependent
+// target that run's RenderAO uses: the RenderAO after it creates no image and allocates no
+// memory. (Programs and pipelines may still be made by the first RenderAO.) A fresh context for
+// each run, so that nothing is left from the one before.
+TEST_P(Conformance, PreCreateTargetsLeavesRenderAONothingToCreate) {
+    for (const CaseRun& c : TheCase().runs) {
+        SCOPED_TRACE(c.name);
+        const Result created = backend_->CreateContext({});
+        ASSERT_TRUE(created.Ok()) << created.detail;
+        const RunOptions options = OptionsOf(c);
+        const ReferenceRun ref = RunReference(c.scene, c.camera, c.parameters, options);
+        const Viewport& v = options.viewport;
+        const uint32_t w = v.enable ? v.width : c.width, h = v.enable ? v.height : c.height;
+        const ContextStatistics fresh = Context().GetStatistics();
+        const Result pre = Context().PreCreateTargets(c.parameters, w, h);
+        ASSERT_TRUE(pre.Ok()) << StatusName(pre.status) << ": " << pre.detail;
+        const ContextStatistics before = Context().GetStatistics();
+        EXPECT_GT(before.imagesCreated, fresh.imagesCreated) << "PreCreateTargets created nothing";
+        const Result r = backend_->Render(FrameOf(c, options, ref), c.parameters);
+        ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+        const ContextStatistics after = Context().GetStatistics();
+        EXPECT_EQ(after.imagesCreated, before.imagesCreated)
+            << c.name << ": RenderAO created images PreCreateTargets did not";
+        EXPECT_EQ(after.memoryAllocations, before.memoryAllocations)
+            << c.name << ": RenderAO allocated memory PreCreateTargets did not";
+        backend_->ReleaseFrame();
+    }
+}
+
+std::string ParamName(const ::testing::TestParamInfo<BackendAndCase>& info) {
+    return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, Conformance,
+                         ::testing::Combine(::testing::ValuesIn(BackendNames()),
+                                            ::testing::ValuesIn(CaseNames())),
+                         ParamName);
+
+class OnBackend : public BackendTest, public ::testing::WithParamInterface<std::string> {
+protected:
+    std::string BackendName() const override { return GetParam(); }
+};
+
+// Steady state: the same frame again creates nothing; a resize creates the new size's targets
+// once, and going back reuses the first size's.
+TEST_P(OnBackend, ResizeSequenceAndSteadyState) {
+    CaseRun c = Named("resize-96x64", Convention::D3D);
+    RunAndCompare(c);
+    const ContextStatistics first = Context().GetStatistics();
+    RunAndCompare(c);
+    const ContextStatistics again = Context().GetStatistics();
+    EXPECT_EQ(again.pipelinesCreated, first.pipelinesCreated);
+    EXPECT_EQ(again.imagesCreated, first.imagesCreated);
+    EXPECT_EQ(again.memoryAllocations, first.memoryAllocations);
+    EXPECT_EQ(again.renderCalls, first.renderCalls + 1);
+    c.name = "resize-64x40";
+    c.width = 64;
+    c.height = 40;
+    c.camera = Courtyard(Convention::D3D, 1.6);
+    RunAndCompare(c);
+    const ContextStatistics resized = Context().GetStatistics();
+    EXPECT_GT(resized.imagesCreated, again.imagesCreated);
+    EXPECT_EQ(resized.pipelinesCreated, again.pipelinesCreated) << "pipelines are size-independent";
+    c.name = "resize-back-96x64";
+    c.width = 96;
+    c.height = 64;
+    c.camera = Courtyard(Convention::D3D, 1.5);
+    RunAndCompare(c);
+    EXPECT_EQ(Context().GetStatistics().imagesCreated, resized.imagesCreated);
+    EXPECT_GT(Context().GetAllocatedGpuMemoryBytes(), 0u);
+}
+
+// Timestamps on request: one entry per pass of the plan, read back after the GPU finished.
+TEST_P(OnBackend, EveryPassIsTimed) {
+    const Result created = backend_->CreateContext({true});
+    ASSERT_TRUE(created.Ok()) << created.detail;
+    PassTimings timings;
+    ASSERT_TRUE(backend_->GetTimings(&timings).Ok());
+    EXPECT_FALSE(timings.valid) << "nothing rendered yet";
+
+    const auto camera = scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60, 1.5, 0.1, 100);
+    const auto scene = scenes::Render(scenes::Courtyard(), camera, {48, 32, 1, 0.0f, 1.0f});
+    TestFrame frame;
+    frame.depth.projection = scenes::ToProjection(camera);
+    frame.depthImage = {48, 32, 1, DepthFormat::D32, &scene.hardwareDepth.texels};
+    frame.outputFormat = OutputFormat::RGBA16F;
+    frame.outputClear = {1, 1, 1, 1};
+    for (int call = 0; call < 2; ++call) {
+        const Result r = backend_->Render(frame, Parameters{});
+        ASSERT_TRUE(r.Ok()) << r.detail;
+    }
+    backend_->WaitIdle();
+    ASSERT_TRUE(backend_->GetTimings(&timings).Ok());
+    ASSERT_TRUE(timings.valid);
+    EXPECT_EQ(timings.call, 1u) << "the newest finished call";
+    EXPECT_EQ(timings.count, 4u) << "LinearizeDepth, CoarseAO (+ normals), BlurX, BlurY";
+    EXPECT_STREQ(timings.passes[1].pass, "CoarseAO");
+    double sum = 0.0;
+    for (uint32_t i = 0; i < timings.count; ++i) {
+        std::printf("    %-14s %.3f ms\n", timings.passes[i].pass, timings.passes[i].milliseconds);
+        EXPECT_GE(timings.passes[i].milliseconds, 0.0);
+        sum += timings.passes[i].milliseconds;
+    }
+    EXPECT_DOUBLE_EQ(sum, timings.totalMilliseconds);
+    EXPECT_GT(timings.totalMilliseconds, 0.0);
+    PassTimings first;
+    ASSERT_TRUE(backend_->GetCallTimings(0, &first).Ok());
+    EXPECT_TRUE(first.valid) << "the first call's timings are kept while its slot is not reused";
+    EXPECT_EQ(first.count, 4u);
+    EXPECT_GT(Context().GetAllocatedGpuMemoryBytes(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, OnBackend, ::testing::ValuesIn(BackendNames()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                             return param.param;
+                         });
+
+}  // namespace
+}  // namespace hbao::testing
