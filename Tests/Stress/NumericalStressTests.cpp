@@ -14,6 +14,7 @@
 // baseline (max |diff| in 1/255), the fraction of pixels over its bound, and whether every output
 // was finite, in range, and exactly 1 on sky. The bounds and why they hold are next to each test.
 #include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cfloat>
 #include <chrono>
@@ -1423,9 +1424,11 @@ TEST_P(LargestTexture, Texture8192) {
     }
 }
 
-// On Vulkan only: GPU memory of this size on llvmpipe's GL as well would double the largest test's
-// peak beside the other tests (CI runs them two at a time), and the GL paths' targets and
-// dispatch extents are the same code at 4096x4096 (Texture4096 runs there).
+// On Vulkan only, for CI time: the GL paths run the same 8192x8192 of sky as fast and in as much
+// memory (80 s and 3.2 GB on GL compute against 76 s and 3.3 GB on Vulkan, release build, a busy
+// 2-core machine), and the largest targets, dispatch extents and tile buffer of GL are the code
+// Texture4096 already runs on both GL paths; two more of these would add minutes to the
+// sanitizer builds, where each runs several times slower.
 INSTANTIATE_TEST_SUITE_P(Backends, LargestTexture, ::testing::Values("Vulkan"), BackendOnly);
 
 // ---------------------------------------------------------------------------------------------
