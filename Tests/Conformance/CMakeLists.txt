@@ -8,15 +8,10 @@ target_link_libraries(hbao_backends_under_test PUBLIC hbao_vulkan hbao_gl hbao_v
 target_compile_options(hbao_backends_under_test PRIVATE -Wno-missing-field-initializers)
 
 # One suite, every backend: each case on Vulkan, GL compute, GL with the fragment path forced and
-# GL 3.2. Mesa's version override applies to every GL context of a process, so the GL 3.2 tests
-# are registered apart, with the overrides set (GLSL 1.50, where the fragment path needs its three
-# extensions).
-set(hbao_gl32_env
-    "HBAO_GL_TEST_CONTEXT=3.2;MESA_GL_VERSION_OVERRIDE=3.2;MESA_GLSL_VERSION_OVERRIDE=150")
+# GL 3.2 (a real 3.2 context through Mesa's version override, which the GL backend under test sets
+# in a process whose first GL test is a GL 3.2 one: CTest runs each test in its own process).
 add_executable(hbao_conformance_tests ConformanceTests.cpp)
 target_link_libraries(hbao_conformance_tests PRIVATE hbao_backends_under_test hbao_test_scenes
                       hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
-gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*/GL32_*:*/GL32"
+gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
-gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "*/GL32_*:*/GL32"
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};${hbao_gl32_env}")

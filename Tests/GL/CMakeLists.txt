@@ -15,8 +15,9 @@ gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
 # The GL backend's state restoration, refusals and entry-point loading, on both paths and on a
-# real GL 3.2 context (Mesa's version overrides: GLSL 1.50, where the fragment path needs its three
-# extensions).
+# real GL 3.2 context (GLSL 1.50, where the fragment path needs its three extensions: the test
+# sets Mesa's version overrides itself, since gtest_discover_tests passes CTest only the first of
+# several ENVIRONMENT variables).
 add_executable(hbao_gl_context_tests GLContextTests.cpp)
 target_link_libraries(hbao_gl_context_tests PRIVATE hbao_gl hbao_gl_test_device
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
@@ -28,7 +29,7 @@ gtest_discover_tests(hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "Fra
 gtest_discover_tests(
     hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "GL32."
     PROPERTIES TIMEOUT 300
-               ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_CONTEXT=3.2;MESA_GL_VERSION_OVERRIDE=3.2;MESA_GLSL_VERSION_OVERRIDE=150")
+               ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_CONTEXT=3.2")
 
 # The plugin on an OpenGL engine.
 add_executable(hbao_gl_plugin_tests GLPluginTests.cpp)

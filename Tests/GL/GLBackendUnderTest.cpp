@@ -14,21 +14,22 @@
 namespace hbao::testing {
 namespace {
 
-// One GL device per process (GLTestDevice.h), shared by the paths. Its version is what
-// HBAO_GL_TEST_CONTEXT asks for ("3.2"; 4.5 without it): Mesa's MESA_GL_VERSION_OVERRIDE, which
-// makes a 3.2 context real, applies to every context of the process, so the GL 3.2 path runs in
-// a process of its own (CTest runs it so, with the three variables set).
-std::shared_ptr<GLTestDevice> SharedDevice() {
+// One GL device per process (GLTestDevice.h), shared by the paths, made for the first path asked
+// for: a GL 3.2 context for the GL 3.2 path, else 4.5. Mesa makes a 3.2 context real only with
+// MESA_GL_VERSION_OVERRIDE=3.2 and MESA_GLSL_VERSION_OVERRIDE=150, read when a context is
+// created and applying to every context of the process: they are set here, before the first
+// one (a value the environment already gives is kept). CTest runs each test in a process of its
+// own; a run of several paths in one process skips the paths its device cannot serve.
+std::shared_ptr<GLTestDevice> SharedDevice(GLPath path) {
     static std::weak_ptr<GLTestDevice> shared;
     std::shared_ptr<GLTestDevice> device = shared.lock();
     if (device == nullptr) {
-        const char* v = std::getenv("HBAO_GL_TEST_CONTEXT");
-        int major = 4, minor = 5;
-        if (v != nullptr && std::strlen(v) == 3) {
-            major = v[0] - '0';
-            minor = v[2] - '0';
+        const bool gl32 = path == GLPath::GL32;
+        if (gl32) {
+            setenv("MESA_GL_VERSION_OVERRIDE", "3.2", 0);
+            setenv("MESA_GLSL_VERSION_OVERRIDE", "150", 0);
         }
-        device = std::make_shared<GLTestDevice>(major, minor);
+        device = std::make_shared<GLTestDevice>(gl32 ? 3 : 4, gl32 ? 2 : 5);
         shared = device;
     }
     return device;
@@ -94,7 +95,7 @@ void DrawFullScreen(const GLFunctions& gl, GLuint program, GLuint framebuffer, u
 
 class GLBackend final : public BackendUnderTest {
 public:
-    explicit GLBackend(GLPath path) : path_(path), device_(SharedDevice()) {}
+    explicit GLBackend(GLPath path) : path_(path), device_(SharedDevice(path)) {}
     ~GLBackend() override {
         ReleaseFrame();
         ReleaseContext();
@@ -118,18 +119,18 @@ public:
     }
     std::string DeviceError() const override { return device_->ok() ? "" : device_->error(); }
     std::string NotRunnableHere() const override {
+        const std::string version =
+            std::to_string(device_->majorVersion()) + "." + std::to_string(device_->minorVersion());
         const bool gl32 = Version() < 43;
         if (path_ == GLPath::GL32 && !gl32) {
-            return "the GL 3.2 path needs a process of its own with HBAO_GL_TEST_CONTEXT=3.2, "
-                   "MESA_GL_VERSION_OVERRIDE=3.2 and MESA_GLSL_VERSION_OVERRIDE=150 (CTest sets "
-                   "them); this process has GL " +
-                   std::to_string(device_->majorVersion()) + "." +
-                   std::to_string(device_->minorVersion());
+            return "this process's GL context is " + version +
+                   ", not 3.2: another GL path came first, or the driver is not Mesa (whose "
+                   "version override applies to the whole process); run the GL32 tests alone "
+                   "(CTest does, one test a process; --gtest_filter='*GL32*')";
         }
         if (path_ != GLPath::GL32 && gl32) {
-            return "this process's GL context is " + std::to_string(device_->majorVersion()) + "." +
-                   std::to_string(device_->minorVersion()) +
-                   " (Mesa's version override): the GL 4.5 paths run in another process";
+            return "this process's GL context is " + version +
+                   " (the GL32 tests came first): run these in another process (CTest does)";
         }
         return {};
     }

@@ -19,9 +19,10 @@ namespace {
 using scenes::Convention;
 
 // The path under test: HBAO_GL_TEST_PATH=fragment forces the fragment path on this context;
-// HBAO_GL_TEST_CONTEXT=3.2 (with Mesa's MESA_GL_VERSION_OVERRIDE=3.2 and
-// MESA_GLSL_VERSION_OVERRIDE=150, as CMake sets them) asks for a GL 3.2 context, where the
-// fragment path is the only one.
+// HBAO_GL_TEST_CONTEXT=3.2 asks for a GL 3.2 context, where the fragment path is the only one.
+// Mesa makes it a real 3.2 context with MESA_GL_VERSION_OVERRIDE=3.2 and
+// MESA_GLSL_VERSION_OVERRIDE=150, set here before the device is made (CTest's ENVIRONMENT
+// property, through gtest_discover_tests, keeps only the first of several variables).
 bool ForceFragmentPath() {
     const char* v = std::getenv("HBAO_GL_TEST_PATH");
     return v != nullptr && std::strcmp(v, "fragment") == 0;
@@ -34,6 +35,10 @@ GLTestDevice& Device() {
         if (v != nullptr && std::strlen(v) == 3) {
             major = v[0] - '0';
             minor = v[2] - '0';
+        }
+        if (major == 3 && minor == 2) {
+            setenv("MESA_GL_VERSION_OVERRIDE", "3.2", 0);
+            setenv("MESA_GLSL_VERSION_OVERRIDE", "150", 0);
         }
         return GLTestDevice(major, minor);
     }();
