@@ -1,0 +1,17 @@
+# The backends under test (BackendUnderTest.h): each backend's implementation lives beside its
+# test device; Backends.cpp lists them.
+add_library(hbao_backends_under_test STATIC Backends.cpp ../Vulkan/VulkanBackendUnderTest.cpp
+            ../GL/GLBackendUnderTest.cpp)
+target_include_directories(hbao_backends_under_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbao_backends_under_test PUBLIC hbao_vulkan hbao_gl hbao_vulkan_test_device
+                      hbao_gl_test_device hbao_reference PRIVATE hbao_warnings)
+target_compile_options(hbao_backends_under_test PRIVATE -Wno-missing-field-initializers)
+
+# One suite, every backend: each case on Vulkan, GL compute, GL with the fragment path forced and
+# GL 3.2 (a real 3.2 context through Mesa's version override, which the GL backend under test sets
+# in a process whose first GL test is a GL 3.2 one: CTest runs each test in its own process).
+add_executable(hbao_conformance_tests ConformanceTests.cpp)
+target_link_libraries(hbao_conformance_tests PRIVATE hbao_backends_under_test hbao_test_scenes
+                      hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
