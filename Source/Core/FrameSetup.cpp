@@ -99,8 +99,9 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     return Success();
 }
 
-Result PreparePreCreateFrame(const Parameters& parameters, uint32_t viewportWidth,
-                             uint32_t viewportHeight, const FrameDesc& backend, FrameSetup* setup) {
+Result PreparePreCreateFrame(const Parameters& parameters, const PreCreateDesc& views,
+                             const FrameDesc& backend, FrameSetup* setup) {
+    const uint32_t viewportWidth = views.viewportWidth, viewportHeight = views.viewportHeight;
     Result result = ValidateParameters(parameters);
     if (!result) return result;
     if (viewportWidth == 0 || viewportHeight == 0) {
@@ -123,6 +124,10 @@ Result PreparePreCreateFrame(const Parameters& parameters, uint32_t viewportWidt
     frame.outputTexture = frame.depthTexture;
     frame.hasSecondDepth = parameters.enableDualLayerAO;
     frame.secondDepthTexture = frame.depthTexture;
+    frame.output = views.output;
+    frame.outputTexture.sampleCount = views.outputSampleCount;
+    frame.normals.enable = views.inputNormals;
+    frame.normalTexture = frame.depthTexture;
     return PrepareFrame(frame, parameters, setup);
 }
 

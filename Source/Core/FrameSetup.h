@@ -52,13 +52,13 @@ struct FrameSetup {
 // Validates the frame and the parameters, then derives the setup. Allocates nothing.
 Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameSetup* setup);
 
-// The setup whose targets PreCreateTargets creates: an AO frame of `parameters` over a
-// viewportWidth x viewportHeight hardware-depth input (with a second layer for dual layer),
-// written to a single-sampled output of the same size with the default blend mode, on a backend
-// with the capabilities in `backend` (its computeWrites* and classifiesTiles fields; the rest is
-// ignored). A RenderAO of such a frame then finds its targets made.
-Result PreparePreCreateFrame(const Parameters& parameters, uint32_t viewportWidth,
-                             uint32_t viewportHeight, const FrameDesc& backend, FrameSetup* setup);
+// The setup whose targets PreCreateTargets creates: a frame of `parameters` over a
+// hardware-depth input of the views' size (with a second layer for dual layer, and normals when
+// they are given), written as `views` says, on a backend with the capabilities in `backend` (its
+// computeWrites* and classifiesTiles fields; the rest is ignored). A RenderAO of such a view then
+// finds its targets made.
+Result PreparePreCreateFrame(const Parameters& parameters, const PreCreateDesc& views,
+                             const FrameDesc& backend, FrameSetup* setup);
 
 // The view depth that a projected radius in pixels drops to radiusPixels at, used to turn the
 // radius-in-pixels rule into a per-tile test.

@@ -307,8 +307,8 @@ int main(int argc, char** argv) {
             input.depth.projection = hbao::scenes::ToProjection(camera);
             input.depthTexture = {GL_TEXTURE_2D, depth, {w, h, 1}};
             hbao::gl::OutputData output;
-            output.framebuffer = framebuffer;
-            output.info = {w, h, 1};
+            output.target.framebuffer = framebuffer;
+            output.target.info = {w, h, 1};
 
             const std::vector<hbao::testing::BenchmarkConfig> configs =
                 hbao::testing::BenchmarkConfigs(v);

@@ -562,10 +562,11 @@ TEST_P(Conformance, MatchesTheReference) {
     }
 }
 
-// PreCreateTargets with a run's parameters and viewport size creates every size-dependent
-// target that run's RenderAO uses: the RenderAO after it creates no image and allocates no
-// memory. (Programs and pipelines may still be made by the first RenderAO.) A fresh context for
-// each run, so that nothing is left from the one before.
+// PreCreateTargets with a run's parameters and views (viewport size, output description and
+// sample count, whether normals are given) creates every size-dependent target that run's
+// RenderAO uses: the RenderAO after it creates no image and allocates no memory. (Programs and
+// pipelines may still be made by the first RenderAO.) A fresh context for each run, so that
+// nothing is left from the one before.
 TEST_P(Conformance, PreCreateTargetsLeavesRenderAONothingToCreate) {
     for (const CaseRun& c : TheCase().runs) {
         SCOPED_TRACE(c.name);
@@ -576,10 +577,22 @@ TEST_P(Conformance, PreCreateTargetsLeavesRenderAONothingToCreate) {
         const Viewport& v = options.viewport;
         const uint32_t w = v.enable ? v.width : c.width, h = v.enable ? v.height : c.height;
         const ContextStatistics fresh = Context().GetStatistics();
-        const Result pre = Context().PreCreateTargets(c.parameters, w, h);
+        PreCreateDesc views;
+        views.viewportWidth = w;
+        views.viewportHeight = h;
+        views.output = options.output;
+        views.outputSampleCount = c.outputSamples;
+        views.inputNormals = options.inputNormals;
+        const Result pre = Context().PreCreateTargets(c.parameters, views);
         ASSERT_TRUE(pre.Ok()) << StatusName(pre.status) << ": " << pre.detail;
         const ContextStatistics before = Context().GetStatistics();
-        EXPECT_GT(before.imagesCreated, fresh.imagesCreated) << "PreCreateTargets created nothing";
+        // A debug view of given normals reads no depth and needs no internal target at all.
+        const bool needsTargets =
+            options.output.renderMask == RenderMask::AmbientOcclusion || !options.inputNormals;
+        if (needsTargets) {
+            EXPECT_GT(before.imagesCreated, fresh.imagesCreated)
+                << "PreCreateTargets created nothing";
+        }
         const Result r = backend_->Render(FrameOf(c, options, ref), c.parameters);
         ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
         const ContextStatistics after = Context().GetStatistics();

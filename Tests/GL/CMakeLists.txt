@@ -16,8 +16,9 @@ gtest_discover_tests(hbao_gl_tests DISCOVERY_TIMEOUT 60
 
 # The GL backend's state restoration, refusals and entry-point loading, on both paths and on a
 # real GL 3.2 context (GLSL 1.50, where the fragment path needs its three extensions: the test
-# sets Mesa's version overrides itself, since gtest_discover_tests passes CTest only the first of
-# several ENVIRONMENT variables).
+# sets Mesa's version overrides itself). gtest_discover_tests writes a list-valued property as
+# several arguments, so ENVIRONMENT keeps one variable (the sanitizer options, possibly empty,
+# last) and the path or version comes through ENVIRONMENT_MODIFICATION.
 add_executable(hbao_gl_context_tests GLContextTests.cpp)
 target_link_libraries(hbao_gl_context_tests PRIVATE hbao_gl hbao_core_internal hbao_gl_test_device
                       hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
@@ -25,11 +26,13 @@ gtest_discover_tests(hbao_gl_context_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 gtest_discover_tests(hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "FragmentPath."
                      PROPERTIES TIMEOUT 300
-                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_PATH=fragment")
+                                ENVIRONMENT_MODIFICATION "HBAO_GL_TEST_PATH=set:fragment"
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 gtest_discover_tests(
     hbao_gl_context_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "GL32."
     PROPERTIES TIMEOUT 300
-               ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_CONTEXT=3.2")
+               ENVIRONMENT_MODIFICATION "HBAO_GL_TEST_CONTEXT=set:3.2"
+               ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
 # The plugin on an OpenGL engine.
 add_executable(hbao_gl_plugin_tests GLPluginTests.cpp)
@@ -58,4 +61,5 @@ gtest_discover_tests(hbao_gl_steady_state_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 gtest_discover_tests(hbao_gl_steady_state_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "FragmentPath."
                      PROPERTIES TIMEOUT 300
-                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV};HBAO_GL_TEST_PATH=fragment")
+                                ENVIRONMENT_MODIFICATION "HBAO_GL_TEST_PATH=set:fragment"
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

@@ -200,8 +200,8 @@ public:
         }
         gl::OutputData output;
         output.desc = frame.output;
-        output.framebuffer = framebuffer_;
-        output.info = {w, h, outputSamples_};
+        output.target.framebuffer = framebuffer_;
+        output.target.info = {w, h, outputSamples_};
         return context_->RenderAO(input, parameters, output);
     }
 

@@ -215,8 +215,8 @@ TEST_F(GLContextTest, RestoresTheStateItTouches) {
     input.depth.projection = scenes::ToProjection(c.camera);
     input.depthTexture = {GL_TEXTURE_2D, depth, {c.width, c.height, 1}};
     gl::OutputData output;
-    output.framebuffer = framebuffer;
-    output.info = {c.width, c.height, 1};
+    output.target.framebuffer = framebuffer;
+    output.target.info = {c.width, c.height, 1};
     for (BlendMode mode : {BlendMode::OverwriteRGB, BlendMode::Custom}) {
         output.desc.blendMode = mode;
         const Result r = context_->RenderAO(input, c.parameters, output);
@@ -267,8 +267,8 @@ TEST_F(GLContextTest, BadInputsNameTheField) {
     input.depth.projection = scenes::ToProjection(CourtyardCamera(Convention::GL, 1.0));
     input.depthTexture = {GL_TEXTURE_2D, depth, {16, 16, 1}};
     gl::OutputData output;
-    output.framebuffer = framebuffer;
-    output.info = {16, 16, 1};
+    output.target.framebuffer = framebuffer;
+    output.target.info = {16, 16, 1};
     const Parameters p;
 
     gl::InputData bad = input;
@@ -285,15 +285,16 @@ TEST_F(GLContextTest, BadInputsNameTheField) {
 
     // This EGL context has no default framebuffer: framebuffer 0 is incomplete.
     gl::OutputData badOut = output;
-    badOut.framebuffer = 0;
+    badOut.target.framebuffer = 0;
     r = context_->RenderAO(input, p, badOut);
     EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
-    EXPECT_NE(std::strstr(r.detail, "output.framebuffer 0 is not complete"), nullptr) << r.detail;
+    EXPECT_NE(std::strstr(r.detail, "output.target.framebuffer 0 is not complete"), nullptr)
+        << r.detail;
 
-    badOut.framebuffer = 424242;
+    badOut.target.framebuffer = 424242;
     r = context_->RenderAO(input, p, badOut);
     EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
-    EXPECT_NE(std::strstr(r.detail, "output.framebuffer"), nullptr) << r.detail;
+    EXPECT_NE(std::strstr(r.detail, "output.target.framebuffer"), nullptr) << r.detail;
 
     // The context still works after every refusal.
     r = context_->RenderAO(input, p, output);

@@ -83,8 +83,8 @@ struct GLViewImages {
         plugin::GLView v;
         v.input.depth.projection = scenes::ToProjection(camera);
         v.input.depthTexture = {GL_TEXTURE_2D, depth, {kWidth, kHeight, 1}};
-        v.output.framebuffer = framebuffer;
-        v.output.info = {kWidth, kHeight, 1};
+        v.output.target.framebuffer = framebuffer;
+        v.output.target.info = {kWidth, kHeight, 1};
         return v;
     }
     std::vector<float> Read() const { return Device().Download(out, GL_RGBA, kWidth, kHeight); }

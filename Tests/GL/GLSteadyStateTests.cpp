@@ -39,8 +39,8 @@ TEST(GLSteadyState, RenderAOCreatesAndAllocatesNothing) {
     input.depth.projection = scenes::ToProjection(camera);
     input.depthTexture = {GL_TEXTURE_2D, depth, {kWidth, kHeight, 1}};
     gl::OutputData ao, custom;
-    ao.framebuffer = custom.framebuffer = framebuffer;
-    ao.info = custom.info = {kWidth, kHeight, 1};
+    ao.target.framebuffer = custom.target.framebuffer = framebuffer;
+    ao.target.info = custom.target.info = {kWidth, kHeight, 1};
     custom.desc.blendMode = BlendMode::Custom;
     Parameters parameters;
     parameters.radius = 2.0f;

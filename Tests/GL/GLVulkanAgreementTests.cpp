@@ -1,7 +1,7 @@
 // The GL and Vulkan backends on the same depth buffer and parameters must agree within 2/255 on
-// every pixel (issue 7): GL through llvmpipe on EGL, Vulkan through lavapipe with the validation
+// every pixel: GL through llvmpipe on EGL, Vulkan through lavapipe with the validation
 // layer. Both are Mesa's LLVM JIT here, so they agree exactly; each case prints its largest
-// difference, and the bound is the issue's, for drivers that round differently.
+// difference, and the bound leaves room for drivers that round differently.
 #include <gtest/gtest.h>
 #include <hbao/GL.h>
 #include <hbao/Vulkan.h>
@@ -120,8 +120,8 @@ std::vector<float> RunGL(const scenes::RenderedScene& scene, const scenes::Camer
     const GLuint out = device.CreateTexture2D(GL_RGBA32F, kWidth, kHeight, clear.data(), 4);
     const GLuint framebuffer = device.CreateFramebuffer(out);
     gl::OutputData output;
-    output.framebuffer = framebuffer;
-    output.info = {kWidth, kHeight, 1};
+    output.target.framebuffer = framebuffer;
+    output.target.info = {kWidth, kHeight, 1};
     r = context->RenderAO(input, c.parameters, output);
     EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
     std::vector<float> result = device.Download(out, GL_RGBA, kWidth, kHeight);

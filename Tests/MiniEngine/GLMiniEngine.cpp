@@ -114,11 +114,12 @@ FrameResult GLMiniEngine::RenderFrame(const FrameRequest& request) {
         view.input.normals.worldToView = request.camera.WorldToViewForLibrary();
         view.input.normalTexture = {GL_TEXTURE_2D, t.normals, size};
     }
-    view.output.info = size;
+    view.output.target.info = size;
     result.status = RenderViews(view, request, [&t](plugin::GLView& v, FrameImage image) {
-        v.output.framebuffer = image == FrameImage::AO             ? t.aoFramebuffer
-                               : image == FrameImage::DebugNormals ? t.debugNormalsFramebuffer
-                                                                   : t.compositeFramebuffer;
+        v.output.target.framebuffer = image == FrameImage::AO ? t.aoFramebuffer
+                                      : image == FrameImage::DebugNormals
+                                          ? t.debugNormalsFramebuffer
+                                          : t.compositeFramebuffer;
     });
     if (device_) {
         device_->Finish();  // also records a GL error glGetError reports

@@ -299,7 +299,7 @@ TEST(SceneManifest, IsWellFormed) {
 }
 
 // The same cases on both backends, rendered now: GL (llvmpipe through EGL) and Vulkan (lavapipe)
-// agree within 2/255 on every pixel (issue 7). Each backend is held to its own goldens with the
+// agree within 2/255 on every pixel. Each backend is held to its own goldens with the
 // manifest's tolerance; this bounds how far the two may drift apart.
 TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
     Engine vulkan("vulkan"), gl("gl");

@@ -308,35 +308,65 @@ TEST(TimestampRing, SlotsHoldTheirCallAndConvertMaskedTicks) {
 TEST(PreCreatePlan, MatchesTheTargetsOfARenderAOWithTheSameParameters) {
     struct Variant {
         const char* name;
-        void (*change)(Parameters&);
+        void (*change)(Parameters&, PreCreateDesc&);
     };
     const Variant variants[] = {
-        {"defaults", [](Parameters&) {}},
-        {"no blur", [](Parameters& p) { p.blur.enable = false; }},
-        {"dual layer", [](Parameters& p) { p.enableDualLayerAO = true; }},
-        {"FP32 storage", [](Parameters& p) { p.depthStorage = DepthStorage::FP32; }},
-        {"blur 2", [](Parameters& p) { p.blur.radius = BlurRadius::Two; }},
-        {"eight steps", [](Parameters& p) { p.stepCount = StepCount::Eight; }},
+        {"defaults", [](Parameters&, PreCreateDesc&) {}},
+        {"no blur", [](Parameters& p, PreCreateDesc&) { p.blur.enable = false; }},
+        {"dual layer", [](Parameters& p, PreCreateDesc&) { p.enableDualLayerAO = true; }},
+        {"FP32 storage",
+         [](Parameters& p, PreCreateDesc&) { p.depthStorage = DepthStorage::FP32; }},
+        {"blur 2", [](Parameters& p, PreCreateDesc&) { p.blur.radius = BlurRadius::Two; }},
+        {"eight steps", [](Parameters& p, PreCreateDesc&) { p.stepCount = StepCount::Eight; }},
+        {"custom blend",
+         [](Parameters&, PreCreateDesc& v) { v.output.blendMode = BlendMode::Custom; }},
+        {"custom blend, no blur",
+         [](Parameters& p, PreCreateDesc& v) {
+             p.blur.enable = false;
+             v.output.blendMode = BlendMode::Custom;
+         }},
+        {"debug normals",
+         [](Parameters&, PreCreateDesc& v) { v.output.renderMask = RenderMask::DebugNormals; }},
+        {"debug normals given",
+         [](Parameters&, PreCreateDesc& v) {
+             v.output.renderMask = RenderMask::DebugNormalZ;
+             v.inputNormals = true;
+         }},
+        {"multisampled output", [](Parameters&, PreCreateDesc& v) { v.outputSampleCount = 4; }},
     };
     for (bool classifies : {true, false}) {
-        for (const Variant& v : variants) {
-            Parameters p;
-            v.change(p);
-            core::FrameDesc backend;
-            backend.classifiesTiles = classifies;
-            core::FrameSetup pre, frame;
-            ASSERT_TRUE(core::PreparePreCreateFrame(p, 80, 45, backend, &pre).Ok()) << v.name;
-            core::FrameDesc described = Frame(80, 45, p.enableDualLayerAO);
-            described.classifiesTiles = classifies;
-            ASSERT_TRUE(core::PrepareFrame(described, p, &frame).Ok()) << v.name;
-            EXPECT_TRUE(core::SameTargets(core::BuildTargetLayout(pre.plan),
-                                          core::BuildTargetLayout(frame.plan)))
-                << v.name;
-            EXPECT_EQ(pre.plan.tileCount, frame.plan.tileCount) << v.name;
+        for (bool msaaByCompute : {true, false}) {
+            for (const Variant& variant : variants) {
+                Parameters p;
+                PreCreateDesc views;
+                views.viewportWidth = 80;
+                views.viewportHeight = 45;
+                variant.change(p, views);
+                core::FrameDesc backend;
+                backend.classifiesTiles = classifies;
+                backend.computeWritesMultisampledOutput = msaaByCompute;
+                core::FrameSetup pre, frame;
+                ASSERT_TRUE(core::PreparePreCreateFrame(p, views, backend, &pre).Ok())
+                    << variant.name;
+                core::FrameDesc described = Frame(80, 45, p.enableDualLayerAO);
+                described.classifiesTiles = classifies;
+                described.computeWritesMultisampledOutput = msaaByCompute;
+                described.output = views.output;
+                described.outputTexture.sampleCount = views.outputSampleCount;
+                described.normals.enable = views.inputNormals;
+                described.normalTexture = described.depthTexture;
+                ASSERT_TRUE(core::PrepareFrame(described, p, &frame).Ok()) << variant.name;
+                EXPECT_TRUE(core::SameTargets(core::BuildTargetLayout(pre.plan),
+                                              core::BuildTargetLayout(frame.plan)))
+                    << variant.name;
+                EXPECT_EQ(pre.plan.tileCount, frame.plan.tileCount) << variant.name;
+            }
         }
     }
     core::FrameSetup setup;
-    EXPECT_EQ(core::PreparePreCreateFrame(Parameters{}, 0, 45, core::FrameDesc{}, &setup).status,
+    PreCreateDesc empty;
+    empty.viewportHeight = 45;
+    EXPECT_EQ(core::PreparePreCreateFrame(Parameters{}, empty, core::FrameDesc{}, &setup).status,
               Status::InvalidViewportDimensions);
 }
 

@@ -1,7 +1,7 @@
-// The comparisons every GPU backend's conformance tests make against the CPU reference, with the
-// tolerances of the issue: with FP32 depth storage |GPU - reference| <= 1/255 on at least 99.9 %
-// of values and <= 4/255 everywhere; view depths within 2e-4 relative, with sky in exactly the
-// same places. Each prints its figures.
+// The comparisons the conformance suite makes of every backend against the CPU reference. The
+// tolerances, the same for every backend: with FP32 depth storage |GPU - reference| <= 1/255 on at
+// least 99.9 % of values and <= 4/255 everywhere; view depths within 2e-4 relative, with sky in
+// exactly the same places. Each prints its figures.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -47,7 +47,7 @@ inline void ExpectConforms(const char* what, const Figures& f) {
 
 // FP16 storage: the GPU rounds its float depths to half, the reference its double ones; where
 // the two straddle a rounding boundary a sample moves by half an FP16 step, which at grazing
-// angles moves that pixel's coarse AO by several /255. The issue's tolerance is for FP32
+// angles moves that pixel's coarse AO by several /255. The tolerance above is for FP32
 // storage; here the blurred output is held to 4/255 everywhere and 1/255 on 99.5 % of values.
 inline void ExpectConformsWithFp16Storage(const char* what, const Figures& f) {
     Report(what, f);

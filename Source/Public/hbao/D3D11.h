@@ -33,6 +33,7 @@ using OutputData = OutputDataOf<OutputTarget>;
 
 class Context : public ContextBase {
 public:
+    using ContextBase::PreCreateTargets;
     virtual Result RenderAO(ID3D11DeviceContext* deviceContext, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
 

@@ -56,6 +56,7 @@ using OutputData = OutputDataOf<OutputTarget>;
 
 class Context : public ContextBase {
 public:
+    using ContextBase::PreCreateTargets;
     virtual Result RenderAO(ID3D12GraphicsCommandList* commandList, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
 

@@ -41,14 +41,15 @@ using InputData = InputDataOf<Texture>;
 // is a texture (level 0, not layered) of format GL_RGBA8, GL_RGBA16F or GL_RGBA32F (multisampled
 // within GL_MAX_IMAGE_SAMPLES); otherwise, and for a custom blend state, a full-screen draw with
 // the blend state writes it, as every output of the fragment path is written.
-struct OutputData {
-    OutputDesc desc;
+struct OutputTarget {
     GLuintType framebuffer = 0;  // draw framebuffer whose colour attachment 0 receives the result
     TextureInfo info;
 };
+using OutputData = OutputDataOf<OutputTarget>;
 
 class Context : public ContextBase {
 public:
+    using ContextBase::PreCreateTargets;
     // Saves and restores every piece of GL state it touches.
     // Texture row 0 is the bottom of a GL image: a GL application's depth projection has
     // projection.ndcYAtFirstRow = NdcYAtFirstRow::MinusOne (and usually

@@ -51,15 +51,33 @@ struct PassTimings {
     double totalMilliseconds = 0.0;
 };
 
+// The views PreCreateTargets prepares for, beyond their parameters: what a view writes decides
+// which intermediate results need a target of their own.
+struct PreCreateDesc {
+    uint32_t viewportWidth = 0;
+    uint32_t viewportHeight = 0;
+    OutputDesc output;               // a custom blend state or a debug view changes the targets
+    uint32_t outputSampleCount = 1;  // so may a multisampled output (the graphics composite)
+    bool inputNormals = false;       // given normals: a debug view then reads no depth
+};
+
 // What every RHI context offers besides RenderAO. Contexts are made by the RHI's CreateContext
 // and destroyed by Release (never by delete, so the library frees with the heap it allocated
 // from).
 class ContextBase {
 public:
-    // Creates the size-dependent internal targets now, so that the first RenderAO at this size
-    // allocates nothing.
-    virtual Result PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
-                                    uint32_t viewportHeight) = 0;
+    // Creates the size-dependent internal targets of these views now, so that the first RenderAO
+    // of such a view allocates nothing.
+    virtual Result PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) = 0;
+    // The same for AO views of the default output description: single-sampled, overwriting RGB,
+    // normals rebuilt from depth.
+    Result PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
+                            uint32_t viewportHeight) {
+        PreCreateDesc views;
+        views.viewportWidth = viewportWidth;
+        views.viewportHeight = viewportHeight;
+        return PreCreateTargets(parameters, views);
+    }
     // GPU memory the context holds, in bytes.
     virtual uint64_t GetAllocatedGpuMemoryBytes() const = 0;
     virtual ContextStatistics GetStatistics() const = 0;

@@ -38,6 +38,7 @@ using OutputData = OutputDataOf<Texture>;
 
 class Context : public ContextBase {
 public:
+    using ContextBase::PreCreateTargets;
     // Contract: the inputs are in a shader-readable layout (SHADER_READ_ONLY_OPTIMAL,
     // DEPTH_(STENCIL_)READ_ONLY_OPTIMAL or GENERAL) and the output, a storage image of format
     // R8G8B8A8_UNORM, R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT, is in GENERAL. RenderAO first

@@ -42,8 +42,8 @@ public:
     Result Init(const ContextCreateInfo& info);
     Result RenderAO(const InputData& input, const Parameters& parameters,
                     const OutputData& output) override;
-    Result PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
-                            uint32_t viewportHeight) override;
+    using Context::PreCreateTargets;
+    Result PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) override;
     uint64_t GetAllocatedGpuMemoryBytes() const override;
     ContextStatistics GetStatistics() const override { return statistics_; }
     Result GetTimings(PassTimings* timings) override;

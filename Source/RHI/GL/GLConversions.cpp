@@ -86,7 +86,7 @@ core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output) {
     frame.normals = input.normals;
     frame.normalTexture = input.normalTexture.info;
     frame.output = output.desc;
-    frame.outputTexture = output.info;
+    frame.outputTexture = output.target.info;
     return frame;
 }
 

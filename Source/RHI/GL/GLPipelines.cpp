@@ -106,7 +106,8 @@ Result ContextImpl::GetProgram(const char* module, bool graphics, bool msaaInput
 Result ContextImpl::PreparePrograms(CallResources& call) {
     const core::PassPlan& plan = call.setup->plan;
     const bool msaaInput = call.input->depthTexture.info.sampleCount > 1;
-    const bool msaaOutput = call.output->info.sampleCount > 1 && call.outputImage.texture != 0;
+    const bool msaaOutput =
+        call.output->target.info.sampleCount > 1 && call.outputImage.texture != 0;
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
         const bool composite = pass.kind == core::PassKind::Composite;

@@ -18,7 +18,7 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
                              const OutputData& output) {
     Result r = CheckArguments(input, output);
     if (!r) return r;
-    GLStateGuard guard(gl_, compute_, output.framebuffer);
+    GLStateGuard guard(gl_, compute_, output.target.framebuffer);
     r = CheckErrors("RenderAO's state queries (a GL error was pending?)");
     if (!r) return r;
     CallResources call;
@@ -101,9 +101,10 @@ Result ContextImpl::CheckArguments(const InputData& input, const OutputData& out
                         n.name, n.texture->name);
         }
     }
-    if (output.framebuffer != 0 && gl_.IsFramebuffer(output.framebuffer) != GL_TRUE) {
+    if (output.target.framebuffer != 0 && gl_.IsFramebuffer(output.target.framebuffer) != GL_TRUE) {
         return Fail(Status::GLInvalidTextureObject,
-                    "output.framebuffer = %u is not a framebuffer object", output.framebuffer);
+                    "output.target.framebuffer = %u is not a framebuffer object",
+                    output.target.framebuffer);
     }
 
     return Success();
@@ -113,21 +114,23 @@ Result ContextImpl::CheckArguments(const InputData& input, const OutputData& out
 // image stores write, multisampled within GL_MAX_IMAGE_SAMPLES), and if so which texture.
 Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
     *image = OutputImage{};
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.framebuffer);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.target.framebuffer);
     const GLenum status = gl_.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        return Fail(Status::GLInvalidTextureObject,
-                    "output.framebuffer %u is not complete (status 0x%04x%s)", output.framebuffer,
-                    status,
-                    output.framebuffer == 0 ? ": a context without a default framebuffer?" : "");
+        return Fail(
+            Status::GLInvalidTextureObject,
+            "output.target.framebuffer %u is not complete (status 0x%04x%s)",
+            output.target.framebuffer, status,
+            output.target.framebuffer == 0 ? ": a context without a default framebuffer?" : "");
     }
-    if (!compute_ || output.framebuffer == 0) return Success();
+    if (!compute_ || output.target.framebuffer == 0) return Success();
     GLint type = GL_NONE, name = 0, level = 0, layered = GL_FALSE;
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                             GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
     if (type == GL_NONE) {
         return Fail(Status::GLInvalidTextureObject,
-                    "output.framebuffer %u has no colour attachment 0", output.framebuffer);
+                    "output.target.framebuffer %u has no colour attachment 0",
+                    output.target.framebuffer);
     }
     if (type != GL_TEXTURE) return Success();  // a renderbuffer: drawn into
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
@@ -137,7 +140,7 @@ Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                             GL_FRAMEBUFFER_ATTACHMENT_LAYERED, &layered);
     if (level != 0 || layered == GL_TRUE) return Success();
-    const bool msaa = output.info.sampleCount > 1;
+    const bool msaa = output.target.info.sampleCount > 1;
     const GLenum target = msaa ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(target, static_cast<GLuint>(name));
@@ -146,13 +149,13 @@ Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
     Result r = CheckErrors("reading the output attachment");
     if (!r) {
         return Fail(Status::GLInvalidTextureTarget,
-                    "output.framebuffer %u: colour attachment 0 is not a %s texture, as "
-                    "output.info.sampleCount = %u says (%s)",
-                    output.framebuffer, msaa ? "multisampled" : "2D", output.info.sampleCount,
-                    r.detail);
+                    "output.target.framebuffer %u: colour attachment 0 is not a %s texture, as "
+                    "output.target.info.sampleCount = %u says (%s)",
+                    output.target.framebuffer, msaa ? "multisampled" : "2D",
+                    output.target.info.sampleCount, r.detail);
     }
     if (OutputQualifier(internalFormat) == nullptr) return Success();
-    if (msaa && output.info.sampleCount > static_cast<uint32_t>(maxImageSamples_)) {
+    if (msaa && output.target.info.sampleCount > static_cast<uint32_t>(maxImageSamples_)) {
         return Success();
     }
     image->texture = static_cast<GLuint>(name);
@@ -290,7 +293,7 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
     };
     DrawTarget applicationOutput;
     applicationOutput.own = false;
-    applicationOutput.framebuffer = output.framebuffer;
+    applicationOutput.framebuffer = output.target.framebuffer;
     applicationOutput.x = static_cast<GLint>(setup.viewportX);
     applicationOutput.y = static_cast<GLint>(setup.viewportY);
     applicationOutput.width = width;

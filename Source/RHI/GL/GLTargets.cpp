@@ -79,11 +79,11 @@ core::FrameDesc ContextImpl::Capabilities(bool computeWritesOutput) const {
     return frame;
 }
 
-Result ContextImpl::PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
-                                     uint32_t viewportHeight) {
+// The compute path is taken to reach the output with image stores (a texture of a format they
+// write): a renderbuffer or the default framebuffer needs the composite's target too.
+Result ContextImpl::PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) {
     core::FrameSetup setup;
-    Result r = core::PreparePreCreateFrame(parameters, viewportWidth, viewportHeight,
-                                           Capabilities(true), &setup);
+    Result r = core::PreparePreCreateFrame(parameters, views, Capabilities(true), &setup);
     if (!r) return r;
     GLStateGuard guard(gl_, compute_, 0);
     Targets* targets = nullptr;

@@ -98,13 +98,11 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
         [this](TargetSet& set) { DestroyTargets(set); }, targets);
 }
 
-Result ContextImpl::PreCreateTargets(const Parameters& parameters, uint32_t viewportWidth,
-                                     uint32_t viewportHeight) {
+Result ContextImpl::PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) {
     core::FrameDesc backend;
     backend.computeWritesMultisampledOutput = storageImageMultisample_;
     core::FrameSetup setup;
-    Result r =
-        core::PreparePreCreateFrame(parameters, viewportWidth, viewportHeight, backend, &setup);
+    Result r = core::PreparePreCreateFrame(parameters, views, backend, &setup);
     if (!r) return r;
     Targets* targets = nullptr;
     return FindOrCreateTargets(core::BuildTargetLayout(setup.plan), setup.plan.tileCount, &targets);
