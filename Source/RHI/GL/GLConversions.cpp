@@ -77,8 +77,9 @@ GLenum ToGL(BlendOp op) {
     return GL_FUNC_ADD;
 }
 
-core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output) {
-    core::FrameDesc frame;
+core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output,
+                            const core::FrameDesc& backend) {
+    core::FrameDesc frame = backend;
     frame.depth = input.depth;
     frame.depthTexture = input.depthTexture.info;
     frame.hasSecondDepth = input.secondDepthTexture.name != 0;

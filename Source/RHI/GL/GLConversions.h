@@ -21,6 +21,9 @@ bool IsTextureTarget(GLenum target);
 GLenum ToGL(BlendFactor factor);
 GLenum ToGL(BlendOp op);
 
-core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output);
+// The call's frame, on a backend with the capabilities in `backend` (its computeWrites* and
+// classifiesTiles fields).
+core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output,
+                            const core::FrameDesc& backend);
 
 }  // namespace hbao::gl

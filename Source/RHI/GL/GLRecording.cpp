@@ -26,18 +26,9 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
     call.output = &output;
     r = ReadOutput(output, &call.outputImage);
     if (!r) return r;
-    core::FrameDesc frame = Capabilities(call.outputImage.texture != 0);
-    const core::FrameDesc described = ToFrameDesc(input, output);
-    frame.depth = described.depth;
-    frame.depthTexture = described.depthTexture;
-    frame.hasSecondDepth = described.hasSecondDepth;
-    frame.secondDepthTexture = described.secondDepthTexture;
-    frame.normals = described.normals;
-    frame.normalTexture = described.normalTexture;
-    frame.output = described.output;
-    frame.outputTexture = described.outputTexture;
     core::FrameSetup setup;
-    r = core::PrepareFrame(frame, parameters, &setup);
+    r = core::PrepareFrame(ToFrameDesc(input, output, Capabilities(call.outputImage.texture != 0)),
+                           parameters, &setup);
     if (!r) return r;
     const core::PassPlan& plan = setup.plan;
     if (plan.Contains(PassKind::Composite) && plan.Contains(PassKind::DebugNormals)) {

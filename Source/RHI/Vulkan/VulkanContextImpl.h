@@ -68,6 +68,7 @@ private:
     Result FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                Targets** targets);
     Result CreateStandIns();
+    core::FrameDesc Capabilities() const;
 
     // VulkanPipelines.cpp
     Result CreateLayouts();

@@ -102,8 +102,8 @@ VkDescriptorType ToDescriptorType(core::SlotAccess access) {
 }
 
 core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output,
-                            bool storageImageMultisample) {
-    core::FrameDesc frame;
+                            const core::FrameDesc& backend) {
+    core::FrameDesc frame = backend;
     frame.depth = input.depth;
     frame.depthTexture = input.depthTexture.info;
     frame.hasSecondDepth = input.secondDepthTexture.view != VK_NULL_HANDLE;
@@ -112,7 +112,6 @@ core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output,
     frame.normalTexture = input.normalTexture.info;
     frame.output = output.desc;
     frame.outputTexture = output.target.info;
-    frame.computeWritesMultisampledOutput = storageImageMultisample;
     return frame;
 }
 

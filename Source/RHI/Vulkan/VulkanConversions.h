@@ -21,7 +21,9 @@ VkBlendFactor ToVk(BlendFactor factor);
 VkBlendOp ToVk(BlendOp op);
 VkDescriptorType ToDescriptorType(core::SlotAccess access);
 
+// The call's frame, on a backend with the capabilities in `backend` (its computeWrites* and
+// classifiesTiles fields).
 core::FrameDesc ToFrameDesc(const InputData& input, const OutputData& output,
-                            bool storageImageMultisample);
+                            const core::FrameDesc& backend);
 
 }  // namespace hbao::vk

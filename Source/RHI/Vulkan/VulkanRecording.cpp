@@ -20,8 +20,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     Result r = CheckArguments(commandBuffer, input, output);
     if (!r) return r;
     core::FrameSetup setup;
-    r = core::PrepareFrame(ToFrameDesc(input, output, storageImageMultisample_), parameters,
-                           &setup);
+    r = core::PrepareFrame(ToFrameDesc(input, output, Capabilities()), parameters, &setup);
     if (!r) return r;
     const core::PassPlan& plan = setup.plan;
 

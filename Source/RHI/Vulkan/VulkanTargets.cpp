@@ -98,11 +98,17 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
         [this](TargetSet& set) { DestroyTargets(set); }, targets);
 }
 
+// The compute passes write every output, multisampled ones where the device can (the others need
+// the graphics composite); every plan classifies tiles.
+core::FrameDesc ContextImpl::Capabilities() const {
+    core::FrameDesc frame;
+    frame.computeWritesMultisampledOutput = storageImageMultisample_;
+    return frame;
+}
+
 Result ContextImpl::PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) {
-    core::FrameDesc backend;
-    backend.computeWritesMultisampledOutput = storageImageMultisample_;
     core::FrameSetup setup;
-    Result r = core::PreparePreCreateFrame(parameters, views, backend, &setup);
+    Result r = core::PreparePreCreateFrame(parameters, views, Capabilities(), &setup);
     if (!r) return r;
     Targets* targets = nullptr;
     return FindOrCreateTargets(core::BuildTargetLayout(setup.plan), setup.plan.tileCount, &targets);
