@@ -1,5 +1,8 @@
 // The backends the conformance and stress suites run on: a new backend adds its name and factory
 // here.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -31,6 +34,14 @@ const std::vector<std::string>& BackendNames() {
         return n;
     }();
     return names;
+}
+
+std::string ReasonToSkip(const BackendUnderTest& backend) {
+    const std::string reason = backend.NotRunnableHere();
+    if (!reason.empty() && std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr) {
+        ADD_FAILURE() << backend.Name() << " cannot run in a process of its own: " << reason;
+    }
+    return reason;
 }
 
 BackendUnderTest& Backend(const std::string& name) {

@@ -4,7 +4,7 @@ add_library(hbao_backends_under_test STATIC Backends.cpp ../Vulkan/VulkanBackend
             ../GL/GLBackendUnderTest.cpp)
 target_include_directories(hbao_backends_under_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbao_backends_under_test PUBLIC hbao_vulkan hbao_gl hbao_vulkan_test_device
-                      hbao_gl_test_device hbao_reference PRIVATE hbao_warnings)
+                      hbao_gl_test_device hbao_reference GTest::gtest PRIVATE hbao_warnings)
 target_compile_options(hbao_backends_under_test PRIVATE -Wno-missing-field-initializers)
 
 # One suite, every backend: each case on Vulkan, GL compute, GL with the fragment path forced and
@@ -14,4 +14,5 @@ add_executable(hbao_conformance_tests ConformanceTests.cpp)
 target_link_libraries(hbao_conformance_tests PRIVATE hbao_backends_under_test hbao_test_scenes
                       hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
 gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

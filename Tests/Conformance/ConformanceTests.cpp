@@ -365,7 +365,8 @@ protected:
     void SetUp() override {
         backend_ = &Backend(BackendName());
         ASSERT_EQ(backend_->DeviceError(), "");
-        const std::string notHere = backend_->NotRunnableHere();
+        // A skip only where several tests share a process; under CTest ReasonToSkip fails.
+        const std::string notHere = ReasonToSkip(*backend_);
         if (!notHere.empty()) GTEST_SKIP() << notHere;
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});

@@ -23,7 +23,9 @@ if(HBAO_SANITIZE)
 endif()
 set(hbao_stress_large "*.Texture4096/*:*.Texture8192/*")
 gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${hbao_stress_large}"
-                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${hbao_stress_env}")
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
+                                ENVIRONMENT "${hbao_stress_env}")
 gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_stress_large}"
                      PROPERTIES TIMEOUT 600 RESOURCE_LOCK hbao_stress_memory
+                                ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
                                 ENVIRONMENT "${hbao_stress_env}")

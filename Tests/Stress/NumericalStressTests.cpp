@@ -542,7 +542,8 @@ protected:
         Current() = nullptr;
         BackendUnderTest& backend = Backend(BackendName());
         ASSERT_EQ(backend.DeviceError(), "");
-        const std::string notHere = backend.NotRunnableHere();
+        // A skip only where several tests share a process; under CTest ReasonToSkip fails.
+        const std::string notHere = ReasonToSkip(backend);
         if (!notHere.empty()) GTEST_SKIP() << notHere;
         if (backend.Context() == nullptr) {
             const Result r = backend.CreateContext({});
