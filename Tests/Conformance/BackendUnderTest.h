@@ -93,13 +93,12 @@ const std::vector<std::string>& BackendNames();
 // The backend of that name, created on first use and kept until the process ends.
 BackendUnderTest& Backend(const std::string& name);
 
-// Why `backend` cannot run in this process; empty when it can. A process holds one GL version
-// (Mesa's version override is process-wide), so GL 3.2 and the other GL paths cannot share one:
-// a run of the whole program in one process skips whichever came second, with this reason. CTest
-// runs one test a process and says so (HBAO_ONE_TEST_PER_PROCESS, set by the registrations):
-// there a reason means the backend is not what its name claims (a driver that ignores the
-// override, say), and the test fails.
-std::string ReasonToSkip(const BackendUnderTest& backend);
+// A process holds one GL version (Mesa's version override is process-wide), so GL 3.2 and the
+// other GL paths cannot share one: a run of the whole program in one process skips whichever came
+// second (BackendUnderTest::NotRunnableHere). CTest runs one test a process and says so
+// (HBAO_ONE_TEST_PER_PROCESS, set by the registrations): there a backend that cannot run is not
+// what its name claims (a driver that ignores the override, say), and the test fails.
+bool OneTestPerProcess();
 
 // Factories, each in its backend's test folder.
 std::unique_ptr<BackendUnderTest> MakeVulkanBackend();

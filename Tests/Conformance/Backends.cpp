@@ -36,12 +36,8 @@ const std::vector<std::string>& BackendNames() {
     return names;
 }
 
-std::string ReasonToSkip(const BackendUnderTest& backend) {
-    const std::string reason = backend.NotRunnableHere();
-    if (!reason.empty() && std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr) {
-        ADD_FAILURE() << backend.Name() << " cannot run in a process of its own: " << reason;
-    }
-    return reason;
+bool OneTestPerProcess() {
+    return std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr;
 }
 
 BackendUnderTest& Backend(const std::string& name) {

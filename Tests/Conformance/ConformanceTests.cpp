@@ -365,8 +365,11 @@ protected:
     void SetUp() override {
         backend_ = &Backend(BackendName());
         ASSERT_EQ(backend_->DeviceError(), "");
-        // A skip only where several tests share a process; under CTest ReasonToSkip fails.
-        const std::string notHere = ReasonToSkip(*backend_);
+        // A skip only where several tests share a process (OneTestPerProcess says why); under
+        // CTest the same reason fails the test, before its body runs.
+        const std::string notHere = backend_->NotRunnableHere();
+        if (!notHere.empty() && OneTestPerProcess())
+            FAIL() << backend_->Name() << " cannot run in a process of its own: " << notHere;
         if (!notHere.empty()) GTEST_SKIP() << notHere;
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});

@@ -542,8 +542,11 @@ protected:
         Current() = nullptr;
         BackendUnderTest& backend = Backend(BackendName());
         ASSERT_EQ(backend.DeviceError(), "");
-        // A skip only where several tests share a process; under CTest ReasonToSkip fails.
-        const std::string notHere = ReasonToSkip(backend);
+        // A skip only where several tests share a process (OneTestPerProcess says why); under
+        // CTest the same reason fails the test, before its body runs.
+        const std::string notHere = backend.NotRunnableHere();
+        if (!notHere.empty() && OneTestPerProcess())
+            FAIL() << backend.Name() << " cannot run in a process of its own: " << notHere;
         if (!notHere.empty()) GTEST_SKIP() << notHere;
         if (backend.Context() == nullptr) {
             const Result r = backend.CreateContext({});
