@@ -5,6 +5,11 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
+// Profiling variants, compiled only by Tests/Benchmarks/PassProfile: HBAO_PROFILE_CONSTANT_BLUR_DEPTH
+// takes every tap's depth as the centre's (one depth fetch), HBAO_PROFILE_CONSTANT_BLUR_AO makes
+// every tap's AO from its position instead of fetching it, and HBAO_PROFILE_FUSED_BLUR runs both
+// axes in one pass over a shared tile (below).
+
 layout(HBAO_SAMPLED(BLURRED_X)) uniform sampler2D blurredX;  // read by BlurY
 layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;  // read by BlurX
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;
@@ -29,6 +34,9 @@ bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
 
 // BlurX reinterleaves as it reads: pixel (x, y) is texel (x/4, y/4) of slice (x%4) + 4 (y%4).
 float hbaoAOAt(ivec2 t) {
+#ifdef HBAO_PROFILE_CONSTANT_BLUR_AO
+    return 0.5 + 1.0e-3 * float(t.x - t.y);
+#endif
     if (HBAO_BLUR_AXIS == 0) return texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
     return texelFetch(blurredX, t, 0).r;
 }
@@ -47,11 +55,19 @@ float hbaoBlurredAO(ivec2 p) {
         }
         float total = hbaoAOAt(p), weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
+#ifdef HBAO_PROFILE_CONSTANT_BLUR_DEPTH
+            float z1 = z0 * (1.0 + 1.0e-4 * float(side));
+#else
             float z1 = texelFetch(viewDepth, ivec3(clamp(p + side * axis, ivec2(0), size - 1), 0), 0).r;
+#endif
             float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
             for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
                 ivec2 t = clamp(p + side * r * axis, ivec2(0), size - 1);
+#ifdef HBAO_PROFILE_CONSTANT_BLUR_DEPTH
+                float z = z0 * (1.0 + 1.0e-4 * float(t.x - t.y - p.x + p.y));
+#else
                 float z = texelFetch(viewDepth, ivec3(t, 0), 0).r;
+#endif
                 if (hbaoIsSky(z)) continue;
                 float delta = (z - slope * float(r) - z0) * sharpness;
                 float w = exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
@@ -64,7 +80,84 @@ float hbaoBlurredAO(ivec2 p) {
     return result;
 }
 
-#ifdef HBAO_FRAGMENT
+#if defined(HBAO_PROFILE_FUSED_BLUR) && !defined(HBAO_FRAGMENT)
+// Both axes in one pass. A group reads the AO (reinterleaving as it reads) and the view depths of
+// its 16x16 pixels and an apron of the largest blur radius into shared memory once, blurs along x
+// for its columns over every row of the tile, then along y from that. Texels past the image edge
+// hold the edge's values, as the two-pass blur's clamped taps read them.
+#define HBAO_FUSED_APRON 4
+#define HBAO_FUSED_TILE (HBAO_GROUP_SIZE + 2 * HBAO_FUSED_APRON)
+shared float fusedDepth[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
+shared float fusedAO[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
+shared float fusedX[HBAO_FUSED_TILE * HBAO_GROUP_SIZE];
+
+float hbaoSharpnessAt(float z0) {
+    if (!HBAO_SHARPNESS_PROFILE) return hbao.blurSharpness;
+    float t = clamp((z0 - hbao.profileForegroundDepth) * hbao.profileInvSpan, 0.0, 1.0);
+    return mix(hbao.blurForegroundSharpness, hbao.blurSharpness, t);
+}
+
+float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
+    float delta = (z - slope * float(r) - z0) * sharpness;
+    return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
+}
+
+void main() {
+    const int tile = HBAO_FUSED_TILE, group = HBAO_GROUP_SIZE, apron = HBAO_FUSED_APRON;
+    const uint threads = uint(group * group);
+    ivec2 size = hbaoFullSize();
+    ivec2 origin = ivec2(gl_WorkGroupID.xy) * group - apron;
+    for (uint i = gl_LocalInvocationIndex; i < uint(tile * tile); i += threads) {
+        ivec2 t = clamp(origin + ivec2(int(i) % tile, int(i) / tile), ivec2(0), size - 1);
+        fusedDepth[i] = texelFetch(viewDepth, ivec3(t, 0), 0).r;
+        fusedAO[i] = texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
+    }
+    barrier();
+    for (uint i = gl_LocalInvocationIndex; i < uint(tile * group); i += threads) {
+        int row = int(i) / group, column = int(i) % group + apron;
+        int c = row * tile + column;
+        ivec2 p = clamp(origin + ivec2(column, row), ivec2(0), size - 1);
+        float z0 = fusedDepth[c], result = 1.0;
+        if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, ivec2(1, 0))) {
+            float sharpness = hbaoSharpnessAt(z0), total = fusedAO[c], weights = 1.0;
+            for (int side = -1; side <= 1; side += 2) {
+                float z1 = fusedDepth[c + side];
+                float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
+                for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
+                    float z = fusedDepth[c + side * r];
+                    if (hbaoIsSky(z)) continue;
+                    float w = hbaoTapWeight(z, z0, slope, r, sharpness);
+                    total += w * fusedAO[c + side * r];
+                    weights += w;
+                }
+            }
+            result = total / weights;
+        }
+        fusedX[row * group + column - apron] = result;
+    }
+    barrier();
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, size))) return;
+    int x = int(gl_LocalInvocationID.x), y = int(gl_LocalInvocationID.y) + apron;
+    float z0 = fusedDepth[y * tile + x + apron], result = 1.0;
+    if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, ivec2(0, 1))) {
+        float sharpness = hbaoSharpnessAt(z0), total = fusedX[y * group + x], weights = 1.0;
+        for (int side = -1; side <= 1; side += 2) {
+            float z1 = fusedDepth[(y + side) * tile + x + apron];
+            float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
+            for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
+                float z = fusedDepth[(y + side * r) * tile + x + apron];
+                if (hbaoIsSky(z)) continue;
+                float w = hbaoTapWeight(z, z0, slope, r, sharpness);
+                total += w * fusedX[(y + side * r) * group + x];
+                weights += w;
+            }
+        }
+        result = total / weights;
+    }
+    hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
+}
+#elif defined(HBAO_FRAGMENT)
 // BlurX draws into its target; BlurY into the application's framebuffer over the viewport.
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));

@@ -4,13 +4,48 @@
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
 #include "HBAOInputs.glsl"
+
+// Profiling variants, compiled only by Tests/Benchmarks/PassProfile (the library never defines
+// them): HBAO_PROFILE_CONSTANT_SAMPLES makes each sample's depth from its offset instead of
+// fetching it, HBAO_PROFILE_CONSTANT_NORMAL faces every normal to the camera (no neighbour
+// fetches), HBAO_PROFILE_CHEAP_SAMPLE takes a sample's depth as its term (no position, no
+// cosine), HBAO_PROFILE_BUFFER_SAMPLES reads the samples from a buffer (below), and
+// HBAO_PROFILE_SHARED_DEPTH runs groups of 4x4 texels of all 16 slices, a 16x16
+// block of pixels whose view depths (with a one-pixel apron) it reads once into shared memory
+// for the normals.
+#if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
+#define HBAO_GROUP_PIXELS 16
+#define HBAO_GROUP_APRON (HBAO_GROUP_PIXELS + 2)
+shared float groupDepth[HBAO_GROUP_APRON * HBAO_GROUP_APRON];
+#define HBAO_NORMAL_DEPTH(viewDepth, p) hbaoGroupDepth(p)
+float hbaoGroupDepth(ivec2 p) {
+    ivec2 l = p - (HBAO_GROUP_PIXELS * ivec2(gl_WorkGroupID.xy) - 1);
+    return groupDepth[l.y * HBAO_GROUP_APRON + l.x];
+}
+#endif
 #include "HBAONormals.glsl"
 
 layout(HBAO_SAMPLED(INPUT_NORMALS)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_SAMPLED(SLICE_DEPTH)) uniform sampler2DArray sliceDepth;
+#ifdef HBAO_PROFILE_BUFFER_SAMPLES
+// The slice depths as a buffer of halves, slice-major then row-major, read through the load path
+// rather than the texture units (the profile fills it with a copy of the slice target).
+layout(std430, set = 0, binding = HBAO_SLOT_COUNT) readonly buffer SliceHalves { uint sliceWords[]; };
+float hbaoSliceDepthAt(ivec2 q, int slice) {
+    uvec2 size = uvec2(hbao.quarterSize);
+    uint i = (uint(slice) * size.y + uint(q.y)) * size.x + uint(q.x);
+    return unpackHalf2x16(sliceWords[i >> 1u] >> ((i & 1u) * 16u)).x;
+}
+#else
+float hbaoSliceDepthAt(ivec2 q, int slice) { return texelFetch(sliceDepth, ivec3(q, slice), 0).r; }
+#endif
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
-#ifndef HBAO_FRAGMENT
+#if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
+layout(local_size_x = 4, local_size_y = 4, local_size_z = HBAO_SLICE_COUNT) in;
+#elif !defined(HBAO_FRAGMENT)
 layout(local_size_x = 8, local_size_y = 8, local_size_z = HBAO_COARSE_GROUP_SLICES) in;
+#endif
+#ifndef HBAO_FRAGMENT
 layout(HBAO_STORAGE(SLICE_AO_OUT)) uniform writeonly image2DArray sliceAO;
 layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
@@ -43,7 +78,10 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     vec3 normal =
         HBAO_INPUT_NORMALS
             ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
-            : hbaoReconstructNormal(viewDepth, full, texelFetch(viewDepth, ivec3(full, 0), 0).r);
+            : hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
+#ifdef HBAO_PROFILE_CONSTANT_NORMAL
+    normal = vec3(0.0, 0.0, -1.0);
+#endif
     float radiusPixels = hbao.radiusToScreen / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
     float invRadius2 = hbao.invRadiusSquared;
     if (HBAO_BACKGROUND_AO) {
@@ -75,9 +113,17 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             float term = 0.0;
             if (!(offImage && HBAO_CLAMP_TO_BORDER)) {
                 ivec2 cq = clamp(sq, ivec2(0), quarter - 1);
-                float sz = texelFetch(sliceDepth, ivec3(cq, slice), 0).r;
+#ifdef HBAO_PROFILE_CONSTANT_SAMPLES
+                float sz = z + 1.0e-3 * float(cq.x - cq.y);
+#else
+                float sz = hbaoSliceDepthAt(cq, slice);
+#endif
+#ifdef HBAO_PROFILE_CHEAP_SAMPLE
+                term = hbaoIsSky(sz) ? 0.0 : sz * 1.0e-6;
+#else
                 if (!hbaoIsSky(sz))
                     term = hbaoSampleTerm(centre, normal, hbaoViewPosition(sp, sz), invRadius2);
+#endif
                 if (HBAO_DUAL_LAYER) {
                     float sz2 = texelFetch(sliceDepth, ivec3(cq, slice + 16), 0).r;
                     if (!hbaoIsSky(sz2)) {
@@ -106,6 +152,25 @@ void main() {
     int slice = hbaoFragmentSlice;
     ivec2 full = 4 * q + ivec2(slice & 3, slice >> 2);
     hbaoSliceAO = vec4(any(greaterThanEqual(full, hbaoFullSize())) ? 1.0 : hbaoCoarseAO(q, slice));
+}
+#elif defined(HBAO_PROFILE_SHARED_DEPTH)
+void main() {
+    ivec2 origin = HBAO_GROUP_PIXELS * ivec2(gl_WorkGroupID.xy) - 1;
+    for (uint i = gl_LocalInvocationIndex; i < uint(HBAO_GROUP_APRON * HBAO_GROUP_APRON);
+         i += gl_WorkGroupSize.x * gl_WorkGroupSize.y * gl_WorkGroupSize.z) {
+        ivec2 p = origin + ivec2(i % uint(HBAO_GROUP_APRON), i / uint(HBAO_GROUP_APRON));
+        bool inside = all(greaterThanEqual(p, ivec2(0))) && all(lessThan(p, hbaoFullSize()));
+        groupDepth[i] = inside ? texelFetch(viewDepth, ivec3(p, 0), 0).r : HBAO_SKY;
+    }
+    barrier();
+    ivec3 id = ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
+    ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
+    uvec2 tile = gl_WorkGroupID.xy / uvec2(HBAO_TILE_SIZE / HBAO_GROUP_PIXELS);
+    bool skip = hbaoTileUnoccluded(tileRange[tile.y * hbao.tileGrid.x + tile.x]);
+    float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0
+                                                                  : hbaoCoarseAO(id.xy, id.z);
+    imageStore(sliceAO, id, vec4(ao));
 }
 #else
 void main() {

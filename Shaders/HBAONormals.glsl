@@ -9,10 +9,16 @@
 
 #include "HBAOCommon.glsl"
 
+// Where a neighbour's view depth comes from: the full-resolution target, unless the includer reads
+// its group's depths from shared memory (it then defines this before including).
+#ifndef HBAO_NORMAL_DEPTH
+#define HBAO_NORMAL_DEPTH(viewDepth, p) texelFetch(viewDepth, ivec3(p, 0), 0).r
+#endif
+
 bool hbaoNeighbour(sampler2DArray viewDepth, ivec2 p, out vec3 position) {
     position = vec3(0.0);
     if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, hbaoFullSize()))) return false;
-    float z = texelFetch(viewDepth, ivec3(p, 0), 0).r;
+    float z = HBAO_NORMAL_DEPTH(viewDepth, p);
     if (hbaoIsSky(z)) return false;
     position = hbaoViewPosition(p, z);
     return true;

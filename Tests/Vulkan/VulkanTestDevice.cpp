@@ -148,11 +148,32 @@ VulkanTestDevice::VulkanTestDevice(bool validation) {
     queueInfo.queueFamilyIndex = queueFamily_;
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
-    const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
+    const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME,
+                                      VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME};
+    // Benchmarks (no validation) ask for the driver's pipeline statistics where it offers them;
+    // the tests' devices stay exactly as they were.
+    VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR executableFeatures{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+    if (!validation) {
+        uint32_t extensionCount = 0;
+        vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, nullptr);
+        std::vector<VkExtensionProperties> offered(extensionCount);
+        vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, offered.data());
+        for (const VkExtensionProperties& e : offered) {
+            pipelineStatistics_ |= std::strcmp(e.extensionName, deviceExtensions[1]) == 0;
+        }
+        if (pipelineStatistics_) {
+            VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+            query.pNext = &executableFeatures;
+            vkGetPhysicalDeviceFeatures2(physical_, &query);
+            pipelineStatistics_ = executableFeatures.pipelineExecutableInfo == VK_TRUE;
+        }
+    }
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    deviceInfo.pNext = pipelineStatistics_ ? &executableFeatures : nullptr;
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
-    deviceInfo.enabledExtensionCount = 1;
+    deviceInfo.enabledExtensionCount = pipelineStatistics_ ? 2 : 1;
     deviceInfo.ppEnabledExtensionNames = deviceExtensions;
     deviceInfo.pEnabledFeatures = &features;
     r = vkCreateDevice(physical_, &deviceInfo, nullptr, &device_);

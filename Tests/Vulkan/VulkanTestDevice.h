@@ -40,6 +40,10 @@ public:
     VkPhysicalDevice physicalDevice() const { return physical_; }
     VkDevice device() const { return device_; }
     uint32_t queueFamily() const { return queueFamily_; }
+    // Whether VK_KHR_pipeline_executable_properties is enabled (benchmark devices, where offered):
+    // pipelines made with VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR report the driver's
+    // statistics.
+    bool pipelineStatistics() const { return pipelineStatistics_; }
 
     // A sampled (input) or storage (output) image; data is row-major texels of the format.
     TestImage CreateImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
@@ -95,6 +99,7 @@ private:
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
+    bool pipelineStatistics_ = false;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
 };
