@@ -35,6 +35,9 @@ void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
 #ifdef HBAO_OUTPUT_MS
     for (int s = 0; s < HBAO_OUTPUT_SAMPLES; ++s)
         imageStore(hbaoOutput, p, s, hbaoBlend(imageLoad(hbaoOutput, p, s), colour, debugView));
+#elif defined(HBAO_PROFILE_STORE_ONLY)
+    // Profiling only (Tests/Benchmarks/PassProfile): the cost of reading the destination.
+    imageStore(hbaoOutput, p, vec4(colour, 1.0));
 #else
     imageStore(hbaoOutput, p, hbaoBlend(imageLoad(hbaoOutput, p), colour, debugView));
 #endif

@@ -18,6 +18,12 @@ layout(HBAO_STORAGE(SLICE_DEPTH_OUT)) uniform writeonly image2DArray sliceDepth;
 layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
+#ifdef HBAO_PROFILE_TRANSPOSED_SLICES
+// Profiling candidate (Tests/Benchmarks/PassProfile): the group's depths go through shared memory
+// so that each warp stores texels of two slices rather than one texel of eight.
+shared float groupDepth[HBAO_GROUP_SIZE * HBAO_GROUP_SIZE];
+shared float groupSecond[HBAO_GROUP_SIZE * HBAO_GROUP_SIZE];
+#endif
 #endif
 
 float hbaoLinearize(float d) {
@@ -79,14 +85,37 @@ void main() {
                 atomicMax(groupFarthest, hbaoDepthKey(z));
             }
         }
+#ifdef HBAO_PROFILE_TRANSPOSED_SLICES
+        groupDepth[gl_LocalInvocationIndex] = z;
+        groupSecond[gl_LocalInvocationIndex] = second;
+#else
         if (slices) {
             int slice = (p.x & 3) + 4 * (p.y & 3);
             imageStore(sliceDepth, ivec3(p >> 2, slice), vec4(hbaoSliceDepth(z)));
             if (HBAO_DUAL_LAYER)
                 imageStore(sliceDepth, ivec3(p >> 2, slice + 16), vec4(hbaoSliceDepth(second)));
         }
+#endif
     }
     barrier();
+#ifdef HBAO_PROFILE_TRANSPOSED_SLICES
+    {
+        // Thread t stores texel t % 16 of slice t / 16 of the group's 4x4 texels.
+        const int texelsAcross = HBAO_GROUP_SIZE / 4;
+        int t = int(gl_LocalInvocationIndex);
+        int slice = t / (texelsAcross * texelsAcross), texel = t % (texelsAcross * texelsAcross);
+        ivec2 local = 4 * ivec2(texel % texelsAcross, texel / texelsAcross) +
+                      ivec2(slice & 3, slice >> 2);
+        ivec2 pixel = ivec2(gl_WorkGroupID.xy) * HBAO_GROUP_SIZE + local;
+        if (HBAO_RENDER_MASK == 0 && all(lessThan(pixel, 4 * hbaoQuarterSize()))) {
+            int i = local.y * HBAO_GROUP_SIZE + local.x;
+            ivec2 q = pixel >> 2;
+            imageStore(sliceDepth, ivec3(q, slice), vec4(hbaoSliceDepth(groupDepth[i])));
+            if (HBAO_DUAL_LAYER)
+                imageStore(sliceDepth, ivec3(q, slice + 16), vec4(hbaoSliceDepth(groupSecond[i])));
+        }
+    }
+#endif
     // A group lies inside one tile (HBAO_TILE_SIZE % HBAO_GROUP_SIZE == 0): one global atomic per
     // group.
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupNearest != 0xffffffffu) {

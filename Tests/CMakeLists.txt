@@ -148,6 +148,7 @@ target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initiali
 # and the floor study's copy variants. NAME|SOURCE|DEFINES... per variant.
 set(HBAO_PROFILE_VARIANTS
     "LinearizeDepth|Shaders/LinearizeDepth.comp"
+    "LinearizeDepth_transposed|Shaders/LinearizeDepth.comp|HBAO_PROFILE_TRANSPOSED_SLICES"
     "CoarseAO|Shaders/CoarseAO.comp"
     "CoarseAO_constant_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES"
     "CoarseAO_constant_normal|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_NORMAL"
@@ -155,10 +156,12 @@ set(HBAO_PROFILE_VARIANTS
     "CoarseAO_constant_cheap|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES|HBAO_PROFILE_CHEAP_SAMPLE|HBAO_PROFILE_CONSTANT_NORMAL"
     "CoarseAO_shared_depth|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH"
     "CoarseAO_buffer_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES"
+    "CoarseAO_shared_buffer|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH|HBAO_PROFILE_BUFFER_SAMPLES"
     "BlurAO|Shaders/BlurAO.comp"
     "BlurAO_constant_depth|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_DEPTH"
     "BlurAO_constant_ao|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_AO"
     "BlurAO_fused|Shaders/BlurAO.comp|HBAO_PROFILE_FUSED_BLUR"
+    "BlurAO_store_only|Shaders/BlurAO.comp|HBAO_PROFILE_STORE_ONLY"
     "CopyDepth|Tests/Benchmarks/CopyDepth.comp"
     "CopyDepth_r32f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r32f"
     "CopyDepth_r16f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r16f"

@@ -485,8 +485,10 @@ int main(int argc, char** argv) {
                 for (size_t i = 0; i < v.size(); i += channels)
                     all.push_back(v[i]);
             };
-            if (kind == core::PassKind::CoarseAO) {
-                const core::InternalTarget* t = layout.Find(core::TargetId::SliceAO);
+            if (kind == core::PassKind::CoarseAO || kind == core::PassKind::LinearizeDepth) {
+                const core::InternalTarget* t =
+                    layout.Find(kind == core::PassKind::CoarseAO ? core::TargetId::SliceAO
+                                                                 : core::TargetId::SliceDepth);
                 for (uint32_t l = 0; l < t->layers; ++l)
                     add(targets.at(t->id).image, ToVkFormat(t->format), t->width, t->height, l, 1);
             } else if (kind == core::PassKind::BlurX) {
@@ -573,7 +575,10 @@ int main(int argc, char** argv) {
         auto steps = [](int n) {
             return [n](core::SwitchValues& s) { s[core::SwitchId::HBAO_STEP_COUNT] = n; };
         };
-        variants[core::PassKind::LinearizeDepth] = {{"as shipped", PROFILE_CODE(LinearizeDepth)}};
+        variants[core::PassKind::LinearizeDepth] = {
+            {"as shipped", PROFILE_CODE(LinearizeDepth)},
+            {"candidate: slices stored through shared memory",
+             PROFILE_CODE(LinearizeDepth_transposed)}};
         variants[core::PassKind::CoarseAO] = {
             {"as shipped", PROFILE_CODE(CoarseAO)},
             {"half the samples (StepCount 2)", PROFILE_CODE(CoarseAO), steps(2)},
@@ -587,11 +592,16 @@ int main(int argc, char** argv) {
              {},
              {(setup.quarterWidth + 3) / 4, (setup.quarterHeight + 3) / 4, 1}},
             {"candidate: samples from a buffer", PROFILE_CODE(CoarseAO_buffer_samples)},
+            {"candidate: shared depth tile + buffer",
+             PROFILE_CODE(CoarseAO_shared_buffer),
+             {},
+             {(setup.quarterWidth + 3) / 4, (setup.quarterHeight + 3) / 4, 1}},
         };
         variants[core::PassKind::BlurX] = {
             {"as shipped", PROFILE_CODE(BlurAO)},
             {"tap depths not fetched", PROFILE_CODE(BlurAO_constant_depth)},
             {"tap AO not fetched", PROFILE_CODE(BlurAO_constant_ao)},
+            {"output stored without reading it", PROFILE_CODE(BlurAO_store_only)},
         };
         variants[core::PassKind::BlurY] = variants[core::PassKind::BlurX];
 
