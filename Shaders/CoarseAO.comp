@@ -42,6 +42,11 @@ float hbaoSliceDepthAt(ivec2 q, int slice) { return texelFetch(sliceDepth, ivec3
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 layout(local_size_x = 4, local_size_y = 4, local_size_z = HBAO_SLICE_COUNT) in;
+#elif defined(HBAO_PROFILE_GROUP_X) && !defined(HBAO_FRAGMENT)
+// Profiling candidate: groups of HBAO_PROFILE_GROUP_X x HBAO_PROFILE_GROUP_Y texels (wider
+// warps: a warp reads fewer rows of a slice); a group then spans several tiles across.
+layout(local_size_x = HBAO_PROFILE_GROUP_X, local_size_y = HBAO_PROFILE_GROUP_Y,
+       local_size_z = HBAO_COARSE_GROUP_SLICES) in;
 #elif !defined(HBAO_FRAGMENT)
 layout(local_size_x = 8, local_size_y = 8, local_size_z = HBAO_COARSE_GROUP_SLICES) in;
 #endif
@@ -179,7 +184,16 @@ void main() {
     ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
     // A group covers exactly one tile of each of its slices; an unoccluded tile takes no samples.
     // Slice texels past the image edge are never reinterleaved.
+#ifdef HBAO_PROFILE_GROUP_X
+    uint tileX = gl_WorkGroupID.x * HBAO_PROFILE_GROUP_X * 4 / HBAO_TILE_SIZE;
+    uint tileY = gl_WorkGroupID.y * HBAO_PROFILE_GROUP_Y * 4 / HBAO_TILE_SIZE;
+    bool skip = true;
+    for (uint t = 0u; t < uint(HBAO_PROFILE_GROUP_X * 4 / HBAO_TILE_SIZE); ++t)
+        skip = skip && (tileX + t >= hbao.tileGrid.x ||
+                        hbaoTileUnoccluded(tileRange[tileY * hbao.tileGrid.x + tileX + t]));
+#else
     bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tileGrid.x + gl_WorkGroupID.x]);
+#endif
     float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0
                                                                   : hbaoCoarseAO(id.xy, id.z);
     imageStore(sliceAO, id, vec4(ao));

@@ -140,7 +140,7 @@ target_include_directories(hbao_compute_baselines PUBLIC Benchmarks ${HBAO_BENCH
 target_link_libraries(hbao_compute_baselines PUBLIC Vulkan::Vulkan PRIVATE hbao_shader_interface hbao_warnings)
 target_compile_options(hbao_compute_baselines PRIVATE -Wno-missing-field-initializers)
 add_executable(hbao_vulkan_benchmark Benchmarks/VulkanBenchmark.cpp)
-target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_vulkan_test_device
+target_link_libraries(hbao_vulkan_benchmark PRIVATE hbao_vulkan hbao_core_internal hbao_vulkan_test_device
                       hbao_compute_baselines hbao_test_scenes CLI11::CLI11)
 target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initializers)
 # The pass profile (figures, not a test): each pass of the default frame beside its ablations and
@@ -156,6 +156,8 @@ set(HBAO_PROFILE_VARIANTS
     "CoarseAO_constant_cheap|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES|HBAO_PROFILE_CHEAP_SAMPLE|HBAO_PROFILE_CONSTANT_NORMAL"
     "CoarseAO_shared_depth|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH"
     "CoarseAO_buffer_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES"
+    "CoarseAO_16x4|Shaders/CoarseAO.comp|HBAO_PROFILE_GROUP_X=16|HBAO_PROFILE_GROUP_Y=4"
+    "CoarseAO_32x2|Shaders/CoarseAO.comp|HBAO_PROFILE_GROUP_X=32|HBAO_PROFILE_GROUP_Y=2"
     "CoarseAO_shared_buffer|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH|HBAO_PROFILE_BUFFER_SAMPLES"
     "BlurAO|Shaders/BlurAO.comp"
     "BlurAO_constant_depth|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_DEPTH"

@@ -3,7 +3,7 @@
 // resolution, per-pixel random rotation, same sample count) and a copy pass that only reads depth
 // and writes the output. Prints a table and writes JSON. Not a test: figures only. "context MB" is
 // all the GPU memory the context holds at that point, the targets of every size it keeps (up to
-// four) included.
+// four) included; "size MB" the targets and tile buffer of that configuration's size alone.
 #include <hbao/Vulkan.h>
 
 #include <CLI/CLI.hpp>
@@ -21,6 +21,7 @@
 #include "CopyDepth.h"
 #include "Core/FrameConstants.h"
 #include "Core/FrameSetup.h"
+#include "Core/TargetLayout.h"
 #include "ProceduralScene.h"
 #include "VulkanTestDevice.h"
 
@@ -35,6 +36,7 @@ struct Row {
     double total = 0.0;
     std::map<std::string, double> passes;
     double memoryMB = 0.0;
+    double targetsMB = 0.0;  // the targets of this configuration's size alone
 };
 
 // A baseline on the test device: records, submits and waits, returns each run's milliseconds.
@@ -168,11 +170,22 @@ int main(int argc, char** argv) {
                     for (uint32_t i = 0; i < t.count; ++i)
                         passes[t.passes[i].pass].push_back(t.passes[i].milliseconds);
                 }
+                hbao::core::FrameDesc frame;
+                frame.depth = input.depth;
+                frame.depthTexture = frame.outputTexture = {w, h, 1};
+                frame.hasSecondDepth = c.dualLayer;
+                frame.secondDepthTexture = {w, h, 1};
+                hbao::core::FrameSetup setup;
+                hbao::core::PrepareFrame(frame, c.parameters, &setup);
+                const double targetBytes =
+                    double(hbao::core::BuildTargetLayout(setup.plan).totalBytes) +
+                    2.0 * 4.0 * setup.plan.tileCount;
                 Row row{size,
                         std::string(v.name) + "/" + c.name,
                         Median(totals),
                         {},
-                        double(context->GetAllocatedGpuMemoryBytes()) / (1024.0 * 1024.0)};
+                        double(context->GetAllocatedGpuMemoryBytes()) / (1024.0 * 1024.0),
+                        targetBytes / (1024.0 * 1024.0)};
                 for (auto& [name, values] : passes)
                     row.passes[name] = Median(values);
                 rows.push_back(row);
@@ -206,11 +219,11 @@ int main(int argc, char** argv) {
         }
     }
 
-    std::printf("\n%-10s %-40s %10s %10s   per pass (ms)\n", "size", "configuration", "total ms",
-                "context MB");
+    std::printf("\n%-10s %-40s %10s %10s %10s   per pass (ms)\n", "size", "configuration",
+                "total ms", "context MB", "size MB");
     for (const Row& row : rows) {
-        std::printf("%-10s %-40s %10.4f %10.1f  ", row.size.c_str(), row.config.c_str(), row.total,
-                    row.memoryMB);
+        std::printf("%-10s %-40s %10.4f %10.1f %10.1f  ", row.size.c_str(), row.config.c_str(),
+                    row.total, row.memoryMB, row.targetsMB);
         for (const auto& [name, ms] : row.passes)
             std::printf(" %s %.4f", name.c_str(), ms);
         std::printf("\n");
@@ -226,8 +239,8 @@ int main(int argc, char** argv) {
         const Row& row = rows[i];
         std::fprintf(f,
                      "    {\"size\": \"%s\", \"config\": \"%s\", \"median_total_ms\": %.6f, "
-                     "\"memory_mb\": %.2f, \"passes\": {",
-                     row.size.c_str(), row.config.c_str(), row.total, row.memoryMB);
+                     "\"memory_mb\": %.2f, \"size_memory_mb\": %.2f, \"passes\": {",
+                     row.size.c_str(), row.config.c_str(), row.total, row.memoryMB, row.targetsMB);
         size_t k = 0;
         for (const auto& [name, ms] : row.passes)
             std::fprintf(f, "%s\"%s\": %.6f", k++ ? ", " : "", name.c_str(), ms);
