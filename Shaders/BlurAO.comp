@@ -20,15 +20,20 @@ layout(HBAO_STORAGE(FINAL_AO_OUT)) uniform writeonly image2D finalAOOut;  // Blu
 layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
 
-// Every tap within the blur radius lies in an unoccluded tile: all AO is exactly 1, and so is the
-// weighted mean.
+// Every AO value the blurred result depends on lies in an unoccluded tile: all of it is exactly 1,
+// and so is the weighted mean. Along x that is the taps within the radius; along y the taps read
+// the x-blurred AO, which itself reaches the radius across, so the whole square of the radius
+// counts. The blur radius is under the tile size, so the square's four corners name every tile
+// it touches.
 bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
 #ifdef HBAO_FRAGMENT
     return false;  // no tile classification on the fragment path
 #else
-    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p)]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - HBAO_BLUR_RADIUS * axis)]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + HBAO_BLUR_RADIUS * axis)]);
+    ivec2 reach = HBAO_BLUR_RADIUS * (axis.x == 1 ? axis : ivec2(1, 1));
+    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - reach)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + reach)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + ivec2(reach.x, -reach.y))]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + ivec2(-reach.x, reach.y))]);
 #endif
 }
 
