@@ -158,5 +158,38 @@ TEST(VulkanBadInput, CreateContextChecksItsArguments) {
     EXPECT_EQ(vk::CreateContext(info, nullptr).status, Status::NullArgument);
 }
 
+// A queue family the physical device does not have is refused naming the field and the count,
+// with or without timestamps (the only feature that reads the family's properties).
+TEST(VulkanBadInput, CreateContextRefusesAQueueFamilyTheDeviceLacks) {
+    VulkanTestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(d.physicalDevice(), &familyCount, nullptr);
+    ASSERT_LT(familyCount, 77u);
+    vk::ContextCreateInfo info;
+    info.instance = d.instance();
+    info.physicalDevice = d.physicalDevice();
+    info.device = d.device();
+    const std::string expected = "createInfo.queueFamilyIndex = 77, but the physical device has " +
+                                 std::to_string(familyCount) +
+                                 (familyCount == 1 ? " queue family" : " queue families");
+    for (const bool timestamps : {false, true}) {
+        SCOPED_TRACE(timestamps ? "with timestamps" : "without timestamps");
+        info.enableTimestamps = timestamps;
+        info.queueFamilyIndex = 77;
+        vk::Context* context = reinterpret_cast<vk::Context*>(0x1);
+        const Result r = vk::CreateContext(info, &context);
+        EXPECT_EQ(r.status, Status::ParameterOutOfRange) << r.detail;
+        EXPECT_EQ(std::string(r.detail), expected);
+        EXPECT_EQ(context, nullptr);
+        info.queueFamilyIndex = familyCount;
+        EXPECT_EQ(vk::CreateContext(info, &context).status, Status::ParameterOutOfRange)
+            << "one past the last family";
+        info.queueFamilyIndex = d.queueFamily();
+        ASSERT_TRUE(vk::CreateContext(info, &context).Ok()) << "the device's own family";
+        context->Release();
+    }
+}
+
 }  // namespace
 }  // namespace hbao::testing

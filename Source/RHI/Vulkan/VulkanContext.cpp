@@ -33,6 +33,16 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     if (info.maxCallsInFlight == 0) {
         return Fail(Status::ParameterOutOfRange, "createInfo.maxCallsInFlight is 0");
     }
+    // The family is read only for timestamps today, but a wrong one is the application's mistake
+    // whatever is enabled: refused here rather than when timestamps are turned on.
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(info.physicalDevice, &familyCount, nullptr);
+    if (info.queueFamilyIndex >= familyCount) {
+        return Fail(Status::ParameterOutOfRange,
+                    "createInfo.queueFamilyIndex = %u, but the physical device has %u queue "
+                    "famil%s",
+                    info.queueFamilyIndex, familyCount, familyCount == 1 ? "y" : "ies");
+    }
     vkGetPhysicalDeviceProperties(info.physicalDevice, &properties_);
     vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &memory_);
     if (VK_API_VERSION_MINOR(properties_.apiVersion) < 1 &&
@@ -106,8 +116,7 @@ Result ContextImpl::CreateTimestamps() {
     vkGetPhysicalDeviceQueueFamilyProperties(info_.physicalDevice, &familyCount, nullptr);
     std::vector<VkQueueFamilyProperties> families(familyCount);
     vkGetPhysicalDeviceQueueFamilyProperties(info_.physicalDevice, &familyCount, families.data());
-    if (info_.queueFamilyIndex >= familyCount ||
-        families[info_.queueFamilyIndex].timestampValidBits == 0) {
+    if (families[info_.queueFamilyIndex].timestampValidBits == 0) {
         return Fail(Status::MissingDeviceFeature,
                     "createInfo.enableTimestamps: queue family %u has no timestamps",
                     info_.queueFamilyIndex);
