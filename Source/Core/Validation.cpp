@@ -1,5 +1,6 @@
 #include "Core/Validation.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -12,6 +13,15 @@
 namespace hbao::core {
 namespace {
 
+// The shortest text that reads back as exactly `number`, so that a refused value and the bound
+// it crosses never print alike (0.50000006 against 0.5, FLT_MAX against 3.4e38). Into a caller's
+// buffer: building a refusal allocates nothing.
+template <typename Number>
+const char* Exact(Number number, char (&buffer)[32]) {
+    *std::to_chars(buffer, buffer + sizeof(buffer) - 1, number).ptr = '\0';
+    return buffer;
+}
+
 // Checks `value` is finite and within [low, high] (or (low, high] when lowOpen).
 Result CheckRange(const char* field, float value, double low, double high, bool lowOpen = false) {
     if (!std::isfinite(value)) {
@@ -19,8 +29,10 @@ Result CheckRange(const char* field, float value, double low, double high, bool 
     }
     const bool belowLow = lowOpen ? !(value > low) : !(value >= low);
     if (belowLow || value > high) {
-        return Fail(Status::ParameterOutOfRange, "%s = %g is outside %s%g, %g]", field, value,
-                    lowOpen ? "(" : "[", low, high);
+        char valueText[32], lowText[32], highText[32];
+        return Fail(Status::ParameterOutOfRange, "%s = %s is outside %s%s, %s]", field,
+                    Exact(value, valueText), lowOpen ? "(" : "[", Exact(low, lowText),
+                    Exact(high, highText));
     }
     return Success();
 }
@@ -189,8 +201,10 @@ Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters) {
     if (vp.enable || depth.type == DepthType::HardwareDepthsSubRange) {
         if (!std::isfinite(vp.minDepth) || !std::isfinite(vp.maxDepth) || !(vp.minDepth >= 0.0f) ||
             !(vp.maxDepth <= 1.0f) || !(vp.minDepth < vp.maxDepth)) {
+            char minText[32], maxText[32];
             return Fail(Status::InvalidViewportDepthRange,
-                        "depth.viewport minDepth = %g, maxDepth = %g", vp.minDepth, vp.maxDepth);
+                        "depth.viewport minDepth = %s, maxDepth = %s", Exact(vp.minDepth, minText),
+                        Exact(vp.maxDepth, maxText));
         }
     }
 

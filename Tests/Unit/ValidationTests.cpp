@@ -471,6 +471,21 @@ TEST(ParameterTable, ValidationFollowsEveryEntry) {
     }
 }
 
+// A value just past a bound prints as itself, not rounded onto the bound it crosses, and the
+// bounds print as the table holds them.
+TEST(ParameterTable, RefusalsPrintTheExactValueAndBounds) {
+    Parameters p;
+    p.bias = std::nextafter(0.5f, 1.0f);
+    EXPECT_STREQ(ValidateParameters(p).detail, "parameters.bias = 0.50000006 is outside [0, 0.5]");
+    p = Parameters{};
+    p.radius = std::numeric_limits<float>::max();
+    EXPECT_STREQ(ValidateParameters(p).detail,
+                 "parameters.radius = 3.4028235e+38 is outside (0, 3.4e+38]");
+    p = Parameters{};
+    p.bias = -std::numeric_limits<float>::denorm_min();
+    EXPECT_STREQ(ValidateParameters(p).detail, "parameters.bias = -1e-45 is outside [0, 0.5]");
+}
+
 // The refusals read as they always have: the field, the value and the accepted range or values.
 TEST(ParameterTable, RefusalsSayTheFieldAndTheRange) {
     Parameters p;
