@@ -1,89 +1,100 @@
 #include <hbao_plugin/ConfigFile.h>
-#include <ini.h>
 
-#include <cctype>
-#include <cstdio>
-#include <cstring>
+#include <fstream>
+#include <functional>
 #include <map>
 #include <string_view>
+
+#include "RegularFile.h"
 
 namespace hbao::plugin {
 namespace {
 
-// inih parses; this reader hands it the file line by line, counts lines (so the handler knows
-// where it is) and takes out the lines inih would reject, reporting each one: inih itself only
-// reports the first bad line of a file.
-struct Reader {
-    FILE* file;
-    const std::string* path;
-    int line = 0;
-    std::vector<std::string>* problems;
+constexpr std::string_view kPrefix = "r.HBAO.";
+
+std::string_view Trim(std::string_view s) {
+    const size_t first = s.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
+}
+
+bool StartsWithIgnoringCase(std::string_view text, std::string_view prefix) {
+    return text.size() >= prefix.size() &&
+           EqualsIgnoringCase(text.substr(0, prefix.size()), prefix);
+}
+
+// One `name = value` line, with the section it is in and where it is.
+struct Entry {
+    std::string_view section, name, value;
+    std::string where;  // "FILE:LINE"
 };
 
-char* ReadLine(char* buffer, int size, void* stream) {
-    auto* r = static_cast<Reader*>(stream);
-    if (std::fgets(buffer, size, r->file) == nullptr) return nullptr;
-    ++r->line;
-    std::string_view text(buffer);
-    const auto report = [&](const char* why) {
-        r->problems->push_back(*r->path + ":" + std::to_string(r->line) + ": " + why);
-        buffer[0] = '\0';  // inih sees a blank line
-    };
-    for (char c : text) {
-        const auto u = static_cast<unsigned char>(c);
-        if (u < 0x20 && c != '\t' && c != '\n' && c != '\r') {
-            report("binary data");
-            return buffer;
+// Reads the file line by line, whole lines of any length, and hands each entry to `onEntry`.
+// The syntax is the usual ini one: `[section]`, `name = value` (or `name: value`), comment lines
+// starting with ';' or '#', and a ';' after a space ending a value. A leading UTF-8 byte-order
+// mark, as editors on Windows write, is skipped. Every malformed line is reported with its line
+// and skipped, so that one typo does not hide the lines after it.
+bool ParseIni(const std::string& path, std::vector<std::string>* problems,
+              const std::function<void(const Entry&)>& onEntry) {
+    const std::string notRegular = WhyNotARegularFile(path);
+    if (!notRegular.empty()) {
+        problems->push_back(notRegular);
+        return false;
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        problems->push_back(path + ": cannot be opened");
+        return false;
+    }
+    std::string section;
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const std::string where = path + ":" + std::to_string(number);
+        const auto report = [&](const std::string& why) {
+            problems->push_back(where + ": " + why);
+        };
+        std::string_view text(line);
+        if (number == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+        bool binary = false;
+        for (char c : text) {
+            const auto u = static_cast<unsigned char>(c);
+            binary |= u < 0x20 && c != '\t' && c != '\r';
         }
+        if (binary) {
+            report("binary data");
+            continue;
+        }
+        text = Trim(text);
+        if (text.empty() || text.front() == ';' || text.front() == '#') continue;
+        if (text.front() == '[') {
+            const size_t close = text.find(']');
+            if (close == std::string_view::npos) {
+                report("unterminated section");
+            } else {
+                section = std::string(Trim(text.substr(1, close - 1)));
+            }
+            continue;
+        }
+        const size_t split = text.find_first_of("=:");
+        if (split == std::string_view::npos) {
+            report("missing '='");
+            continue;
+        }
+        const std::string_view name = Trim(text.substr(0, split));
+        std::string_view value = text.substr(split + 1);
+        for (size_t i = 1; i < value.size(); ++i) {
+            if (value[i] == ';' && (value[i - 1] == ' ' || value[i - 1] == '\t')) {
+                value = value.substr(0, i);
+                break;
+            }
+        }
+        value = Trim(value);
+        if (name.empty()) {
+            report("no name before '" + std::string(1, text[split]) + "'");
+            continue;
+        }
+        onEntry({section, name, value, where});
     }
-    size_t first = text.find_first_not_of(" \t\r\n");
-    if (first == std::string_view::npos || text[first] == ';' || text[first] == '#') return buffer;
-    if (text[first] == '[') {
-        if (text.find(']', first) == std::string_view::npos) report("unterminated section");
-    } else if (text.find('=') == std::string_view::npos &&
-               text.find(':') == std::string_view::npos) {
-        report("missing '='");
-    }
-    return buffer;
-}
-
-struct Apply {
-    ConsoleRegistry* registry;
-    const std::string* section;
-    SetBy source;
-    Reader* reader;
-    LoadReport* report;
-};
-
-int OnEntry(void* user, const char* section, const char* name, const char* value) {
-    auto* a = static_cast<Apply*>(user);
-    if (*a->section != section) return 1;
-    if (std::string_view(name).substr(0, 7) != "r.HBAO.") return 1;  // another system's
-    const SetResult r = a->registry->Set(name, value, a->source);
-    if (r.ok) {
-        ++a->report->applied;
-    } else {
-        a->report->problems.push_back(*a->reader->path + ":" + std::to_string(a->reader->line) +
-                                      ": " + r.message);
-    }
-    return 1;  // keep going: one bad value does not stop the file
-}
-
-struct Collect {
-    std::map<std::string, QualityPreset>* presets;
-};
-
-int OnPresetEntry(void* user, const char* section, const char* name, const char* value) {
-    (*static_cast<Collect*>(user)->presets)[section].emplace_back(name, value);
-    return 1;
-}
-
-template <typename Handler, typename State>
-bool Parse(const std::string& path, Handler handler, State* state, Reader* reader) {
-    reader->file = std::fopen(path.c_str(), "rb");
-    if (reader->file == nullptr) return false;
-    ini_parse_stream(ReadLine, reader, handler, state);
-    std::fclose(reader->file);
     return true;
 }
 
@@ -92,30 +103,44 @@ bool Parse(const std::string& path, Handler handler, State* state, Reader* reade
 LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
                           const std::string& section, SetBy source) {
     LoadReport report;
-    Reader reader{nullptr, &path, 0, &report.problems};
-    Apply apply{&registry, &section, source, &reader, &report};
-    report.opened = Parse(path, OnEntry, &apply, &reader);
-    if (!report.opened) report.problems.push_back(path + ": cannot be opened");
+    report.opened = ParseIni(path, &report.problems, [&](const Entry& e) {
+        // Console names are case-insensitive, in a file as at the console: r.hbao.radius is
+        // r.HBAO.Radius. Other prefixes belong to other systems.
+        if (!StartsWithIgnoringCase(e.name, kPrefix)) return;
+        if (!EqualsIgnoringCase(e.section, section)) {
+            std::string where = "no section";
+            if (!e.section.empty()) where.assign("[").append(e.section).append("]");
+            report.problems.push_back(e.where + ": " + std::string(e.name) + " is in " + where +
+                                      ", not in [" + section + "]; ignored");
+            return;
+        }
+        const SetResult r = registry.Set(e.name, e.value, source);
+        if (r.ok) {
+            ++report.applied;
+        } else {
+            report.problems.push_back(e.where + ": " + r.message);
+        }
+    });
     return report;
 }
 
 LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path) {
     LoadReport report;
     std::map<std::string, QualityPreset> presets;
-    Collect collect{&presets};
-    Reader reader{nullptr, &path, 0, &report.problems};
-    report.opened = Parse(path, OnPresetEntry, &collect, &reader);
-    if (!report.opened) {
-        report.problems.push_back(path + ": cannot be opened");
-        return report;
-    }
-    for (auto& [name, preset] : presets) {
-        for (const auto& [variable, value] : preset) {
-            if (FindConsoleVariable(variable) == nullptr) {
-                report.problems.push_back(path + ": preset " + name +
-                                          ": unknown console variable '" + variable + "'");
-            }
+    report.opened = ParseIni(path, &report.problems, [&](const Entry& e) {
+        if (e.section.empty()) {
+            report.problems.push_back(e.where + ": " + std::string(e.name) +
+                                      " is before any [preset] section; ignored");
+            return;
         }
+        if (FindConsoleVariable(e.name) == nullptr) {
+            report.problems.push_back(e.where + ": preset " + std::string(e.section) +
+                                      ": unknown console variable '" + std::string(e.name) + "'");
+        }
+        presets[std::string(e.section)].emplace_back(e.name, e.value);
+    });
+    if (!report.opened) return report;
+    for (auto& [name, preset] : presets) {
         report.applied += static_cast<int>(preset.size());
         registry.DefinePreset(name, std::move(preset));
     }

@@ -14,17 +14,30 @@ std::string_view Trim(std::string_view s) {
     return s;
 }
 
+struct Command {
+    std::string_view name, argument;
+};
+
+// "name value", "name=value", "name = value", "name", "name ?".
+Command Split(std::string_view line) {
+    const size_t split = line.find_first_of(" \t=");
+    const std::string_view name = Trim(line.substr(0, split));
+    std::string_view argument =
+        split == std::string_view::npos ? std::string_view{} : Trim(line.substr(split));
+    if (!argument.empty() && argument.front() == '=') argument = Trim(argument.substr(1));
+    return {name, argument};
+}
+
+bool IsVariable(std::string_view name) {
+    return FindConsoleVariable(name) != nullptr || EqualsIgnoringCase(name, "r.HBAO.Quality");
+}
+
 }  // namespace
 
 CommandResult ExecuteCommand(ConsoleRegistry& registry, std::string_view line, SetBy source) {
     line = Trim(line);
     if (line.empty() || line.front() == ';' || line.front() == '#') return {};
-    // "name value", "name=value", "name = value", "name", "name ?".
-    size_t split = line.find_first_of(" \t=");
-    const std::string_view name = Trim(line.substr(0, split));
-    std::string_view argument =
-        split == std::string_view::npos ? std::string_view{} : Trim(line.substr(split));
-    if (!argument.empty() && argument.front() == '=') argument = Trim(argument.substr(1));
+    const auto [name, argument] = Split(line);
 
     if (EqualsIgnoringCase(name, "r.HBAO.List")) {
         std::string all;
@@ -68,6 +81,15 @@ std::vector<CommandResult> ApplyCommandLine(ConsoleRegistry& registry, int argc,
             command = arg.substr(arg.find('=') + 1);
         } else {
             continue;  // the engine's own argument
+        }
+        // An override sets: a variable with no value (`-cvar r.HBAO.Radius=`) is refused as the
+        // same empty value in an ini file is, instead of printing the value to no one.
+        const Command split = Split(Trim(command));
+        if (split.argument.empty() && IsVariable(split.name)) {
+            const SetResult r = registry.Set(split.name, split.argument, SetBy::CommandLine);
+            results.push_back({r.ok, "-cvar " + std::string(command) + ": " +
+                                         (r.ok ? registry.Describe(split.name) : r.message)});
+            continue;
         }
         results.push_back(ExecuteCommand(registry, command, SetBy::CommandLine));
     }

@@ -7,6 +7,10 @@ namespace hbao::plugin {
 namespace {
 
 constexpr std::string_view kQuality = "r.HBAO.Quality";
+// What r.HBAO.Quality reads while no preset is applied. Setting it is accepted, so that what the
+// variable reads back can be set again (a saved setting, a console user copying it); it applies
+// no values. A presets file may still define a preset of that name, which then applies.
+constexpr std::string_view kCustomQuality = "Custom";
 
 }  // namespace
 
@@ -67,16 +71,23 @@ SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy sour
     const auto it = std::find_if(presets_.begin(), presets_.end(), [&](const auto& p) {
         return EqualsIgnoringCase(p.first, preset);
     });
-    if (it == presets_.end()) {
+    const bool custom = it == presets_.end() && EqualsIgnoringCase(preset, kCustomQuality);
+    if (it == presets_.end() && !custom) {
         std::string known;
         for (const auto& p : presets_)
-            known += (known.empty() ? "" : ", ") + p.first;
+            known += p.first + ", ";
         return {false, std::string(kQuality) + ": no preset '" + std::string(preset) +
-                           "'; known: " + (known.empty() ? "none loaded" : known)};
+                           "'; known: " + known + std::string(kCustomQuality)};
     }
     if (source < qualitySetBy_) {
         return {false, std::string(kQuality) + " was set by " + SetByName(qualitySetBy_) + "; a " +
                            SetByName(source) + " cannot override it"};
+    }
+    if (custom) {
+        quality_ = kCustomQuality;
+        qualitySetBy_ = source;
+        ++generation_;
+        return {};
     }
     // A preset's values count as set by a preset: whatever a config file, the command line or
     // the console set stays.
@@ -132,9 +143,10 @@ std::string ConsoleRegistry::Describe(std::string_view name) const {
     if (EqualsIgnoringCase(name, kQuality)) {
         std::string known;
         for (const auto& p : presets_)
-            known += (known.empty() ? "" : ", ") + p.first;
-        return std::string(kQuality) + " = " + quality_ + " (one of " + known + "; set by " +
-               SetByName(qualitySetBy_) + "): applies a quality preset.";
+            known += p.first + ", ";
+        return std::string(kQuality) + " = " + quality_ + " (one of " + known +
+               std::string(kCustomQuality) + "; set by " + SetByName(qualitySetBy_) +
+               "): applies a quality preset.";
     }
     const ConsoleVariable* v = FindConsoleVariable(name);
     if (v == nullptr) return "unknown console variable '" + std::string(name) + "'";
@@ -156,7 +168,7 @@ void ConsoleRegistry::ResetToDefaults() {
     std::lock_guard<std::mutex> lock(mutex_);
     settings_ = ViewSettings{};
     setBy_.clear();
-    quality_ = "Custom";
+    quality_ = kCustomQuality;
     qualitySetBy_ = SetBy::Default;
     ++generation_;
 }

@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <string>
 
 namespace hbao::plugin {
@@ -104,10 +106,17 @@ bool ParseNumber(std::string_view text, double* value) {
     return end == s.c_str() + s.size() && std::isfinite(*value);
 }
 
+// The shortest text that reads back as exactly `v`: a value and a bound that differ print
+// differently (0.50000006 is not shown as 0.5). A value the float fields hold exactly prints as
+// that float, so 0.1f reads "0.1", not its double expansion.
 std::string FormatNumber(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof(buffer), "%g", v);
-    return buffer;
+    char buffer[64];
+    const bool fitsFloat = std::fabs(v) <= std::numeric_limits<float>::max();
+    const float asFloat = fitsFloat ? static_cast<float>(v) : 0.0f;
+    const std::to_chars_result r = fitsFloat && static_cast<double>(asFloat) == v
+                                       ? std::to_chars(buffer, buffer + sizeof(buffer), asFloat)
+                                       : std::to_chars(buffer, buffer + sizeof(buffer), v);
+    return std::string(buffer, r.ptr);
 }
 
 }  // namespace
@@ -149,8 +158,9 @@ std::string ConsoleVariableTable() {
                  " | " + AcceptedValues(v) + " | " + v.help + " |\n";
     }
     table +=
-        "| `r.HBAO.Quality` | choice | Custom | a preset of Config/HBAOQualityPresets.ini | "
-        "Applies a quality preset. |\n";
+        "| `r.HBAO.Quality` | choice | Custom | a preset of Config/HBAOQualityPresets.ini, or "
+        "Custom | Applies a quality preset; Custom, what it reads while none is applied, applies "
+        "none and keeps every value. |\n";
     return table;
 }
 

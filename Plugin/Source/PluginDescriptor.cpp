@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "RegularFile.h"
+
 namespace hbao::plugin {
 namespace {
 
@@ -182,6 +184,8 @@ DescriptorResult ParsePluginDescriptor(const std::string& text, const std::strin
 }
 
 DescriptorResult LoadPluginDescriptor(const std::string& path, PluginDescriptor* descriptor) {
+    const std::string notRegular = WhyNotARegularFile(path);
+    if (!notRegular.empty()) return {false, notRegular};
     std::ifstream in(path, std::ios::binary);
     if (!in) return {false, path + ": cannot be opened"};
     std::stringstream text;

@@ -17,7 +17,7 @@ if(HBAO_PLUGIN_SOURCE_DIR)
     endif()
     add_library(plugin_from_sources STATIC ${plugin_sources})
     target_link_libraries(plugin_from_sources PUBLIC HBAOPlus::hbao_core HBAOPlus::hbao_vulkan
-                          HBAOPlus::hbao_gl PRIVATE PkgConfig::INIH nlohmann_json::nlohmann_json)
+                          HBAOPlus::hbao_gl PRIVATE nlohmann_json::nlohmann_json)
     add_executable(consumer_on_plugin_sources main.cpp)
     target_link_libraries(consumer_on_plugin_sources PRIVATE plugin_from_sources)
     target_compile_definitions(consumer_on_plugin_sources PRIVATE

@@ -118,6 +118,22 @@ hbao_bad_input(UnknownCamera "--camera nowhere: the scene has no such camera" --
 hbao_bad_input(BadExecValue "--exec \"r.HBAO.Radius -1\"" --exec "r.HBAO.Radius -1")
 hbao_bad_input(UnknownExecVariable "r.HBAO.NoSuchThing" --exec "r.HBAO.NoSuchThing 1")
 hbao_bad_input(BadCvarOverride "r.HBAO.Bias" -cvar r.HBAO.Bias=2)
+hbao_bad_input(EmptyCvarValue "-cvar r.HBAO.Radius=: r.HBAO.Radius: '' is not accepted"
+               -cvar r.HBAO.Radius=)
+# Files that are not regular files: a FIFO would block the engine until something wrote to it, a
+# folder would read as an empty file.
+file(REMOVE ${HBAO_BAD_INPUT_DIR}/config.fifo ${HBAO_BAD_INPUT_DIR}/scene.fifo)
+execute_process(COMMAND mkfifo ${HBAO_BAD_INPUT_DIR}/config.fifo ${HBAO_BAD_INPUT_DIR}/scene.fifo
+                COMMAND_ERROR_IS_FATAL ANY)
+file(WRITE ${HBAO_BAD_INPUT_DIR}/misplaced.ini "[OtherSettings]\nr.HBAO.Radius = 2\n")
+hbao_bad_input(ConfigIsAFifo "config.fifo: is not a regular file \\(a FIFO\\)"
+               --config ${HBAO_BAD_INPUT_DIR}/config.fifo)
+hbao_bad_input(ConfigIsAFolder "bad-input: is not a regular file \\(a folder\\)"
+               --config ${HBAO_BAD_INPUT_DIR})
+hbao_bad_input(ConfigKeyOutsideSystemSettings
+               "misplaced.ini:2: r.HBAO.Radius is in \\[OtherSettings\\], not in \\[SystemSettings\\]"
+               --config ${HBAO_BAD_INPUT_DIR}/misplaced.ini)
+hbao_bad_input(SceneIsAFifo "scene.fifo: is not a regular file" --scene ${HBAO_BAD_INPUT_DIR}/scene.fifo)
 hbao_bad_input(BadWidth "--width" --width 0)
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
 

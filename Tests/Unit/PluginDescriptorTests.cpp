@@ -4,12 +4,15 @@
 #include <hbao_plugin/PluginDescriptor.h>
 #include <hbao_plugin/StartupStatus.h>
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
+
+#include "TestFifo.h"
 
 namespace hbao::plugin {
 namespace {
@@ -96,7 +99,24 @@ TEST(PluginDescriptor, MalformedJsonAndMissingFilesAreRefused) {
     EXPECT_EQ(r.message, "broken.json: not valid JSON");
     r = LoadPluginDescriptor("/nonexistent/plugin.json", &d);
     EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened");
+    EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened: no such file");
+}
+
+// Only a regular file is read: a FIFO would block start-up until something wrote to it, and a
+// folder would read as nothing.
+TEST(PluginDescriptor, OnlyARegularFileIsRead) {
+    PluginDescriptor d;
+    const std::string folder = std::filesystem::temp_directory_path().string();
+    DescriptorResult r = LoadPluginDescriptor(folder, &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, folder + ": is not a regular file (a folder)");
+
+    const testing::TestFifo fifo("hbao_descriptor_test.fifo");
+    ASSERT_TRUE(fifo.made());
+    EXPECT_TRUE(fifo.ReturnsWithoutAWriter([&] { r = LoadPluginDescriptor(fifo.path(), &d); }))
+        << "LoadPluginDescriptor waited for a writer on a FIFO";
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, fifo.path() + ": is not a regular file (a FIFO)");
 }
 
 // A broken descriptor is the plugin's refusal, not a library status: it has its own code, name and

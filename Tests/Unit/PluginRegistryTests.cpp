@@ -124,6 +124,64 @@ TEST(ConsoleCommands, CommandLineOverrides) {
     EXPECT_FALSE(registry.Set("r.HBAO.Radius", "1", SetBy::ConfigFile).ok);
 }
 
+// An override with no value is refused naming the variable, as the same empty value in an ini
+// file is; the variable keeps its value.
+TEST(ConsoleCommands, ACommandLineOverrideWithoutAValueIsRefused) {
+    ConsoleRegistry registry;
+    AddPresets(registry);
+    const char* argv[] = {
+        "engine",      "-cvar", "r.HBAO.Radius=",  "-cvar=r.HBAO.Bias = ",    "--cvar",
+        "r.HBAO.Blur", "-cvar", "r.HBAO.Quality=", "-cvar=r.HBAO.StepCount=8"};
+    const auto results = ApplyCommandLine(registry, 9, argv);
+    ASSERT_EQ(results.size(), 5u);
+    const char* names[] = {"r.HBAO.Radius", "r.HBAO.Bias", "r.HBAO.Blur", "r.HBAO.Quality"};
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_FALSE(results[i].ok) << names[i] << ": " << results[i].output;
+        EXPECT_TRUE(Contains(results[i].output, names[i])) << results[i].output;
+    }
+    EXPECT_TRUE(results[4].ok) << results[4].output;
+    // The refusal is the one a config file's empty value gets.
+    ConsoleRegistry fromFile;
+    EXPECT_TRUE(
+        Contains(results[0].output, fromFile.Set("r.HBAO.Radius", "", SetBy::ConfigFile).message))
+        << results[0].output;
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.radius, ViewSettings{}.parameters.radius);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::Default);
+    EXPECT_EQ(s.parameters.stepCount, StepCount::Eight);
+}
+
+// r.HBAO.Quality reads Custom until a preset is applied; what it reads back can be set again.
+// Custom applies no values: every variable keeps the value it has.
+TEST(ConsoleRegistry, QualityAcceptsWhatItReadsBack) {
+    ConsoleRegistry registry;
+    AddPresets(registry);
+    const auto current = [&] {
+        const std::string d = registry.Describe("r.HBAO.Quality");
+        const std::string head = "r.HBAO.Quality = ";
+        EXPECT_EQ(d.rfind(head, 0), 0u) << d;
+        return d.substr(head.size(), d.find(' ', head.size()) - head.size());
+    };
+    EXPECT_EQ(current(), "Custom");
+    SetResult r = registry.Set("r.HBAO.Quality", current(), SetBy::Console);
+    EXPECT_TRUE(r.ok) << r.message;
+    CommandResult c = ExecuteCommand(registry, "r.HBAO.Quality High", SetBy::Console);
+    ASSERT_TRUE(c.ok) << c.output;
+    EXPECT_EQ(current(), "High");
+    EXPECT_TRUE(registry.Set("r.HBAO.Quality", current(), SetBy::Console).ok);
+    const ViewSettings high = registry.Snapshot();
+    c = ExecuteCommand(registry, "r.HBAO.Quality custom", SetBy::Console);
+    ASSERT_TRUE(c.ok) << c.output;
+    EXPECT_EQ(current(), "Custom");
+    EXPECT_EQ(registry.Snapshot().parameters.stepCount, high.parameters.stepCount)
+        << "Custom keeps the values";
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Quality"), SetBy::Console);
+    r = registry.Set("r.HBAO.Quality", "Custom", SetBy::ConfigFile);
+    EXPECT_FALSE(r.ok) << "Custom keeps the priorities of the sources";
+    r = registry.Set("r.HBAO.Quality", "Epic", SetBy::Console);
+    EXPECT_TRUE(Contains(r.message, "known: High, Low, Custom")) << r.message;
+}
+
 // One thread flips two variables together while another takes snapshots: every snapshot shows a
 // pair that was set together, never half of a change.
 TEST(ConsoleRegistry, SnapshotsAreConsistentUnderConcurrentSets) {

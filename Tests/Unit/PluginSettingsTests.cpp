@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -14,6 +15,8 @@
 #include <set>
 #include <string>
 #include <vector>
+
+#include "TestFifo.h"
 
 namespace hbao::plugin {
 namespace {
@@ -277,6 +280,128 @@ TEST(ConfigFile, EveryBadLineIsReportedWithItsLineAndSkipped) {
     EXPECT_NE(missing.problems[0].find("/nonexistent/HBAO.ini: cannot be opened"),
               std::string::npos);
     std::filesystem::remove(path);
+}
+
+std::filesystem::path WriteTempFile(const char* name, const std::string& text) {
+    const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    return path;
+}
+
+// A file's names follow the console's rule, case-insensitive; an r.HBAO. key where it does not
+// apply is reported, as an unknown one is, instead of being dropped without a word.
+TEST(ConfigFile, NamesAreCaseInsensitiveAndMisplacedKeysAreReported) {
+    const std::filesystem::path path = WriteTempFile("hbao_case_config_test.ini",
+                                                     "r.HBAO.Blur = 0\n"         // 1: no section
+                                                     "[systemsettings]\n"        // 2
+                                                     "R.hbao.radius = 3\n"       // 3
+                                                     "[OtherSettings]\n"         // 4
+                                                     "r.HBAO.Bias = 0.2\n"       // 5: misplaced
+                                                     "r.Other.Thing = 1\n"       // 6: not ours
+                                                     "[SystemSettings]\n"        // 7
+                                                     "r.hbao.StepCount = 8\n");  // 8
+    ConsoleRegistry registry;
+    const LoadReport r = LoadConfigFile(registry, path.string(), "SystemSettings");
+    const std::string p = path.string();
+    ASSERT_EQ(r.problems.size(), 2u);
+    EXPECT_EQ(r.problems[0],
+              p + ":1: r.HBAO.Blur is in no section, not in [SystemSettings]; ignored");
+    EXPECT_EQ(r.problems[1],
+              p + ":5: r.HBAO.Bias is in [OtherSettings], not in [SystemSettings]; ignored");
+    EXPECT_EQ(r.applied, 2);
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.radius, 3.0f);
+    EXPECT_EQ(s.parameters.stepCount, StepCount::Eight);
+    EXPECT_EQ(s.parameters.bias, ViewSettings{}.parameters.bias);
+    EXPECT_EQ(s.parameters.blur.enable, ViewSettings{}.parameters.blur.enable);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::ConfigFile);
+    std::filesystem::remove(path);
+}
+
+// Editors on Windows start a UTF-8 file with a byte-order mark; a comment or a value may run past
+// any line length. Either is read as written, and the line numbers stay the file's.
+TEST(ConfigFile, AByteOrderMarkIsSkippedAndLongLinesAreReadWhole) {
+    const std::string zeros(300, '0');
+    const std::string path = WriteTempFile("hbao_long_config_test.ini",
+                                           "\xEF\xBB\xBF[SystemSettings]\n"  // 1
+                                           "; " +
+                                               std::string(500, '-') +
+                                               "\n"  // 2
+                                               "r.HBAO.Radius = " +
+                                               zeros +
+                                               "2.5\n"  // 3
+                                               "r.HBAO.Bias = 0.2" +
+                                               std::string(400, ' ') +
+                                               "; why\n"  // 4
+                                               "r.HBAO.Radios = " +
+                                               zeros +
+                                               "\n"                       // 5
+                                               "r.HBAO.StepCount = 8\n")  // 6
+                                 .string();
+    ConsoleRegistry registry;
+    const LoadReport r = LoadConfigFile(registry, path, "SystemSettings");
+    ASSERT_EQ(r.problems.size(), 1u) << r.problems.front();
+    EXPECT_EQ(r.problems[0], path + ":5: unknown console variable 'r.HBAO.Radios'");
+    EXPECT_EQ(r.applied, 3);
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.radius, 2.5f) << "the value was read whole";
+    EXPECT_EQ(s.parameters.bias, 0.2f);
+    EXPECT_EQ(s.parameters.stepCount, StepCount::Eight);
+    std::filesystem::remove(path);
+}
+
+// Only a regular file is opened: a FIFO would block start-up until something wrote to it, and a
+// folder "opens" and reads as an empty file, so a wrong --config would pass unnoticed.
+TEST(ConfigFile, OnlyARegularFileIsOpened) {
+    ConsoleRegistry registry;
+    const std::string folder = std::filesystem::temp_directory_path().string();
+    LoadReport r = LoadConfigFile(registry, folder, "SystemSettings");
+    EXPECT_FALSE(r.opened);
+    EXPECT_FALSE(r.Ok());
+    ASSERT_EQ(r.problems.size(), 1u);
+    EXPECT_EQ(r.problems[0], folder + ": is not a regular file (a folder)");
+    r = LoadQualityPresets(registry, folder);
+    EXPECT_FALSE(r.Ok());
+
+    const testing::TestFifo fifo("hbao_config_test.fifo");
+    ASSERT_TRUE(fifo.made());
+    EXPECT_TRUE(fifo.ReturnsWithoutAWriter([&] {
+        r = LoadConfigFile(registry, fifo.path(), "SystemSettings");
+    })) << "LoadConfigFile waited for a writer on a FIFO";
+    EXPECT_FALSE(r.opened);
+    ASSERT_EQ(r.problems.size(), 1u);
+    EXPECT_EQ(r.problems[0], fifo.path() + ": is not a regular file (a FIFO)");
+    EXPECT_TRUE(fifo.ReturnsWithoutAWriter([&] { r = LoadQualityPresets(registry, fifo.path()); }))
+        << "LoadQualityPresets waited for a writer on a FIFO";
+    EXPECT_FALSE(r.opened);
+}
+
+// What the console prints of a number reads back as exactly that number, and a refusal's bounds
+// are exactly the variable's: a value just past a bound never prints as the bound.
+TEST(ConsoleVariables, ValuesAndBoundsPrintExactly) {
+    for (const ConsoleVariable& v : ConsoleVariables()) {
+        if (v.type != ValueType::Float) continue;
+        SCOPED_TRACE(v.name);
+        const std::string accepted = AcceptedValues(v);
+        const size_t comma = accepted.find(", ");
+        ASSERT_NE(comma, std::string::npos) << accepted;
+        EXPECT_EQ(std::strtod(accepted.c_str() + 1, nullptr), v.minimum) << accepted;
+        if (v.maximum < kUnboundedParameter) {
+            EXPECT_EQ(std::strtod(accepted.c_str() + comma + 2, nullptr), v.maximum) << accepted;
+        }
+        // A value with more digits than %g prints reads back as the float the field holds.
+        ViewSettings s;
+        const double inside = v.maximum < kUnboundedParameter
+                                  ? v.minimum + (v.maximum - v.minimum) / 3.0
+                                  : v.minimum + 1.0 / 3.0;
+        char text[32];
+        std::snprintf(text, sizeof(text), "%.9g", inside);
+        ASSERT_TRUE(SetConsoleVariable(s, v.name, text).ok) << text;
+        const std::string printed = FormatValue(v, s);
+        EXPECT_EQ(std::strtof(printed.c_str(), nullptr), static_cast<float>(v.get(s)))
+            << printed << " for " << text;
+    }
 }
 
 // The README's table is where a technical artist looks variables up: it is the generated one, so

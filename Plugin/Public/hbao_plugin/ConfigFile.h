@@ -16,14 +16,19 @@ struct LoadReport {
     bool Ok() const { return opened && problems.empty(); }
 };
 
-// Applies every `r.HBAO.* = value` of `section` with the given source. Keys of other prefixes
-// belong to other systems and are skipped. A bad line (unknown r.HBAO. variable, refused value,
-// missing '=', unterminated section, binary garbage) is reported with its file and line and
-// skipped; the rest of the file still applies.
+// Applies every `r.HBAO.* = value` of `section` with the given source. Names and sections are
+// case-insensitive, as at the console (`R.hbao.radius` is r.HBAO.Radius, `[systemsettings]` is
+// [SystemSettings]); keys of other prefixes belong to other systems and are skipped. Lines are
+// read whole, of any length; a leading UTF-8 byte-order mark is skipped. A bad line (unknown
+// r.HBAO. variable, refused value, an r.HBAO. key outside `section`, missing '=', unterminated
+// section, binary garbage) is reported with its file and line and skipped; the rest of the file
+// still applies. Only a regular file is opened: a folder, a FIFO or a device is reported as not
+// one.
 LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
                           const std::string& section, SetBy source = SetBy::ConfigFile);
 
-// Every section of the presets file becomes a preset of r.HBAO.Quality.
+// Every section of the presets file becomes a preset of r.HBAO.Quality; the file is read as
+// LoadConfigFile reads one.
 LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path);
 
 }  // namespace hbao::plugin

@@ -25,7 +25,8 @@ struct CommandResult {
 CommandResult ExecuteCommand(ConsoleRegistry& registry, std::string_view line, SetBy source);
 
 // `-cvar r.HBAO.Radius=2` and `-cvar=r.HBAO.Radius=2`, as set by the command line; other
-// arguments are the engine's. One result per override found.
+// arguments are the engine's. One result per override found. A variable without a value
+// (`-cvar r.HBAO.Radius=`) is refused naming it, as an empty value in an ini file is.
 std::vector<CommandResult> ApplyCommandLine(ConsoleRegistry& registry, int argc,
                                             const char* const* argv);
 

@@ -28,7 +28,9 @@ public:
     ConsoleRegistry();
 
     // Sets one variable, or refuses (old value kept) with a message: unknown name, bad value, or
-    // a value set by a higher-priority source. "r.HBAO.Quality NAME" applies a preset.
+    // a value set by a higher-priority source. "r.HBAO.Quality NAME" applies a preset;
+    // "r.HBAO.Quality Custom", what it reads while no preset is applied, applies none and keeps
+    // every value (unless the presets file defines a preset named Custom).
     SetResult Set(std::string_view name, std::string_view value, SetBy source);
     // Sets several at once, atomically with respect to Snapshot(); stops at the first refusal
     // and keeps what was set before it.
