@@ -9,8 +9,7 @@
 // them): HBAO_PROFILE_CONSTANT_SAMPLES makes each sample's depth from its offset instead of
 // fetching it, HBAO_PROFILE_CONSTANT_NORMAL faces every normal to the camera (no neighbour
 // fetches), HBAO_PROFILE_CHEAP_SAMPLE takes a sample's depth as its term (no position, no
-// cosine), HBAO_PROFILE_FAST_POSITIONS rebuilds a sample's position with one multiply-add per
-// axis, HBAO_PROFILE_BUFFER_SAMPLES reads the samples from a buffer (below), and
+// cosine), HBAO_PROFILE_BUFFER_SAMPLES reads the samples from a buffer (below), and
 // HBAO_PROFILE_SHARED_DEPTH runs groups of 4x4 texels of all 16 slices, a 16x16
 // block of pixels whose view depths (with a one-pixel apron) it reads once into shared memory
 // for the normals.
@@ -72,6 +71,11 @@ float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRad
     return clamp(cosine - hbao.bias, 0.0, 1.0) * clamp(1.0 - length2 * invRadius2, 0.0, 1.0);
 }
 
+// The view position of a sample at depth z whose (uv * uvToViewScale + uvToViewOffset) is viewXY.
+vec3 hbaoSamplePosition(vec2 viewXY, float z) {
+    return vec3(HBAO_ORTHOGRAPHIC ? viewXY : viewXY * z, z);
+}
+
 float hbaoCoarseAO(ivec2 q, int slice) {
     ivec2 ij = ivec2(slice & 3, slice >> 2);
     ivec2 full = 4 * q + ij;
@@ -106,11 +110,10 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     float stepSize = (radiusPixels * 0.25) / float(HBAO_STEP_COUNT + 1);
     ivec2 quarter = hbaoQuarterSize(), fullSize = hbaoFullSize();
     float smallScale = 0.0, largeScale = 0.0;
-#ifdef HBAO_PROFILE_FAST_POSITIONS
-    // A sample's view position from its slice texel with one multiply-add per axis.
+    // A sample's view position from its slice texel: one multiply-add per axis (and the depth's
+    // multiply), the slice's sub-pixel offset folded into the constant term.
     vec2 texelToView = 4.0 * hbao.invFullSize * hbao.uvToViewScale;
     vec2 sliceToView = (vec2(ij) + 0.5) * hbao.invFullSize * hbao.uvToViewScale + hbao.uvToViewOffset;
-#endif
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
         float angle = 6.28318530717958647692 * float(d) / float(HBAO_DIRECTION_COUNT);
         float c = cos(angle), s = sin(angle);
@@ -124,6 +127,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             float term = 0.0;
             if (!(offImage && HBAO_CLAMP_TO_BORDER)) {
                 ivec2 cq = clamp(sq, ivec2(0), quarter - 1);
+                vec2 viewXY = vec2(sq) * texelToView + sliceToView;
 #ifdef HBAO_PROFILE_CONSTANT_SAMPLES
                 float sz = z + 1.0e-3 * float(cq.x - cq.y);
 #else
@@ -131,21 +135,15 @@ float hbaoCoarseAO(ivec2 q, int slice) {
 #endif
 #ifdef HBAO_PROFILE_CHEAP_SAMPLE
                 term = hbaoIsSky(sz) ? 0.0 : sz * 1.0e-6;
-#elif defined(HBAO_PROFILE_FAST_POSITIONS)
-                vec2 viewXY = vec2(sq) * texelToView + sliceToView;
-                if (!hbaoIsSky(sz))
-                    term = hbaoSampleTerm(centre, normal,
-                                          vec3(HBAO_ORTHOGRAPHIC ? viewXY : viewXY * sz, sz),
-                                          invRadius2);
 #else
                 if (!hbaoIsSky(sz))
-                    term = hbaoSampleTerm(centre, normal, hbaoViewPosition(sp, sz), invRadius2);
+                    term = hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, sz), invRadius2);
 #endif
                 if (HBAO_DUAL_LAYER) {
                     float sz2 = texelFetch(sliceDepth, ivec3(cq, slice + 16), 0).r;
                     if (!hbaoIsSky(sz2)) {
-                        term = max(term, hbaoSampleTerm(centre, normal, hbaoViewPosition(sp, sz2),
-                                                        invRadius2));
+                        term = max(term, hbaoSampleTerm(centre, normal,
+                                                        hbaoSamplePosition(viewXY, sz2), invRadius2));
                     }
                 }
             }

@@ -156,7 +156,6 @@ set(HBAO_PROFILE_VARIANTS
     "CoarseAO_constant_cheap|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES|HBAO_PROFILE_CHEAP_SAMPLE|HBAO_PROFILE_CONSTANT_NORMAL"
     "CoarseAO_shared_depth|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH"
     "CoarseAO_buffer_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES"
-    "CoarseAO_fast_positions|Shaders/CoarseAO.comp|HBAO_PROFILE_FAST_POSITIONS"
     "CoarseAO_16x4|Shaders/CoarseAO.comp|HBAO_PROFILE_GROUP_X=16|HBAO_PROFILE_GROUP_Y=4"
     "CoarseAO_32x2|Shaders/CoarseAO.comp|HBAO_PROFILE_GROUP_X=32|HBAO_PROFILE_GROUP_Y=2"
     "CoarseAO_buffer_16x4|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES|HBAO_PROFILE_GROUP_X=16|HBAO_PROFILE_GROUP_Y=4"

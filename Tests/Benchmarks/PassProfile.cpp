@@ -587,7 +587,6 @@ int main(int argc, char** argv) {
             {"normal not rebuilt", PROFILE_CODE(CoarseAO_constant_normal)},
             {"sample arithmetic reduced", PROFILE_CODE(CoarseAO_cheap_sample)},
             {"no fetch, no arithmetic", PROFILE_CODE(CoarseAO_constant_cheap)},
-            {"candidate: positions by one multiply-add", PROFILE_CODE(CoarseAO_fast_positions)},
             {"candidate: shared depth tile",
              PROFILE_CODE(CoarseAO_shared_depth),
              {},
