@@ -10,8 +10,23 @@
 namespace hbao::core {
 namespace {
 
+// Negligible beside scale, the largest of the terms the value is added to. Each test takes its
+// own scale: a single one for the whole matrix would make a legitimate element (a w term of 1
+// beside a focal length of 1e7, a near plane of 1e-6 beside a depth scale of 1) negligible.
 bool IsZero(double value, double scale) {
     return std::abs(value) <= 1e-6 * scale;
+}
+
+double RowScale(const ColumnVectorMatrix& P, int row) {
+    double scale = 0.0;
+    for (double v : P.p[row])
+        scale = std::max(scale, std::abs(v));
+    return scale;
+}
+
+// The shaders take 1 / P00 and 1 / P11 in single precision.
+bool IsSingular(double value) {
+    return value == 0.0 || !std::isfinite(static_cast<float>(2.0 / value));
 }
 
 const char* DirectionName(DepthDirection direction) {
@@ -61,18 +76,20 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
     }
 
     ColumnVectorMatrix P = ReadMatrix(matrix);
-    double scale = 0.0;
-    for (auto& row : P.p)
-        for (double v : row)
-            scale = std::max(scale, std::abs(v));
-    if (scale == 0.0) return Fail(Status::InvalidProjectionMatrix, "projection.matrix is zero");
+    if (RowScale(P, 0) == 0.0 && RowScale(P, 1) == 0.0 && RowScale(P, 2) == 0.0 &&
+        RowScale(P, 3) == 0.0) {
+        return Fail(Status::InvalidProjectionMatrix, "projection.matrix is zero");
+    }
 
-    const bool perspective = !IsZero(P.p[3][2], scale) && IsZero(P.p[3][3], scale);
-    const bool orthographic = IsZero(P.p[3][2], scale) && !IsZero(P.p[3][3], scale);
-    if (!IsZero(P.p[3][0], scale) || !IsZero(P.p[3][1], scale) || (!perspective && !orthographic)) {
+    // Row 3 gives w alone, so only its own elements tell which of them is the w term.
+    const double row3 = RowScale(P, 3);
+    const bool perspective = !IsZero(P.p[3][2], row3) && IsZero(P.p[3][3], row3);
+    const bool orthographic = IsZero(P.p[3][2], row3) && !IsZero(P.p[3][3], row3);
+    if (row3 == 0.0 || !IsZero(P.p[3][0], row3) || !IsZero(P.p[3][1], row3) ||
+        (!perspective && !orthographic)) {
         return Fail(Status::InvalidProjectionMatrix,
-                    "projection row 3 is (%g, %g, %g, %g); it must be (0, 0, +-1, 0) for a "
-                    "perspective or (0, 0, 0, 1) for an orthographic projection",
+                    "projection row 3 is (%.9g, %.9g, %.9g, %.9g); it must be (0, 0, +-1, 0) for a "
+                    "perspective or (0, 0, 0, 1) for an orthographic projection, up to a factor",
                     P.p[3][0], P.p[3][1], P.p[3][2], P.p[3][3]);
     }
     // A matrix times a positive factor is the same projection: scale w to +-1 (perspective) or to
@@ -81,22 +98,23 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
     for (auto& row : P.p)
         for (double& v : row)
             v /= wScale;
-    scale /= std::abs(wScale);
+    const double row0 = RowScale(P, 0), row1 = RowScale(P, 1), row2 = RowScale(P, 2);
 
     const double a = P.p[0][0], b = P.p[1][1], e = P.p[2][2], f = P.p[2][3];
-    if (!IsZero(P.p[0][1], scale) || !IsZero(P.p[1][0], scale)) {
+    if (IsSingular(a) || IsSingular(b)) {
+        return Fail(Status::InvalidProjectionMatrix, "projection P00 = %.9g, P11 = %.9g: singular",
+                    a, b);
+    }
+    // Skew mixes y into x (and x into y): negligible only beside the scale it is mixed into.
+    if (!IsZero(P.p[0][1], std::abs(a)) || !IsZero(P.p[1][0], std::abs(b))) {
         return Fail(Status::InvalidProjectionMatrix,
-                    "projection P01 = %g, P10 = %g: rotated or skewed x/y is not supported",
+                    "projection P01 = %.9g, P10 = %.9g: rotated or skewed x/y is not supported",
                     P.p[0][1], P.p[1][0]);
     }
-    if (!IsZero(P.p[2][0], scale) || !IsZero(P.p[2][1], scale)) {
+    if (!IsZero(P.p[2][0], row2) || !IsZero(P.p[2][1], row2)) {
         return Fail(Status::InvalidProjectionMatrix,
-                    "projection P20 = %g, P21 = %g: oblique near planes are not supported",
+                    "projection P20 = %.9g, P21 = %.9g: oblique near planes are not supported",
                     P.p[2][0], P.p[2][1]);
-    }
-    if (IsZero(a, scale) || IsZero(b, scale)) {
-        return Fail(Status::InvalidProjectionMatrix, "projection P00 = %g, P11 = %g: singular", a,
-                    b);
     }
 
     const double zNdcScale = projection.clipDepthRange == ClipDepthRange::ZeroToOne ? 1.0 : 2.0;
@@ -108,15 +126,18 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
 
     if (perspective) {
         const double g = P.p[3][2];  // +-1: view depth w = g * z
-        if (!IsZero(P.p[0][3], scale) || !IsZero(P.p[1][3], scale)) {
-            return Fail(Status::InvalidProjectionMatrix,
-                        "projection P03 = %g, P13 = %g: a translated perspective frustum is not "
-                        "supported (bake the translation into the view matrix)",
-                        P.p[0][3], P.p[1][3]);
+        if (!IsZero(P.p[0][3], row0) || !IsZero(P.p[1][3], row1)) {
+            return Fail(
+                Status::InvalidProjectionMatrix,
+                "projection P03 = %.9g, P13 = %.9g: a translated perspective frustum is not "
+                "supported (bake the translation into the view matrix)",
+                P.p[0][3], P.p[1][3]);
         }
-        if (IsZero(f, scale)) {
+        // Any P23 other than 0 makes the depth vary with 1/w; its size beside P22 only places
+        // the near plane, which may be at any scale.
+        if (f == 0.0) {
             return Fail(Status::InvalidProjectionMatrix,
-                        "projection P23 = 0: depth does not vary with distance");
+                        "projection P23 = %.9g: depth does not vary with distance", f);
         }
         // NDC z = e / g + f / w, so 1/w is linear in the stored depth.
         out.reversedZ = f > 0.0;
@@ -128,7 +149,7 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
         const double invFar = out.reversedZ ? invAt0 : invAt1;
         if (!(invNear > 0.0) || !std::isfinite(1.0 / invNear)) {
             return Fail(Status::InvalidProjectionMatrix,
-                        "projection near plane at view depth %g is not in front of the camera",
+                        "projection near plane at view depth %.9g is not in front of the camera",
                         1.0 / invNear);
         }
         out.nearPlane = 1.0 / invNear;
@@ -138,15 +159,18 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
         offsetY = P.p[1][2] / g;
         out.axisSign[2] = g;
     } else {
-        if (!IsZero(P.p[0][2], scale) || !IsZero(P.p[1][2], scale)) {
-            return Fail(Status::InvalidProjectionMatrix,
-                        "projection P02 = %g, P12 = %g: an oblique orthographic projection is not "
-                        "supported",
-                        P.p[0][2], P.p[1][2]);
+        if (!IsZero(P.p[0][2], row0) || !IsZero(P.p[1][2], row1)) {
+            return Fail(
+                Status::InvalidProjectionMatrix,
+                "projection P02 = %.9g, P12 = %.9g: an oblique orthographic projection is not "
+                "supported",
+                P.p[0][2], P.p[1][2]);
         }
-        if (IsZero(e, scale)) {
+        // Any P22 other than 0 makes the depth vary with z; its size beside P23 only places
+        // the depth range, which may be at any scale.
+        if (e == 0.0) {
             return Fail(Status::InvalidProjectionMatrix,
-                        "projection P22 = 0: depth does not vary with distance");
+                        "projection P22 = %.9g: depth does not vary with distance", e);
         }
         if (projection.depthDirection == DepthDirection::Auto) {
             return Fail(Status::InvalidProjectionMatrix,

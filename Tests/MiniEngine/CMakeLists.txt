@@ -137,6 +137,31 @@ hbao_bad_input(SceneIsAFifo "scene.fifo: is not a regular file" --scene ${HBAO_B
 hbao_bad_input(BadWidth "--width" --width 0)
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
 
+# A camera whose projection the library refuses (a field of view so narrow that its focal
+# length overflows a float) is named in the error; cameras of very large and very small worlds
+# are accepted.
+set(HBAO_CAMERA_ONLY_GLTF "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"camera\":0}],\"cameras\":[{\"type\":\"perspective\",\"name\":\"@NAME@\",\"perspective\":{\"yfov\":@YFOV@,\"znear\":@ZNEAR@,\"zfar\":@ZFAR@}}]}")
+foreach(camera "needle|1e-40|0.1|10" "huge|1|1e6|1e9" "tiny|1|1e-6|1e-3")
+    string(REPLACE "|" ";" fields "${camera}")
+    list(GET fields 0 NAME)
+    list(GET fields 1 YFOV)
+    list(GET fields 2 ZNEAR)
+    list(GET fields 3 ZFAR)
+    string(CONFIGURE "${HBAO_CAMERA_ONLY_GLTF}" text @ONLY)
+    file(WRITE ${HBAO_BAD_INPUT_DIR}/camera-${NAME}.gltf "${text}")
+endforeach()
+hbao_bad_input(RefusedProjectionNamesTheCamera
+               "camera \"needle\" \\(glTF camera 0 of node 0, --camera needle\\): InvalidProjectionMatrix"
+               --scene ${HBAO_BAD_INPUT_DIR}/camera-needle.gltf --camera needle)
+foreach(world huge tiny)
+    add_test(NAME MiniEngine.RendersACameraOfA${world}World
+             COMMAND hbao_mini_engine --validation --width 64 --height 36
+                     --scene ${HBAO_BAD_INPUT_DIR}/camera-${world}.gltf
+                     --out ${HBAO_BAD_INPUT_DIR}/camera-${world})
+    set_tests_properties(MiniEngine.RendersACameraOfA${world}World PROPERTIES TIMEOUT 150
+                         ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+endforeach()
+
 # A scene with no geometry renders, and its AO is 1 everywhere (the scene tests' empty-scene case
 # checks the image); here the main job must succeed on it.
 add_test(NAME MiniEngine.RendersASceneWithoutGeometry

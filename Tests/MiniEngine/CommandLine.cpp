@@ -58,12 +58,17 @@ bool ChooseCamera(const GltfScene& scene, const std::string& choice, double aspe
                   ViewCamera* camera, std::string* error) {
     if (choice == "auto" || (choice.empty() && scene.cameras.empty())) {
         *camera = AutoCamera(scene, aspect);
+        camera->source =
+            "the automatic camera" + std::string(choice.empty() ? "" : ", --camera auto");
         return true;
     }
     const std::string wanted = choice.empty() ? "0" : choice;
     for (size_t i = 0; i < scene.cameras.size(); ++i) {
         if (scene.cameras[i].name == wanted || std::to_string(i) == wanted) {
             *camera = FromGltf(scene.cameras[i], aspect);
+            camera->source = "glTF camera " + std::to_string(scene.cameras[i].camera) +
+                             " of node " + std::to_string(scene.cameras[i].node) +
+                             (choice.empty() ? ", the first camera" : ", --camera " + choice);
             return true;
         }
     }

@@ -107,8 +107,13 @@ int RunHeadless(const MainOptions& o) {
         request.readBack = last;
         frame = engine.RenderFrame(request);
         if (!frame.status) {
-            std::fprintf(stderr, "\nerror: frame %u: %s: %s\n", i, StatusName(frame.status.status),
-                         frame.status.detail);
+            // The projection is the camera's: name it, so that the user knows which to fix.
+            const std::string which =
+                frame.status.status == Status::InvalidProjectionMatrix
+                    ? "camera \"" + camera.name + "\" (" + camera.source + "): "
+                    : std::string();
+            std::fprintf(stderr, "\nerror: frame %u: %s%s: %s\n", i, which.c_str(),
+                         StatusName(frame.status.status), frame.status.detail);
             return 1;
         }
         if (frame.timings.valid) {

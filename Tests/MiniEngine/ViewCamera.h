@@ -18,6 +18,9 @@ namespace hbao::mini {
 
 struct ViewCamera {
     std::string name;
+    // Where it comes from, for messages: "glTF camera C of node N" or "the automatic camera",
+    // with the --camera choice that picked it.
+    std::string source;
     glm::dmat4 view{1.0};        // world to view, right-handed, looking down -Z
     glm::dmat4 projection{1.0};  // reversed-Z, [0,1] depth, NDC y = -1 on the first row
     bool orthographic = false;

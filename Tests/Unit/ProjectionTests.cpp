@@ -2,9 +2,11 @@
 // matrix it does not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/gtc/matrix_access.hpp>
+#include <glm/matrix.hpp>
 #include <ostream>
 #include <string>
 
@@ -173,6 +175,114 @@ TEST(Projection, OrthographicDepthRangeQuery) {
     camera.depthDirection = DepthDirection::Reversed;
     ASSERT_TRUE(GetProjectionDepthRange(scenes::ToProjection(camera), &range).Ok());
     EXPECT_TRUE(range.reversedZ);
+}
+
+// A world of any scale: the matrix's elements differ by many orders of magnitude, and every
+// depth, the near and far planes and the reconstructed positions must still come out right.
+struct WorldScale {
+    const char* name;
+    double nearPlane, farPlane;
+};
+
+// gtest prints parameters in test names; the name is what a reader wants.
+void PrintTo(const WorldScale& w, std::ostream* os) {
+    *os << w.name;
+}
+
+class ProjectionAtWorldScale
+    : public ::testing::TestWithParam<std::tuple<ConventionCase, WorldScale, MatrixLayout>> {};
+
+TEST_P(ProjectionAtWorldScale, IsAcceptedAndLinearisesExactly) {
+    const auto& [c, world, layout] = GetParam();
+    const double n = world.nearPlane, f = world.farPlane;
+    // The camera looks down +z from the origin; the orthographic view is as wide as the depth
+    // range is deep, so that x and y are on the world's scale too.
+    const Camera camera =
+        scenes::LookAt(c.convention, {0, 0, 0}, {0, 0, 1}, 60.0, 1.5, n, c.infinite ? 0.0 : f, f);
+    core::ProjectionInfo info;
+    const Result r = core::AnalyzeProjection(scenes::ToProjection(camera, layout), &info);
+    ASSERT_TRUE(r.Ok()) << r.detail;
+    EXPECT_EQ(info.reversedZ, c.reversed);
+    EXPECT_NEAR(info.nearPlane, n, 1e-4 * n);
+    if (c.infinite) {
+        EXPECT_TRUE(std::isinf(info.farPlane));
+    } else {
+        EXPECT_NEAR(info.farPlane, f, 1e-4 * f);
+    }
+    for (const double t : {1.5, 10.0, 300.0, 900.0}) {
+        const double depth = n * t;
+        const glm::dvec3 point(0.2 * depth, -0.1 * depth, depth);
+        const Projected p = Project(camera, point);
+        const double linear = info.depthScale * p.stored + info.depthOffset;
+        const double z = info.orthographic ? linear : 1.0 / linear;
+        EXPECT_NEAR(z, p.viewDepth, 1e-3 * p.viewDepth) << c.name << " at depth " << depth;
+        const double k = info.orthographic ? 1.0 : z;
+        EXPECT_NEAR((p.u * info.uvToViewScale[0] + info.uvToViewOffset[0]) * k, p.view.x,
+                    1e-3 * depth);
+        EXPECT_NEAR((p.v * info.uvToViewScale[1] + info.uvToViewOffset[1]) * k, p.view.y,
+                    1e-3 * depth);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LargeAndSmallWorlds, ProjectionAtWorldScale,
+    ::testing::Combine(
+        ::testing::Values(ConventionCase{"D3D", Convention::D3D, false, false},
+                          ConventionCase{"GL", Convention::GL, false, false},
+                          ConventionCase{"Vulkan", Convention::Vulkan, false, false},
+                          ConventionCase{"ReversedZ", Convention::ReversedZ, true, false},
+                          ConventionCase{"InfiniteFar", Convention::InfiniteFar, false, true},
+                          ConventionCase{"ReversedInfinite", Convention::ReversedInfinite, true,
+                                         true},
+                          ConventionCase{"Orthographic", Convention::Orthographic, false, false}),
+        ::testing::Values(WorldScale{"Large", 1e6, 1e9}, WorldScale{"Small", 1e-6, 1e-3}),
+        ::testing::Values(MatrixLayout::ColumnMajor, MatrixLayout::RowMajor)),
+    [](const auto& testInfo) {
+        return std::string(std::get<0>(testInfo.param).name) + "_" +
+               std::get<1>(testInfo.param).name +
+               (std::get<2>(testInfo.param) == MatrixLayout::RowMajor ? "_RowMajor"
+                                                                      : "_ColumnMajor");
+    });
+
+// Elements more than 1e6 times the w term: a focal length of a 1e-6 rad field of view, and an
+// off-centre term of a frustum far off the view axis.
+TEST(Projection, ElementsFarLargerThanTheWTermAreAccepted) {
+    const double fov = 1e-6;  // radians
+    const glm::dmat4 matrices[] = {
+        glm::perspectiveLH_ZO(fov, 1.0, 0.1, 100.0),
+        glm::perspectiveLH_ZO(fov, 1.0, 1e6, 1e9),
+        glm::frustumLH_ZO(2e6 - 1.0, 2e6 + 1.0, -1.0, 1.0, 1.0, 100.0),
+    };
+    for (const glm::dmat4& projection : matrices) {
+        Camera camera = scenes::LookAt(Convention::D3D, {0, 0, 0}, {0, 0, 1}, 60, 1, 0.1, 50);
+        camera.projection = projection;
+        core::ProjectionInfo info;
+        const Result r = core::AnalyzeProjection(scenes::ToProjection(camera), &info);
+        ASSERT_TRUE(r.Ok()) << r.detail;
+        // A point on the frustum's own axis, at three times the near plane.
+        const double z = 3.0 * info.nearPlane;
+        const glm::dvec4 clipCentre = glm::inverse(projection) * glm::dvec4(0.1, -0.2, 0.5, 1.0);
+        const glm::dvec3 onAxis =
+            glm::dvec3(clipCentre) / clipCentre.w * (z / (clipCentre.z / clipCentre.w));
+        const Projected p = Project(camera, onAxis);
+        const double depth = 1.0 / (info.depthScale * p.stored + info.depthOffset);
+        EXPECT_NEAR(depth, z, 1e-4 * z);
+        const double x = (p.u * info.uvToViewScale[0] + info.uvToViewOffset[0]) * depth;
+        const double y = (p.v * info.uvToViewScale[1] + info.uvToViewOffset[1]) * depth;
+        EXPECT_NEAR(x, onAxis.x, 1e-4 * std::max(std::abs(onAxis.x), z * fov));
+        EXPECT_NEAR(y, onAxis.y, 1e-4 * std::max(std::abs(onAxis.y), z * fov));
+    }
+}
+
+// A refusal prints the elements as they are, so that it never reads as the shape it asks for.
+TEST(Projection, RefusalPrintsTheElementsExactly) {
+    Camera camera = scenes::LookAt(Convention::D3D, {0, 0, 0}, {0, 0, 1}, 60, 1, 0.1, 50);
+    camera.projection[3][3] = 1e-5;  // P33 beside P32 = 1: neither shape
+    core::ProjectionInfo info;
+    const Result r = core::AnalyzeProjection(scenes::ToProjection(camera), &info);
+    EXPECT_EQ(r.status, Status::InvalidProjectionMatrix);
+    EXPECT_NE(std::string(r.detail).find("(0, 0, 1, 9.99999975e-06)"), std::string::npos)
+        << r.detail;
 }
 
 struct BadMatrixCase {
