@@ -167,12 +167,39 @@ void Check(const json& root, PluginDescriptor* d) {
     }
 }
 
+// "NAME:LINE:COLUMN: not valid JSON: why", LINE and COLUMN (1-based, the column in bytes) of the
+// character the parser stopped at.
+std::string JsonErrorMessage(const std::string& text, const std::string& sourceName,
+                             const json::parse_error& error) {
+    // error.byte counts the characters read, the offending one included (one past the end at an
+    // unexpected end of input).
+    const size_t at = std::min<size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
+    size_t line = 1, lineStart = 0;
+    for (size_t i = 0; i < at; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    }
+    // what() is "[json.exception.parse_error.N] parse error at line L, column C: why".
+    std::string why = error.what();
+    const size_t parseError = why.find("parse error");
+    const size_t colon = parseError == std::string::npos ? parseError : why.find(": ", parseError);
+    if (colon != std::string::npos) why = why.substr(colon + 2);
+    return sourceName + ":" + std::to_string(line) + ":" + std::to_string(at - lineStart + 1) +
+           ": not valid JSON: " + why;
+}
+
 }  // namespace
 
 DescriptorResult ParsePluginDescriptor(const std::string& text, const std::string& sourceName,
                                        PluginDescriptor* descriptor) {
-    json root = json::parse(text, nullptr, false);
-    if (root.is_discarded()) return {false, sourceName + ": not valid JSON"};
+    json root;
+    try {
+        root = json::parse(text);
+    } catch (const json::parse_error& error) {
+        return {false, JsonErrorMessage(text, sourceName, error)};
+    }
     PluginDescriptor d;
     try {
         Check(root, &d);

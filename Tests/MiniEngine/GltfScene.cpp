@@ -304,6 +304,9 @@ GlbLayout ParseGlbContainer(const std::vector<unsigned char>& bytes,
         if (chunk == 0 && type != kGlbJsonChunk) {
             Fail("invalid glTF binary: its first chunk is not the JSON chunk");
         }
+        if (chunk == 0 && chunkLength == 0) {
+            Fail("invalid glTF binary: its JSON chunk is empty (its length is 0)");
+        }
         if (chunk == 1 && type != kGlbBinChunk) {
             Fail("invalid glTF binary: its second chunk is not a BIN chunk (type 0x" + [&] {
                 char hex[16];
@@ -347,6 +350,15 @@ GlbLayout ParseGlbContainer(const std::vector<unsigned char>& bytes,
 // ---------------------------------------------------------------------------------------------
 // Step 2: the JSON and the glTF schema.
 
+// A byte that may stand outside a string in JSON: whitespace, punctuation, and the characters of
+// numbers and of true, false and null.
+bool MayStandOutsideAString(unsigned char c) {
+    return std::strchr(" \t\r\n{}[]:,-+.0123456789eEtruefalsn", c) != nullptr && c != '\0';
+}
+
+// Counts the nesting only up to the first byte that cannot be JSON: the parser stops there with
+// its own message and position, which says more about a file that is not JSON at all (random
+// bytes, say) than a depth counted over brackets that happen to be in it.
 void CheckJsonDepth(const unsigned char* data, size_t size) {
     int depth = 0;
     bool inString = false, escape = false;
@@ -362,6 +374,8 @@ void CheckJsonDepth(const unsigned char* data, size_t size) {
             }
         } else if (c == '"') {
             inString = true;
+        } else if (!MayStandOutsideAString(c)) {
+            return;
         } else if (c == '[' || c == '{') {
             if (++depth > kMaxJsonDepth) {
                 Fail("the JSON nests deeper than " + Str(kMaxJsonDepth) +

@@ -18,6 +18,7 @@
 #include <glm/vec4.hpp>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -1009,6 +1010,38 @@ TEST(GltfSceneBadFiles, NeitherGlbNorJson) {
     EXPECT_TRUE(Refused(WriteText(WorkDir() / "text.gltf", "hello, world"),
                         "the file is neither a glTF binary (it does not start with \"glTF\") nor "
                         "valid JSON: [json.exception.parse_error.101]"));
+}
+
+// Random bytes are refused by the JSON parser at the first byte that cannot be JSON, with its
+// line and column, whatever brackets happen to follow.
+TEST(GltfSceneBadFiles, RandomBytesAreNotJson) {
+    std::mt19937 random(14);
+    std::vector<unsigned char> bytes(1 << 20);
+    for (unsigned char& b : bytes)
+        b = static_cast<unsigned char>(random());
+    bytes[0] = 0xC3;  // not "glTF", not '{'
+    EXPECT_TRUE(Refused(WriteBytes(WorkDir() / "random.gltf", bytes.data(), bytes.size()),
+                        "nor valid JSON: [json.exception.parse_error.101] parse error at line 1, "
+                        "column 1"));
+}
+
+TEST(GltfSceneBadFiles, GlbWithAnEmptyJsonChunk) {
+    const auto u32 = [](std::vector<unsigned char>* out, uint32_t v) {
+        for (int i = 0; i < 4; ++i)
+            out->push_back(static_cast<unsigned char>(v >> (8 * i)));
+    };
+    // The JSON follows a chunk header that declares none of it, so that read as chunks, the
+    // JSON text is the second chunk's header.
+    const std::string json = "{\"asset\":{\"version\":\"2.0\"}}    ";
+    std::vector<unsigned char> glb;
+    u32(&glb, 0x46546C67);  // "glTF"
+    u32(&glb, 2);
+    u32(&glb, static_cast<uint32_t>(12 + 8 + json.size()));
+    u32(&glb, 0);
+    u32(&glb, 0x4E4F534A);  // "JSON"
+    glb.insert(glb.end(), json.begin(), json.end());
+    EXPECT_TRUE(Refused(WriteBytes(WorkDir() / "empty-json.glb", glb.data(), glb.size()),
+                        "invalid glTF binary: its JSON chunk is empty (its length is 0)"));
 }
 
 TEST(GltfSceneBadFiles, TruncatedJson) {

@@ -96,7 +96,14 @@ TEST(PluginDescriptor, MalformedJsonAndMissingFilesAreRefused) {
     PluginDescriptor d;
     DescriptorResult r = ParsePluginDescriptor("{\"name\": ", "broken.json", &d);
     EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.message, "broken.json: not valid JSON");
+    EXPECT_EQ(r.message.rfind("broken.json:1:10: not valid JSON: ", 0), 0u) << r.message;
+    EXPECT_NE(r.message.find("unexpected end of input"), std::string::npos) << r.message;
+    // The line and column of the character the parser stopped at: the second comma.
+    r = ParsePluginDescriptor("{\n  \"name\": \"HBAO\",\n  \"version\": 1,,\n}\n", "broken.json",
+                              &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message.rfind("broken.json:3:16: not valid JSON: ", 0), 0u) << r.message;
+    EXPECT_NE(r.message.find("unexpected ','"), std::string::npos) << r.message;
     r = LoadPluginDescriptor("/nonexistent/plugin.json", &d);
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened: no such file");
