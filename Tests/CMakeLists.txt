@@ -202,6 +202,12 @@ target_include_directories(hbao_pass_profile PRIVATE ${HBAO_PROFILE_SPIRV})
 target_link_libraries(hbao_pass_profile PRIVATE hbao_core_internal hbao_vulkan_test_device
                       hbao_test_scenes CLI11::CLI11 hbao_warnings)
 target_compile_options(hbao_pass_profile PRIVATE -Wno-missing-field-initializers)
+# Every candidate of the profile writes what the shipped pass writes, under the validation layer.
+add_test(NAME PassProfile.CandidatesMatchTheShippedPasses
+         COMMAND hbao_pass_profile --size 160x96 --frames 2 --warmup 0 --validation
+                 --check-candidates --json ${CMAKE_CURRENT_BINARY_DIR}/pass_profile_check.json)
+set_tests_properties(PassProfile.CandidatesMatchTheShippedPasses PROPERTIES TIMEOUT 300
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 # Sky fraction, optional features on/off and RenderAO's CPU time (figures, not a test).
 add_executable(hbao_skip_benchmark Benchmarks/SkipBenchmark.cpp Vulkan/AllocationCounter.cpp)
 target_include_directories(hbao_skip_benchmark PRIVATE Vulkan)

@@ -400,16 +400,20 @@ int main(int argc, char** argv) {
     CLI::App app{"HBAO+ pass profile: each compute pass beside its ablations and candidates"};
     std::vector<std::string> sizes = {"1920x1080", "3840x2160"};
     uint32_t frames = 100, warmup = 20;
-    bool statistics = false;
+    bool statistics = false, validation = false, check = false;
     std::string json = "pass_profile.json";
     app.add_option("--size", sizes, "WxH, repeatable");
     app.add_option("--frames", frames, "measured runs per variant")->check(CLI::Range(1, 400));
     app.add_option("--warmup", warmup, "runs before measuring")->check(CLI::Range(0, 100));
     app.add_flag("--statistics", statistics, "print the driver's pipeline statistics");
+    app.add_flag("--validation", validation,
+                 "run with the Khronos validation layer; any message fails the run");
+    app.add_flag("--check-candidates", check,
+                 "fail unless every candidate writes what the shipped pass writes");
     app.add_option("--json", json, "where to write the figures");
     CLI11_PARSE(app, argc, argv);
 
-    VulkanTestDevice d(false);
+    VulkanTestDevice d(validation);
     if (!d.ok()) {
         std::fprintf(stderr, "error: %s\n", d.error().c_str());
         return 1;
@@ -651,8 +655,25 @@ int main(int argc, char** argv) {
             VkBufferImageCopy region{};
             region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, sliceTarget->layers};
             region.imageExtent = {sliceTarget->width, sliceTarget->height, 1};
-            vkCmdCopyImageToBuffer(cb, targets.at(core::TargetId::SliceDepth).image,
-                                   VK_IMAGE_LAYOUT_GENERAL, sliceHalves, 1, &region);
+            // Through TRANSFER_SRC and back, as the validation layer's performance checks want.
+            VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+            b.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+            b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+            b.oldLayout = VK_IMAGE_LAYOUT_GENERAL;
+            b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+            b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+            b.image = targets.at(core::TargetId::SliceDepth).image;
+            b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, sliceTarget->layers};
+            vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                 VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 0, nullptr, 1, &b);
+            vkCmdCopyImageToBuffer(cb, b.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, sliceHalves,
+                                   1, &region);
+            std::swap(b.oldLayout, b.newLayout);
+            b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+            b.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+            vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 1,
+                                 &b);
         });
         VkDescriptorBufferInfo sliceHalvesInfo{sliceHalves, 0, VK_WHOLE_SIZE};
         size_t fusedRow = SIZE_MAX;
@@ -766,9 +787,10 @@ int main(int argc, char** argv) {
             rows.push_back(
                 {size, "floor", c.name, ms, pixels * c.bytesPerPixel / (ms * 1e-3) * 1e-9});
         }
-        {
+        if (!validation) {
             // The copy engine's own image copy, R32F to R32F: what the hardware reaches with no
-            // shader at all.
+            // shader at all. In GENERAL layout like every image here, which the validation
+            // layer's performance checks flag, so not under --validation.
             const double ms = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
                 VkImageCopy region{};
                 region.srcSubresource =
@@ -799,6 +821,27 @@ int main(int argc, char** argv) {
         else
             std::printf("%12s\n", "-");
     }
+    int failures = 0;
+    if (validation) {
+        for (const std::string& m : d.validationMessages()) {
+            std::fprintf(stderr, "validation: %s\n", m.c_str());
+            ++failures;
+        }
+    }
+    if (check) {
+        // A candidate must write what the shipped pass writes: exactly, except the fused blur,
+        // whose x-blurred values stay FP32 in shared memory where the two passes round them to
+        // the R16F target, which moves an 8-bit output by at most one step.
+        for (const Row& r : rows) {
+            if (r.variant.rfind("candidate", 0) != 0) continue;
+            const double allowed = r.pass == "BlurXY" ? 1.0 / 255.0 + 1e-6 : 0.0;
+            if (!(r.maxDifference >= 0.0 && r.maxDifference <= allowed)) {
+                std::fprintf(stderr, "error: %s %s / %s differs from the shipped pass by %g\n",
+                             r.size.c_str(), r.pass.c_str(), r.variant.c_str(), r.maxDifference);
+                ++failures;
+            }
+        }
+    }
     FILE* f = std::fopen(json.c_str(), "w");
     if (f == nullptr) {
         std::fprintf(stderr, "error: cannot write %s\n", json.c_str());
@@ -815,5 +858,5 @@ int main(int argc, char** argv) {
     std::fprintf(f, "  ]\n}\n");
     std::fclose(f);
     std::printf("wrote %s\n", json.c_str());
-    return 0;
+    return failures == 0 ? 0 : 1;
 }
