@@ -2,6 +2,7 @@
 // into the path a refusal prints and into the accessors, so a path cannot name another field.
 #include <hbao/ParameterRanges.h>
 
+#include <cfloat>
 #include <iterator>
 #include <type_traits>
 
@@ -153,14 +154,15 @@ constexpr ParameterRange kTable[] = {
     Bool(Id::BlurEnable, HBAO_FIELD(blur.enable), true, Id::None, "Depth-aware blur of the AO."),
     Enum(Id::BlurRadius, HBAO_FIELD(blur.radius), BlurRadius::Four, kBlurRadii, Id::BlurEnable,
          "Blur taps on each side."),
-    Float(Id::BlurSharpness, HBAO_FIELD(blur.sharpness), 16, AtLeast(0), 16, Id::BlurEnable,
-          "How strongly the blur stops at depth edges; 0 blurs across them."),
+    Float(Id::BlurSharpness, HBAO_FIELD(blur.sharpness), 16, AtLeast(0), kMaxBlurSharpness,
+          Id::BlurEnable, "How strongly the blur stops at depth edges; 0 blurs across them."),
     Bool(Id::BlurSharpnessProfileEnable, HBAO_FIELD(blur.sharpnessProfile.enable), false,
          Id::BlurEnable, "Vary the blur sharpness with depth."),
     Float(Id::BlurSharpnessProfileForegroundScale,
-          HBAO_FIELD(blur.sharpnessProfile.foregroundSharpnessScale), 4, AtLeast(0), kInf,
-          Id::BlurSharpnessProfileEnable,
-          "Sharpness multiplier at the profile's foreground depth."),
+          HBAO_FIELD(blur.sharpnessProfile.foregroundSharpnessScale), 4, AtLeast(0),
+          kMaxBlurSharpnessForegroundScale, Id::BlurSharpnessProfileEnable,
+          "Sharpness multiplier at the profile's foreground depth (times the blur sharpness, "
+          "at most the largest float)."),
     Float(Id::BlurSharpnessProfileForegroundViewDepth,
           HBAO_FIELD(blur.sharpnessProfile.foregroundViewDepth), 0, AtLeast(0), kInf,
           Id::BlurSharpnessProfileEnable, "View depth where the profile starts."),
@@ -185,6 +187,7 @@ constexpr bool EveryFieldOnceInOrder() {
         if (static_cast<uint32_t>(kTable[i].id) != i) return false;
     return true;
 }
+static_assert(kMaxFloat == double{FLT_MAX}, "kMaxFloat is the largest float");
 static_assert(EveryFieldOnceInOrder(), "one entry per ParameterId, in ParameterId order");
 
 constexpr bool DefaultsAreTheStructs() {

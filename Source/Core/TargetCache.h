@@ -1,5 +1,8 @@
 // The size-dependent internal targets a context keeps: one set per target layout (viewport size
-// and feature set) in use, up to kMaxSets, the least recently used one retired to make room. A
+// and feature set) in use, up to kMaxSets, the least recently used one retired to make room.
+// kMaxSets is what the views of one frame may use between them without any call creating
+// targets: four-player split screen with a second view each (a mirror, a picture-in-picture, an
+// editor's viewports). More layouts than that, used in turn, rebuild a set on every call. A
 // retired set may still be read by calls in flight on the GPU, so it is destroyed only
 // `retireDelay` calls later (Vulkan: maxCallsInFlight; GL keeps a deleted object alive while
 // commands use it, so 0 destroys it at once). `Set` is the backend's native objects.
@@ -19,7 +22,7 @@ namespace hbao::core {
 template <typename Set>
 class TargetCache {
 public:
-    static constexpr size_t kMaxSets = 4;
+    static constexpr size_t kMaxSets = 8;
 
     struct Entry {
         TargetLayout layout;

@@ -1,6 +1,28 @@
 #include "Core/TargetLayout.h"
 
+#include <limits>
+
+#include "Core/ResultBuilder.h"
+
 namespace hbao::core {
+namespace {
+
+uint64_t SaturatingMultiply(uint64_t a, uint64_t b) {
+    uint64_t product = 0;
+    return __builtin_mul_overflow(a, b, &product) ? std::numeric_limits<uint64_t>::max() : product;
+}
+
+uint64_t SaturatingAdd(uint64_t a, uint64_t b) {
+    uint64_t sum = 0;
+    return __builtin_add_overflow(a, b, &sum) ? std::numeric_limits<uint64_t>::max() : sum;
+}
+
+}  // namespace
+
+uint64_t InternalTarget::Bytes() const {
+    return SaturatingMultiply(SaturatingMultiply(SaturatingMultiply(width, height), layers),
+                              BytesPerTexel(format));
+}
 
 uint32_t BytesPerTexel(TargetFormat format) {
     switch (format) {
@@ -53,7 +75,8 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     auto add = [&layout](TargetId id, TargetFormat format, uint32_t tw, uint32_t th,
                          uint32_t layers) {
         layout.targets[layout.count++] = InternalTarget{id, format, tw, th, layers};
-        layout.totalBytes += layout.targets[layout.count - 1].Bytes();
+        layout.totalBytes =
+            SaturatingAdd(layout.totalBytes, layout.targets[layout.count - 1].Bytes());
     };
     // Who writes the output decides which intermediate results need a target of their own.
     const bool composite = plan.Contains(PassKind::Composite);
@@ -78,6 +101,35 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
         add(TargetId::FinalAO, TargetFormat::RGBA16F, w, h, 1);  // the debug colours
     }
     return layout;
+}
+
+Result CheckTargetLimits(const TargetLayout& layout, uint64_t tileBytes,
+                         const TargetLimits& limits) {
+    for (uint32_t i = 0; i < layout.count; ++i) {
+        const InternalTarget& t = layout.targets[i];
+        if (t.width > limits.maxDimension || t.height > limits.maxDimension) {
+            return Fail(Status::InvalidViewportDimensions,
+                        "the %s target is %ux%u, larger than the device's %s, %u", TargetName(t.id),
+                        t.width, t.height, limits.maxDimensionName, limits.maxDimension);
+        }
+        if (t.layers > limits.maxLayers) {
+            return Fail(Status::InvalidViewportDimensions,
+                        "the %s target has %u layers, more than the device's %s, %u",
+                        TargetName(t.id), t.layers, limits.maxLayersName, limits.maxLayers);
+        }
+    }
+    const uint64_t bytes = SaturatingAdd(layout.totalBytes, tileBytes);
+    if (bytes == std::numeric_limits<uint64_t>::max()) {
+        return Fail(Status::MemoryAllocationFailed,
+                    "the internal targets' size in bytes overflows 64 bits");
+    }
+    if (limits.maxBytes != 0 && bytes > limits.maxBytes) {
+        return Fail(Status::MemoryAllocationFailed,
+                    "the internal targets need %llu bytes, more than the device's %s, %llu bytes",
+                    static_cast<unsigned long long>(bytes), limits.maxBytesName,
+                    static_cast<unsigned long long>(limits.maxBytes));
+    }
+    return Success();
 }
 
 bool SameTargets(const TargetLayout& a, const TargetLayout& b) {

@@ -3,6 +3,8 @@
 // GPU memory a context reports is the same on every RHI.
 #pragma once
 
+#include <hbao/Status.h>
+
 #include <cstdint>
 
 #include "Core/PassPlan.h"
@@ -34,7 +36,8 @@ struct InternalTarget {
     TargetId id;
     TargetFormat format;
     uint32_t width, height, layers;
-    uint64_t Bytes() const { return uint64_t{width} * height * layers * BytesPerTexel(format); }
+    // Saturates at UINT64_MAX: a size no device can hold must not wrap round to a small one.
+    uint64_t Bytes() const;
 };
 
 struct TargetLayout {
@@ -50,6 +53,24 @@ struct TargetLayout {
 // sampled slice depths follow DepthStorage; normals are RGBA16F and AO R16F, both well inside the
 // 1/255 the backends must match the reference to.
 TargetLayout BuildTargetLayout(const PassPlan& plan);
+
+// What a device can create, each limit with the name its API gives it. maxBytes 0: no portable
+// query (GL), only a byte count that overflows is refused.
+struct TargetLimits {
+    uint32_t maxDimension;
+    const char* maxDimensionName;  // "maxImageDimension2D", "GL_MAX_TEXTURE_SIZE"
+    uint32_t maxLayers;
+    const char* maxLayersName;
+    uint64_t maxBytes;
+    const char* maxBytesName;
+};
+
+// Checks, before anything is created, that every target of the layout fits the device's limits
+// and that the targets and `tileBytes` of tile buffer fit its memory: a driver asked for more may
+// crash rather than fail. InvalidViewportDimensions names the target, its size and the limit;
+// MemoryAllocationFailed the bytes and the memory.
+Result CheckTargetLimits(const TargetLayout& layout, uint64_t tileBytes,
+                         const TargetLimits& limits);
 
 // The same targets in the same order: a backend's kept set serves this layout.
 bool SameTargets(const TargetLayout& a, const TargetLayout& b);

@@ -1,5 +1,6 @@
 #include "Core/Validation.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -169,6 +170,22 @@ Result ValidateFrameDesc(const FrameDesc& frame, const Parameters& parameters) {
     if (!std::isfinite(depth.metersToViewSpaceUnits) || !(depth.metersToViewSpaceUnits > 0.0f)) {
         return Fail(Status::InvalidMetersToViewSpaceUnits, "depth.metersToViewSpaceUnits = %g",
                     depth.metersToViewSpaceUnits);
+    }
+    // The blur's sharpness is per view-space unit: a small metersToViewSpaceUnits can carry it
+    // past the largest float, where the blur's weights turn NaN (kMaxBlurSharpness says why).
+    if (parameters.blur.enable) {
+        const BlurSharpnessProfile& profile = parameters.blur.sharpnessProfile;
+        const double scale =
+            profile.enable ? std::max(1.0f, profile.foregroundSharpnessScale) : 1.0;
+        const double sharpness = scale * parameters.blur.sharpness / depth.metersToViewSpaceUnits;
+        if (sharpness > kMaxFloat) {
+            char sharpnessText[32], maxText[32];
+            return Fail(Status::ParameterOutOfRange,
+                        "parameters.blur.sharpness%s / depth.metersToViewSpaceUnits = %s exceeds "
+                        "the largest float, %s",
+                        profile.enable ? " * blur.sharpnessProfile.foregroundSharpnessScale" : "",
+                        Exact(sharpness, sharpnessText), Exact(kMaxFloat, maxText));
+        }
     }
     const TextureInfo& tex = frame.depthTexture;
     if (tex.width == 0 || tex.height == 0) {

@@ -7,6 +7,7 @@
 // and 1/255 on 99.5 % (the passes after LinearizeDepth only reported). Each case prints its
 // figures.
 #include <gtest/gtest.h>
+#include <hbao/ParameterRanges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -649,6 +650,101 @@ TEST_P(OnBackend, ResizeSequenceAndSteadyState) {
     RunAndCompare(c);
     EXPECT_EQ(Context().GetStatistics().imagesCreated, resized.imagesCreated);
     EXPECT_GT(Context().GetAllocatedGpuMemoryBytes(), 0u);
+}
+
+// Sizes past the device's largest image are refused before anything is created, naming the
+// target, its size and the device's limit; the context then works on.
+TEST_P(OnBackend, TargetsLargerThanTheDeviceAllowsAreRefused) {
+    const ContextStatistics before = Context().GetStatistics();
+    for (const uint32_t side : {20000u, 65536u, 0xFFFFFFFFu}) {
+        const Result r = Context().PreCreateTargets(Parameters{}, side, side);
+        EXPECT_EQ(r.status, Status::InvalidViewportDimensions) << side << ": " << r.detail;
+        const std::string size = std::to_string(side) + "x" + std::to_string(side);
+        EXPECT_NE(std::string(r.detail).find("ViewDepth target is " + size), std::string::npos)
+            << r.detail;
+        const bool namesLimit =
+            std::string(r.detail).find("maxImageDimension2D") != std::string::npos ||
+            std::string(r.detail).find("GL_MAX_TEXTURE_SIZE") != std::string::npos;
+        EXPECT_TRUE(namesLimit) << r.detail;
+    }
+    EXPECT_EQ(Context().GetStatistics().imagesCreated, before.imagesCreated)
+        << "nothing was created";
+    EXPECT_EQ(Context().GetStatistics().memoryAllocations, before.memoryAllocations);
+    const Result r = Context().PreCreateTargets(Parameters{}, 64, 40);
+    EXPECT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+}
+
+// The blur sharpness profile's foreground scale at its bound keeps every blur weight finite: the
+// AO is finite, within [0, 1] and not all 0 (past the bound the sharpness rounds to float
+// infinity and a tap at the centre's depth weighs inf * 0); the value past it is refused.
+TEST_P(OnBackend, BlurForegroundScaleAtItsBoundKeepsTheAOFinite) {
+    const auto camera = scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60, 1.5, 0.1, 100);
+    const auto scene = scenes::Render(scenes::Courtyard(), camera, {48, 32, 1, 0.0f, 1.0f});
+    TestFrame frame;
+    frame.depth.projection = scenes::ToProjection(camera);
+    frame.depthImage = {48, 32, 1, DepthFormat::D32, &scene.hardwareDepth.texels};
+    frame.outputFormat = OutputFormat::RGBA32F;
+    Parameters p;
+    p.blur.sharpnessProfile = {true, static_cast<float>(kMaxBlurSharpnessForegroundScale), 0.0f,
+                               20.0f};
+    const Result r = backend_->Render(frame, p);
+    ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+    const std::vector<float> out = backend_->ReadOutput();
+    ASSERT_EQ(out.size(), 48u * 32u * 4u);
+    float largest = 0.0f;
+    for (size_t i = 0; i < out.size(); i += 4) {
+        ASSERT_TRUE(std::isfinite(out[i]) && out[i] >= 0.0f && out[i] <= 1.0f)
+            << "pixel " << i / 4 << " = " << out[i];
+        largest = std::max(largest, out[i]);
+    }
+    EXPECT_GT(largest, 0.5f) << "the AO image is all dark";
+    p.blur.sharpnessProfile.foregroundSharpnessScale = 1e38f;
+    const Result refused = backend_->Render(frame, p);
+    EXPECT_EQ(refused.status, Status::ParameterOutOfRange) << refused.detail;
+    EXPECT_NE(std::string(refused.detail).find("foregroundSharpnessScale"), std::string::npos)
+        << refused.detail;
+    backend_->ReleaseFrame();
+}
+
+// Views of several sizes in one frame (split screen, a mirror, an editor's viewports) alternate
+// every call: up to TargetCache::kMaxSets sizes, each size's targets are made in the first round
+// and every later round creates and allocates nothing.
+TEST_P(OnBackend, AlternatingViewSizesCreateTargetsOnlyInTheFirstRound) {
+    for (const uint32_t sizes : {5u, 8u}) {
+        const Result created = backend_->CreateContext({});
+        ASSERT_TRUE(created.Ok()) << created.detail;
+        std::vector<scenes::RenderedScene> rendered;
+        std::vector<TestFrame> frames(sizes);
+        for (uint32_t i = 0; i < sizes; ++i) {
+            const uint32_t w = 32 + 4 * i, h = 20 + 2 * i;
+            const auto camera = scenes::LookAt(Convention::D3D, {-2, 3, -6}, {0, 1, 4}, 60,
+                                               double(w) / h, 0.1, 100);
+            rendered.push_back(scenes::Render(scenes::Courtyard(), camera, {w, h, 1, 0.0f, 1.0f}));
+            frames[i].depth.projection = scenes::ToProjection(camera);
+            frames[i].outputFormat = OutputFormat::RGBA16F;
+        }
+        for (uint32_t i = 0; i < sizes; ++i) {
+            frames[i].depthImage = {32 + 4 * i, 20 + 2 * i, 1, DepthFormat::D32,
+                                    &rendered[i].hardwareDepth.texels};
+        }
+        ContextStatistics firstRound;
+        const uint32_t rounds = 320 / sizes;
+        for (uint32_t round = 0; round < rounds; ++round) {
+            for (uint32_t i = 0; i < sizes; ++i) {
+                const Result r = backend_->Render(frames[i], Parameters{});
+                ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
+            }
+            if (round == 0) firstRound = Context().GetStatistics();
+        }
+        const ContextStatistics last = Context().GetStatistics();
+        EXPECT_GE(firstRound.imagesCreated, sizes) << sizes << " sizes: one set each";
+        EXPECT_EQ(last.imagesCreated, firstRound.imagesCreated)
+            << sizes << " sizes alternating for " << rounds << " rounds";
+        EXPECT_EQ(last.memoryAllocations, firstRound.memoryAllocations)
+            << sizes << " sizes alternating for " << rounds << " rounds";
+        EXPECT_EQ(last.renderCalls, uint64_t{rounds} * sizes);
+        backend_->ReleaseFrame();
+    }
 }
 
 // Timestamps on request: one entry per pass of the plan, read back after the GPU finished.

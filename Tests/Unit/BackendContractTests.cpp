@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -196,7 +197,7 @@ struct FakeSet {
     int id = -1;
 };
 
-TEST(TargetCache, KeepsFourSetsAndRetiresTheLeastRecentlyUsedAfterTheDelay) {
+TEST(TargetCache, KeepsMaxSetsAndRetiresTheLeastRecentlyUsedAfterTheDelay) {
     core::TargetCache<FakeSet> cache;
     cache.Init(2);
     std::set<int> alive;
@@ -214,28 +215,38 @@ TEST(TargetCache, KeepsFourSetsAndRetiresTheLeastRecentlyUsedAfterTheDelay) {
     };
     uint64_t call = 0;
     core::TargetCache<FakeSet>::Entry* entry = nullptr;
-    for (uint32_t w = 1; w <= 4; ++w) {
+    constexpr uint32_t kMax = core::TargetCache<FakeSet>::kMaxSets;
+    for (uint32_t w = 1; w <= kMax; ++w) {
         ASSERT_TRUE(cache.FindOrCreate(layoutOf(w), 0, call, create, destroy, &entry).Ok());
         cache.MarkUsed(entry, call++);
     }
-    EXPECT_EQ(alive.size(), 4u);
+    EXPECT_EQ(alive.size(), kMax);
+    // Every kept size again, in turn, for many rounds: found, never created.
+    for (int round = 0; round < 50; ++round) {
+        for (uint32_t w = 1; w <= kMax; ++w) {
+            ASSERT_TRUE(cache.FindOrCreate(layoutOf(w), 0, call, create, destroy, &entry).Ok());
+            EXPECT_EQ(entry->set.id, static_cast<int>(w - 1));
+            cache.MarkUsed(entry, call++);
+        }
+    }
+    EXPECT_EQ(next, static_cast<int>(kMax));
     // Used again: found, not created.
     ASSERT_TRUE(cache.FindOrCreate(layoutOf(1), 0, call, create, destroy, &entry).Ok());
     EXPECT_EQ(entry->set.id, 0);
     cache.MarkUsed(entry, call++);
-    // A fifth size retires the least recently used (width 2, id 1), which lives two more calls.
-    ASSERT_TRUE(cache.FindOrCreate(layoutOf(5), 0, call, create, destroy, &entry).Ok());
+    // One size more retires the least recently used (width 2, id 1), which lives two more calls.
+    ASSERT_TRUE(cache.FindOrCreate(layoutOf(kMax + 1), 0, call, create, destroy, &entry).Ok());
     cache.MarkUsed(entry, call++);
     EXPECT_EQ(cache.LastUsed(), entry);
-    EXPECT_EQ(cache.LastUsed()->set.id, 4);
-    EXPECT_EQ(alive.size(), 5u);
+    EXPECT_EQ(cache.LastUsed()->set.id, static_cast<int>(kMax));
+    EXPECT_EQ(alive.size(), kMax + 1);
     cache.CollectRetired(call, destroy);
     EXPECT_TRUE(alive.count(1)) << "still within the delay";
     cache.CollectRetired(call + 1, destroy);
     EXPECT_FALSE(alive.count(1)) << "destroyed once the delay passed";
     // A different tile count is a different set.
-    ASSERT_TRUE(cache.FindOrCreate(layoutOf(5), 4, call, create, destroy, &entry).Ok());
-    EXPECT_EQ(entry->set.id, 5);
+    ASSERT_TRUE(cache.FindOrCreate(layoutOf(kMax + 1), 4, call, create, destroy, &entry).Ok());
+    EXPECT_EQ(entry->set.id, static_cast<int>(kMax) + 1);
     cache.Clear(destroy);
     EXPECT_TRUE(alive.empty());
     EXPECT_EQ(cache.LastUsed(), nullptr);
@@ -247,7 +258,8 @@ TEST(TargetCache, WithoutDelayDestroysAtOnceAndAFailedCreateIsFreed) {
     int created = 0, destroyed = 0;
     const auto destroy = [&](FakeSet&) { ++destroyed; };
     core::TargetCache<FakeSet>::Entry* entry = nullptr;
-    for (uint32_t w = 1; w <= 5; ++w) {
+    constexpr uint32_t kMax = core::TargetCache<FakeSet>::kMaxSets;
+    for (uint32_t w = 1; w <= kMax + 1; ++w) {
         core::TargetLayout layout;
         layout.targets[layout.count++] = {TargetId::AO, core::TargetFormat::R16F, w, 1, 1};
         ASSERT_TRUE(cache
@@ -261,12 +273,12 @@ TEST(TargetCache, WithoutDelayDestroysAtOnceAndAFailedCreateIsFreed) {
                         .Ok());
         cache.MarkUsed(entry, w);
     }
-    EXPECT_EQ(created, 5);
-    EXPECT_EQ(destroyed, 1) << "the fifth size destroyed the first at once";
+    EXPECT_EQ(created, static_cast<int>(kMax) + 1);
+    EXPECT_EQ(destroyed, 1) << "the size past kMaxSets destroyed the first at once";
     core::TargetLayout failing;
     failing.targets[failing.count++] = {TargetId::AO, core::TargetFormat::R16F, 99, 1, 1};
     const Result r = cache.FindOrCreate(
-        failing, 0, 6,
+        failing, 0, kMax + 2,
         [](const core::TargetLayout&, uint32_t, FakeSet*) {
             Result fail;
             fail.status = Status::MemoryAllocationFailed;
@@ -275,6 +287,50 @@ TEST(TargetCache, WithoutDelayDestroysAtOnceAndAFailedCreateIsFreed) {
         destroy, &entry);
     EXPECT_EQ(r.status, Status::MemoryAllocationFailed);
     EXPECT_EQ(destroyed, 3) << "the least recently used made room, then the partial set was freed";
+}
+
+// A layout past the device's limits is refused naming the target, its size and the limit; a size
+// whose byte count overflows 64 bits saturates instead of wrapping round to a small count.
+TEST(TargetLimits, RefuseWhatTheDeviceCannotHold) {
+    const core::TargetLimits limits{16384,
+                                    "maxImageDimension2D",
+                                    2048,
+                                    "maxImageArrayLayers",
+                                    uint64_t{1} << 30,
+                                    "largest device-local heap"};
+    core::TargetLayout layout;
+    layout.targets[layout.count++] = {TargetId::ViewDepth, core::TargetFormat::R32F, 16384, 16384,
+                                      1};
+    layout.totalBytes = layout.targets[0].Bytes();
+    EXPECT_EQ(layout.totalBytes, uint64_t{16384} * 16384 * 4);
+    EXPECT_TRUE(core::CheckTargetLimits(layout, 0, limits).Ok()) << "1 GiB fits 1 GiB";
+    Result r = core::CheckTargetLimits(layout, 8, limits);
+    EXPECT_EQ(r.status, Status::MemoryAllocationFailed);
+    EXPECT_STREQ(r.detail,
+                 "the internal targets need 1073741832 bytes, more than the device's largest "
+                 "device-local heap, 1073741824 bytes");
+    layout.targets[0].width = 16385;
+    r = core::CheckTargetLimits(layout, 0, limits);
+    EXPECT_EQ(r.status, Status::InvalidViewportDimensions);
+    EXPECT_STREQ(r.detail,
+                 "the ViewDepth target is 16385x16384, larger than the device's "
+                 "maxImageDimension2D, 16384");
+    layout.targets[0] = {TargetId::SliceDepth, core::TargetFormat::R16F, 8, 8, 4096};
+    r = core::CheckTargetLimits(layout, 0, limits);
+    EXPECT_STREQ(r.detail,
+                 "the SliceDepth target has 4096 layers, more than the device's "
+                 "maxImageArrayLayers, 2048");
+    const core::InternalTarget huge{TargetId::SliceDepth, core::TargetFormat::R32F, 0xFFFFFFFFu,
+                                    0xFFFFFFFFu, 32};
+    EXPECT_EQ(huge.Bytes(), std::numeric_limits<uint64_t>::max());
+    core::TargetLayout overflowing;
+    overflowing.targets[overflowing.count++] = huge;
+    overflowing.totalBytes = huge.Bytes();
+    const core::TargetLimits noMemoryQuery{
+        0xFFFFFFFFu, "GL_MAX_TEXTURE_SIZE", 64, "GL_MAX_ARRAY_TEXTURE_LAYERS", 0, ""};
+    r = core::CheckTargetLimits(overflowing, 0, noMemoryQuery);
+    EXPECT_EQ(r.status, Status::MemoryAllocationFailed);
+    EXPECT_STREQ(r.detail, "the internal targets' size in bytes overflows 64 bits");
 }
 
 TEST(TimestampRing, SlotsHoldTheirCallAndConvertMaskedTicks) {

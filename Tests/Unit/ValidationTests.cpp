@@ -461,7 +461,8 @@ TEST(ParameterTable, ValidationFollowsEveryEntry) {
                 check(low, Status::ParameterOutOfRange);
                 if (range.high < kUnboundedParameter) {
                     check(range.high, Status::Ok);
-                    check(std::nextafter(static_cast<float>(range.high), 1e30f),
+                    check(std::nextafter(static_cast<float>(range.high),
+                                         std::numeric_limits<float>::infinity()),
                           Status::ParameterOutOfRange);
                 }
                 check(std::numeric_limits<double>::quiet_NaN(), Status::ParameterNotFinite);
@@ -484,6 +485,44 @@ TEST(ParameterTable, RefusalsPrintTheExactValueAndBounds) {
     p = Parameters{};
     p.bias = -std::numeric_limits<float>::denorm_min();
     EXPECT_STREQ(ValidateParameters(p).detail, "parameters.bias = -1e-45 is outside [0, 0.5]");
+}
+
+// The blur's foreground sharpness, ForegroundScale * blur.sharpness / metersToViewSpaceUnits,
+// must be a finite float (kMaxBlurSharpness says why): the scale is bounded by the largest float
+// over the largest sharpness, and a frame whose metersToViewSpaceUnits carries the sharpness past
+// it is refused, naming the fields and the bound.
+TEST(ParameterTable, BlurSharpnessStaysAFiniteFloat) {
+    Parameters p;
+    p.blur.sharpnessProfile = BlurSharpnessProfile{true, 1e38f, 0.0f, 1.0f};
+    EXPECT_STREQ(ValidateParameters(p).detail,
+                 "parameters.blur.sharpnessProfile.foregroundSharpnessScale = 1e+38 is outside "
+                 "[0, 2.1267646664908054e+37]");
+    p.blur.sharpnessProfile.foregroundSharpnessScale =
+        static_cast<float>(kMaxBlurSharpnessForegroundScale);
+    EXPECT_TRUE(ValidateParameters(p).Ok());
+    EXPECT_EQ(double{p.blur.sharpnessProfile.foregroundSharpnessScale},
+              kMaxBlurSharpnessForegroundScale)
+        << "the bound is a float";
+    core::FrameDesc frame = ValidFrame();
+    core::FrameSetup setup;
+    EXPECT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
+    frame.depth.metersToViewSpaceUnits = 0.5f;
+    Result r = core::PrepareFrame(frame, p, &setup);
+    EXPECT_EQ(r.status, Status::ParameterOutOfRange);
+    EXPECT_STREQ(r.detail,
+                 "parameters.blur.sharpness * blur.sharpnessProfile.foregroundSharpnessScale / "
+                 "depth.metersToViewSpaceUnits = 6.805646932770577e+38 exceeds the largest float, "
+                 "3.4028234663852886e+38");
+    p = Parameters{};
+    frame.depth.metersToViewSpaceUnits = 1e-38f;
+    r = core::PrepareFrame(frame, p, &setup);
+    EXPECT_EQ(r.status, Status::ParameterOutOfRange);
+    EXPECT_NE(std::string(r.detail).find("parameters.blur.sharpness / "
+                                         "depth.metersToViewSpaceUnits"),
+              std::string::npos)
+        << r.detail;
+    p.blur.enable = false;
+    EXPECT_TRUE(core::PrepareFrame(frame, p, &setup).Ok()) << "no blur, no sharpness";
 }
 
 // The refusals read as they always have: the field, the value and the accepted range or values.

@@ -45,6 +45,16 @@ enum class ParameterType : uint32_t { Bool, Float, Enum };
 // The upper bound of a field that has none; finite so that a refusal can print it.
 inline constexpr double kUnboundedParameter = 3.4e38;
 
+// The blur weighs a tap by exp2(-(dz * sharpness)^2) in float, where the profile's foreground
+// sharpness is ForegroundScale * blur.sharpness / metersToViewSpaceUnits. A sharpness that rounds
+// to float infinity makes a tap at the same depth (dz = 0) weigh inf * 0 = NaN, and the whole
+// blurred image NaN or 0; a finite one, however large, only weighs the other taps 0. So the
+// scale times the largest blur.sharpness (16) must stay within the largest float (FLT_MAX); the
+// division by metersToViewSpaceUnits is checked per frame.
+inline constexpr double kMaxBlurSharpness = 16.0;
+inline constexpr double kMaxFloat = 3.4028234663852886e38;  // FLT_MAX
+inline constexpr double kMaxBlurSharpnessForegroundScale = kMaxFloat / kMaxBlurSharpness;
+
 struct ParameterRange {
     ParameterId id;
     const char* path;  // as a refusal names it: "parameters.blur.sharpness"

@@ -35,9 +35,11 @@ struct DepthThreshold {
 // foregroundViewDepth to sharpness at backgroundViewDepth.
 struct BlurSharpnessProfile {
     bool enable = false;
-    float foregroundSharpnessScale = 4.0f;  // >= 0
-    float foregroundViewDepth = 0.0f;       // >= 0
-    float backgroundViewDepth = 1.0f;       // > foregroundViewDepth
+    // >= 0 and <= kMaxBlurSharpnessForegroundScale (FLT_MAX / 16): the sharpness it scales
+    // must stay a finite float (hbao/ParameterRanges.h says why).
+    float foregroundSharpnessScale = 4.0f;
+    float foregroundViewDepth = 0.0f;  // >= 0
+    float backgroundViewDepth = 1.0f;  // > foregroundViewDepth
 };
 
 struct Blur {

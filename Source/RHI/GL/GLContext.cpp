@@ -61,6 +61,8 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     major, minor);
     }
     compute_ = version >= 43 && !info.forceFragmentPath;
+    gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
+    gl_.GetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxArrayTextureLayers_);
     if (compute_) {
         r = LoadFunctions(info.getProcAddress, info.user, true, &gl_);
         if (!r) return r;

@@ -122,6 +122,8 @@ private:
     bool compute_ = true;
     std::string glslHeader_;  // #version and extensions of this context's path
     GLint maxImageSamples_ = 0;
+    GLint maxTextureSize_ = 0;
+    GLint maxArrayTextureLayers_ = 0;
     ContextStatistics statistics_{};
     GLuint sampler_ = 0;
     GLuint constants_ = 0;

@@ -46,8 +46,18 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
                        GL_DYNAMIC_COPY);
         ++statistics_.memoryAllocations;
     }
-    Result r = CheckErrors("creating the internal targets");
-    if (!r) return Fail(Status::GLResourceCreationFailed, "%s", r.detail);
+    const GLenum error = gl_.GetError();
+    if (error == GL_OUT_OF_MEMORY) {
+        (void)CheckErrors("creating the internal targets");  // drains the errors after it
+        return Fail(Status::MemoryAllocationFailed,
+                    "GL_OUT_OF_MEMORY creating the internal targets (%llu bytes)",
+                    static_cast<unsigned long long>(layout.totalBytes));
+    }
+    if (error != GL_NO_ERROR) {
+        (void)CheckErrors("creating the internal targets");
+        return Fail(Status::GLResourceCreationFailed,
+                    "GL error 0x%04x creating the internal targets", error);
+    }
     return Success();
 }
 
@@ -61,6 +71,17 @@ void ContextImpl::DestroyTargets(GLTargetSet& set) {
 
 Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                         Targets** targets) {
+    // Checked before the cache can retire a set to make room for one that cannot be made. GL has
+    // no portable query of the memory left: running out is GL_OUT_OF_MEMORY, reported below.
+    const core::TargetLimits limits{static_cast<uint32_t>(maxTextureSize_),
+                                    "GL_MAX_TEXTURE_SIZE",
+                                    static_cast<uint32_t>(maxArrayTextureLayers_),
+                                    "GL_MAX_ARRAY_TEXTURE_LAYERS",
+                                    0,
+                                    ""};
+    const Result fits =
+        core::CheckTargetLimits(layout, uint64_t{tileCount} * 2 * sizeof(uint32_t), limits);
+    if (!fits) return fits;
     return targets_.FindOrCreate(
         layout, tileCount, statistics_.renderCalls,
         [this](const core::TargetLayout& l, uint32_t tiles, GLTargetSet* set) {

@@ -65,6 +65,7 @@ private:
     Result CreateTarget(const core::InternalTarget& desc, TargetImage* image);
     Result CreateTargetSet(const core::TargetLayout& layout, uint32_t tileCount, TargetSet* set);
     void DestroyTargets(TargetSet& set);
+    uint64_t LargestTargetHeapBytes() const;
     Result FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                Targets** targets);
     Result CreateStandIns();

@@ -1,6 +1,8 @@
 // The Vulkan context's internal targets: the images and tile buffer of each target layout, kept
 // in the core's target cache, and the stand-ins bound where a shader declares a resource its pass
 // does not use.
+#include <algorithm>
+
 #include "Core/ResultBuilder.h"
 #include "RHI/Vulkan/VulkanContextImpl.h"
 #include "RHI/Vulkan/VulkanConversions.h"
@@ -88,8 +90,31 @@ void ContextImpl::DestroyTargets(TargetSet& set) {
     set.images.clear();
 }
 
+// The largest device-local heap (the largest heap where none is device-local): the most memory
+// one set of targets can be given.
+uint64_t ContextImpl::LargestTargetHeapBytes() const {
+    uint64_t largest = 0, largestLocal = 0;
+    for (uint32_t i = 0; i < memory_.memoryHeapCount; ++i) {
+        const VkMemoryHeap& heap = memory_.memoryHeaps[i];
+        largest = std::max<uint64_t>(largest, heap.size);
+        if (heap.flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+            largestLocal = std::max<uint64_t>(largestLocal, heap.size);
+    }
+    return largestLocal != 0 ? largestLocal : largest;
+}
+
 Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32_t tileCount,
                                         Targets** targets) {
+    // Checked before the cache can retire a set to make room for one that cannot be made.
+    const core::TargetLimits limits{properties_.limits.maxImageDimension2D,
+                                    "maxImageDimension2D",
+                                    properties_.limits.maxImageArrayLayers,
+                                    "maxImageArrayLayers",
+                                    LargestTargetHeapBytes(),
+                                    "largest device-local heap"};
+    const Result fits =
+        core::CheckTargetLimits(layout, uint64_t{tileCount} * 2 * sizeof(uint32_t), limits);
+    if (!fits) return fits;
     return targets_.FindOrCreate(
         layout, tileCount, statistics_.renderCalls,
         [this](const core::TargetLayout& l, uint32_t tiles, TargetSet* set) {
