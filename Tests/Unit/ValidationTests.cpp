@@ -496,7 +496,7 @@ TEST(ParameterTable, BlurSharpnessStaysAFiniteFloat) {
     p.blur.sharpnessProfile = BlurSharpnessProfile{true, 1e38f, 0.0f, 1.0f};
     EXPECT_STREQ(ValidateParameters(p).detail,
                  "parameters.blur.sharpnessProfile.foregroundSharpnessScale = 1e+38 is outside "
-                 "[0, 2.1267646664908054e+37]");
+                 "[0, 1e+10]");
     p.blur.sharpnessProfile.foregroundSharpnessScale =
         static_cast<float>(kMaxBlurSharpnessForegroundScale);
     EXPECT_TRUE(ValidateParameters(p).Ok());
@@ -506,13 +506,17 @@ TEST(ParameterTable, BlurSharpnessStaysAFiniteFloat) {
     core::FrameDesc frame = ValidFrame();
     core::FrameSetup setup;
     EXPECT_TRUE(core::PrepareFrame(frame, p, &setup).Ok());
-    frame.depth.metersToViewSpaceUnits = 0.5f;
+    frame.depth.metersToViewSpaceUnits = 1e-30f;
     Result r = core::PrepareFrame(frame, p, &setup);
     EXPECT_EQ(r.status, Status::ParameterOutOfRange);
-    EXPECT_STREQ(r.detail,
-                 "parameters.blur.sharpness * blur.sharpnessProfile.foregroundSharpnessScale / "
-                 "depth.metersToViewSpaceUnits = 6.805646932770577e+38 exceeds the largest float, "
-                 "3.4028234663852886e+38");
+    EXPECT_EQ(std::string(r.detail).find("parameters.blur.sharpness * "
+                                         "blur.sharpnessProfile.foregroundSharpnessScale / "
+                                         "depth.metersToViewSpaceUnits = "),
+              0u)
+        << r.detail;
+    EXPECT_NE(std::string(r.detail).find("exceeds the largest float, 3.4028234663852886e+38"),
+              std::string::npos)
+        << r.detail;
     p = Parameters{};
     frame.depth.metersToViewSpaceUnits = 1e-38f;
     r = core::PrepareFrame(frame, p, &setup);

@@ -49,11 +49,15 @@ inline constexpr double kUnboundedParameter = 3.4e38;
 // sharpness is ForegroundScale * blur.sharpness / metersToViewSpaceUnits. A sharpness that rounds
 // to float infinity makes a tap at the same depth (dz = 0) weigh inf * 0 = NaN, and the whole
 // blurred image NaN or 0; a finite one, however large, only weighs the other taps 0. So the
-// scale times the largest blur.sharpness (16) must stay within the largest float (FLT_MAX); the
-// division by metersToViewSpaceUnits is checked per frame.
+// scale times the largest blur.sharpness (16) must stay within the largest float: any scale up
+// to FLT_MAX / 16 would. The bound is 1e10, far inside that and already a blur that stops at a
+// depth step of 1e-10 units, because 1e10 is a float whose decimal text is exact, so a console
+// prints the bound as the value it accepts. The division by metersToViewSpaceUnits is checked
+// per frame.
 inline constexpr double kMaxBlurSharpness = 16.0;
 inline constexpr double kMaxFloat = 3.4028234663852886e38;  // FLT_MAX
-inline constexpr double kMaxBlurSharpnessForegroundScale = kMaxFloat / kMaxBlurSharpness;
+inline constexpr double kMaxBlurSharpnessForegroundScale = 1e10;
+static_assert(kMaxBlurSharpnessForegroundScale * kMaxBlurSharpness < kMaxFloat);
 
 struct ParameterRange {
     ParameterId id;

@@ -35,7 +35,7 @@ struct DepthThreshold {
 // foregroundViewDepth to sharpness at backgroundViewDepth.
 struct BlurSharpnessProfile {
     bool enable = false;
-    // >= 0 and <= kMaxBlurSharpnessForegroundScale (FLT_MAX / 16): the sharpness it scales
+    // >= 0 and <= kMaxBlurSharpnessForegroundScale (1e10): the sharpness it scales
     // must stay a finite float (hbao/ParameterRanges.h says why).
     float foregroundSharpnessScale = 4.0f;
     float foregroundViewDepth = 0.0f;  // >= 0
