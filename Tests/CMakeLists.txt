@@ -199,7 +199,7 @@ configure_file(${HBAO_PROFILE_SPIRV}/ProfileShaders.inc.new ${HBAO_PROFILE_SPIRV
                COPYONLY)
 add_executable(hbao_pass_profile Benchmarks/PassProfile.cpp ${HBAO_PROFILE_HEADERS})
 target_include_directories(hbao_pass_profile PRIVATE ${HBAO_PROFILE_SPIRV})
-target_link_libraries(hbao_pass_profile PRIVATE hbao_core_internal hbao_vulkan_test_device
+target_link_libraries(hbao_pass_profile PRIVATE hbao_vulkan hbao_core_internal hbao_vulkan_test_device
                       hbao_test_scenes CLI11::CLI11 hbao_warnings)
 target_compile_options(hbao_pass_profile PRIVATE -Wno-missing-field-initializers)
 # Every candidate of the profile writes what the shipped pass writes, under the validation layer.

@@ -23,6 +23,7 @@
 #include "Core/TargetLayout.h"
 #include "ProceduralScene.h"
 #include "ProfileShaders.inc"
+#include "RHI/Vulkan/VulkanConversions.h"
 #include "VulkanTestDevice.h"
 
 namespace {
@@ -69,8 +70,8 @@ public:
         // depths as a buffer.
         VkDescriptorSetLayoutBinding b[core::kSlotCount + 1]{};
         for (uint32_t i = 0; i < core::kSlotCount; ++i)
-            b[i] = {i, DescriptorType(core::Slot(i).access), 1, VK_SHADER_STAGE_COMPUTE_BIT,
-                    nullptr};
+            b[i] = {i, hbao::vk::ToDescriptorType(core::Slot(i).access), 1,
+                    VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
         b[core::kSlotCount] = {core::kSlotCount, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                                VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
         VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -101,20 +102,6 @@ public:
         q.queryType = VK_QUERY_TYPE_TIMESTAMP;
         q.queryCount = 2 * kMaxRuns;
         Check(vkCreateQueryPool(d.device(), &q, nullptr, &queries_), "vkCreateQueryPool");
-    }
-
-    static VkDescriptorType DescriptorType(core::SlotAccess a) {
-        switch (a) {
-            case core::SlotAccess::UniformBuffer:
-                return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-            case core::SlotAccess::Sampled:
-                return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            case core::SlotAccess::StorageImage:
-                return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-            case core::SlotAccess::StorageBuffer:
-                return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        }
-        return VK_DESCRIPTOR_TYPE_MAX_ENUM;
     }
 
     uint32_t MemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
@@ -359,18 +346,6 @@ private:
     std::vector<std::pair<VkBuffer, VkDeviceMemory>> buffers_;
 };
 
-VkFormat ToVkFormat(core::TargetFormat f) {
-    switch (f) {
-        case core::TargetFormat::R16F:
-            return VK_FORMAT_R16_SFLOAT;
-        case core::TargetFormat::R32F:
-            return VK_FORMAT_R32_SFLOAT;
-        case core::TargetFormat::RGBA16F:
-            return VK_FORMAT_R16G16B16A16_SFLOAT;
-    }
-    return VK_FORMAT_UNDEFINED;
-}
-
 // A variant of a pass: another module (or the pass's own), other switch values, another grid.
 struct Variant {
     std::string name;
@@ -466,8 +441,8 @@ int main(int argc, char** argv) {
         std::map<core::TargetId, Image> targets;
         for (uint32_t i = 0; i < layout.count; ++i) {
             const core::InternalTarget& t = layout.targets[i];
-            targets[t.id] = prof.MakeImage(ToVkFormat(t.format), t.width, t.height, t.layers,
-                                           core::IsLayered(t.id), rw);
+            targets[t.id] = prof.MakeImage(hbao::vk::ToVkFormat(t.format), t.width, t.height,
+                                           t.layers, core::IsLayered(t.id), rw);
         }
         // Stand-ins for declared slots a pass does not use.
         Image standIn2D = prof.MakeImage(VK_FORMAT_R16_SFLOAT, 1, 1, 1, false, rw);
@@ -494,10 +469,12 @@ int main(int argc, char** argv) {
                     layout.Find(kind == core::PassKind::CoarseAO ? core::TargetId::SliceAO
                                                                  : core::TargetId::SliceDepth);
                 for (uint32_t l = 0; l < t->layers; ++l)
-                    add(targets.at(t->id).image, ToVkFormat(t->format), t->width, t->height, l, 1);
+                    add(targets.at(t->id).image, hbao::vk::ToVkFormat(t->format), t->width,
+                        t->height, l, 1);
             } else if (kind == core::PassKind::BlurX) {
                 const core::InternalTarget* t = layout.Find(core::TargetId::BlurredX);
-                add(targets.at(t->id).image, ToVkFormat(t->format), t->width, t->height, 0, 1);
+                add(targets.at(t->id).image, hbao::vk::ToVkFormat(t->format), t->width, t->height,
+                    0, 1);
             } else if (kind == core::PassKind::BlurY) {
                 add(output.image, VK_FORMAT_R8G8B8A8_UNORM, w, h, 0, 4);
             }
@@ -518,7 +495,7 @@ int main(int argc, char** argv) {
                 VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
                 wr.dstBinding = b.slot;
                 wr.descriptorCount = 1;
-                wr.descriptorType = Profiler::DescriptorType(slot.access);
+                wr.descriptorType = hbao::vk::ToDescriptorType(slot.access);
                 if (slot.access == core::SlotAccess::UniformBuffer ||
                     slot.access == core::SlotAccess::StorageBuffer) {
                     bufferInfos[nb] = slot.access == core::SlotAccess::UniformBuffer
