@@ -12,8 +12,8 @@
 // baselines), so that both see the same load on a shared machine. "wall ms" is the CPU's elapsed
 // time per frame of those batches, glFinish included: on a software rasterizer, the cost of a
 // frame as the application sees it. "context MB" is all the GPU memory the path's context holds
-// at that point, the targets of every size it keeps (up to four) included. Not a test: figures
-// only; but any KHR_debug message the device records is printed and makes it exit with status 1.
+// at that point, the targets of every size it keeps (up to TargetCache's kMaxSets) included. Not a
+// test: figures only; but any KHR_debug message the device records is printed and makes it exit with status 1.
 #include <hbao/GL.h>
 
 #include <CLI/CLI.hpp>

@@ -3,7 +3,8 @@
 // resolution, per-pixel random rotation, same sample count) and a copy pass that only reads depth
 // and writes the output. Prints a table and writes JSON. Not a test: figures only. "context MB" is
 // all the GPU memory the context holds at that point, the targets of every size it keeps (up to
-// four) included; "size MB" the targets and tile buffer of that configuration's size alone.
+// TargetCache's kMaxSets) included; "size MB" the targets and tile buffer of that configuration's
+// size alone.
 #include <hbao/Vulkan.h>
 
 #include <CLI/CLI.hpp>
