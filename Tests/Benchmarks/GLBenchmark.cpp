@@ -13,7 +13,8 @@
 // time per frame of those batches, glFinish included: on a software rasterizer, the cost of a
 // frame as the application sees it. "context MB" is all the GPU memory the path's context holds
 // at that point, the targets of every size it keeps (up to TargetCache's kMaxSets) included. Not a
-// test: figures only; but any KHR_debug message the device records is printed and makes it exit with status 1.
+// test: figures only; but any KHR_debug message the device records is printed and makes it exit
+// with status 1.
 #include <hbao/GL.h>
 
 #include <CLI/CLI.hpp>
