@@ -100,6 +100,11 @@ BackendUnderTest& Backend(const std::string& name);
 // what its name claims (a driver that ignores the override, say), and the test fails.
 bool OneTestPerProcess();
 
+// Runs the current test again, alone, in a new process of this program, which holds no GL
+// context yet, so a backend that cannot run in this process is still tested. Empty when that
+// process ran exactly this one test and it passed; otherwise why not, with the process's output.
+std::string RunThisTestInItsOwnProcess();
+
 // Factories, each in its backend's test folder.
 std::unique_ptr<BackendUnderTest> MakeVulkanBackend();
 enum class GLPath { Compute, ForcedFragment, GL32 };

@@ -2,6 +2,10 @@
 // here.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
@@ -38,6 +42,34 @@ const std::vector<std::string>& BackendNames() {
 
 bool OneTestPerProcess() {
     return std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr;
+}
+
+std::string RunThisTestInItsOwnProcess() {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    if (test == nullptr) return "no test is running";
+    const std::string name = std::string(test->test_suite_name()) + "." + test->name();
+    char self[4096];
+    const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
+    if (length <= 0) return "cannot read /proc/self/exe";
+    const std::string program(self, static_cast<size_t>(length));
+    // Single-quoted for the shell: test names and the build path hold no quote.
+    if (program.find('\'') != std::string::npos || name.find('\'') != std::string::npos)
+        return "the program path or test name holds a quote: " + program + " " + name;
+    const std::string command =
+        "HBAO_ONE_TEST_PER_PROCESS=1 '" + program + "' --gtest_filter='" + name + "' 2>&1";
+    FILE* child = popen(command.c_str(), "r");
+    if (child == nullptr) return "cannot start " + command;
+    std::string output;
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), child)) > 0;)
+        output.append(buffer, n);
+    const int status = pclose(child);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return command + " failed (status " + std::to_string(status) + "):\n" + output;
+    // A filter that matched nothing also exits 0.
+    if (output.find("[  PASSED  ] 1 test.") == std::string::npos)
+        return command + " did not run exactly this test:\n" + output;
+    return {};
 }
 
 BackendUnderTest& Backend(const std::string& name) {

@@ -366,12 +366,18 @@ protected:
     void SetUp() override {
         backend_ = &Backend(BackendName());
         ASSERT_EQ(backend_->DeviceError(), "");
-        // A skip only where several tests share a process (OneTestPerProcess says why); under
-        // CTest the same reason fails the test, before its body runs.
+        // A backend that cannot run in this process (OneTestPerProcess says why) fails under
+        // CTest, one test a process; where several tests share the process, the test runs in a
+        // process of its own and must pass there, and this one reports that it did instead of
+        // running the body a second time.
         const std::string notHere = backend_->NotRunnableHere();
         if (!notHere.empty() && OneTestPerProcess())
             FAIL() << backend_->Name() << " cannot run in a process of its own: " << notHere;
-        if (!notHere.empty()) GTEST_SKIP() << notHere;
+        if (!notHere.empty()) {
+            const std::string failed = RunThisTestInItsOwnProcess();
+            ASSERT_EQ(failed, "") << notHere;
+            GTEST_SKIP() << "passed in a process of its own (" << notHere << ")";
+        }
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});
         ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;

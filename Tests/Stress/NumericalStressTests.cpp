@@ -542,12 +542,18 @@ protected:
         Current() = nullptr;
         BackendUnderTest& backend = Backend(BackendName());
         ASSERT_EQ(backend.DeviceError(), "");
-        // A skip only where several tests share a process (OneTestPerProcess says why); under
-        // CTest the same reason fails the test, before its body runs.
+        // A backend that cannot run in this process (OneTestPerProcess says why) fails under
+        // CTest, one test a process; where several tests share the process, the test runs in a
+        // process of its own and must pass there, and this one reports that it did instead of
+        // running the body a second time.
         const std::string notHere = backend.NotRunnableHere();
         if (!notHere.empty() && OneTestPerProcess())
             FAIL() << backend.Name() << " cannot run in a process of its own: " << notHere;
-        if (!notHere.empty()) GTEST_SKIP() << notHere;
+        if (!notHere.empty()) {
+            const std::string failed = RunThisTestInItsOwnProcess();
+            ASSERT_EQ(failed, "") << notHere;
+            GTEST_SKIP() << "passed in a process of its own (" << notHere << ")";
+        }
         if (backend.Context() == nullptr) {
             const Result r = backend.CreateContext({});
             ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
