@@ -30,8 +30,10 @@ bool hbaoBlurSkippable(ivec2 p, ivec2 axis) {
     return false;  // no tile classification on the fragment path
 #else
     ivec2 reach = HBAO_BLUR_RADIUS * (axis.x == 1 ? axis : ivec2(1, 1));
-    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - reach)]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + reach)]) &&
+    bool skippable = hbaoTileUnoccluded(tileRange[hbaoTileIndex(p - reach)]) &&
+                     hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + reach)]);
+    if (reach.y == 0) return skippable;  // along x the two ends are every tile
+    return skippable &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + ivec2(reach.x, -reach.y))]) &&
            hbaoTileUnoccluded(tileRange[hbaoTileIndex(p + ivec2(-reach.x, reach.y))]);
 #endif

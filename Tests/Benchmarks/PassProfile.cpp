@@ -607,20 +607,25 @@ int main(int argc, char** argv) {
             vkCmdFillBuffer(cb, tiles, 0, tileBytes / 2, 0xffffffffu);
             vkCmdFillBuffer(cb, tiles, tileBytes / 2, tileBytes / 2, 0u);
         });
-        for (uint32_t i = 0; i < plan.count; ++i) {
-            const core::PlannedPass& pass = plan.passes[i];
-            auto found = variants.find(pass.kind);
-            if (found == variants.end()) continue;
-            core::SwitchValues sw = core::PassSwitchValues(plan.features, pass);
-            VkPipeline p = prof.MakePipeline(std::string(core::PassName(pass.kind)) + " fill",
-                                             found->second.front().code, sw);
+        // The shipped variant of each pass, made once: it fills the targets and, after a pass's
+        // variants, restores what the next pass reads.
+        std::map<core::PassKind, VkPipeline> shippedPipelines;
+        auto runShipped = [&](const core::PlannedPass& pass) {
+            VkPipeline& p = shippedPipelines[pass.kind];
+            if (p == VK_NULL_HANDLE) {
+                p = prof.MakePipeline(std::string(core::PassName(pass.kind)) + " (shipped)",
+                                      variants.at(pass.kind).front().code,
+                                      core::PassSwitchValues(plan.features, pass));
+            }
+            auto writes = writesFor(pass);
             d.Submit([&](VkCommandBuffer cb) {
                 Profiler::Barrier(cb);
-                auto writes = writesFor(pass);
                 prof.Push(cb, p, writes);
                 vkCmdDispatch(cb, pass.groups[0], pass.groups[1], pass.groups[2]);
             });
-        }
+        };
+        for (uint32_t i = 0; i < plan.count; ++i)
+            if (variants.count(plan.passes[i].kind) != 0) runShipped(plan.passes[i]);
 
         // The candidate that reads slice depths as a buffer gets a copy of the slice target.
         const core::InternalTarget* sliceTarget = layout.Find(core::TargetId::SliceDepth);
@@ -707,16 +712,7 @@ int main(int argc, char** argv) {
             }
             if (pass.kind == core::PassKind::BlurY && fusedRow < rows.size())
                 rows[fusedRow].maxDifference = MaxDifference(fusedOutput, shipped);
-            // The next pass reads what the shipped variant writes.
-            const core::SwitchValues sw = core::PassSwitchValues(plan.features, pass);
-            VkPipeline p = prof.MakePipeline(std::string(core::PassName(pass.kind)) + " restore",
-                                             found->second.front().code, sw);
-            auto writes = writesFor(pass);
-            d.Submit([&](VkCommandBuffer cb) {
-                Profiler::Barrier(cb);
-                prof.Push(cb, p, writes);
-                vkCmdDispatch(cb, pass.groups[0], pass.groups[1], pass.groups[2]);
-            });
+            runShipped(pass);  // the next pass reads what the shipped variant writes
         }
 
         // The floor study: depth in, one value out, per format, group shape and width.
