@@ -121,6 +121,8 @@ LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
             report.problems.push_back(e.where + ": " + r.message);
         }
     });
+    for (const std::string& m : registry.SettleCombinations())
+        report.problems.push_back(path + ": " + m);
     return report;
 }
 

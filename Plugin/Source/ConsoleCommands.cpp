@@ -93,6 +93,8 @@ std::vector<CommandResult> ApplyCommandLine(ConsoleRegistry& registry, int argc,
         }
         results.push_back(ExecuteCommand(registry, command, SetBy::CommandLine));
     }
+    for (const std::string& m : registry.SettleCombinations())
+        results.push_back({false, "-cvar: " + m});
     return results;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
 
 namespace hbao::plugin {
 namespace {
@@ -34,20 +35,24 @@ ConsoleRegistry::ConsoleRegistry() = default;
 
 SetResult ConsoleRegistry::Set(std::string_view name, std::string_view value, SetBy source) {
     std::lock_guard<std::mutex> lock(mutex_);
-    return SetLocked(name, value, source);
+    return SetLocked(name, value, source, source == SetBy::Console);
 }
 
 SetResult ConsoleRegistry::SetAll(const std::vector<std::pair<std::string, std::string>>& values,
                                   SetBy source) {
     std::lock_guard<std::mutex> lock(mutex_);
+    SetResult result;
     for (const auto& [name, value] : values) {
-        SetResult r = SetLocked(name, value, source);
-        if (!r.ok) return r;
+        result = SetLocked(name, value, source, /*checkCombination=*/false);
+        if (!result.ok) break;
     }
-    return {};
+    for (const std::string& m : SettleCombinationsLocked())
+        result = {false, result.ok ? m : result.message + "; " + m};
+    return result;
 }
 
-SetResult ConsoleRegistry::SetLocked(std::string_view name, std::string_view value, SetBy source) {
+SetResult ConsoleRegistry::SetLocked(std::string_view name, std::string_view value, SetBy source,
+                                     bool checkCombination) {
     if (EqualsIgnoringCase(name, kQuality)) return ApplyPresetLocked(value, source);
     const ConsoleVariable* variable = FindConsoleVariable(name);
     if (variable == nullptr) {
@@ -60,11 +65,49 @@ SetResult ConsoleRegistry::SetLocked(std::string_view name, std::string_view val
                            SetByName(source) + " cannot override it (kept " +
                            FormatValue(*variable, settings_) + ")"};
     }
+    const ViewSettings before = settings_;
     SetResult r = SetConsoleVariable(settings_, variable->name, value);
     if (!r.ok) return r;
+    // A console set is a change complete in itself; the other sources check once they are done
+    // (SettleCombinations), so that their lines may come in any order.
+    if (checkCombination) {
+        if (const std::optional<CombinationProblem> problem = FindCombinationProblem(settings_)) {
+            settings_ = before;
+            return {false, std::string(variable->name) + ": '" + std::string(value) +
+                               "' is refused: " + problem->message + "; kept " +
+                               FormatValue(*variable, settings_)};
+        }
+    }
     setBy_[variable->name] = source;
     ++generation_;
     return {};
+}
+
+std::vector<std::string> ConsoleRegistry::SettleCombinations() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return SettleCombinationsLocked();
+}
+
+std::vector<std::string> ConsoleRegistry::SettleCombinationsLocked() {
+    std::vector<std::string> messages;
+    // Each pass turns one feature off, so there are at most as many passes as switches.
+    for (uint32_t pass = 0; pass <= kParameterCount; ++pass) {
+        const std::optional<CombinationProblem> problem = FindCombinationProblem(settings_);
+        if (!problem) break;
+        if (problem->feature == nullptr) {
+            // No switch to blame: nothing a variable accepts leads here, so the defaults are the
+            // one state known to be valid.
+            messages.push_back(problem->message + "; every r.HBAO variable is back at its default");
+            settings_ = ViewSettings{};
+            setBy_.clear();
+            ++generation_;
+            break;
+        }
+        problem->feature->set(settings_, 0.0);
+        messages.push_back(problem->message + "; " + problem->feature->name + " is turned off");
+        ++generation_;
+    }
+    return messages;
 }
 
 SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy source) {
@@ -103,6 +146,13 @@ SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy sour
     quality_ = it->first;
     qualitySetBy_ = source;
     ++generation_;
+    std::string problems;
+    for (const std::string& m : SettleCombinationsLocked())
+        problems += (problems.empty() ? "" : "; ") + m;
+    if (!problems.empty()) {
+        return {false,
+                std::string(kQuality) + ": preset '" + it->first + "' applied, but " + problems};
+    }
     return {};
 }
 

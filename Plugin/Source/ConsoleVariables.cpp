@@ -1,3 +1,4 @@
+#include <hbao/HBAO.h>
 #include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ConsoleVariables.h>
 
@@ -172,6 +173,42 @@ const ConsoleVariable* FindConsoleVariable(std::string_view name) {
     for (const ConsoleVariable& v : Variables())
         if (EqualsIgnoringCase(v.name, name)) return &v;
     return nullptr;
+}
+
+const ConsoleVariable* FindConsoleVariable(ParameterId parameter) {
+    if (parameter == ParameterId::None) return nullptr;
+    for (const ConsoleVariable& v : Variables())
+        if (v.parameter == parameter) return &v;
+    return nullptr;
+}
+
+std::optional<CombinationProblem> FindCombinationProblem(const ViewSettings& settings) {
+    const Parameters& p = settings.parameters;
+    for (const ParameterRange& range : ParameterRanges()) {
+        if (range.type != ParameterType::Float || !IsParameterInUse(p, range.id)) continue;
+        // Each variable has checked its own range; what is left is the open low bound that the
+        // stored default sits on and the bound another field sets.
+        const ConsoleVariable* bounding = FindConsoleVariable(range.greaterThan);
+        const double value = range.get(p);
+        const double low = bounding != nullptr ? bounding->get(settings) : range.low;
+        const bool open = range.lowOpen || bounding != nullptr;
+        if (open ? value > low : value >= low) continue;
+        const ConsoleVariable* field = FindConsoleVariable(range.id);
+        const ConsoleVariable* feature = FindConsoleVariable(range.enabledBy);
+        if (field == nullptr || feature == nullptr) break;  // reported as a whole below
+        std::string bound = std::string(open ? "> " : ">= ") +
+                            (bounding != nullptr ? std::string(bounding->name) + " (" +
+                                                       FormatValue(*bounding, settings) + ")"
+                                                 : FormatNumber(low));
+        return CombinationProblem{feature, std::string(feature->name) + " is on, so " +
+                                               field->name + " must be " + bound + "; it is " +
+                                               FormatValue(*field, settings)};
+    }
+    const Result r = ValidateParameters(p);
+    if (!r)
+        return CombinationProblem{nullptr,
+                                  std::string("the r.HBAO values are refused: ") + r.detail};
+    return std::nullopt;
 }
 
 SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std::string_view text) {

@@ -1,9 +1,11 @@
+#include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ConfigFile.h>
 #include <hbao_plugin/ConsoleCommands.h>
 #include <hbao_plugin/HBAOPlugin.h>
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 
 #include "PluginResult.h"
 
@@ -123,10 +125,28 @@ const ViewSettings* HBAOPlugin::ViewToRender(const ViewSettings* override, bool 
     return settings.enable && hasDepth ? &settings : nullptr;
 }
 
+namespace {
+
+// A refusal names the field of Parameters ("parameters.radius = ..."); a user of the plugin set
+// it as a console variable, which the log names too.
+std::string ConsoleNameOfField(std::string_view detail) {
+    for (const ParameterRange& range : ParameterRanges()) {
+        const std::string_view path = range.path;
+        if (detail.substr(0, path.size()) != path) continue;
+        if (detail.size() > path.size() && detail[path.size()] != ' ') continue;
+        if (const ConsoleVariable* v = FindConsoleVariable(range.id))
+            return std::string(" (console variable ") + v->name + ")";
+    }
+    return {};
+}
+
+}  // namespace
+
 Result HBAOPlugin::LogFailure(const Result& r) const {
     if (!r) {
-        engine_->Log(LogLevel::Error,
-                     (std::string("HBAO+: ") + StatusName(r.status) + ": " + r.detail).c_str());
+        engine_->Log(LogLevel::Error, (std::string("HBAO+: ") + StatusName(r.status) + ": " +
+                                       r.detail + ConsoleNameOfField(r.detail))
+                                          .c_str());
     }
     return r;
 }

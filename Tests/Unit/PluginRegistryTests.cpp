@@ -1,6 +1,7 @@
 // The console-variable registry and its command parser: priorities, commands, command line, and
 // snapshots taken while another thread sets.
 #include <gtest/gtest.h>
+#include <hbao/HBAO.h>
 #include <hbao_plugin/ConfigFile.h>
 #include <hbao_plugin/ConsoleCommands.h>
 #include <hbao_plugin/ConsoleRegistry.h>
@@ -122,6 +123,33 @@ TEST(ConsoleCommands, CommandLineOverrides) {
     EXPECT_FALSE(s.parameters.blur.enable);
     EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::CommandLine);
     EXPECT_FALSE(registry.Set("r.HBAO.Radius", "1", SetBy::ConfigFile).ok);
+}
+
+// A feature and the value it needs may come in either order from the command line; a feature
+// left without it is turned off at the end, naming both variables, instead of failing every
+// frame with the name of a field of Parameters.
+TEST(ConsoleCommands, AFeatureWithoutItsValueIsTurnedOffNamingBoth) {
+    ConsoleRegistry registry;
+    const char* argv[] = {"engine",
+                          "-cvar",
+                          "r.HBAO.ForegroundAO=1",
+                          "-cvar",
+                          "r.HBAO.ForegroundAO.ViewDepth=5",
+                          "-cvar",
+                          "r.HBAO.DepthThreshold=1"};
+    const auto results = ApplyCommandLine(registry, 7, argv);
+    ASSERT_EQ(results.size(), 4u);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_TRUE(results[i].ok) << results[i].output;
+    EXPECT_FALSE(results[3].ok);
+    EXPECT_EQ(results[3].output,
+              "-cvar: r.HBAO.DepthThreshold is on, so r.HBAO.DepthThreshold.MaxViewDepth must be "
+              "> 0; it is 0; r.HBAO.DepthThreshold is turned off");
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_FALSE(s.parameters.depthThreshold.enable);
+    EXPECT_TRUE(s.parameters.foregroundAO.enable) << "the switch set before its value stays on";
+    EXPECT_EQ(s.parameters.foregroundAO.foregroundViewDepth, 5.0f);
+    EXPECT_TRUE(ValidateParameters(s.parameters).Ok());
 }
 
 // An override with no value is refused naming the variable, as the same empty value in an ini

@@ -1,5 +1,6 @@
 // The r.HBAO.* console variables and the ini files of Config/.
 #include <gtest/gtest.h>
+#include <hbao/HBAO.h>
 #include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ConfigFile.h>
 #include <hbao_plugin/ConsoleRegistry.h>
@@ -317,6 +318,82 @@ TEST(ConfigFile, NamesAreCaseInsensitiveAndMisplacedKeysAreReported) {
     EXPECT_EQ(s.parameters.blur.enable, ViewSettings{}.parameters.blur.enable);
     EXPECT_EQ(registry.WhoSet("r.HBAO.Radius"), SetBy::ConfigFile);
     std::filesystem::remove(path);
+}
+
+// The lines of a file may set a feature and its value in either order; a feature the whole file
+// leaves without its value is turned off, and the report names the file and both variables.
+TEST(ConfigFile, AFeatureWithoutItsValueIsTurnedOffNamingBoth) {
+    const std::filesystem::path path = WriteTempFile("hbao_combination_config_test.ini",
+                                                     "[SystemSettings]\n"
+                                                     "r.HBAO.BackgroundAO = 1\n"
+                                                     "r.HBAO.BackgroundAO.ViewDepth = 40\n"
+                                                     "r.HBAO.BlurSharpnessProfile = 1\n"
+                                                     "r.HBAO.BlurSharpnessProfile."
+                                                     "ForegroundViewDepth = 10\n"
+                                                     "r.HBAO.BlurSharpnessProfile."
+                                                     "BackgroundViewDepth = 5\n");
+    ConsoleRegistry registry;
+    const LoadReport r = LoadConfigFile(registry, path.string(), "SystemSettings");
+    ASSERT_EQ(r.problems.size(), 1u);
+    EXPECT_EQ(r.problems[0], path.string() +
+                                 ": r.HBAO.BlurSharpnessProfile is on, so "
+                                 "r.HBAO.BlurSharpnessProfile.BackgroundViewDepth must be > "
+                                 "r.HBAO.BlurSharpnessProfile.ForegroundViewDepth (10); it is 5; "
+                                 "r.HBAO.BlurSharpnessProfile is turned off");
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_TRUE(s.parameters.backgroundAO.enable);
+    EXPECT_FALSE(s.parameters.blur.sharpnessProfile.enable);
+    EXPECT_TRUE(ValidateParameters(s.parameters).Ok());
+    std::filesystem::remove(path);
+}
+
+// At the console each set is complete in itself: a switch whose value is missing is refused
+// with the value's name, and so is clearing the value of a feature that is on.
+TEST(ConsoleVariables, AConsoleSetThatLeavesAFeatureWithoutItsValueIsRefused) {
+    ConsoleRegistry registry;
+    SetResult r = registry.Set("r.HBAO.DepthThreshold", "1", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message,
+              "r.HBAO.DepthThreshold: '1' is refused: r.HBAO.DepthThreshold is on, so "
+              "r.HBAO.DepthThreshold.MaxViewDepth must be > 0; it is 0; kept false");
+    EXPECT_FALSE(registry.Snapshot().parameters.depthThreshold.enable);
+    EXPECT_EQ(registry.WhoSet("r.HBAO.DepthThreshold"), SetBy::Default);
+
+    ASSERT_TRUE(registry.Set("r.HBAO.DepthThreshold.MaxViewDepth", "50", SetBy::Console).ok);
+    ASSERT_TRUE(registry.Set("r.HBAO.DepthThreshold", "on", SetBy::Console).ok);
+    r = registry.Set("r.HBAO.DepthThreshold.MaxViewDepth", "0", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message,
+              "r.HBAO.DepthThreshold.MaxViewDepth: '0' is refused: r.HBAO.DepthThreshold is on, "
+              "so r.HBAO.DepthThreshold.MaxViewDepth must be > 0; it is 0; kept 50");
+    EXPECT_EQ(registry.Snapshot().parameters.depthThreshold.maxViewDepth, 50.0f);
+    EXPECT_TRUE(ValidateParameters(registry.Snapshot().parameters).Ok());
+}
+
+// Whatever each variable accepts, what the registry settles on is what ValidateParameters
+// accepts: every switch turned on with every field at its default, at its low bound or at an
+// order-breaking value, one after another.
+TEST(ConsoleVariables, SettledValuesAreAlwaysValidParameters) {
+    std::vector<const ConsoleVariable*> switches, fields;
+    for (const ConsoleVariable& v : ConsoleVariables()) {
+        if (v.parameter == ParameterId::None) continue;
+        if (v.type == ValueType::Bool) switches.push_back(&v);
+        if (v.type == ValueType::Float) fields.push_back(&v);
+    }
+    for (const ConsoleVariable* field : fields) {
+        for (const double value : {field->minimum, field->minimum + 1.0, field->maximum}) {
+            ConsoleRegistry registry;
+            std::vector<std::pair<std::string, std::string>> values;
+            for (const ConsoleVariable* s : switches)
+                values.emplace_back(s->name, "1");
+            char text[64];
+            std::snprintf(text, sizeof(text), "%.17g", value);
+            values.emplace_back(field->name, text);
+            registry.SetAll(values, SetBy::ConfigFile);
+            const Result r = ValidateParameters(registry.Snapshot().parameters);
+            EXPECT_TRUE(r.Ok()) << field->name << " = " << text << ": " << r.detail;
+        }
+    }
 }
 
 // Editors on Windows start a UTF-8 file with a byte-order mark; a comment or a value may run past

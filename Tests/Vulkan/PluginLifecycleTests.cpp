@@ -239,6 +239,37 @@ TEST(PluginLifecycle, PerViewSettingsOverrideTheFrameAndTimingsComeBack) {
     EXPECT_TRUE(d->validationMessages().empty());
 }
 
+// A refusal at render time names the field of Parameters; the log adds the console variable
+// that holds it, which is what a user of the plugin set.
+TEST(PluginLifecycle, ARefusedFieldIsLoggedWithItsConsoleVariable) {
+    auto d = std::make_unique<VulkanTestDevice>();
+    ASSERT_TRUE(d->ok()) << d->error();
+    TestEngine engine(*d, plugin::Rhi::Vulkan, /*timestamps=*/false);
+    HBAOPlugin plugin;
+    ASSERT_TRUE(plugin.StartUp(engine, Options()).Ok());
+    View a = MakeView(*d, 32, 32);
+    plugin::ViewSettings own = plugin.Console().Snapshot();
+    own.parameters.depthThreshold.enable = true;  // maxViewDepth still 0
+    plugin.BeginFrame();
+    d->Submit([&](VkCommandBuffer cb) {
+        plugin::VulkanView v = a.Describe(cb);
+        v.settings = &own;
+        EXPECT_EQ(plugin.RenderView(v).status, Status::ParameterOutOfRange);
+    });
+    ASSERT_FALSE(engine.log.empty());
+    EXPECT_NE(engine.log.back().find("parameters.depthThreshold.maxViewDepth = 0 is outside"),
+              std::string::npos)
+        << engine.log.back();
+    EXPECT_NE(engine.log.back().find("(console variable r.HBAO.DepthThreshold.MaxViewDepth)"),
+              std::string::npos)
+        << engine.log.back();
+    plugin.ShutDown();
+    d->Destroy(a.depth);
+    d->Destroy(a.out);
+    d->DestroyDevice();
+    EXPECT_TRUE(d->validationMessages().empty());
+}
+
 TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
     VulkanTestDevice d;
     ASSERT_TRUE(d.ok()) << d.error();

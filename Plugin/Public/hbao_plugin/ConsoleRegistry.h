@@ -28,13 +28,19 @@ public:
     ConsoleRegistry();
 
     // Sets one variable, or refuses (old value kept) with a message: unknown name, bad value, or
-    // a value set by a higher-priority source. "r.HBAO.Quality NAME" applies a preset;
+    // a value set by a higher-priority source; from the console, also a value that disagrees
+    // with another variable (FindCombinationProblem). "r.HBAO.Quality NAME" applies a preset;
     // "r.HBAO.Quality Custom", what it reads while no preset is applied, applies none and keeps
     // every value (unless the presets file defines a preset named Custom).
     SetResult Set(std::string_view name, std::string_view value, SetBy source);
     // Sets several at once, atomically with respect to Snapshot(); stops at the first refusal
-    // and keeps what was set before it.
+    // and keeps what was set before it, then settles the combination (SettleCombinations).
     SetResult SetAll(const std::vector<std::pair<std::string, std::string>>& values, SetBy source);
+
+    // Where a change from a config file or the command line is complete: turns off each
+    // feature that the values leave with a field it refuses (FindCombinationProblem), so that no
+    // frame fails on them, and says which and why. A console set refuses such a value at once.
+    std::vector<std::string> SettleCombinations();
 
     // Presets known to r.HBAO.Quality (from Config/HBAOQualityPresets.ini).
     void DefinePreset(const std::string& name, QualityPreset preset);
@@ -52,8 +58,10 @@ public:
     void ResetToDefaults();
 
 private:
-    SetResult SetLocked(std::string_view name, std::string_view value, SetBy source);
+    SetResult SetLocked(std::string_view name, std::string_view value, SetBy source,
+                        bool checkCombination);
     SetResult ApplyPresetLocked(std::string_view preset, SetBy source);
+    std::vector<std::string> SettleCombinationsLocked();
 
     mutable std::mutex mutex_;
     ViewSettings settings_;

@@ -6,6 +6,7 @@
 #include <hbao/ParameterRanges.h>
 #include <hbao_plugin/ViewSettings.h>
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -49,6 +50,22 @@ struct SetResult {
 // Parses `text` as the variable's type and stores it if it is in range; otherwise leaves the
 // settings untouched.
 SetResult SetConsoleVariable(ViewSettings& settings, std::string_view name, std::string_view text);
+
+// Each variable accepts a value on its own, and a field that only a feature reads accepts, while
+// stored, the default that the feature refuses when on (r.HBAO.DepthThreshold.MaxViewDepth holds
+// 0, and must be > 0 once r.HBAO.DepthThreshold is on), so that the two can be set in either
+// order. Whether they agree is checked where a change is complete: after each set at the console,
+// at the end of a config file, a preset or the command line. The first disagreement, in the
+// order of the parameter table, naming both variables and the bound; none when the settings are
+// what ValidateParameters accepts.
+struct CombinationProblem {
+    const ConsoleVariable* feature = nullptr;  // the switch whose field disagrees; null: none
+    std::string message;
+};
+std::optional<CombinationProblem> FindCombinationProblem(const ViewSettings& settings);
+
+// The variable that holds the field, or null (a field no variable holds).
+const ConsoleVariable* FindConsoleVariable(ParameterId parameter);
 
 // What a variable accepts, as its refusals say it: "[0, 0.5]", "one of 4, 8", "0, 1, true, ...".
 std::string AcceptedValues(const ConsoleVariable& variable);
