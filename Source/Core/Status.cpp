@@ -76,6 +76,7 @@ constexpr StatusText kStatusTexts[] = {
     {"VulkanCallFailed", "A Vulkan call failed."},
     {"GLCallFailed", "A GL call raised an error."},
     {"D3DCallFailed", "A D3D call failed."},
+    {"OutputAliasesInput", "The output texture is also one of the inputs."},
 };
 static_assert(sizeof(kStatusTexts) / sizeof(kStatusTexts[0]) == static_cast<size_t>(Status::Count),
               "every Status needs a name and a message");

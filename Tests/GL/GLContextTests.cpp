@@ -296,6 +296,32 @@ TEST_F(GLContextTest, BadInputsNameTheField) {
     EXPECT_EQ(r.status, Status::GLInvalidTextureObject);
     EXPECT_NE(std::strstr(r.detail, "output.target.framebuffer"), nullptr) << r.detail;
 
+    // What the call says of a texture is checked against the texture.
+    bad = input;
+    bad.depthTexture.info = {32, 16, 1};
+    r = context_->RenderAO(bad, p, output);
+    EXPECT_EQ(r.status, Status::InvalidDepthTextureResolution);
+    EXPECT_NE(std::strstr(r.detail, "input.depthTexture.info is 32x16 but texture"), nullptr)
+        << r.detail;
+    // A wrong target can be found without binding (and raising an error) only by GL 4.5's
+    // direct state access; the GL 3.2 context has none.
+    if (10 * Device().majorVersion() + Device().minorVersion() >= 45) {
+        bad = input;
+        bad.depthTexture.target = GL_TEXTURE_2D_MULTISAMPLE;
+        bad.depthTexture.info.sampleCount = 4;
+        r = context_->RenderAO(bad, p, output);
+        EXPECT_EQ(r.status, Status::GLInvalidTextureTarget);
+        EXPECT_NE(std::strstr(r.detail, "input.depthTexture.target = 0x9100 but texture"), nullptr)
+            << r.detail;
+    }
+    // The output's texture given as the input of view depths: written while it is read.
+    bad = input;
+    bad.depth.type = DepthType::ViewDepths;
+    bad.depthTexture.name = out;
+    r = context_->RenderAO(bad, p, output);
+    EXPECT_EQ(r.status, Status::OutputAliasesInput);
+    EXPECT_NE(std::strstr(r.detail, "which is also input.depthTexture"), nullptr) << r.detail;
+
     // The context still works after every refusal.
     r = context_->RenderAO(input, p, output);
     EXPECT_TRUE(r.Ok()) << r.detail;

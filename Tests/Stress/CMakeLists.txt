@@ -29,3 +29,12 @@ gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_
                      PROPERTIES TIMEOUT 600 RESOURCE_LOCK hbao_stress_memory
                                 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
                                 ENVIRONMENT "${hbao_stress_env}")
+
+# Thousands of alternating RenderAO calls on one context of each backend: nothing created and no
+# memory gained after warm-up, every frame equal to its own earlier round (SoakTests.cpp).
+add_executable(hbao_soak_tests SoakTests.cpp)
+target_link_libraries(hbao_soak_tests PRIVATE hbao_backends_under_test hbao_test_scenes
+                      GTest::gtest GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_soak_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 900 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

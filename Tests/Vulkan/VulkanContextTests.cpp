@@ -106,6 +106,16 @@ TEST(VulkanBadInput, IsRefusedAndLeavesTheCommandBufferUsable) {
          Status::NullArgument},
         {"dual layer without a second layer",
          [](vk::InputData&, vk::OutputData&, const TestImage&) {}, Status::NoSecondLayerProvided},
+        {"output view also the depth input",
+         [](vk::InputData& i, vk::OutputData& o, const TestImage&) {
+             i.depthTexture.view = o.target.view;
+         },
+         Status::OutputAliasesInput},
+        {"output image also the depth input",
+         [](vk::InputData& i, vk::OutputData& o, const TestImage&) {
+             i.depthTexture.image = o.target.image;
+         },
+         Status::OutputAliasesInput},
     };
     for (const Bad& c : cases) {
         vk::InputData in = input;

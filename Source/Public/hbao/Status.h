@@ -47,7 +47,8 @@ enum class Status : int32_t {
     VulkanCallFailed,
     GLCallFailed,
     D3DCallFailed,
-    Count  // not a status: the number of codes
+    OutputAliasesInput,  // the output texture is also one of the inputs
+    Count                // not a status: the number of codes
 };
 
 // A short stable name ("InvalidProjectionMatrix") and a human-readable sentence for each code.

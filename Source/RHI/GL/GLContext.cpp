@@ -61,6 +61,9 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     major, minor);
     }
     compute_ = version >= 43 && !info.forceFragmentPath;
+    directStateAccess_ = gl_.GetTextureParameteriv != nullptr &&
+                         gl_.GetTextureLevelParameteriv != nullptr &&
+                         (version >= 45 || HasExtension("GL_ARB_direct_state_access"));
     gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
     gl_.GetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxArrayTextureLayers_);
     if (compute_) {

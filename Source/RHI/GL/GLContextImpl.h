@@ -104,6 +104,7 @@ private:
     // GLRecording.cpp
     Result CheckArguments(const InputData& input, const OutputData& output);
     Result ReadOutput(const OutputData& output, OutputImage* image);
+    Result CheckTexturesAgainstInfo(const InputData& input, const OutputData& output);
     void RecordEntry(const CallResources& call);
     void BindPass(const CallResources& call, const core::PlannedPass& pass);
     Result RecordPass(GLStateGuard& guard, const CallResources& call, uint32_t index);
@@ -120,7 +121,8 @@ private:
     GLFunctions gl_{};
     bool functionsLoaded_ = false;
     bool compute_ = true;
-    std::string glslHeader_;  // #version and extensions of this context's path
+    bool directStateAccess_ = false;  // GL 4.5: a texture's target and size without binding it
+    std::string glslHeader_;          // #version and extensions of this context's path
     GLint maxImageSamples_ = 0;
     GLint maxTextureSize_ = 0;
     GLint maxArrayTextureLayers_ = 0;

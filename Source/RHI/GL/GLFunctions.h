@@ -77,16 +77,20 @@ namespace hbao::gl {
     X(PFNGLDELETEQUERIESPROC, DeleteQueries)                                             \
     X(PFNGLGETQUERYOBJECTIVPROC, GetQueryObjectiv)
 
-// GL 3.3 (or ARB_sampler_objects, ARB_timer_query): used where present. Without sampler objects
-// the inputs are read with their own texture parameters (texelFetch ignores filtering); without
-// timer queries enableTimestamps is refused.
-#define HBAO_GL_OPTIONAL_FUNCTIONS(X)                \
-    X(PFNGLGENSAMPLERSPROC, GenSamplers)             \
-    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)       \
-    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri) \
-    X(PFNGLBINDSAMPLERPROC, BindSampler)             \
-    X(PFNGLQUERYCOUNTERPROC, QueryCounter)           \
-    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)
+// GL 3.3 (or ARB_sampler_objects, ARB_timer_query) and GL 4.5 (or ARB_direct_state_access):
+// used where present. Without sampler objects the inputs are read with their own texture
+// parameters (texelFetch ignores filtering); without timer queries enableTimestamps is refused;
+// without direct state access an input's target cannot be asked without binding it on the target
+// the call declares, so only its size and samples are checked.
+#define HBAO_GL_OPTIONAL_FUNCTIONS(X)                        \
+    X(PFNGLGENSAMPLERSPROC, GenSamplers)                     \
+    X(PFNGLDELETESAMPLERSPROC, DeleteSamplers)               \
+    X(PFNGLSAMPLERPARAMETERIPROC, SamplerParameteri)         \
+    X(PFNGLBINDSAMPLERPROC, BindSampler)                     \
+    X(PFNGLQUERYCOUNTERPROC, QueryCounter)                   \
+    X(PFNGLGETQUERYOBJECTUI64VPROC, GetQueryObjectui64v)     \
+    X(PFNGLGETTEXTUREPARAMETERIVPROC, GetTextureParameteriv) \
+    X(PFNGLGETTEXTURELEVELPARAMETERIVPROC, GetTextureLevelParameteriv)
 
 // The compute path's, GL 4.3.
 #define HBAO_GL_COMPUTE_FUNCTIONS(X)               \

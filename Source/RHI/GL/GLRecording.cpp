@@ -24,6 +24,8 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
     CallResources call;
     call.input = &input;
     call.output = &output;
+    r = CheckTexturesAgainstInfo(input, output);
+    if (!r) return r;
     r = ReadOutput(output, &call.outputImage);
     if (!r) return r;
     core::FrameSetup setup;
@@ -98,6 +100,88 @@ Result ContextImpl::CheckArguments(const InputData& input, const OutputData& out
                     output.target.framebuffer);
     }
 
+    return Success();
+}
+
+// What the textures are, against what the call says of them: GL, unlike Vulkan, can be asked. A
+// sample count or size that differs from the texture's would read or write outside it, and an
+// output that is also an input would be written while it is read.
+Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input, const OutputData& output) {
+    GLint outputType = GL_NONE, outputName = 0;
+    if (output.target.framebuffer != 0) {
+        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.target.framebuffer);
+        gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                                GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &outputType);
+        if (outputType == GL_TEXTURE) {
+            gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                                    GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+                                                    &outputName);
+        }
+    }
+    struct Named {
+        const Texture* texture;
+        const char* name;
+        bool used;
+    };
+    const Named inputs[] = {
+        {&input.depthTexture, "depthTexture", true},
+        {&input.secondDepthTexture, "secondDepthTexture", input.secondDepthTexture.name != 0},
+        {&input.normalTexture, "normalTexture", input.normals.enable}};
+    gl_.ActiveTexture(GL_TEXTURE0);
+    for (const Named& n : inputs) {
+        if (!n.used) continue;
+        if (outputType == GL_TEXTURE && static_cast<GLuint>(outputName) == n.texture->name) {
+            return Fail(Status::OutputAliasesInput,
+                        "output.target.framebuffer %u: colour attachment 0 is texture %u, which "
+                        "is also input.%s",
+                        output.target.framebuffer, n.texture->name, n.name);
+        }
+        GLint width = 0, height = 0, samples = 1;
+        if (directStateAccess_) {
+            GLint target = 0;
+            gl_.GetTextureParameteriv(n.texture->name, GL_TEXTURE_TARGET, &target);
+            if (static_cast<GLenum>(target) != n.texture->target) {
+                return Fail(Status::GLInvalidTextureTarget,
+                            "input.%s.target = 0x%04x but texture %u is a 0x%04x texture", n.name,
+                            n.texture->target, n.texture->name, static_cast<unsigned>(target));
+            }
+            gl_.GetTextureLevelParameteriv(n.texture->name, 0, GL_TEXTURE_WIDTH, &width);
+            gl_.GetTextureLevelParameteriv(n.texture->name, 0, GL_TEXTURE_HEIGHT, &height);
+            if (n.texture->target == GL_TEXTURE_2D_MULTISAMPLE) {
+                gl_.GetTextureLevelParameteriv(n.texture->name, 0, GL_TEXTURE_SAMPLES, &samples);
+            }
+        } else {
+            gl_.BindTexture(n.texture->target, n.texture->name);
+            gl_.GetTexLevelParameteriv(n.texture->target, 0, GL_TEXTURE_WIDTH, &width);
+            gl_.GetTexLevelParameteriv(n.texture->target, 0, GL_TEXTURE_HEIGHT, &height);
+            if (n.texture->target == GL_TEXTURE_2D_MULTISAMPLE) {
+                gl_.GetTexLevelParameteriv(n.texture->target, 0, GL_TEXTURE_SAMPLES, &samples);
+            }
+        }
+        const Result r = CheckErrors("reading an input texture's size");
+        if (!r) {
+            return Fail(Status::GLInvalidTextureTarget,
+                        "input.%s: texture %u cannot be read on its target 0x%04x (%s)", n.name,
+                        n.texture->name, n.texture->target, r.detail);
+        }
+        const TextureInfo& info = n.texture->info;
+        if (static_cast<GLint>(info.width) != width || static_cast<GLint>(info.height) != height) {
+            return Fail(n.texture == &input.depthTexture ? Status::InvalidDepthTextureResolution
+                        : n.texture == &input.normalTexture
+                            ? Status::InvalidNormalTextureResolution
+                            : Status::InvalidSecondDepthTextureResolution,
+                        "input.%s.info is %ux%u but texture %u is %dx%d", n.name, info.width,
+                        info.height, n.texture->name, width, height);
+        }
+        if (static_cast<GLint>(info.sampleCount) != samples) {
+            return Fail(n.texture == &input.depthTexture ? Status::InvalidDepthTextureSampleCount
+                        : n.texture == &input.normalTexture
+                            ? Status::InvalidNormalTextureSampleCount
+                            : Status::InvalidSecondDepthTextureSampleCount,
+                        "input.%s.info.sampleCount = %u but texture %u has %d samples", n.name,
+                        info.sampleCount, n.texture->name, samples);
+        }
+    }
     return Success();
 }
 

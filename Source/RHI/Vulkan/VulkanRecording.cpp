@@ -75,6 +75,16 @@ Result ContextImpl::CheckArguments(VkCommandBuffer commandBuffer, const InputDat
                                &input.normalTexture};
     const char* inputNames[] = {"depthTexture", "secondDepthTexture", "normalTexture"};
     for (int i = 0; i < 3; ++i) {
+        // Vulkan cannot be asked what an image is, so only handles compare: one image may not be
+        // read and written by the same call, whichever subresources the two views take.
+        if (inputs[i]->view != VK_NULL_HANDLE &&
+            (inputs[i]->view == output.target.view ||
+             (inputs[i]->image != VK_NULL_HANDLE && inputs[i]->image == output.target.image))) {
+            return Fail(Status::OutputAliasesInput,
+                        "output.target is also input.%s (the same VkImage%s): the call would "
+                        "write an image it reads",
+                        inputNames[i], inputs[i]->view == output.target.view ? "View" : "");
+        }
         if (inputs[i]->view != VK_NULL_HANDLE && !IsReadableLayout(inputs[i]->layout)) {
             return Fail(Status::InvalidImageLayout,
                         "input.%s.layout = %d: expected a shader-readable layout "
