@@ -135,6 +135,23 @@ hbao_bad_input(ConfigKeyOutsideSystemSettings
                --config ${HBAO_BAD_INPUT_DIR}/misplaced.ini)
 hbao_bad_input(SceneIsAFifo "scene.fifo: is not a regular file" --scene ${HBAO_BAD_INPUT_DIR}/scene.fifo)
 hbao_bad_input(BadWidth "--width" --width 0)
+# The courtyard one folder below its buffer: refused as a scene reading outside its folder, and
+# rendered with --allow-files-outside-scene-folder.
+set(HBAO_COURTYARD_DIR ${PROJECT_SOURCE_DIR}/Tests/Scenes/Courtyard)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HBAO_COURTYARD_DIR}/courtyard.gltf)
+file(READ ${HBAO_COURTYARD_DIR}/courtyard.gltf courtyard_gltf)
+string(REPLACE "\"courtyard.bin\"" "\"../courtyard.bin\"" courtyard_gltf "${courtyard_gltf}")
+file(WRITE ${HBAO_BAD_INPUT_DIR}/outside/courtyard.gltf "${courtyard_gltf}")
+file(COPY ${HBAO_COURTYARD_DIR}/courtyard.bin DESTINATION ${HBAO_BAD_INPUT_DIR})
+hbao_bad_input(BufferOutsideTheSceneFolder
+               "buffers\\[0\\].uri: \"../courtyard.bin\" leads outside the scene's folder .*--allow-files-outside-scene-folder"
+               --scene ${HBAO_BAD_INPUT_DIR}/outside/courtyard.gltf)
+add_test(NAME MiniEngine.RendersABufferOutsideTheSceneFolderWhenAllowed
+         COMMAND hbao_mini_engine --validation --width 64 --height 36
+                 --scene ${HBAO_BAD_INPUT_DIR}/outside/courtyard.gltf
+                 --allow-files-outside-scene-folder --out ${HBAO_BAD_INPUT_DIR}/outside-allowed)
+set_tests_properties(MiniEngine.RendersABufferOutsideTheSceneFolderWhenAllowed PROPERTIES
+                     TIMEOUT 150 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)
 
 # A camera whose projection the library refuses (a field of view so narrow that its focal

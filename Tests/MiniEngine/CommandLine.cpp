@@ -27,8 +27,9 @@ std::string BundledScenePath() {
     return HBAO_BUNDLED_SCENE;
 }
 
-bool LoadScene(const std::string& path, GltfScene* scene, std::string* error) {
-    const GltfLoadResult loaded = LoadGltfScene(path, scene);
+bool LoadScene(const std::string& path, GltfScene* scene, std::string* error,
+               const GltfLoadOptions& options) {
+    const GltfLoadResult loaded = LoadGltfScene(path, scene, options);
     if (!loaded.ok) {
         *error = loaded.message;
         return false;
@@ -36,6 +37,12 @@ bool LoadScene(const std::string& path, GltfScene* scene, std::string* error) {
     for (const std::string& w : loaded.warnings)
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     return true;
+}
+
+GltfLoadOptions MakeLoadOptions(const MainOptions& o) {
+    GltfLoadOptions options;
+    options.allowFilesOutsideSceneFolder = o.allowFilesOutsideSceneFolder;
+    return options;
 }
 
 void PrintCameras(const GltfScene& scene) {

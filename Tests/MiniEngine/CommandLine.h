@@ -14,7 +14,8 @@
 namespace hbao::mini {
 
 struct MainOptions {
-    std::string scene;   // empty: the bundled courtyard
+    std::string scene;                          // empty: the bundled courtyard
+    bool allowFilesOutsideSceneFolder = false;  // GltfLoadOptions' field of the same name
     std::string camera;  // index, name or "auto"; empty: 0, or auto without cameras
     bool listCameras = false;
     uint32_t width = 640, height = 360, frames = 1;
@@ -41,7 +42,10 @@ SplitArguments SplitCvarArguments(int argc, char** argv);
 std::string BundledScenePath();
 
 // Loads the scene or returns false with the loader's message.
-bool LoadScene(const std::string& path, GltfScene* scene, std::string* error);
+bool LoadScene(const std::string& path, GltfScene* scene, std::string* error,
+               const GltfLoadOptions& options = {});
+// The loader's options the command line sets.
+GltfLoadOptions MakeLoadOptions(const MainOptions& options);
 
 // By index, by name or "auto"; false with a message listing the cameras when there is no such.
 bool ChooseCamera(const GltfScene& scene, const std::string& choice, double aspect,

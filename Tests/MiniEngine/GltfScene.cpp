@@ -9,7 +9,8 @@
 //    of -1 read as "no texture"), so a file it would read half of is refused here, naming the
 //    JSON path. Index properties are checked against the arrays they index, and required
 //    extensions against what the loader implements.
-// 3. Check every buffer's data source against its byteLength before tinygltf allocates anything.
+// 3. Decode every buffer's and image's uri into the one file it names (or refuse it), and check
+//    every buffer's data source against its byteLength before tinygltf allocates anything.
 // 4. tinygltf builds its model (with file access and image loading of our own: no textures are
 //    decoded or read); its error text, if any, is passed through on one line.
 // 5. Walk the default scene's node trees (cycles, shared nodes, singular transforms), validate
@@ -931,19 +932,194 @@ std::optional<size_t> Base64DecodedSize(std::string_view payload, size_t* badAt)
     return n / 4 * 3 + (n % 4 == 0 ? 0 : n % 4 - 1);
 }
 
-// The path tinygltf reads for an external uri: url-decoded, joined to the glTF's folder.
-std::string ExternalPath(const std::string& baseDir, const std::string& uri) {
-    return tinygltf::JoinPath(baseDir, tinygltf::dlib::urldecode(uri));
-}
-
+// The glTF file's folder, as tinygltf takes it: empty for the current one.
 std::string GetBaseDir(const std::string& path) {
     const size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? std::string() : path.substr(0, slash);
+    if (slash == std::string::npos) return std::string();
+    return slash == 0 ? std::string("/") : path.substr(0, slash);
 }
 
-void CheckBuffers(const Json& root, const std::string& baseDir, const GlbLayout* glb) {
+// A uri as its JSON string holds it, control characters escaped as JSON escapes them: a NUL
+// would otherwise print as a blank, or end the message.
+std::string QuotedUri(std::string_view uri) {
+    std::string text;
+    for (const char c : uri) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20 || u == 0x7F) {
+            char escape[8];
+            std::snprintf(escape, sizeof(escape), "\\u%04x", static_cast<unsigned>(u));
+            text += escape;
+        } else {
+            text += c;
+        }
+    }
+    return Quoted(text);
+}
+
+int HexDigit(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+char AsciiLower(char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+// RFC 3986: scheme = ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ).
+bool IsScheme(std::string_view s) {
+    const auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
+    if (s.empty() || !alpha(s[0])) return false;
+    return std::all_of(s.begin(), s.end(), [&](char c) {
+        return alpha(c) || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+    });
+}
+
+// Whether target is folder or lies under it, compared by whole path components (both canonical).
+bool IsWithin(const std::filesystem::path& folder, const std::filesystem::path& target) {
+    auto t = target.begin();
+    for (const std::filesystem::path& part : folder) {
+        if (t == target.end() || *t != part) return false;
+        ++t;
+    }
+    return true;
+}
+
+constexpr const char* kOutsideNotAllowed =
+    "; files outside the scene's folder are read only when allowed "
+    "(GltfLoadOptions::allowFilesOutsideSceneFolder, the mini-engine's "
+    "--allow-files-outside-scene-folder)";
+
+// The file a buffer's or image's uri (not a data URI) names, for field = "buffers[2].uri" or
+// "images[0].uri": the one decoding of a uri into a path, which the buffer checks, the image
+// warnings and tinygltf's reads (through TinyGltfFiles) all use, so no two of them can disagree on
+// the file. glTF 2.0 uris are RFC 3986 URI-references: a relative path is percent-decoded (%XX
+// only; '+' is a plus sign, not a space as in HTML forms) and resolved against the glTF file's
+// folder.
+std::string UriToPath(const std::string& field, const std::string& uri, const std::string& baseDir,
+                      const GltfLoadOptions& options) {
+    const std::string its = field + ": " + QuotedUri(uri);
+    // The file system would end the name there and open a file the uri does not name.
+    if (const size_t nul = uri.find('\0'); nul != std::string::npos) {
+        Fail(its + " holds a NUL character (at byte " + Str(uint64_t{nul}) + ")");
+    }
+    // A file has no query or fragment, so dropping one would read a file the uri does not quite
+    // name, and a '?' or '#' that is part of a file name must be written %3F or %23: refused.
+    if (const size_t at = uri.find_first_of("?#"); at != std::string::npos) {
+        const bool query = uri[at] == '?';
+        Fail(its + " has a " + (query ? "query" : "fragment") + " (from byte " + Str(uint64_t{at}) +
+             "), which a file does not have; a '" + uri[at] + "' in a file name is written " +
+             (query ? "%3F" : "%23"));
+    }
+
+    std::string_view rest = uri;
+    bool fileScheme = false;
+    // A first segment with a ':' but no valid scheme before it is not a URI-reference at all;
+    // it is read as the relative path it spells.
+    if (const size_t colon = uri.find_first_of(":/");
+        colon != std::string::npos && uri[colon] == ':' && IsScheme(rest.substr(0, colon))) {
+        std::string scheme(rest.substr(0, colon));
+        std::transform(scheme.begin(), scheme.end(), scheme.begin(), AsciiLower);
+        if (scheme != "file") {
+            Fail(its + " has the scheme \"" + scheme +
+                 "\"; the loader reads only relative paths and file: URIs");
+        }
+        fileScheme = true;
+        rest.remove_prefix(colon + 1);
+    }
+    if (rest.rfind("//", 0) == 0) {
+        const size_t end = std::min(rest.find('/', 2), rest.size());
+        std::string host(rest.substr(2, end - 2));
+        std::transform(host.begin(), host.end(), host.begin(), AsciiLower);
+        if (!host.empty() && host != "localhost") {
+            Fail(its + " names the host " + Quoted(host) + "; the loader reads only local files");
+        }
+        rest.remove_prefix(end);
+    }
+    if (fileScheme && (rest.empty() || rest[0] != '/')) {
+        Fail(its + " is a file: URI without an absolute path");
+    }
+    const bool absolute = !rest.empty() && rest[0] == '/';
+
+    std::string decoded;
+    const size_t start = uri.size() - rest.size();
+    for (size_t i = 0; i < rest.size(); ++i) {
+        if (rest[i] != '%') {
+            decoded += rest[i];
+            continue;
+        }
+        const size_t at = start + i;
+        const int high = i + 1 < rest.size() ? HexDigit(rest[i + 1]) : -1;
+        const int low = i + 2 < rest.size() ? HexDigit(rest[i + 2]) : -1;
+        if (high < 0 || low < 0) {
+            Fail(its + " has a malformed percent-encoding at byte " + Str(uint64_t{at}) + ": " +
+                 QuotedUri(std::string_view(uri).substr(at, 3)) + " is not '%' and two hex digits");
+        }
+        if (high == 0 && low == 0) {
+            Fail(its + " holds a NUL character once percent-decoded (%00 at byte " +
+                 Str(uint64_t{at}) + ")");
+        }
+        decoded += static_cast<char>(high * 16 + low);
+        i += 2;
+    }
+
+    if (absolute) {
+        if (!options.allowFilesOutsideSceneFolder) {
+            Fail(its + (fileScheme ? " is a file: URI, an absolute path" : " is an absolute path") +
+                 kOutsideNotAllowed);
+        }
+        return decoded;
+    }
+    // Joined as text, so that a decoded leading '/' (%2F) stays a name inside the folder.
+    const std::string folder = baseDir.empty() ? std::string(".") : baseDir;
+    const std::string path = folder + (folder.back() == '/' ? "" : "/") + decoded;
+    if (!options.allowFilesOutsideSceneFolder) {
+        // Checked on the decoded path, so no spelling of ".." (%2e%2e, %2F) gets round it, and
+        // with symbolic links resolved as the read will resolve them: a link in the folder that
+        // points out of it is outside, a folder reached through a link is still the folder.
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        const fs::path canonicalFolder = fs::weakly_canonical(folder, ec);
+        fs::path target;
+        if (!ec) target = fs::weakly_canonical(path, ec);
+        if (ec) Fail(its + " leads to a path that cannot be resolved (" + ec.message() + ")");
+        if (!IsWithin(canonicalFolder, target)) {
+            Fail(its + " leads outside the scene's folder (to " + OneLine(target.string()) + ")" +
+                 kOutsideNotAllowed);
+        }
+    }
+    return path;
+}
+
+// The files tinygltf may read: every external buffer's, under the name tinygltf asks for (its
+// own url-decoding of the uri, which reads '+' as a space and a malformed % as a byte, joined to
+// the folder) with the path UriToPath resolved. Nothing else exists for it, so its second search,
+// in the current directory, finds nothing.
+struct TinyGltfFiles {
+    struct File {
+        std::string requested, path;
+        bool read = false;
+    };
+    // Two uris can share a requested name ("a+b.bin" and "a%20b.bin"); tinygltf reads the
+    // buffers in order, so each read takes the first file of its name not yet read.
+    std::vector<File> files;
+
+    File* Find(const std::string& requested) {
+        for (File& f : files) {
+            if (!f.read && f.requested == requested) return &f;
+        }
+        return nullptr;
+    }
+};
+
+// Every buffer's data source checked against its byteLength; the files of the external ones for
+// tinygltf.
+TinyGltfFiles CheckBuffers(const Json& root, const std::string& baseDir, const GlbLayout* glb,
+                           const GltfLoadOptions& options) {
+    TinyGltfFiles files;
     const auto buffers = root.find("buffers");
-    if (buffers == root.end()) return;
+    if (buffers == root.end()) return files;
     for (size_t i = 0; i < buffers->size(); ++i) {
         const Json& b = (*buffers)[i];
         const std::string name = "buffer " + Str(uint64_t{i});
@@ -988,24 +1164,51 @@ void CheckBuffers(const Json& root, const std::string& baseDir, const GlbLayout*
             }
             continue;
         }
-        const std::string file = ExternalPath(baseDir, uri);
+        const std::string file =
+            UriToPath("buffers[" + Str(uint64_t{i}) + "].uri", uri, baseDir, options);
         namespace fs = std::filesystem;
         std::error_code ec;
         const fs::file_status status = fs::status(file, ec);
         if (status.type() == fs::file_type::not_found) {
-            Fail(name + ": its file " + Quoted(uri) + " is missing (" + OneLine(file) + ")");
+            Fail(name + ": its file " + QuotedUri(uri) + " is missing (" + OneLine(file) + ")");
         }
         if (status.type() != fs::file_type::regular) {
-            Fail(name + ": its uri " + Quoted(uri) + " is not a readable regular file" +
+            Fail(name + ": its uri " + QuotedUri(uri) + " is not a readable regular file" +
                  (ec ? " (" + ec.message() + ")" : ""));
         }
         const uintmax_t size = fs::file_size(file, ec);
-        if (ec) Fail(name + ": its file " + Quoted(uri) + " cannot be read: " + ec.message());
+        if (ec) Fail(name + ": its file " + QuotedUri(uri) + " cannot be read: " + ec.message());
         if (size != byteLength) {
-            Fail(name + ": its file " + Quoted(uri) + " has " + Str(static_cast<uint64_t>(size)) +
-                 " bytes, but its byteLength is " + Str(byteLength));
+            Fail(name + ": its file " + QuotedUri(uri) + " has " +
+                 Str(static_cast<uint64_t>(size)) + " bytes, but its byteLength is " +
+                 Str(byteLength));
         }
+        files.files.push_back(
+            {tinygltf::JoinPath(baseDir, tinygltf::dlib::urldecode(uri)), file, false});
     }
+    return files;
+}
+
+// The file each image's uri names (empty for a data URI, or where it has no uri): refused as a
+// buffer's would be, though images are never read, so that a scene that loads names only files
+// it may name.
+std::vector<std::string> ImagePaths(const Json& root, const std::string& baseDir,
+                                    const GltfLoadOptions& options) {
+    std::vector<std::string> paths;
+    const auto images = root.find("images");
+    if (images == root.end()) return paths;
+    for (size_t i = 0; i < images->size(); ++i) {
+        const auto uri = (*images)[i].find("uri");
+        std::string path;
+        if (uri != (*images)[i].end()) {
+            const std::string& text = uri->get_ref<const std::string&>();
+            if (!text.empty() && text.rfind("data:", 0) != 0) {
+                path = UriToPath("images[" + Str(uint64_t{i}) + "].uri", text, baseDir, options);
+            }
+        }
+        paths.push_back(std::move(path));
+    }
+    return paths;
 }
 
 // tinygltf hands an image in a bufferView to the image callback as a pointer into the buffer,
@@ -1031,9 +1234,8 @@ void CheckImageViews(const Json& root) {
 // ---------------------------------------------------------------------------------------------
 // Step 4: tinygltf, with file access and image loading of our own.
 
-bool FsFileExists(const std::string& path, void*) {
-    std::error_code ec;
-    return std::filesystem::is_regular_file(path, ec);
+bool FsFileExists(const std::string& path, void* files) {
+    return static_cast<TinyGltfFiles*>(files)->Find(path) != nullptr;
 }
 
 std::string FsExpandFilePath(const std::string& path, void*) {
@@ -1041,10 +1243,16 @@ std::string FsExpandFilePath(const std::string& path, void*) {
 }
 
 bool FsReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void*) {
+                     void* files) {
+    TinyGltfFiles::File* file = static_cast<TinyGltfFiles*>(files)->Find(path);
+    if (!file) {
+        if (err) *err += "the loader reads no file " + path + "\n";
+        return false;
+    }
+    file->read = true;
     std::string detail;
-    if (ReadWholeFile(path, out, &detail) == ReadStatus::kOk) return true;
-    if (err) *err += "cannot read " + path + (detail.empty() ? "" : ": " + detail) + "\n";
+    if (ReadWholeFile(file->path, out, &detail) == ReadStatus::kOk) return true;
+    if (err) *err += "cannot read " + file->path + (detail.empty() ? "" : ": " + detail) + "\n";
     return false;
 }
 
@@ -1798,7 +2006,8 @@ void CheckModelMatchesJson(const tinygltf::Model& model, const Json& root) {
         {"accessors", model.accessors.size()}, {"bufferViews", model.bufferViews.size()},
         {"buffers", model.buffers.size()},     {"cameras", model.cameras.size()},
         {"materials", model.materials.size()}, {"meshes", model.meshes.size()},
-        {"nodes", model.nodes.size()},         {"scenes", model.scenes.size()}};
+        {"nodes", model.nodes.size()},         {"scenes", model.scenes.size()},
+        {"images", model.images.size()}};
     for (const auto& [name, size] : arrays) {
         if (size != count(name)) {
             Fail("tinygltf read " + Str(uint64_t{size}) + " " + name + " of the file's " +
@@ -1814,7 +2023,7 @@ void CheckModelMatchesJson(const tinygltf::Model& model, const Json& root) {
     }
 }
 
-void ImageWarnings(const tinygltf::Model& model, const std::string& baseDir,
+void ImageWarnings(const tinygltf::Model& model, const std::vector<std::string>& paths,
                    const std::string& prefix, std::vector<std::string>* warnings) {
     for (size_t i = 0; i < model.images.size(); ++i) {
         const tinygltf::Image& image = model.images[i];
@@ -1825,9 +2034,9 @@ void ImageWarnings(const tinygltf::Model& model, const std::string& baseDir,
         } else if (!image.uri.empty() && image.uri.rfind("data:", 0) == 0) {
             what += " (a data URI)";
         } else if (!image.uri.empty()) {
-            what += " (" + Quoted(image.uri) + ")";
+            what += " (" + QuotedUri(image.uri) + ")";
             std::error_code ec;
-            if (!std::filesystem::exists(ExternalPath(baseDir, image.uri), ec)) {
+            if (!std::filesystem::exists(paths.at(i), ec)) {
                 missing = "; its file is missing";
             }
         }
@@ -1836,7 +2045,7 @@ void ImageWarnings(const tinygltf::Model& model, const std::string& baseDir,
     }
 }
 
-GltfLoadResult Load(const std::string& path, GltfScene* scene) {
+GltfLoadResult Load(const std::string& path, GltfScene* scene, const GltfLoadOptions& options) {
     GltfLoadResult result;
     const std::string prefix = path + ": ";
     std::vector<std::string> notes;  // warnings without the prefix
@@ -1867,12 +2076,13 @@ GltfLoadResult Load(const std::string& path, GltfScene* scene) {
                           : ParseJson(bytes.data(), bytes.size(), false);
     SchemaCheck(root).Run();
     const std::string baseDir = GetBaseDir(path);
-    CheckBuffers(root, baseDir, glb ? &layout : nullptr);
+    TinyGltfFiles files = CheckBuffers(root, baseDir, glb ? &layout : nullptr, options);
+    const std::vector<std::string> imagePaths = ImagePaths(root, baseDir, options);
     CheckImageViews(root);
 
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(tinygltf::FsCallbacks{&FsFileExists, &FsExpandFilePath, &FsReadWholeFile,
-                                                &FsWriteWholeFile, nullptr});
+                                                &FsWriteWholeFile, &files});
     loader.SetImageLoader(&SkipImage, nullptr);
     tinygltf::Model model;
     std::string err, warn;
@@ -1891,7 +2101,7 @@ GltfLoadResult Load(const std::string& path, GltfScene* scene) {
 
     for (const std::string& note : notes)
         result.warnings.push_back(prefix + note);
-    ImageWarnings(model, baseDir, prefix, &result.warnings);
+    ImageWarnings(model, imagePaths, prefix, &result.warnings);
 
     const int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
     GltfScene built;
@@ -1903,12 +2113,13 @@ GltfLoadResult Load(const std::string& path, GltfScene* scene) {
 
 }  // namespace
 
-GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene) {
+GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene,
+                             const GltfLoadOptions& options) {
     GltfLoadResult result;
     try {
         if (scene == nullptr) Fail("no scene to load into (null pointer)");
         *scene = GltfScene{};
-        return Load(path, scene);
+        return Load(path, scene, options);
     } catch (const GltfError& e) {
         result.message = path + ": " + e.what();
     } catch (const std::bad_alloc&) {

@@ -16,6 +16,12 @@
 //   extensions are ignored. Textures are never loaded (a warning per image).
 // - A scene is limited to 2^26 vertices and 3 * 2^26 indices, so instancing cannot run the
 //   process out of memory; a larger scene is refused with a message.
+// - Buffer and image uris are RFC 3986 URI-references, as glTF 2.0 says: a relative path is
+//   percent-decoded (only %XX; '+' is a plus sign) and read from the glTF file's folder alone,
+//   never the current directory. A uri that would read another file than it names is refused: a
+//   NUL character (raw or %00), a malformed % sequence, a query or a fragment, a scheme other
+//   than data: and file:, a host. So is one that leaves the folder (../, an absolute path, a
+//   file: URI, a symbolic link pointing out of it) unless GltfLoadOptions allows it.
 #pragma once
 
 #include <cstdint>
@@ -84,8 +90,15 @@ struct GltfLoadResult {
     std::vector<std::string> warnings;
 };
 
+struct GltfLoadOptions {
+    // Lets buffer and image uris name files outside the glTF file's folder. Off, a scene from
+    // elsewhere cannot make the loader read (or, through its warnings, probe) arbitrary files.
+    bool allowFilesOutsideSceneFolder = false;
+};
+
 // Loads the file at path (.gltf or .glb, told apart by the GLB magic "glTF", not the extension)
 // into *scene, which is left empty on failure. Never throws.
-GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene);
+GltfLoadResult LoadGltfScene(const std::string& path, GltfScene* scene,
+                             const GltfLoadOptions& options = {});
 
 }  // namespace hbao::mini

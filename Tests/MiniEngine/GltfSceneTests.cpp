@@ -5,9 +5,11 @@
 #include "GltfScene.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -76,9 +78,9 @@ struct Loaded {
     GltfScene scene;
 };
 
-Loaded Load(const std::string& path) {
+Loaded Load(const std::string& path, const GltfLoadOptions& options = {}) {
     Loaded loaded;
-    loaded.result = LoadGltfScene(path, &loaded.scene);
+    loaded.result = LoadGltfScene(path, &loaded.scene, options);
     return loaded;
 }
 
@@ -1283,6 +1285,313 @@ TEST(GltfSceneBadFiles, TooDeeplyNestedJson) {
                 ", \"extras\": " + std::string(5000, '[') + std::string(5000, ']'));
     EXPECT_TRUE(
         Refused(WriteText(WorkDir() / "deep.gltf", text), "the JSON nests deeper than 100"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Buffer and image uris: RFC 3986 URI-references, percent-decoded, read from the scene's folder
+// only unless the loader is allowed out of it.
+
+GltfLoadOptions AllowingFilesOutside() {
+    GltfLoadOptions options;
+    options.allowFilesOutsideSceneFolder = true;
+    return options;
+}
+
+const std::string kOutsideNotAllowed =
+    "; files outside the scene's folder are read only when allowed "
+    "(GltfLoadOptions::allowFilesOutsideSceneFolder, the mini-engine's "
+    "--allow-files-outside-scene-folder)";
+
+// OneTriangle with its buffer in a file of its own: the binary data written to binFile (unless
+// it is empty), the .gltf to gltf with the buffer's uri as given.
+std::string WriteWithBufferFile(const fs::path& gltf, const std::string& uri,
+                                const fs::path& binFile) {
+    TestGltf g = OneTriangle();
+    if (!binFile.empty()) WriteBytes(binFile, g.bin.data(), g.bin.size());
+    g.doc["buffers"] = {{{"byteLength", g.bin.size()}, {"uri", uri}}};
+    return WriteText(gltf, g.doc.dump(1));
+}
+
+// OneTriangle (its buffer a data URI) with one image of the given uri.
+std::string WriteWithImage(const fs::path& gltf, const std::string& uri) {
+    TestGltf g = OneTriangle();
+    g.doc["images"] = {{{"uri", uri}}};
+    g.doc["textures"] = {{{"source", 0}}};
+    return g.Write(gltf);
+}
+
+::testing::AssertionResult LoadsOneTriangle(const std::string& path,
+                                            const GltfLoadOptions& options = {}) {
+    const Loaded loaded = Load(path, options);
+    if (!loaded.result.ok) return ::testing::AssertionFailure() << loaded.result.message;
+    if (loaded.scene.TriangleCount() != 1) {
+        return ::testing::AssertionFailure() << loaded.scene.TriangleCount() << " triangles";
+    }
+    return ::testing::AssertionSuccess();
+}
+
+// The file system would end the name at the NUL and open "ok.bin".
+TEST(GltfSceneUris, ANulCharacterInABufferUriIsRefused) {
+    const fs::path dir = WorkDir();
+    const std::string gltf =
+        WriteWithBufferFile(dir / "scene.gltf", std::string("ok.bin\0junk", 11), dir / "ok.bin");
+    EXPECT_TRUE(
+        Refused(gltf, "buffers[0].uri: \"ok.bin\\u0000junk\" holds a NUL character (at byte 6)"));
+}
+
+TEST(GltfSceneUris, ANulCharacterInAnImageUriIsRefused) {
+    const fs::path dir = WorkDir();
+    WriteText(dir / "tex.png", "not decoded");
+    EXPECT_TRUE(Refused(WriteWithImage(dir / "scene.gltf", std::string("tex.png\0.jpg", 12)),
+                        "images[0].uri: \"tex.png\\u0000.jpg\" holds a NUL character (at byte 7)"));
+}
+
+TEST(GltfSceneUris, PercentZeroZeroIsANulCharacterToo) {
+    const fs::path dir = WorkDir();
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "scene.gltf", "ok.bin%00junk", dir / "ok.bin"),
+                        "buffers[0].uri: \"ok.bin%00junk\" holds a NUL character once "
+                        "percent-decoded (%00 at byte 6)"));
+    EXPECT_TRUE(Refused(WriteWithImage(dir / "image.gltf", "tex.png%00.jpg"),
+                        "images[0].uri: \"tex.png%00.jpg\" holds a NUL character once "
+                        "percent-decoded (%00 at byte 7)"));
+}
+
+TEST(GltfSceneUris, DotDotOutOfTheFolderIsRefusedUnlessAllowed) {
+    const fs::path dir = WorkDir();
+    fs::create_directories(dir / "scene");
+    const std::string gltf =
+        WriteWithBufferFile(dir / "scene/scene.gltf", "../x.bin", dir / "x.bin");
+    EXPECT_TRUE(Refused(gltf, "buffers[0].uri: \"../x.bin\" leads outside the scene's folder (to " +
+                                  fs::weakly_canonical(dir / "x.bin").string() + ")" +
+                                  kOutsideNotAllowed));
+    EXPECT_TRUE(LoadsOneTriangle(gltf, AllowingFilesOutside()));
+}
+
+// The check is made on the decoded path: no spelling of ".." gets round it.
+TEST(GltfSceneUris, PercentEncodedDotDotIsRefusedToo) {
+    const fs::path dir = WorkDir();
+    fs::create_directories(dir / "scene");
+    WriteWithBufferFile(dir / "unused.gltf", "x.bin", dir / "x.bin");
+    for (const char* uri :
+         {"%2e%2e/x.bin", "%2E%2E%2Fx.bin", "%2e./x.bin", "sub/%2E%2e/../x.bin"}) {
+        SCOPED_TRACE(uri);
+        const std::string gltf = WriteWithBufferFile(dir / "scene/scene.gltf", uri, {});
+        EXPECT_TRUE(Refused(
+            gltf, "buffers[0].uri: \"" + std::string(uri) + "\" leads outside the scene's folder"));
+    }
+    EXPECT_TRUE(
+        LoadsOneTriangle(WriteWithBufferFile(dir / "scene/scene.gltf", "%2E%2E%2Fx.bin", {}),
+                         AllowingFilesOutside()));
+}
+
+TEST(GltfSceneUris, DotDotThatStaysInsideTheFolderLoads) {
+    const fs::path dir = WorkDir();
+    fs::create_directories(dir / "sub");
+    EXPECT_TRUE(
+        LoadsOneTriangle(WriteWithBufferFile(dir / "scene.gltf", "sub/../x.bin", dir / "x.bin")));
+    EXPECT_TRUE(LoadsOneTriangle(WriteWithBufferFile(dir / "scene.gltf", "./x.bin", {})));
+    EXPECT_TRUE(LoadsOneTriangle(WriteWithBufferFile(dir / "scene.gltf", "sub%2F..%2Fx.bin", {})));
+}
+
+// An absolute path leaves the folder even where it points back into it: the scene would not
+// load anywhere else.
+TEST(GltfSceneUris, AbsolutePathsAndFileUrisAreRefusedUnlessAllowed) {
+    const fs::path dir = WorkDir();
+    const std::string bin = fs::absolute(dir / "x.bin").string();
+    WriteWithBufferFile(dir / "unused.gltf", "x.bin", bin);
+    EXPECT_TRUE(
+        Refused(WriteWithBufferFile(dir / "scene.gltf", "/etc/passwd", {}),
+                "buffers[0].uri: \"/etc/passwd\" is an absolute path" + kOutsideNotAllowed));
+    for (const std::string& uri : {bin, "file://" + bin, "file:" + bin, "file://LocalHost" + bin}) {
+        SCOPED_TRACE(uri);
+        const std::string gltf = WriteWithBufferFile(dir / "scene.gltf", uri, {});
+        EXPECT_TRUE(Refused(gltf, std::string(uri[0] == '/' ? " is an absolute path"
+                                                            : " is a file: URI, an absolute path") +
+                                      kOutsideNotAllowed));
+        EXPECT_TRUE(LoadsOneTriangle(gltf, AllowingFilesOutside()));
+    }
+    EXPECT_TRUE(Refused(WriteWithImage(dir / "image.gltf", "file:///etc/passwd"),
+                        "images[0].uri: \"file:///etc/passwd\" is a file: URI, an absolute path" +
+                            kOutsideNotAllowed));
+}
+
+TEST(GltfSceneUris, OtherSchemesAndHostsAreRefusedEvenWhenAllowed) {
+    const fs::path dir = WorkDir();
+    const std::pair<std::string, std::string> cases[] = {
+        {"http://example.com/x.bin",
+         "\"http://example.com/x.bin\" has the scheme \"http\"; the loader reads only "
+         "relative paths and file: URIs"},
+        {"HTTPS://example.com/x.bin", "\"HTTPS://example.com/x.bin\" has the scheme \"https\""},
+        {"c:x.bin", "\"c:x.bin\" has the scheme \"c\""},
+        {"//example.com/x.bin",
+         "\"//example.com/x.bin\" names the host \"example.com\"; the loader reads only "
+         "local files"},
+        {"file://example.com/x.bin", "\"file://example.com/x.bin\" names the host \"example.com\""},
+        {"file:x.bin", "\"file:x.bin\" is a file: URI without an absolute path"}};
+    for (const auto& [uri, phrase] : cases) {
+        SCOPED_TRACE(uri);
+        const std::string gltf = WriteWithBufferFile(dir / "scene.gltf", uri, {});
+        EXPECT_TRUE(Refused(gltf, "buffers[0].uri: " + phrase));
+        const Loaded allowed = Load(gltf, AllowingFilesOutside());
+        EXPECT_FALSE(allowed.result.ok);
+        EXPECT_NE(allowed.result.message.find(phrase), std::string::npos) << allowed.result.message;
+    }
+}
+
+// '+' is a space only in HTML form data, not in a URI path.
+TEST(GltfSceneUris, APlusSignIsAPlusSign) {
+    const fs::path dir = WorkDir();
+    EXPECT_TRUE(
+        LoadsOneTriangle(WriteWithBufferFile(dir / "scene.gltf", "a+b.bin", dir / "a+b.bin")));
+    EXPECT_FALSE(fs::exists(dir / "a b.bin"));
+}
+
+TEST(GltfSceneUris, PercentEscapesAreDecodedWithEitherCaseOfHexDigits) {
+    const fs::path dir = WorkDir();
+    EXPECT_TRUE(
+        LoadsOneTriangle(WriteWithBufferFile(dir / "scene.gltf", "a%20b.bin", dir / "a b.bin")));
+    EXPECT_TRUE(LoadsOneTriangle(
+        WriteWithBufferFile(dir / "scene.gltf", "a%2bb%c3%A9.bin", dir / "a+b\xC3\xA9.bin")));
+    EXPECT_TRUE(LoadsOneTriangle(
+        WriteWithBufferFile(dir / "scene.gltf", "x%3Fv%23.bin", dir / "x?v#.bin")));
+}
+
+// tinygltf's own decoding reads both uris as "a b.bin": each buffer must still get its own file.
+TEST(GltfSceneUris, UrisThatTinygltfWouldDecodeAlikeReadTheirOwnFiles) {
+    TestGltf g = OneTriangle();
+    const fs::path dir = WorkDir();
+    WriteBytes(dir / "a+b.bin", g.bin.data(), g.bin.size());
+    std::vector<unsigned char> shifted = g.bin;
+    const float x = 10.0f;  // the first vertex's x moved by 10
+    std::memcpy(shifted.data(), &x, sizeof(x));
+    WriteBytes(dir / "a b.bin", shifted.data(), shifted.size());
+    g.doc["buffers"] = {{{"byteLength", g.bin.size()}, {"uri", "a+b.bin"}},
+                        {{"byteLength", g.bin.size()}, {"uri", "a%20b.bin"}}};
+    // A second node drawing the same triangle out of buffer 1.
+    for (int k = 0; k < 3; ++k) {
+        Json view = g.doc["bufferViews"][k];
+        view["buffer"] = 1;
+        g.doc["bufferViews"].push_back(view);
+        Json accessor = g.doc["accessors"][k];
+        accessor["bufferView"] = 3 + k;
+        g.doc["accessors"].push_back(accessor);
+    }
+    g.doc["meshes"].push_back(
+        {{"primitives", {{{"attributes", {{"POSITION", 3}, {"NORMAL", 4}}}, {"indices", 5}}}}});
+    g.doc["nodes"].push_back({{"mesh", 1}});
+    g.Roots({0, 1});
+    const Loaded loaded = Load(WriteText(dir / "scene.gltf", g.doc.dump(1)));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ASSERT_EQ(loaded.scene.draws.size(), 2u);
+    const auto firstX = [&](size_t draw) {
+        return Position(loaded.scene, loaded.scene.indices[loaded.scene.draws[draw].firstIndex]).x;
+    };
+    EXPECT_EQ(firstX(0), 0.0);
+    EXPECT_EQ(firstX(1), 10.0);
+}
+
+TEST(GltfSceneUris, MalformedPercentEncodingIsRefused) {
+    const fs::path dir = WorkDir();
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "a.gltf", "x%2", {}),
+                        "buffers[0].uri: \"x%2\" has a malformed percent-encoding at byte 1: "
+                        "\"%2\" is not '%' and two hex digits"));
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "b.gltf", "%zz.bin", {}),
+                        "buffers[0].uri: \"%zz.bin\" has a malformed percent-encoding at byte 0: "
+                        "\"%zz\" is not '%' and two hex digits"));
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "c.gltf", "50%.bin", {}),
+                        "buffers[0].uri: \"50%.bin\" has a malformed percent-encoding at byte 2: "
+                        "\"%.b\" is not '%' and two hex digits"));
+    EXPECT_TRUE(Refused(WriteWithImage(dir / "d.gltf", "tex%g0.png"),
+                        "images[0].uri: \"tex%g0.png\" has a malformed percent-encoding at byte "
+                        "3: \"%g0\" is not '%' and two hex digits"));
+}
+
+TEST(GltfSceneUris, QueriesAndFragmentsAreRefused) {
+    const fs::path dir = WorkDir();
+    WriteWithBufferFile(dir / "unused.gltf", "x.bin", dir / "x.bin");
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "a.gltf", "x.bin?v=2", {}),
+                        "buffers[0].uri: \"x.bin?v=2\" has a query (from byte 5), which a file "
+                        "does not have; a '?' in a file name is written %3F"));
+    EXPECT_TRUE(Refused(WriteWithBufferFile(dir / "b.gltf", "x.bin#part", {}),
+                        "buffers[0].uri: \"x.bin#part\" has a fragment (from byte 5), which a "
+                        "file does not have; a '#' in a file name is written %23"));
+    EXPECT_TRUE(Refused(WriteWithImage(dir / "c.gltf", "tex.png?v=2"),
+                        "images[0].uri: \"tex.png?v=2\" has a query (from byte 7)"));
+}
+
+// tinygltf looks in the current directory when a file is not next to the glTF; the loader only
+// next to it.
+TEST(GltfSceneUris, AFileOnlyInTheCurrentDirectoryIsNotFound) {
+    const fs::path dir = fs::absolute(WorkDir());
+    fs::create_directories(dir / "cwd");
+    fs::create_directories(dir / "scene");
+    const std::string gltf =
+        WriteWithBufferFile(dir / "scene/scene.gltf", "x.bin", dir / "cwd/x.bin");
+    WriteText(dir / "cwd/tex.png", "not decoded");
+    const std::string image = WriteWithImage(dir / "scene/image.gltf", "tex.png");
+    const fs::path previous = fs::current_path();
+    fs::current_path(dir / "cwd");
+    EXPECT_TRUE(Refused(
+        gltf, "buffer 0: its file \"x.bin\" is missing (" + (dir / "scene/x.bin").string() + ")"));
+    const Loaded loaded = Load(image);
+    fs::current_path(previous);
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    EXPECT_TRUE(HasWarning(loaded.result, "image 0 (\"tex.png\")", "its file is missing"));
+}
+
+// Symbolic links are followed before the check, as the read follows them.
+TEST(GltfSceneUris, ASymbolicLinkOutOfTheFolderIsRefusedUnlessAllowed) {
+    const fs::path dir = WorkDir();
+    fs::create_directories(dir / "scene");
+    WriteWithBufferFile(dir / "unused.gltf", "x.bin", dir / "x.bin");
+    fs::create_symlink(fs::absolute(dir / "x.bin"), dir / "scene/out.bin");
+    const std::string gltf = WriteWithBufferFile(dir / "scene/scene.gltf", "out.bin", {});
+    EXPECT_TRUE(Refused(gltf, "buffers[0].uri: \"out.bin\" leads outside the scene's folder (to " +
+                                  fs::weakly_canonical(dir / "x.bin").string() + ")"));
+    EXPECT_TRUE(LoadsOneTriangle(gltf, AllowingFilesOutside()));
+
+    // A link that stays in the folder, and the folder itself reached through a link.
+    WriteWithBufferFile(dir / "scene/unused.gltf", "x.bin", dir / "scene/x.bin");
+    fs::create_symlink("x.bin", dir / "scene/in.bin");
+    EXPECT_TRUE(LoadsOneTriangle(WriteWithBufferFile(dir / "scene/scene.gltf", "in.bin", {})));
+    fs::create_directory_symlink(fs::absolute(dir / "scene"), dir / "linked");
+    EXPECT_TRUE(LoadsOneTriangle((dir / "linked/scene.gltf").string()));
+}
+
+TEST(GltfSceneUris, AnImageOutOfTheFolderIsRefusedLikeABuffer) {
+    const fs::path dir = WorkDir();
+    fs::create_directories(dir / "scene");
+    WriteText(dir / "tex.png", "not decoded");
+    const std::string gltf = WriteWithImage(dir / "scene/scene.gltf", "%2E%2E/tex.png");
+    EXPECT_TRUE(Refused(gltf,
+                        "images[0].uri: \"%2E%2E/tex.png\" leads outside the scene's "
+                        "folder (to " +
+                            fs::weakly_canonical(dir / "tex.png").string() + ")" +
+                            kOutsideNotAllowed));
+    const Loaded allowed = Load(gltf, AllowingFilesOutside());
+    ASSERT_TRUE(allowed.result.ok) << allowed.result.message;
+    EXPECT_TRUE(HasWarning(allowed.result, "image 0 (\"%2E%2E/tex.png\")", "texture skipped"));
+    EXPECT_FALSE(HasWarning(allowed.result, "its file is missing"));
+}
+
+// Opening a FIFO would block the loader until something wrote to it; a device has no end.
+TEST(GltfSceneUris, ABufferThatIsNotARegularFileIsNeverOpened) {
+    const fs::path dir = WorkDir();
+    ASSERT_EQ(::mkfifo((dir / "pipe.bin").c_str(), 0600), 0) << std::strerror(errno);
+    fs::create_directories(dir / "folder.bin");
+    for (const char* uri : {"pipe.bin", "folder.bin"}) {
+        SCOPED_TRACE(uri);
+        EXPECT_TRUE(Refused(
+            WriteWithBufferFile(dir / "scene.gltf", uri, {}),
+            "buffer 0: its uri \"" + std::string(uri) + "\" is not a readable regular file"));
+    }
+    const Loaded device =
+        Load(WriteWithBufferFile(dir / "scene.gltf", "/dev/zero", {}), AllowingFilesOutside());
+    EXPECT_FALSE(device.result.ok);
+    EXPECT_NE(device.result.message.find("buffer 0: its uri \"/dev/zero\" is not a readable "
+                                         "regular file"),
+              std::string::npos)
+        << device.result.message;
 }
 
 // ---------------------------------------------------------------------------------------------

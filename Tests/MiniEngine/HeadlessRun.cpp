@@ -53,7 +53,7 @@ int RunHeadless(const MainOptions& o) {
     const std::string path = o.scene.empty() ? BundledScenePath() : o.scene;
     GltfScene scene;
     std::string error;
-    if (!LoadScene(path, &scene, &error)) {
+    if (!LoadScene(path, &scene, &error, MakeLoadOptions(o))) {
         std::fprintf(stderr, "error: --scene: %s\n", error.c_str());
         return 2;
     }

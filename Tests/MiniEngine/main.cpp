@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
     MainOptions o;
     app.add_option("--scene", o.scene, "glTF 2.0 file (.gltf or .glb)")
         ->default_str("the bundled courtyard");
+    app.add_flag("--allow-files-outside-scene-folder", o.allowFilesOutsideSceneFolder,
+                 "let the scene's buffer and image uris name files outside its folder (../, "
+                 "absolute paths, file: URIs, symbolic links out of it)");
     app.add_option("--camera", o.camera,
                    "a camera of the file, by index or name, or 'auto' to frame the scene")
         ->default_str("0, or auto when the file has none");
