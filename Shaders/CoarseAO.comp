@@ -31,13 +31,14 @@ layout(HBAO_SAMPLED(SLICE_DEPTH)) uniform sampler2DArray sliceDepth;
 // The slice depths as a buffer of halves, slice-major then row-major, read through the load path
 // rather than the texture units (the profile fills it with a copy of the slice target).
 layout(std430, set = 0, binding = HBAO_SLOT_COUNT) readonly buffer SliceHalves { uint sliceWords[]; };
-float hbaoSliceDepthAt(ivec2 q, int slice) {
+float hbaoSliceDepthAt(vec3 uvw) {
     uvec2 size = uvec2(hbao.quarterSize);
-    uint i = (uint(slice) * size.y + uint(q.y)) * size.x + uint(q.x);
+    uvec2 q = uvec2(clamp(ivec2(uvw.xy * hbao.quarterSize), ivec2(0), ivec2(size) - 1));
+    uint i = (uint(uvw.z) * size.y + q.y) * size.x + q.x;
     return unpackHalf2x16(sliceWords[i >> 1u] >> ((i & 1u) * 16u)).x;
 }
 #else
-float hbaoSliceDepthAt(ivec2 q, int slice) { return texelFetch(sliceDepth, ivec3(q, slice), 0).r; }
+float hbaoSliceDepthAt(vec3 uvw) { return textureLod(sliceDepth, uvw, 0.0).r; }
 #endif
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
@@ -55,13 +56,27 @@ layout(HBAO_STORAGE(SLICE_AO_OUT)) uniform writeonly image2DArray sliceAO;
 layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
 
-// Rounds half away from zero, like the reference (GLSL's round() leaves halves open), after
-// bounding the offset to 2^20 slice texels as the reference does: converting a float of 2^31 or
-// more to int is undefined, and a projected radius can get there (a huge radius, a tiny depth).
-ivec2 hbaoRoundOffset(vec2 v) {
-    v = clamp(v, vec2(-1048576.0), vec2(1048576.0));
-    return ivec2(trunc(v + sign(v) * 0.5));
+// A sample's offset is bounded to 2^20 slice texels, as the reference bounds it: a projected
+// radius can get far beyond any image (a huge radius, a tiny depth), and the texel arithmetic
+// below is exact only well inside 2^22.
+const float HBAO_MAX_OFFSET = 1048576.0;
+
+// The nearest whole number, by adding and taking away 1.5 * 2^23: the sum of a |v| < 2^22 keeps
+// no fraction bits, so the addition rounds (ties to even, where the reference rounds them away
+// from zero: only an offset of exactly k + 0.5 texels, which the rotated directions do not meet).
+// Two full-rate additions per axis, where rounding and converting to int and back took
+// conversion instructions that run at a fraction of the rate of arithmetic on GPUs.
+// GLSL before 4.00 has no `precise`, and without it a compiler may fold the two additions away:
+// there roundEven does the same.
+#if __VERSION__ >= 400
+vec2 hbaoRoundToWhole(vec2 v) {
+    precise vec2 shifted = v + 12582912.0;
+    precise vec2 whole = shifted - 12582912.0;
+    return whole;
 }
+#else
+vec2 hbaoRoundToWhole(vec2 v) { return roundEven(v); }
+#endif
 
 float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRadius2) {
     vec3 v = samplePosition - centre;
@@ -108,12 +123,17 @@ float hbaoCoarseAO(ivec2 q, int slice) {
 
     HBAOSliceJitter jitter = hbao.sliceJitter[slice];
     float stepSize = (radiusPixels * 0.25) / float(HBAO_STEP_COUNT + 1);
-    ivec2 quarter = hbaoQuarterSize(), fullSize = hbaoFullSize();
+    ivec2 fullSize = hbaoFullSize();
     float smallScale = 0.0, largeScale = 0.0;
     // A sample's view position from its slice texel: one multiply-add per axis (and the depth's
     // multiply), the slice's sub-pixel offset folded into the constant term.
     vec2 texelToView = 4.0 * hbao.invFullSize * hbao.uvToViewScale;
     vec2 sliceToView = (vec2(ij) + 0.5) * hbao.invFullSize * hbao.uvToViewScale + hbao.uvToViewOffset;
+    // Slice texels stay floats: the sampler's clamp to edge does what clamping the texel did
+    // (nearest filtering at the texel's centre reads exactly that texel).
+    vec2 qf = vec2(q);
+    vec2 texelToUV = hbao.invQuarterSize, uvAtTexel0 = 0.5 * hbao.invQuarterSize;
+    float layer = float(slice);
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
         float angle = 6.28318530717958647692 * float(d) / float(HBAO_DIRECTION_COUNT);
         float c = cos(angle), s = sin(angle);
@@ -121,17 +141,21 @@ float hbaoCoarseAO(ivec2 q, int slice) {
                               s * jitter.cosAngle + c * jitter.sinAngle);
         float ray = 1.0 + jitter.startOffset * stepSize;
         for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
-            ivec2 sq = q + hbaoRoundOffset(ray * direction);
-            ivec2 sp = 4 * sq + ij;
-            bool offImage = any(lessThan(sp, ivec2(0))) || any(greaterThanEqual(sp, fullSize));
+            vec2 sq = hbaoRoundToWhole(
+                qf + clamp(ray * direction, vec2(-HBAO_MAX_OFFSET), vec2(HBAO_MAX_OFFSET)));
             float term = 0.0;
-            if (!(offImage && HBAO_CLAMP_TO_BORDER)) {
-                ivec2 cq = clamp(sq, ivec2(0), quarter - 1);
-                vec2 viewXY = vec2(sq) * texelToView + sliceToView;
+            bool offImage = false;
+            if (HBAO_CLAMP_TO_BORDER) {
+                vec2 sp = 4.0 * sq + vec2(ij);
+                offImage = any(lessThan(sp, vec2(0.0))) || any(greaterThanEqual(sp, vec2(fullSize)));
+            }
+            if (!offImage) {
+                vec3 uvw = vec3(sq * texelToUV + uvAtTexel0, layer);
+                vec2 viewXY = sq * texelToView + sliceToView;
 #ifdef HBAO_PROFILE_CONSTANT_SAMPLES
-                float sz = z + 1.0e-3 * float(cq.x - cq.y);
+                float sz = z + 1.0e-3 * (uvw.x - uvw.y);
 #else
-                float sz = hbaoSliceDepthAt(cq, slice);
+                float sz = hbaoSliceDepthAt(uvw);
 #endif
 #ifdef HBAO_PROFILE_CHEAP_SAMPLE
                 term = hbaoIsSky(sz) ? 0.0 : sz * 1.0e-6;
@@ -140,7 +164,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
                     term = hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, sz), invRadius2);
 #endif
                 if (HBAO_DUAL_LAYER) {
-                    float sz2 = texelFetch(sliceDepth, ivec3(cq, slice + 16), 0).r;
+                    float sz2 = textureLod(sliceDepth, uvw + vec3(0.0, 0.0, 16.0), 0.0).r;
                     if (!hbaoIsSky(sz2)) {
                         term = max(term, hbaoSampleTerm(centre, normal,
                                                         hbaoSamplePosition(viewXY, sz2), invRadius2));

@@ -102,7 +102,8 @@ target_link_libraries(hbao_vulkan_test_device PUBLIC Vulkan::Vulkan PRIVATE hbao
 target_compile_options(hbao_vulkan_test_device PRIVATE -Wno-missing-field-initializers)
 
 add_executable(hbao_vulkan_tests Vulkan/PluginLifecycleTests.cpp Vulkan/VulkanContextTests.cpp
-               Vulkan/VulkanSteadyStateTests.cpp Vulkan/AllocationCounter.cpp)
+               Vulkan/VulkanSteadyStateTests.cpp Vulkan/VulkanAllocationFailureTests.cpp
+               Vulkan/AllocationCounter.cpp)
 target_link_libraries(hbao_vulkan_tests PRIVATE hbao_vulkan hbao_core_internal
                       hbao_vulkan_test_device hbao_plugin hbao_test_scenes hbao_reference
                       GTest::gtest GTest::gtest_main hbao_warnings)

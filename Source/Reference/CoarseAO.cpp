@@ -14,14 +14,16 @@ double Saturate(double v) {
     return std::clamp(v, 0.0, 1.0);
 }
 
-// Offsets are rounded to whole quarter-resolution texels, half away from zero, so every sample
-// reads one texel of the slice and no filtering mixes depths across an edge. They are first
+// A sample's slice texel is its centre's plus the offset, rounded to the nearest whole texel
+// with ties to even (what the GPU's rounding by addition gives for free), so every sample reads
+// one texel of the slice and no filtering mixes depths across an edge. The offset is first
 // bounded to 2^20 texels (the GPU does the same): far beyond any image the library accepts, so a
 // bounded sample is off-screen exactly when the unbounded one is, and a projected radius near
 // 2^31 pixels (a huge radius, or a texel that linearises to a tiny depth) cannot overflow int.
 constexpr double kMaxSampleOffset = 1048576.0;
-int RoundHalfAwayFromZero(double v) {
-    return static_cast<int>(std::round(std::clamp(v, -kMaxSampleOffset, kMaxSampleOffset)));
+int SampleTexel(int centre, double offset) {
+    return static_cast<int>(
+        std::nearbyint(centre + std::clamp(offset, -kMaxSampleOffset, kMaxSampleOffset)));
 }
 
 double SampleTerm(const glm::dvec3& centre, const glm::dvec3& normal, const glm::dvec3& sample,
@@ -80,8 +82,8 @@ SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<do
                     const double dirY = s * jitter.cosAngle + c * jitter.sinAngle;
                     double ray = 1.0 + jitter.startOffset * stepSize;
                     for (int step = 0; step < steps; ++step, ray += stepSize) {
-                        const int sqx = qx + RoundHalfAwayFromZero(ray * dirX);
-                        const int sqy = qy + RoundHalfAwayFromZero(ray * dirY);
+                        const int sqx = SampleTexel(qx, ray * dirX);
+                        const int sqy = SampleTexel(qy, ray * dirY);
                         const int sx = 4 * sqx + i, sy = 4 * sqy + j;
                         const bool offImage = sx < 0 || sy < 0 || sx >= width || sy >= height;
                         double term = 0.0;

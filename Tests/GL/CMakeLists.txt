@@ -63,3 +63,16 @@ gtest_discover_tests(hbao_gl_steady_state_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX
                      PROPERTIES TIMEOUT 300
                                 ENVIRONMENT_MODIFICATION "HBAO_GL_TEST_PATH=set:fragment"
                                 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# Out of memory at each allocation in turn (GL_OUT_OF_MEMORY injected through get-proc-address),
+# on both paths.
+add_executable(hbao_gl_allocation_failure_tests GLAllocationFailureTests.cpp)
+target_link_libraries(hbao_gl_allocation_failure_tests PRIVATE hbao_gl hbao_gl_test_device
+                      hbao_test_scenes GTest::gtest GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_gl_allocation_failure_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+gtest_discover_tests(hbao_gl_allocation_failure_tests DISCOVERY_TIMEOUT 60
+                     TEST_PREFIX "FragmentPath."
+                     PROPERTIES TIMEOUT 600
+                                ENVIRONMENT_MODIFICATION "HBAO_GL_TEST_PATH=set:fragment"
+                                ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

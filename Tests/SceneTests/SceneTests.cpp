@@ -182,13 +182,13 @@ public:
         }
         plugin::ConsoleRegistry& console = engine_->Plugin().Console();
         console.ResetToDefaults();
-        for (const auto& [name, value] : c.cvars) {
-            const plugin::CommandResult r =
-                plugin::ExecuteCommand(console, name + " " + value, plugin::SetBy::Console);
-            if (!r.ok) {
-                *why = "cvar " + name + " " + value + ": " + r.output;
-                return false;
-            }
+        // A case's variables are one change, as an ini file's are (a JSON object has no order,
+        // and a feature may come before the value it needs): set together, then their
+        // combination checked.
+        const plugin::SetResult set = console.SetAll(c.cvars, plugin::SetBy::Console);
+        if (!set.ok) {
+            *why = "cvars: " + set.message;
+            return false;
         }
         FrameRequest request;
         if (!mini::ChooseCamera(scene_, c.camera, double(c.width) / c.height, &request.camera, why))

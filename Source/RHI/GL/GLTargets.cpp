@@ -32,6 +32,10 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
         }
         gl_.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         gl_.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        // CoarseAO reads slice texels off the image's edge through the wrap mode (without
+        // sampler objects, the texture's own).
+        gl_.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        gl_.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         gl_.TexParameteri(target, GL_TEXTURE_MAX_LEVEL, 0);
         set->images.push_back(image);
         ++statistics_.imagesCreated;
