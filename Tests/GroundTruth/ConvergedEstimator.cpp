@@ -138,8 +138,8 @@ reference::Image<double> ConvergedRawAO(const core::FrameSetup& setup,
             for (int d = 0; d < directions; ++d) {
                 double ray = 1.0;
                 for (int step = 0; step < steps; ++step, ray += stepSize) {
-                    const int sgx = gx + static_cast<int>(std::round(ray * dirX[d]));
-                    const int sgy = gy + static_cast<int>(std::round(ray * dirY[d]));
+                    const int sgx = gx + static_cast<int>(std::nearbyint(ray * dirX[d]));
+                    const int sgy = gy + static_cast<int>(std::nearbyint(ray * dirY[d]));
                     const int sx = stride * sgx + i, sy = stride * sgy + j;
                     const bool offImage = sx < 0 || sy < 0 || sx >= width || sy >= height;
                     double term = 0.0;

@@ -14,8 +14,9 @@
 // one pixel: exactly 1, as in HBAO+):
 //   direction d of D: angle 2 pi d / D in pixel space (x right, y down), no rotation;
 //   step size s = (r / stride) / (S + 1) texels of the sample grid, the ray starting at 1 texel;
-//   sample k of S lands on the pixel centre + stride * round((1 + k s) * (cos, sin)) (rounded
-//   half away from zero): its position is rebuilt from that pixel's own depth;
+//   sample k of S lands on the pixel centre + stride * round((1 + k s) * (cos, sin)) (rounded to
+//   nearest, ties to even, as the reference rounds): its position is rebuilt from that pixel's
+//   own depth;
 //   AO = (SmallScaleAO * 2/(1-Bias) * sum of the first samples + LargeScaleAO / (1-Bias) * sum of
 //   the others) / (D * S); result = saturate(1 - 2 AO) ^ PowerExponent.
 // stride 1 samples the full-resolution pixel grid (the converged estimator). stride 4 is the grid
