@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the release configuration, then the same tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer, then the plugin's tests under ThreadSanitizer.
-# Exits non-zero if any test fails in any of them.
+# AddressSanitizer + UndefinedBehaviorSanitizer, then the plugin's tests under ThreadSanitizer;
+# then fuzzes each libFuzzer target for a fixed time (Tests/Fuzz/run-fuzzers.sh; HBAO_FUZZ_SECONDS
+# each, 40 by default). Exits non-zero if any test fails or any fuzzer finds anything.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
@@ -17,4 +18,5 @@ for preset in release asan tsan; do
     echo "=== ${preset}: tests"
     ctest --preset "${preset}" -j "${jobs}" || status=1
 done
+bash Tests/Fuzz/run-fuzzers.sh || status=1
 exit ${status}

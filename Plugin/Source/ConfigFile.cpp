@@ -3,6 +3,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <string_view>
 
 #include "RegularFile.h"
@@ -29,27 +30,22 @@ struct Entry {
     std::string where;  // "FILE:LINE"
 };
 
-// Reads the file line by line, whole lines of any length, and hands each entry to `onEntry`.
-// The syntax is the usual ini one: `[section]`, `name = value` (or `name: value`), comment lines
-// starting with ';' or '#', and a ';' after a space ending a value. A leading UTF-8 byte-order
-// mark, as editors on Windows write, is skipped. Every malformed line is reported with its line
-// and skipped, so that one typo does not hide the lines after it.
-bool ParseIni(const std::string& path, std::vector<std::string>* problems,
-              const std::function<void(const Entry&)>& onEntry) {
-    const std::string notRegular = WhyNotARegularFile(path);
-    if (!notRegular.empty()) {
-        problems->push_back(notRegular);
-        return false;
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        problems->push_back(path + ": cannot be opened");
-        return false;
-    }
+using EntryHandler = std::function<void(const Entry&)>;
+// One source of ini lines (a file or text): reports what keeps it from being read, and returns
+// false where nothing could be.
+using IniReader = std::function<bool(std::vector<std::string>*, const EntryHandler&)>;
+
+// Reads the lines whole, of any length, and hands each entry to `onEntry`. The syntax is the
+// usual ini one: `[section]`, `name = value` (or `name: value`), comment lines starting with ';'
+// or '#', and a ';' after a space ending a value. A leading UTF-8 byte-order mark, as editors on
+// Windows write, is skipped. Every malformed line is reported with its line and skipped, so that
+// one typo does not hide the lines after it.
+void ParseIni(std::istream& in, const std::string& sourceName, std::vector<std::string>* problems,
+              const EntryHandler& onEntry) {
     std::string section;
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
-        const std::string where = path + ":" + std::to_string(number);
+        const std::string where = sourceName + ":" + std::to_string(number);
         const auto report = [&](const std::string& why) {
             problems->push_back(where + ": " + why);
         };
@@ -95,15 +91,37 @@ bool ParseIni(const std::string& path, std::vector<std::string>* problems,
         }
         onEntry({section, name, value, where});
     }
-    return true;
 }
 
-}  // namespace
+IniReader FileReader(const std::string& path) {
+    return [&path](std::vector<std::string>* problems, const EntryHandler& onEntry) {
+        const std::string notRegular = WhyNotARegularFile(path);
+        if (!notRegular.empty()) {
+            problems->push_back(notRegular);
+            return false;
+        }
+        std::ifstream in(path, std::ios::binary);
+        if (!in) {
+            problems->push_back(path + ": cannot be opened");
+            return false;
+        }
+        ParseIni(in, path, problems, onEntry);
+        return true;
+    };
+}
 
-LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
-                          const std::string& section, SetBy source) {
+IniReader TextReader(std::string_view text, const std::string& sourceName) {
+    return [text, &sourceName](std::vector<std::string>* problems, const EntryHandler& onEntry) {
+        std::istringstream in{std::string(text)};
+        ParseIni(in, sourceName, problems, onEntry);
+        return true;
+    };
+}
+
+LoadReport ApplyConfig(ConsoleRegistry& registry, const IniReader& read, const std::string& section,
+                       SetBy source) {
     LoadReport report;
-    report.opened = ParseIni(path, &report.problems, [&](const Entry& e) {
+    report.opened = read(&report.problems, [&](const Entry& e) {
         // Console names are case-insensitive, in a file as at the console: r.hbao.radius is
         // r.HBAO.Radius. Other prefixes belong to other systems.
         if (!StartsWithIgnoringCase(e.name, kPrefix)) return;
@@ -124,10 +142,10 @@ LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
     return report;
 }
 
-LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path) {
+LoadReport ApplyPresets(ConsoleRegistry& registry, const IniReader& read) {
     LoadReport report;
     std::map<std::string, QualityPreset> presets;
-    report.opened = ParseIni(path, &report.problems, [&](const Entry& e) {
+    report.opened = read(&report.problems, [&](const Entry& e) {
         if (e.section.empty()) {
             report.problems.push_back(e.where + ": " + std::string(e.name) +
                                       " is before any [preset] section; ignored");
@@ -145,6 +163,27 @@ LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path
         registry.DefinePreset(name, std::move(preset));
     }
     return report;
+}
+
+}  // namespace
+
+LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
+                          const std::string& section, SetBy source) {
+    return ApplyConfig(registry, FileReader(path), section, source);
+}
+
+LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path) {
+    return ApplyPresets(registry, FileReader(path));
+}
+
+LoadReport LoadConfigText(ConsoleRegistry& registry, std::string_view text,
+                          const std::string& sourceName, const std::string& section, SetBy source) {
+    return ApplyConfig(registry, TextReader(text, sourceName), section, source);
+}
+
+LoadReport LoadQualityPresetsText(ConsoleRegistry& registry, std::string_view text,
+                                  const std::string& sourceName) {
+    return ApplyPresets(registry, TextReader(text, sourceName));
 }
 
 }  // namespace hbao::plugin

@@ -76,8 +76,8 @@ std::vector<std::string> Strings(const json& object, const char* key, const std:
 
 void NoOtherKeys(const json& object, std::initializer_list<const char*> keys,
                  const std::string& path) {
-    for (const auto& [key, value] : object.items()) {
-        (void)value;
+    for (const auto& item : object.items()) {
+        const std::string& key = item.key();
         if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) {
             throw Invalid{path + key, "is not a descriptor field"};
         }
@@ -199,6 +199,13 @@ DescriptorResult ParsePluginDescriptor(const std::string& text, const std::strin
         root = json::parse(text);
     } catch (const json::parse_error& error) {
         return {false, JsonErrorMessage(text, sourceName, error)};
+    } catch (const json::out_of_range& error) {
+        // A number past the range of a double ("1e400"): nlohmann/json reports it as out of
+        // range, without the position a parse error has.
+        std::string why = error.what();
+        const size_t tag = why.find("] ");
+        if (tag != std::string::npos) why = why.substr(tag + 2);
+        return {false, sourceName + ": not valid JSON: " + why};
     }
     PluginDescriptor d;
     try {

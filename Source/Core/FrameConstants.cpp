@@ -1,22 +1,21 @@
 #include "Core/FrameConstants.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
 namespace hbao::core {
 namespace {
 
+// Rounded to float, saturating at the largest float: some shader compilers assume finite
+// constants, and valid inputs reach values past it (the radius in pixels at a background depth of
+// 1e-45, a far plane at infinity).
 float F(double value) {
-    return static_cast<float>(value);
+    return static_cast<float>(std::clamp(value, -double{FLT_MAX}, double{FLT_MAX}));
 }
 
 shader::vec3 Row(const double (&row)[3]) {
     return shader::vec3{F(row[0]), F(row[1]), F(row[2])};
-}
-
-// Infinities are sent as the largest float: some shader compilers assume finite constants.
-double Finite(double value) {
-    return std::isfinite(value) ? value : (value > 0 ? FLT_MAX : -FLT_MAX);
 }
 
 }  // namespace
@@ -43,7 +42,7 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
     c->invDepthRangeSpan = F(1.0 / (s.depthRangeMax - s.depthRangeMin));
     c->skySign = F(skySign);
     c->skyThreshold = F(skySign * skyDepth);
-    c->farViewDepth = F(Finite(p.farPlane));
+    c->farViewDepth = F(p.farPlane);
     c->minViewDepth = F(p.orthographic ? -FLT_MAX : 0.0);
     c->uvToViewScale = {F(p.uvToViewScale[0]), F(p.uvToViewScale[1])};
     c->uvToViewOffset = {F(p.uvToViewOffset[0]), F(p.uvToViewOffset[1])};

@@ -22,8 +22,8 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     s.viewportY = vp.enable ? vp.topLeftY : 0;
     s.width = vp.enable ? vp.width : frame.depthTexture.width;
     s.height = vp.enable ? vp.height : frame.depthTexture.height;
-    s.quarterWidth = (s.width + 3) / 4;
-    s.quarterHeight = (s.height + 3) / 4;
+    s.quarterWidth = DivideRoundingUp(s.width, 4);
+    s.quarterHeight = DivideRoundingUp(s.height, 4);
     if (frame.depth.type == DepthType::HardwareDepthsSubRange) {
         s.depthRangeMin = vp.minDepth;
         s.depthRangeMax = vp.maxDepth;

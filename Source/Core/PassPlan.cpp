@@ -1,6 +1,7 @@
 #include "Core/PassPlan.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "Core/ResultBuilder.h"
 #include "HBAOShared.h"
@@ -43,9 +44,14 @@ const PlannedPass* PassPlan::Find(PassKind kind) const {
     return nullptr;
 }
 
+uint32_t TileGrid::Count() const {
+    const uint64_t count = uint64_t{x} * y;
+    return static_cast<uint32_t>(std::min<uint64_t>(count, std::numeric_limits<uint32_t>::max()));
+}
+
 TileGrid TileGridFor(uint32_t width, uint32_t height) {
-    return TileGrid{(width + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE,
-                    (height + HBAO_TILE_SIZE - 1) / HBAO_TILE_SIZE};
+    return TileGrid{DivideRoundingUp(width, HBAO_TILE_SIZE),
+                    DivideRoundingUp(height, HBAO_TILE_SIZE)};
 }
 
 PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t height) {
@@ -55,8 +61,14 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
     if (features.renderMask != RenderMask::AmbientOcclusion) plan.features.dualLayer = false;
     plan.width = width;
     plan.height = height;
-    const uint32_t quarterWidth = (width + 3) / 4;
-    const uint32_t quarterHeight = (height + 3) / 4;
+    const uint32_t quarterWidth = DivideRoundingUp(width, 4);
+    const uint32_t quarterHeight = DivideRoundingUp(height, 4);
+    // The slices' extent, 4 x a quarter size, is 2^32 for the three largest sides a uint32_t
+    // holds: it saturates there.
+    const auto slicesExtent = [](uint32_t quarter) {
+        return static_cast<uint32_t>(
+            std::min<uint64_t>(uint64_t{4} * quarter, std::numeric_limits<uint32_t>::max()));
+    };
     auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
         // Per-slice passes: 8x8 texels (one tile) of HBAO_COARSE_GROUP_SLICES slices a group.
         const bool perSlice = layers > 1;
@@ -64,7 +76,7 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         const uint32_t depth = perSlice ? HBAO_COARSE_GROUP_SLICES : 1;
         plan.passes[plan.count++] = PlannedPass{
             kind,   w,     h,
-            layers, false, {(w + side - 1) / side, (h + side - 1) / side, layers / depth}};
+            layers, false, {DivideRoundingUp(w, side), DivideRoundingUp(h, side), layers / depth}};
     };
 
     const bool reconstruct = !features.inputNormals;
@@ -78,7 +90,7 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
     } else {
         // LinearizeDepth also writes the 16 slices (the deinterleave is fused into it), so it runs
         // over the slices' whole extent: 4 x the quarter-resolution size.
-        add(PassKind::LinearizeDepth, 4 * quarterWidth, 4 * quarterHeight, 1);
+        add(PassKind::LinearizeDepth, slicesExtent(quarterWidth), slicesExtent(quarterHeight), 1);
         // CoarseAO rebuilds each normal from the view depths itself: no normal pass or target.
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
         if (features.blurRadius > 0) {

@@ -47,10 +47,17 @@ struct FeatureSwitches {
     bool classifiesTiles = true;                   // likewise: GL's fragment path has no atomics
 };
 
+// n / d rounded up, for any n: (n + d - 1) / d wraps round for n near UINT32_MAX, and a viewport
+// that large is only refused later, against the device's limits (CheckTargetLimits).
+constexpr uint32_t DivideRoundingUp(uint32_t n, uint32_t d) {
+    return n / d + (n % d != 0 ? 1u : 0u);
+}
+
 // The per-tile classification grid: HBAO_TILE_SIZE full-resolution pixels square.
 struct TileGrid {
     uint32_t x = 0, y = 0;
-    uint32_t Count() const { return x * y; }
+    // Saturates at UINT32_MAX: a grid no device can hold must not wrap round to a small one.
+    uint32_t Count() const;
 };
 TileGrid TileGridFor(uint32_t width, uint32_t height);
 

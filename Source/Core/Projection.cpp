@@ -191,6 +191,16 @@ Result AnalyzeProjection(const Projection& projection, ProjectionInfo* info) {
         out.axisSign[2] = forward;
     }
 
+    // Elements of very different sizes (a w term of 1e-22 beside depth terms near 1) can round the
+    // near and far planes to one view depth, even in double precision: the stored depth would then
+    // not vary with distance.
+    if (!(out.farPlane > out.nearPlane)) {
+        return Fail(Status::InvalidProjectionMatrix,
+                    "projection near plane (view depth %.9g) is not nearer than its far plane "
+                    "(%.9g): depth does not vary with distance",
+                    out.nearPlane, out.farPlane);
+    }
+
     if (perspective && projection.depthDirection != DepthDirection::Auto) {
         const bool saysReversed = projection.depthDirection == DepthDirection::Reversed;
         if (saysReversed != out.reversedZ) {

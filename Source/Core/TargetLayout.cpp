@@ -70,7 +70,7 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     TargetLayout layout;
     const FeatureSwitches& f = plan.features;
     const uint32_t w = plan.width, h = plan.height;
-    const uint32_t qw = (w + 3) / 4, qh = (h + 3) / 4;
+    const uint32_t qw = DivideRoundingUp(w, 4), qh = DivideRoundingUp(h, 4);
     const uint32_t depthLayers = f.dualLayer ? 2 : 1;
     auto add = [&layout](TargetId id, TargetFormat format, uint32_t tw, uint32_t th,
                          uint32_t layers) {

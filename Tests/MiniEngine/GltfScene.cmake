@@ -1,5 +1,6 @@
 # The mini-engine's glTF 2.0 loader (GltfScene.h) and its tests. Included from
-# Tests/MiniEngine/CMakeLists.txt, so CMAKE_CURRENT_SOURCE_DIR is Tests/MiniEngine.
+# Tests/MiniEngine/CMakeLists.txt, so CMAKE_CURRENT_SOURCE_DIR is Tests/MiniEngine; Tests/Fuzz
+# includes it for the loader alone, which is found from this file's own folder.
 #
 # tinygltf is compiled into GltfScene.cpp (TINYGLTF_IMPLEMENTATION) rather than linked from
 # Debian's libtinygltf.so, so it is built with this project's flags and sanitizers. Only its
@@ -7,13 +8,17 @@
 find_package(TinyGLTF CONFIG QUIET)
 hbao_require_package(TinyGLTF_FOUND "TinyGLTF" "libtinygltf-dev")
 
-add_library(hbao_gltf_scene STATIC ${CMAKE_CURRENT_SOURCE_DIR}/GltfScene.cpp)
-target_include_directories(hbao_gltf_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(hbao_gltf_scene STATIC ${CMAKE_CURRENT_LIST_DIR}/GltfScene.cpp)
+target_include_directories(hbao_gltf_scene PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 # tinygltf's header as a system header: its own code is not held to -Werror.
 target_include_directories(hbao_gltf_scene SYSTEM PRIVATE
                            $<TARGET_PROPERTY:TinyGLTF::TinyGLTF,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(hbao_gltf_scene PUBLIC glm::glm
                       PRIVATE nlohmann_json::nlohmann_json hbao_warnings)
+# Tests/Fuzz includes this file for the loader alone.
+if(HBAO_FUZZ)
+    return()
+endif()
 
 # The tests read assimp's glTF test models (Debian's assimp-testmodels), bad files among them.
 set(HBAO_ASSIMP_MODELS_DIR /usr/share/assimp/models)

@@ -2,10 +2,13 @@
 // frame setup.
 #include <gtest/gtest.h>
 
+#include <cfloat>
+#include <cmath>
 #include <cstddef>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -195,6 +198,29 @@ TEST(Constants, AreFilledFromTheFrameSetup) {
     EXPECT_EQ(c.tileCount, 6u);
     EXPECT_FLOAT_EQ(c.sliceJitter[3].startOffset,
                     static_cast<float>(core::SliceJitters()[3].startOffset));
+}
+
+// Valid inputs can give values no float holds: they arrive as the largest float, never as an
+// infinity (some shader compilers assume finite constants).
+TEST(Constants, ValuesPastTheLargestFloatArriveAsTheLargestFloat) {
+    const scenes::Camera camera =
+        scenes::LookAt(scenes::Convention::InfiniteFar, {0, 2, -4}, {0, 0, 2}, 60, 1.5, 0.1, 100);
+    core::FrameDesc frame;
+    frame.depth.projection = scenes::ToProjection(camera);
+    frame.depthTexture = frame.outputTexture = TextureInfo{96, 64, 1};
+    Parameters p;
+    // The least radius in pixels is the projected radius at this depth: about 1e46 pixels.
+    p.backgroundAO.enable = true;
+    p.backgroundAO.backgroundViewDepth = std::numeric_limits<float>::denorm_min();
+    core::FrameSetup setup;
+    const Result r = core::PrepareFrame(frame, p, &setup);
+    ASSERT_TRUE(r.Ok()) << r.detail;
+    ASSERT_GT(setup.backgroundRadiusPixels, double{FLT_MAX});
+    ASSERT_TRUE(std::isinf(setup.projection.farPlane));
+    HBAOFrameConstants c{};
+    core::BuildFrameConstants(setup, frame.output, &c);
+    EXPECT_EQ(c.backgroundRadiusPixels, FLT_MAX);
+    EXPECT_EQ(c.farViewDepth, FLT_MAX);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,28 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_TRUE(plan.passes[plan.count - 1].writesOutput);
     for (uint32_t i = 0; i + 1 < plan.count; ++i)
         EXPECT_FALSE(plan.passes[i].writesOutput);
+}
+
+// Sides up to UINT32_MAX, which an application may pass before the device's limits refuse them:
+// the plan's sizes, workgroups and tile count round up or saturate, never wrap round to small ones.
+TEST(PassPlan, HugeViewportsSaturateRatherThanWrap) {
+    constexpr uint32_t kMax = std::numeric_limits<uint32_t>::max();
+    const auto plan = core::BuildPassPlan(Defaults(), kMax, kMax);
+    const core::PlannedPass* coarse = plan.Find(PassKind::CoarseAO);
+    ASSERT_NE(coarse, nullptr);
+    EXPECT_EQ(coarse->width, 1u << 30) << "ceil(UINT32_MAX / 4)";
+    EXPECT_EQ(coarse->groups[0], 1u << 27) << "ceil(2^30 / 8)";
+    for (uint32_t i = 0; i < plan.count; ++i) {
+        const core::PlannedPass& pass = plan.passes[i];
+        const uint64_t side = pass.layers > 1 ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE;
+        EXPECT_GE(pass.groups[0] * side, pass.width) << core::PassName(pass.kind);
+        EXPECT_GE(pass.groups[1] * side, pass.height) << core::PassName(pass.kind);
+    }
+    EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->width, kMax) << "4 * 2^30, saturated";
+    EXPECT_EQ(plan.tileCount, kMax);
+    // Sides far from UINT32_MAX whose grid has more tiles than 32 bits count.
+    EXPECT_EQ(core::BuildPassPlan(Defaults(), 1763605287, 969226722).tileCount, kMax)
+        << "55112666 x 30288336 tiles";
 }
 
 TEST(PassPlan, NoBlurPassesWhenBlurIsOff) {

@@ -109,6 +109,18 @@ TEST(PluginDescriptor, MalformedJsonAndMissingFilesAreRefused) {
     EXPECT_EQ(r.message, "/nonexistent/plugin.json: cannot be opened: no such file");
 }
 
+// A number no double holds is refused like any other JSON error, though nlohmann/json reports it
+// with an exception of another kind (out_of_range, not parse_error) and no position.
+TEST(PluginDescriptor, ANumberPastTheRangeOfADoubleIsRefused) {
+    PluginDescriptor d;
+    d.name = "untouched";
+    const DescriptorResult r =
+        ParsePluginDescriptor("{\"schemaVersion\": 1, \"versionCode\": 1e400}", "huge.json", &d);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, "huge.json: not valid JSON: number overflow parsing '1e400'");
+    EXPECT_EQ(d.name, "untouched");
+}
+
 // Only a regular file is read: a FIFO would block start-up until something wrote to it, and a
 // folder would read as nothing.
 TEST(PluginDescriptor, OnlyARegularFileIsRead) {

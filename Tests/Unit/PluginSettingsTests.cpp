@@ -289,6 +289,34 @@ std::filesystem::path WriteTempFile(const char* name, const std::string& text) {
     return path;
 }
 
+// Text already read loads as the same file does, its problems naming the source it is given.
+TEST(ConfigFile, TextLoadsAsTheFileDoes) {
+    const std::string text = "[SystemSettings]\nr.HBAO.Radius = 2\nr.HBAO.Bias = 0.9\n";
+    const std::filesystem::path path = WriteTempFile("hbao_text_config_test.ini", text);
+    ConsoleRegistry fromFile, fromText;
+    const LoadReport file = LoadConfigFile(fromFile, path.string(), "SystemSettings");
+    std::filesystem::remove(path);
+    const LoadReport loaded = LoadConfigText(fromText, text, "engine.ini", "SystemSettings");
+    EXPECT_TRUE(loaded.opened);
+    EXPECT_EQ(loaded.applied, 1);
+    EXPECT_EQ(loaded.applied, file.applied);
+    ASSERT_EQ(loaded.problems.size(), 1u);
+    ASSERT_EQ(file.problems.size(), 1u);
+    EXPECT_EQ(loaded.problems[0].rfind("engine.ini:3: r.HBAO.Bias", 0), 0u) << loaded.problems[0];
+    EXPECT_EQ(loaded.problems[0].substr(std::string("engine.ini").size()),
+              file.problems[0].substr(path.string().size()));
+    EXPECT_EQ(fromText.Snapshot().parameters.radius, 2.0f);
+    EXPECT_EQ(fromText.WhoSet("r.HBAO.Radius"), SetBy::ConfigFile);
+
+    std::ifstream in(kConfigDir + "/HBAOQualityPresets.ini");
+    const std::string presets((std::istreambuf_iterator<char>(in)),
+                              std::istreambuf_iterator<char>());
+    ConsoleRegistry registry;
+    const LoadReport r = LoadQualityPresetsText(registry, presets, "HBAOQualityPresets.ini");
+    ASSERT_TRUE(r.Ok()) << (r.problems.empty() ? "" : r.problems.front());
+    EXPECT_EQ(registry.PresetNames(), (std::vector<std::string>{"High", "Low", "Medium", "Ultra"}));
+}
+
 // A file's names follow the console's rule, case-insensitive; an r.HBAO. key where it does not
 // apply is reported, as an unknown one is, instead of being dropped without a word.
 TEST(ConfigFile, NamesAreCaseInsensitiveAndMisplacedKeysAreReported) {

@@ -337,6 +337,9 @@ INSTANTIATE_TEST_SUITE_P(
             "NearBehindCamera",
             [](glm::dmat4& m, Projection&) { m[2][2] = -0.5; },  // NDC z < 0 for all z > 0
             Status::InvalidProjectionMatrix, "not in front of the camera"},
+        // P22 so far beyond the w term that 1/w at stored depth 0 and at 1 round to one double.
+        BadMatrixCase{"NearPlaneMeetsFarPlane", [](glm::dmat4& m, Projection&) { m[2][2] = 1e17; },
+                      Status::InvalidProjectionMatrix, "is not nearer than its far plane"},
         BadMatrixCase{
             "DirectionContradicts",
             [](glm::dmat4&, Projection& p) { p.depthDirection = DepthDirection::Reversed; },

@@ -5,6 +5,7 @@
 #include <hbao_plugin/ConsoleRegistry.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hbao::plugin {
@@ -30,5 +31,13 @@ LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
 // Every section of the presets file becomes a preset of r.HBAO.Quality; the file is read as
 // LoadConfigFile reads one.
 LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path);
+
+// The same on text already read (the engine may keep its ini files elsewhere); sourceName stands
+// for the path in the problems ("NAME:LINE: ...").
+LoadReport LoadConfigText(ConsoleRegistry& registry, std::string_view text,
+                          const std::string& sourceName, const std::string& section,
+                          SetBy source = SetBy::ConfigFile);
+LoadReport LoadQualityPresetsText(ConsoleRegistry& registry, std::string_view text,
+                                  const std::string& sourceName);
 
 }  // namespace hbao::plugin
