@@ -32,7 +32,10 @@ struct Texture {
     TextureInfo info;
 };
 
-// A texture is absent (no second layer, no normals) when its view is VK_NULL_HANDLE.
+// A texture is absent (no second layer, no normals) when its view is VK_NULL_HANDLE. Vulkan has no
+// query for an image's size or sample count, so `info` is taken as given (GL checks it against the
+// texture); an output that is one of the inputs (the same view or image) is refused with
+// Status::OutputAliasesInput.
 using InputData = InputDataOf<Texture>;
 using OutputData = OutputDataOf<Texture>;
 
