@@ -118,8 +118,9 @@ IniReader TextReader(std::string_view text, const std::string& sourceName) {
     };
 }
 
+// `sourceName` (the file's path, or the text's name) heads what the end of the file settles.
 LoadReport ApplyConfig(ConsoleRegistry& registry, const IniReader& read, const std::string& section,
-                       SetBy source) {
+                       SetBy source, const std::string& sourceName) {
     LoadReport report;
     report.opened = read(&report.problems, [&](const Entry& e) {
         // Console names are case-insensitive, in a file as at the console: r.hbao.radius is
@@ -140,7 +141,7 @@ LoadReport ApplyConfig(ConsoleRegistry& registry, const IniReader& read, const s
         }
     });
     for (const std::string& m : registry.SettleCombinations())
-        report.problems.push_back(path + ": " + m);
+        report.problems.push_back(sourceName + ": " + m);
     return report;
 }
 
@@ -171,7 +172,7 @@ LoadReport ApplyPresets(ConsoleRegistry& registry, const IniReader& read) {
 
 LoadReport LoadConfigFile(ConsoleRegistry& registry, const std::string& path,
                           const std::string& section, SetBy source) {
-    return ApplyConfig(registry, FileReader(path), section, source);
+    return ApplyConfig(registry, FileReader(path), section, source, path);
 }
 
 LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path) {
@@ -180,7 +181,7 @@ LoadReport LoadQualityPresets(ConsoleRegistry& registry, const std::string& path
 
 LoadReport LoadConfigText(ConsoleRegistry& registry, std::string_view text,
                           const std::string& sourceName, const std::string& section, SetBy source) {
-    return ApplyConfig(registry, TextReader(text, sourceName), section, source);
+    return ApplyConfig(registry, TextReader(text, sourceName), section, source, sourceName);
 }
 
 LoadReport LoadQualityPresetsText(ConsoleRegistry& registry, std::string_view text,
