@@ -1,14 +1,15 @@
-// BlurX / BlurY: the cross-bilateral blur along HBAO_BLUR_AXIS. The r = 1 tap on each side gives
-// the depth slope there, so sloped surfaces are not treated as edges; sky taps get no weight.
-// The second axis applies the power exponent and writes the output.
+// BlurX / BlurY / BlurXY: the cross-bilateral blur along HBAO_BLUR_AXIS, or along both in one pass
+// (HBAO_BLUR_AXIS 2, compute only). The r = 1 tap on each side gives the depth slope there, so
+// sloped surfaces are not treated as edges; sky taps get no weight. The second axis applies the
+// power exponent and writes the output.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOOutput.glsl"
 
 // Profiling variants, compiled only by Tests/Benchmarks/PassProfile: HBAO_PROFILE_CONSTANT_BLUR_DEPTH
 // takes every tap's depth as the centre's (one depth fetch), HBAO_PROFILE_CONSTANT_BLUR_AO makes
-// every tap's AO from its position instead of fetching it, and HBAO_PROFILE_FUSED_BLUR runs both
-// axes in one pass over a shared tile (below).
+// every tap's AO from its position instead of fetching it, and HBAO_PROFILE_FUSED_BLUR runs the
+// fused pass whatever the switches say (the profile times it against BlurY's switches).
 
 layout(HBAO_SAMPLED(BLURRED_X)) uniform sampler2D blurredX;  // read by BlurY
 layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;  // read by BlurX
@@ -87,7 +88,12 @@ float hbaoBlurredAO(ivec2 p) {
     return result;
 }
 
-#if defined(HBAO_PROFILE_FUSED_BLUR) && !defined(HBAO_FRAGMENT)
+#ifndef HBAO_FRAGMENT
+#ifdef HBAO_PROFILE_FUSED_BLUR
+#define HBAO_FUSED_BLUR true
+#else
+#define HBAO_FUSED_BLUR (HBAO_BLUR_AXIS == 2)
+#endif
 // Both axes in one pass. A group reads the AO (reinterleaving as it reads) and the view depths of
 // its 16x16 pixels and an apron of the largest blur radius into shared memory once, blurs along x
 // for its columns over every row of the tile, then along y from that. Texels past the image edge
@@ -109,7 +115,7 @@ float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
     return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
 }
 
-void main() {
+void hbaoFusedBlur() {
     const int tile = HBAO_FUSED_TILE, group = HBAO_GROUP_SIZE, apron = HBAO_FUSED_APRON;
     const uint threads = uint(group * group);
     ivec2 size = hbaoFullSize();
@@ -162,9 +168,15 @@ void main() {
         }
         result = total / weights;
     }
-    hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
+    if (HBAO_WRITE_OUTPUT) {
+        hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
+    } else {
+        imageStore(finalAOOut, p, vec4(result));
+    }
 }
-#elif defined(HBAO_FRAGMENT)
+#endif
+
+#ifdef HBAO_FRAGMENT
 // BlurX draws into its target; BlurY into the application's framebuffer over the viewport.
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy) - (HBAO_WRITE_OUTPUT ? hbaoViewportOrigin() : ivec2(0));
@@ -173,6 +185,11 @@ void main() {
 }
 #else
 void main() {
+    // The fused pass's barriers are reached by every invocation: the switch is the same for all.
+    if (HBAO_FUSED_BLUR) {
+        hbaoFusedBlur();
+        return;
+    }
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, hbaoFullSize()))) return;
     float result = hbaoBlurredAO(p);

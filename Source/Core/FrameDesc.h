@@ -24,6 +24,8 @@ struct FrameDesc {
     // Whether the backend classifies tiles (the compute path's atomics). Otherwise no tile buffer
     // is made and nothing is skipped.
     bool classifiesTiles = true;
+    // Whether the blur runs as one fused pass (BlurPasses, as the backend resolved Auto).
+    bool fusedBlur = false;
 };
 
 }  // namespace hbao::core

@@ -93,6 +93,7 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.computeWritesMultisampledOutput = frame.computeWritesMultisampledOutput;
     features.computeWritesOutput = frame.computeWritesOutput;
     features.classifiesTiles = frame.classifiesTiles;
+    features.fusedBlur = frame.fusedBlur;
     s.plan = BuildPassPlan(features, s.width, s.height);
 
     *setup = s;
@@ -120,6 +121,7 @@ Result PreparePreCreateFrame(const Parameters& parameters, const PreCreateDesc& 
     frame.computeWritesMultisampledOutput = backend.computeWritesMultisampledOutput;
     frame.computeWritesOutput = backend.computeWritesOutput;
     frame.classifiesTiles = backend.classifiesTiles;
+    frame.fusedBlur = backend.fusedBlur;
     frame.depthTexture = TextureInfo{viewportWidth, viewportHeight, 1};
     frame.outputTexture = frame.depthTexture;
     frame.hasSecondDepth = parameters.enableDualLayerAO;

@@ -134,6 +134,12 @@ PassBindingList DeclaredBindings(PassKind kind) {
                          Target(HBAO_SLOT_BLURRED_X, TargetId::BlurredX),
                          StandIn(HBAO_SLOT_BLURRED_X_OUT),
                          Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::FinalAO), Output(), Tiles()});
+        case PassKind::BlurXY:
+            // BlurX's inputs and BlurY's outputs; no BlurredX target between them.
+            return List({Constants(), Target(HBAO_SLOT_VIEW_DEPTH, TargetId::ViewDepth),
+                         Target(HBAO_SLOT_SLICE_AO, TargetId::SliceAO),
+                         StandIn(HBAO_SLOT_BLURRED_X), StandIn(HBAO_SLOT_BLURRED_X_OUT),
+                         Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::FinalAO), Output(), Tiles()});
         case PassKind::DebugNormals:
             return List({Constants(), Input(HBAO_SLOT_INPUT_NORMALS, Resource::InputNormals),
                          Target(HBAO_SLOT_NORMALS, TargetId::Normals), Output()});

@@ -26,6 +26,8 @@ const char* PassName(PassKind kind) {
             return "BlurX";
         case PassKind::BlurY:
             return "BlurY";
+        case PassKind::BlurXY:
+            return "BlurXY";
         case PassKind::DebugNormals:
             return "DebugNormals";
         case PassKind::Composite:
@@ -94,9 +96,13 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
         // CoarseAO rebuilds each normal from the view depths itself: no normal pass or target.
         add(PassKind::CoarseAO, quarterWidth, quarterHeight, 16);
         if (features.blurRadius > 0) {
-            // BlurX reads the slices itself: reinterleaving is only a pass when nothing blurs.
-            add(PassKind::BlurX, width, height, 1);
-            add(PassKind::BlurY, width, height, 1);
+            // The blur reads the slices itself: reinterleaving is only a pass when nothing blurs.
+            if (features.fusedBlur) {
+                add(PassKind::BlurXY, width, height, 1);
+            } else {
+                add(PassKind::BlurX, width, height, 1);
+                add(PassKind::BlurY, width, height, 1);
+            }
         } else {
             add(PassKind::ReinterleaveAO, width, height, 1);
         }

@@ -20,6 +20,7 @@ enum class PassKind : uint32_t {
     ReinterleaveAO,  // slices -> full res AO, when nothing blurs (BlurX reads the slices itself)
     BlurX,
     BlurY,
+    BlurXY,        // both axes in one pass over a shared-memory tile (FeatureSwitches::fusedBlur)
     DebugNormals,  // writes the normal debug view to the output
     Composite,     // graphics pass for what compute cannot write: MSAA or custom blend
 };
@@ -45,6 +46,7 @@ struct FeatureSwitches {
     bool computeWritesMultisampledOutput = false;  // a backend capability, see FrameDesc
     bool computeWritesOutput = true;               // likewise
     bool classifiesTiles = true;                   // likewise: GL's fragment path has no atomics
+    bool fusedBlur = false;                        // likewise: BlurXY instead of BlurX + BlurY
 };
 
 // n / d rounded up, for any n: (n + d - 1) / d wraps round for n near UINT32_MAX, and a viewport

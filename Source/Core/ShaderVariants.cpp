@@ -38,7 +38,9 @@ SwitchValues PassSwitchValues(const FeatureSwitches& f, const PlannedPass& pass)
     v[SwitchId::HBAO_BLEND_MODE] = static_cast<int32_t>(f.blendMode);
     v[SwitchId::HBAO_RENDER_MASK] = static_cast<int32_t>(f.renderMask);
     v[SwitchId::HBAO_WRITE_OUTPUT] = pass.writesOutput;
-    v[SwitchId::HBAO_BLUR_AXIS] = pass.kind == PassKind::BlurY ? 1 : 0;
+    v[SwitchId::HBAO_BLUR_AXIS] = pass.kind == PassKind::BlurY    ? 1
+                                  : pass.kind == PassKind::BlurXY ? 2
+                                                                  : 0;
     v[SwitchId::HBAO_OUTPUT_SAMPLES] = static_cast<int32_t>(f.outputSampleCount);
     v[SwitchId::HBAO_FP16_DEPTH] = f.fp16Depth;
     return v;
@@ -68,6 +70,7 @@ PassShader ShaderFor(PassKind kind) {
             return Module("ReinterleaveAO");
         case PassKind::BlurX:
         case PassKind::BlurY:
+        case PassKind::BlurXY:
             return Module("BlurAO");
         case PassKind::DebugNormals:
             return Module("DebugNormals");

@@ -91,11 +91,11 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
         add(TargetId::Normals, TargetFormat::RGBA16F, w, h, 1);
     }
     if (plan.Contains(PassKind::CoarseAO)) add(TargetId::SliceAO, TargetFormat::R16F, qw, qh, 16);
-    const bool blur = plan.Contains(PassKind::BlurX);
+    const bool blur = plan.Contains(PassKind::BlurX) || plan.Contains(PassKind::BlurXY);
     if (plan.Contains(PassKind::ReinterleaveAO) && composite) {
         add(TargetId::AO, TargetFormat::R16F, w, h, 1);
     }
-    if (blur) add(TargetId::BlurredX, TargetFormat::R16F, w, h, 1);
+    if (plan.Contains(PassKind::BlurX)) add(TargetId::BlurredX, TargetFormat::R16F, w, h, 1);
     if (blur && composite) add(TargetId::FinalAO, TargetFormat::R16F, w, h, 1);
     if (plan.Contains(PassKind::DebugNormals) && composite) {
         add(TargetId::FinalAO, TargetFormat::RGBA16F, w, h, 1);  // the debug colours

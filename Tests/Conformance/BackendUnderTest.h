@@ -42,6 +42,7 @@ struct TestFrame {
 
 struct ContextOptions {
     bool timestamps = false;
+    BlurPasses blurPasses = BlurPasses::Auto;
 };
 
 class BackendUnderTest {

@@ -624,6 +624,51 @@ INSTANTIATE_TEST_SUITE_P(Backends, Conformance,
                                             ::testing::ValuesIn(CaseNames())),
                          ParamName);
 
+// The fused blur runs on the compute paths only (a fragment shader has no shared memory).
+class FusedBlur : public Conformance {};
+
+// The fused blur (BlurPasses::Fused: both axes in one pass over a shared tile, the x-blurred
+// values kept in FP32) against the reference, under the same tolerances, on the backends whose
+// compute path runs it. Auto takes it on GPUs only, so on a CPU device this is where it is tested;
+// the timings show that the fused pass is what ran.
+bool BlursAO(const CaseRun& run) {
+    return run.parameters.blur.enable &&
+           run.options.output.renderMask == RenderMask::AmbientOcclusion;
+}
+
+std::vector<std::string> CasesThatBlur() {
+    std::vector<std::string> names;
+    for (const std::string& name : CaseNames()) {
+        const std::vector<CaseRun>& runs = CaseNamed(name).runs;
+        if (std::any_of(runs.begin(), runs.end(), BlursAO)) names.push_back(name);
+    }
+    return names;
+}
+
+TEST_P(FusedBlur, MatchesTheReference) {
+    backend_->ReleaseContext();
+    const Result created = backend_->CreateContext({true, BlurPasses::Fused});
+    ASSERT_TRUE(created.Ok()) << created.detail;
+    for (const CaseRun& run : TheCase().runs) {
+        if (!BlursAO(run)) continue;
+        RunAndCompare(run);
+        if (HasFatalFailure()) return;
+        backend_->WaitIdle();
+        PassTimings timings;
+        ASSERT_TRUE(backend_->GetTimings(&timings).Ok());
+        ASSERT_TRUE(timings.valid);
+        bool fused = false;
+        for (uint32_t i = 0; i < timings.count; ++i)
+            fused = fused || std::strcmp(timings.passes[i].pass, "BlurXY") == 0;
+        EXPECT_TRUE(fused) << run.name << ": no BlurXY pass ran";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, FusedBlur,
+                         ::testing::Combine(::testing::Values("Vulkan", "GLCompute"),
+                                            ::testing::ValuesIn(CasesThatBlur())),
+                         ParamName);
+
 class OnBackend : public BackendTest, public ::testing::WithParamInterface<std::string> {
 protected:
     std::string BackendName() const override { return GetParam(); }
@@ -755,7 +800,8 @@ TEST_P(OnBackend, AlternatingViewSizesCreateTargetsOnlyInTheFirstRound) {
 
 // Timestamps on request: one entry per pass of the plan, read back after the GPU finished.
 TEST_P(OnBackend, EveryPassIsTimed) {
-    const Result created = backend_->CreateContext({true});
+    // Two blur passes on every device (Auto fuses them on GPUs).
+    const Result created = backend_->CreateContext({true, BlurPasses::Two});
     ASSERT_TRUE(created.Ok()) << created.detail;
     PassTimings timings;
     ASSERT_TRUE(backend_->GetTimings(&timings).Ok());

@@ -140,6 +140,7 @@ public:
         gl::ContextCreateInfo info;
         info.getProcAddress = &GLTestDevice::GetProcAddress;
         info.enableTimestamps = options.timestamps;
+        info.blurPasses = options.blurPasses;
         info.forceFragmentPath = path_ == GLPath::ForcedFragment;
         return gl::CreateContext(info, &context_);
     }

@@ -29,7 +29,8 @@ using core::TargetId;
 constexpr PassKind kAllPasses[] = {PassKind::LinearizeDepth, PassKind::ReconstructNormals,
                                    PassKind::CoarseAO,       PassKind::ReinterleaveAO,
                                    PassKind::BlurX,          PassKind::BlurY,
-                                   PassKind::DebugNormals,   PassKind::Composite};
+                                   PassKind::BlurXY,         PassKind::DebugNormals,
+                                   PassKind::Composite};
 
 // glslang's reflection of one module: the binding of every resource it declares (uniform blocks,
 // storage blocks, samplers and images), compiled as the build compiles it for Vulkan.

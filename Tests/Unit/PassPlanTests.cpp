@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "Core/PassPlan.h"
+#include "Core/TargetLayout.h"
 #include "HBAOShared.h"
 
 namespace hbao {
@@ -53,6 +54,31 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_TRUE(plan.passes[plan.count - 1].writesOutput);
     for (uint32_t i = 0; i + 1 < plan.count; ++i)
         EXPECT_FALSE(plan.passes[i].writesOutput);
+}
+
+// A fused blur is one pass that writes the output, with no x-blurred target between two passes;
+// with a composite after it, it writes the AO the composite reads.
+TEST(PassPlan, FusedBlurIsOnePassWithoutTheIntermediateTarget) {
+    core::FeatureSwitches f = Defaults();
+    f.fusedBlur = true;
+    const auto plan = core::BuildPassPlan(f, 641, 359);
+    EXPECT_EQ(Kinds(plan), (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::CoarseAO,
+                                                  PassKind::BlurXY}));
+    EXPECT_TRUE(plan.Find(PassKind::BlurXY)->writesOutput);
+    const core::TargetLayout layout = core::BuildTargetLayout(plan);
+    EXPECT_EQ(layout.Find(core::TargetId::BlurredX), nullptr);
+    EXPECT_EQ(layout.Find(core::TargetId::FinalAO), nullptr);
+    const core::TargetLayout twoPasses =
+        core::BuildTargetLayout(core::BuildPassPlan(Defaults(), 641, 359));
+    EXPECT_NE(twoPasses.Find(core::TargetId::BlurredX), nullptr);
+    EXPECT_LT(layout.totalBytes, twoPasses.totalBytes);
+
+    f.blendMode = BlendMode::Custom;
+    const auto composite = core::BuildPassPlan(f, 641, 359);
+    EXPECT_EQ(Kinds(composite), (std::vector<PassKind>{PassKind::LinearizeDepth, PassKind::CoarseAO,
+                                                       PassKind::BlurXY, PassKind::Composite}));
+    EXPECT_FALSE(composite.Find(PassKind::BlurXY)->writesOutput);
+    EXPECT_NE(core::BuildTargetLayout(composite).Find(core::TargetId::FinalAO), nullptr);
 }
 
 // Sides up to UINT32_MAX, which an application may pass before the device's limits refuse them:

@@ -51,6 +51,7 @@ public:
         info.device = device_.device();
         info.queueFamilyIndex = device_.queueFamily();
         info.enableTimestamps = options.timestamps;
+        info.blurPasses = options.blurPasses;
         return vk::CreateContext(info, &context_);
     }
     void ReleaseContext() override {

@@ -23,6 +23,7 @@ struct ContextCreateInfo {
     // below 4.2, and GL_ARB_shader_bit_encoding and GL_ARB_explicit_attrib_location on 3.2). This
     // takes the fragment path on any version: for tests, and for drivers whose compute is slow.
     bool forceFragmentPath = false;
+    BlurPasses blurPasses = BlurPasses::Auto;  // the compute path's; the fragment path takes two
     CustomHeap heap;
     Version headerVersion = kHeaderVersion;
 };

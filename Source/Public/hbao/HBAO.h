@@ -29,6 +29,14 @@ struct ProjectionDepthRange {
 };
 Result GetProjectionDepthRange(const Projection& projection, ProjectionDepthRange* range);
 
+// How a context runs the blur. Fused: both axes in one pass over a shared-memory tile, the AO
+// reinterleaved as it is read, the x-blurred values kept in FP32 (within one 8-bit step of the two
+// passes). Two: BlurX then BlurY through a full-resolution FP16 target. Auto takes the fused pass
+// on GPUs, where it is the faster (Tests/Benchmarks/Results/pass_profile.md), and two passes on CPU
+// devices (lavapipe, llvmpipe), whose group barriers make the fused pass the slower there. GL's
+// fragment path always takes two passes.
+enum class BlurPasses : uint32_t { Auto, Two, Fused };
+
 // What a context has created since it was made: in steady state RenderAO adds nothing here.
 struct ContextStatistics {
     uint64_t pipelinesCreated = 0;

@@ -19,6 +19,7 @@ struct ContextCreateInfo {
     // Records a timestamp before the first pass and after each one (GetTimings). Needs a queue
     // family with timestampValidBits > 0.
     bool enableTimestamps = false;
+    BlurPasses blurPasses = BlurPasses::Auto;
     CustomHeap heap;
     Version headerVersion = kHeaderVersion;
 };

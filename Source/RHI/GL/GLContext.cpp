@@ -3,6 +3,7 @@
 #include "RHI/GL/GLContext.h"
 
 #include <cstring>
+#include <string>
 
 #include "Core/ContextAllocation.h"
 #include "Core/ResultBuilder.h"
@@ -46,6 +47,10 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     if (info.maxCallsInFlight == 0) {
         return Fail(Status::ParameterOutOfRange, "createInfo.maxCallsInFlight is 0");
     }
+    if (static_cast<uint32_t>(info.blurPasses) > static_cast<uint32_t>(BlurPasses::Fused)) {
+        return Fail(Status::ParameterOutOfRange, "createInfo.blurPasses = %u: not a BlurPasses",
+                    static_cast<uint32_t>(info.blurPasses));
+    }
     // GL keeps a deleted object alive until the commands that use it are done, so a set no
     // longer kept can go at once.
     targets_.Init(0);
@@ -61,6 +66,15 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     major, minor);
     }
     compute_ = version >= 43 && !info.forceFragmentPath;
+    // Software rasterisers run a group's invocations on one CPU thread, where barriers are slow.
+    const GLubyte* rendererName = gl_.GetString(GL_RENDERER);
+    const std::string renderer =
+        rendererName != nullptr ? reinterpret_cast<const char*>(rendererName) : std::string();
+    const bool softwareRenderer = renderer.find("llvmpipe") != std::string::npos ||
+                                  renderer.find("softpipe") != std::string::npos ||
+                                  renderer.find("SwiftShader") != std::string::npos;
+    fusedBlur_ = compute_ && (info.blurPasses == BlurPasses::Fused ||
+                              (info.blurPasses == BlurPasses::Auto && !softwareRenderer));
     directStateAccess_ = gl_.GetTextureParameteriv != nullptr &&
                          gl_.GetTextureLevelParameteriv != nullptr &&
                          (version >= 45 || HasExtension("GL_ARB_direct_state_access"));

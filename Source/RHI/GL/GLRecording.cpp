@@ -409,13 +409,14 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
             break;
         case PassKind::BlurX:
         case PassKind::BlurY:
+        case PassKind::BlurXY:  // never planned here (no shared memory in a fragment shader)
         case PassKind::ReinterleaveAO: {
             if (pass.writesOutput) {
                 r = Draw(guard, applicationOutput, &output.desc, false);
             } else {
-                const TargetId into = pass.kind == PassKind::BlurX   ? TargetId::BlurredX
-                                      : pass.kind == PassKind::BlurY ? TargetId::FinalAO
-                                                                     : TargetId::AO;
+                const TargetId into = pass.kind == PassKind::BlurX            ? TargetId::BlurredX
+                                      : pass.kind != PassKind::ReinterleaveAO ? TargetId::FinalAO
+                                                                              : TargetId::AO;
                 r = Draw(guard, internal(target(into), 0, nullptr, 0, width, height), nullptr,
                          false);
             }

@@ -101,6 +101,7 @@ core::FrameDesc ContextImpl::Capabilities(bool computeWritesOutput) const {
     frame.computeWritesOutput = !compute_ || computeWritesOutput;
     frame.computeWritesMultisampledOutput = true;
     frame.classifiesTiles = compute_;
+    frame.fusedBlur = fusedBlur_;
     return frame;
 }
 

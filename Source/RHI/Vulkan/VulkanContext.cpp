@@ -30,6 +30,10 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     : info.physicalDevice == VK_NULL_HANDLE ? "physicalDevice"
                                                             : "device");
     }
+    if (static_cast<uint32_t>(info.blurPasses) > static_cast<uint32_t>(BlurPasses::Fused)) {
+        return Fail(Status::ParameterOutOfRange, "createInfo.blurPasses = %u: not a BlurPasses",
+                    static_cast<uint32_t>(info.blurPasses));
+    }
     if (info.maxCallsInFlight == 0) {
         return Fail(Status::ParameterOutOfRange, "createInfo.maxCallsInFlight is 0");
     }

@@ -124,10 +124,14 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
 }
 
 // The compute passes write every output, multisampled ones where the device can (the others need
-// the graphics composite); every plan classifies tiles.
+// the graphics composite); every plan classifies tiles; the blur is fused except on CPU devices,
+// where group barriers are slow (BlurPasses).
 core::FrameDesc ContextImpl::Capabilities() const {
     core::FrameDesc frame;
     frame.computeWritesMultisampledOutput = storageImageMultisample_;
+    frame.fusedBlur = info_.blurPasses == BlurPasses::Fused ||
+                      (info_.blurPasses == BlurPasses::Auto &&
+                       properties_.deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU);
     return frame;
 }
 
