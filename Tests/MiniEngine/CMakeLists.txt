@@ -57,6 +57,33 @@ add_test(NAME MiniEngine.RendersTheBundledSceneOnGL
 set_tests_properties(MiniEngine.RendersTheBundledSceneOnGL PROPERTIES TIMEOUT 300
                      ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
+# A frame that outlasts the wait for it stops the run with an error and frees nothing: the GPU is
+# still executing it, and freeing its command buffer crashes lavapipe's queue thread. A 1 ms wait
+# for a 1024x1024 frame runs out every time.
+add_test(NAME MiniEngine.GpuTimeoutStopsCleanly
+         COMMAND ${CMAKE_COMMAND} -DENGINE=$<TARGET_FILE:hbao_mini_engine>
+                 "-DARGS=--width|1024|--height|1024|--gpu-timeout|0.001|--out|${CMAKE_CURRENT_BINARY_DIR}/timeout"
+                 "-DEXPECT=has not finished the 1024x1024 frame after 0.001 s \\(--gpu-timeout\\)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ExpectCleanFailure.cmake)
+set_tests_properties(MiniEngine.GpuTimeoutStopsCleanly PROPERTIES TIMEOUT 150
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The largest frame the README states, 8192x8192: a minute or more and about 10 GB on lavapipe, so
+# only with `ctest -C Large -R MiniEngine.Large` (a test with CONFIGURATIONS runs under those
+# alone).
+add_test(NAME MiniEngine.Large.Renders8192x8192 CONFIGURATIONS Large
+         COMMAND hbao_mini_engine --width 8192 --height 8192
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/large)
+set_tests_properties(MiniEngine.Large.Renders8192x8192 PROPERTIES TIMEOUT 1200 RUN_SERIAL ON
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The readback's allocation limit and the frame wait's growth (MiniEngineLimitsTests.cpp).
+add_executable(hbao_mini_engine_tests MiniEngineLimitsTests.cpp)
+target_link_libraries(hbao_mini_engine_tests PRIVATE hbao_mini_engine_core GTest::gtest
+                      GTest::gtest_main hbao_warnings)
+gtest_discover_tests(hbao_mini_engine_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
 # Bad input: every malformed glTF of Debian's assimp-testmodels, a truncated .glb, a zero-byte
 # file, a missing path and bad options each end with a clear error and a non-zero exit, never a
 # crash, a hang or a validation message. The phrases are the loader's (GltfScene.cpp).

@@ -91,6 +91,7 @@ EngineOptions MakeEngineOptions(const MainOptions& o, bool swapchain,
     EngineOptions e;
     e.device.gpuName = o.gpu;
     e.device.validation = o.validation;
+    e.device.gpuTimeoutSeconds = o.gpuTimeoutSeconds;
     e.device.swapchain = swapchain;
     e.device.instanceExtensions = std::move(instanceExtensions);
     e.descriptorPath = HBAO_PLUGIN_DESCRIPTOR;

@@ -22,6 +22,7 @@ struct MainOptions {
     bool framesGiven = false;  // --frames on the command line (the windowed mode then stops)
     std::string rhi = "vulkan";
     std::string gpu;
+    double gpuTimeoutSeconds = 0.0;  // 0: DefaultGpuTimeoutSeconds of the frame
     std::vector<std::string> exec;
     std::string userConfig;
     std::string normals = "gbuffer";

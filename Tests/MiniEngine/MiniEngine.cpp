@@ -72,9 +72,15 @@ Result MiniEngine::RecordViews(VkCommandBuffer cb, const FrameRequest& request) 
 FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
     FrameResult result;
     VkCommandBuffer cb = device_->BeginCommands();
-    result.status = RecordViews(cb, request);
-    if (request.readBack && renderer_) renderer_->RecordReadback(cb);
-    device_->SubmitAndWait(cb);
+    try {
+        result.status = RecordViews(cb, request);
+        if (request.readBack && renderer_) renderer_->RecordReadback(cb);
+    } catch (...) {
+        // Never submitted: nothing on the GPU uses it.
+        vkFreeCommandBuffers(device_->device(), device_->commandPool(), 1, &cb);
+        throw;
+    }
+    device_->SubmitAndWait(cb, {request.width, request.height});
     if (!result.status) return result;
     result.status = plugin_.GetTimings(&result.timings);
     if (request.readBack) result.images = renderer_->ReadBack();

@@ -1,8 +1,17 @@
 #include "RenderDevice.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace hbao::mini {
+
+double DefaultGpuTimeoutSeconds(VkExtent2D frame) {
+    constexpr double kBaseSeconds = 60.0;
+    constexpr double kSecondsPerMegapixel = 5.0;
+    return kBaseSeconds + kSecondsPerMegapixel * (double(frame.width) * frame.height / 1e6);
+}
 
 const char* ResultName(VkResult result) {
     switch (result) {
@@ -88,7 +97,8 @@ int Preference(VkPhysicalDeviceType type) {
 
 }  // namespace
 
-RenderDevice::RenderDevice(const DeviceOptions& options) {
+RenderDevice::RenderDevice(const DeviceOptions& options)
+    : gpuTimeoutSeconds_(options.gpuTimeoutSeconds) {
     try {
         const char* layer = "VK_LAYER_KHRONOS_validation";
         if (options.validation && !HasLayer(layer))
@@ -156,6 +166,12 @@ RenderDevice::RenderDevice(const DeviceOptions& options) {
         }
         vkGetPhysicalDeviceProperties(physical_, &properties_);
         vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+        VkPhysicalDeviceMaintenance3Properties maintenance3{
+            VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+        VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+        properties2.pNext = &maintenance3;
+        vkGetPhysicalDeviceProperties2(physical_, &properties2);
+        maxAllocationBytes_ = maintenance3.maxMemoryAllocationSize;
 
         uint32_t familyCount = 0;
         vkGetPhysicalDeviceQueueFamilyProperties(physical_, &familyCount, nullptr);
@@ -239,6 +255,17 @@ void RenderDevice::Release() {
     }
 }
 
+// The driver need not refuse a larger one (lavapipe reports 2 GiB and makes buffers of up to 4
+// GiB), and what it does with one it cannot hold is its own: the limit is checked here, by name.
+void RenderDevice::CheckAllocationSize(VkDeviceSize bytes, const std::string& what) const {
+    if (bytes > maxAllocationBytes_) {
+        throw VulkanError(what + " needs " + std::to_string(bytes) +
+                          " bytes in one allocation, more than the device's "
+                          "maxMemoryAllocationSize, " +
+                          std::to_string(maxAllocationBytes_) + " bytes");
+    }
+}
+
 uint32_t RenderDevice::MemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const {
     for (uint32_t i = 0; i < memory_.memoryTypeCount; ++i)
         if ((bits & (1u << i)) && (memory_.memoryTypes[i].propertyFlags & flags) == flags) return i;
@@ -265,6 +292,9 @@ GpuImage RenderDevice::CreateImage(VkFormat format, uint32_t width, uint32_t hei
         Check(vkCreateImage(device_, &info, nullptr, &t.image), "vkCreateImage");
         VkMemoryRequirements req;
         vkGetImageMemoryRequirements(device_, t.image, &req);
+        CheckAllocationSize(req.size, "a " + std::to_string(width) + "x" + std::to_string(height) +
+                                          " image of format " +
+                                          std::to_string(static_cast<int>(format)));
         VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         alloc.allocationSize = req.size;
         alloc.memoryTypeIndex = MemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
@@ -297,6 +327,7 @@ GpuBuffer RenderDevice::CreateHostBuffer(VkDeviceSize size, VkBufferUsageFlags u
         Check(vkCreateBuffer(device_, &info, nullptr, &b.buffer), "vkCreateBuffer");
         VkMemoryRequirements req;
         vkGetBufferMemoryRequirements(device_, b.buffer, &req);
+        CheckAllocationSize(req.size, "a buffer of " + std::to_string(size) + " bytes");
         VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
         alloc.allocationSize = req.size;
         alloc.memoryTypeIndex =
@@ -340,7 +371,7 @@ VkCommandBuffer RenderDevice::BeginCommands() {
     return cb;
 }
 
-void RenderDevice::SubmitAndWait(VkCommandBuffer cb) {
+void RenderDevice::SubmitAndWait(VkCommandBuffer cb, VkExtent2D frame) {
     struct FreeOnExit {
         RenderDevice* d;
         VkCommandBuffer cb;
@@ -352,8 +383,29 @@ void RenderDevice::SubmitAndWait(VkCommandBuffer cb) {
     submit.pCommandBuffers = &cb;
     Check(vkResetFences(device_, 1, &fence_), "vkResetFences");
     Check(vkQueueSubmit(queue_, 1, &submit, fence_), "vkQueueSubmit");
+    WaitForGpu(fence_, frame, "vkWaitForFences");
+}
+
+void RenderDevice::WaitForGpu(VkFence fence, VkExtent2D frame, const char* what) {
     // A bounded wait: a hung GPU is reported, not waited for forever.
-    Check(vkWaitForFences(device_, 1, &fence_, VK_TRUE, 60'000'000'000ull), "vkWaitForFences");
+    const double seconds =
+        gpuTimeoutSeconds_ > 0.0 ? gpuTimeoutSeconds_ : DefaultGpuTimeoutSeconds(frame);
+    const double nanoseconds = std::min(seconds * 1e9, 1.8e19);  // UINT64_MAX is 1.84e19
+    const VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, uint64_t(nanoseconds));
+    if (r == VK_TIMEOUT) {
+        const std::string work = frame.width == 0 ? std::string("a submission")
+                                                  : "the " + std::to_string(frame.width) + "x" +
+                                                        std::to_string(frame.height) + " frame";
+        std::fflush(stdout);
+        std::fprintf(stderr,
+                     "\nerror: %s: the GPU (%s) has not finished %s after %.3g s (--gpu-timeout): "
+                     "it is taken to be hung, and the mini-engine exits without freeing what the "
+                     "GPU may still be using\n",
+                     what, properties_.deviceName, work.c_str(), seconds);
+        std::fflush(stderr);
+        std::_Exit(1);
+    }
+    Check(r, what);
 }
 
 void TransitionImage(VkCommandBuffer cb, VkImage image, VkImageAspectFlags aspect,

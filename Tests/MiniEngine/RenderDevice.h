@@ -16,6 +16,12 @@ struct VulkanError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// How long a frame of `frame`'s size may keep the GPU busy before the wait for it is taken for a
+// hang: a minute plus 5 s per megapixel. A CPU device's time grows with the pixels: lavapipe on
+// two cores kept the queue busy for 27 s with the main job's three views at 8192x8192 when the
+// machine was idle, and for over a minute while it ran other builds. An empty extent: a minute.
+double DefaultGpuTimeoutSeconds(VkExtent2D frame);
+
 // Throws VulkanError("what returned VK_...") unless result is VK_SUCCESS.
 void Check(VkResult result, const char* what);
 const char* ResultName(VkResult result);
@@ -23,6 +29,7 @@ const char* ResultName(VkResult result);
 struct DeviceOptions {
     std::string gpuName;  // a substring of the device name; empty: discrete first, else the first
     bool validation = false;
+    double gpuTimeoutSeconds = 0.0;  // the wait for a frame (--gpu-timeout); 0: DefaultGpuTimeout
     std::vector<const char*> instanceExtensions;  // e.g. the window system's surface extensions
     bool swapchain = false;
 };
@@ -56,6 +63,8 @@ public:
     uint32_t queueFamily() const { return queueFamily_; }
     VkCommandPool commandPool() const { return pool_; }
     const VkPhysicalDeviceProperties& properties() const { return properties_; }
+    // maxMemoryAllocationSize: CreateImage and CreateHostBuffer refuse anything larger.
+    uint64_t maxAllocationBytes() const { return maxAllocationBytes_; }
     bool timestampsSupported() const { return timestamps_; }
     // Validation-layer messages of warning or error severity seen so far.
     const std::vector<std::string>& validationMessages() const { return messages_; }
@@ -66,7 +75,15 @@ public:
     void Destroy(GpuBuffer& buffer);
 
     VkCommandBuffer BeginCommands();
-    void SubmitAndWait(VkCommandBuffer commandBuffer);  // frees the command buffer
+    // Submits, waits (WaitForGpu) and frees the command buffer; `frame` is the size of the frame it
+    // renders, which sizes the wait.
+    void SubmitAndWait(VkCommandBuffer commandBuffer, VkExtent2D frame = {});
+    // Waits for `fence`, signalled by a submission that renders a frame of `frame`'s size, for the
+    // options' gpuTimeoutSeconds or DefaultGpuTimeoutSeconds. A GPU that has not finished by then
+    // is reported hung on stderr and the process exits 1 at once: the submission is still
+    // executing, and freeing its command buffer or anything it uses (which throwing an error up
+    // through the destructors would do) crashes the driver's queue thread.
+    void WaitForGpu(VkFence fence, VkExtent2D frame, const char* what);
 
     static VkBool32 VKAPI_PTR OnMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                         VkDebugUtilsMessageTypeFlagsEXT types,
@@ -75,6 +92,7 @@ public:
 
 private:
     uint32_t MemoryType(uint32_t bits, VkMemoryPropertyFlags flags) const;
+    void CheckAllocationSize(VkDeviceSize bytes, const std::string& what) const;
     void Release();
 
     VkInstance instance_ = VK_NULL_HANDLE;
@@ -87,6 +105,8 @@ private:
     VkFence fence_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
+    uint64_t maxAllocationBytes_ = 0;
+    double gpuTimeoutSeconds_ = 0.0;
     bool timestamps_ = false;
     std::vector<std::string> messages_;
 };

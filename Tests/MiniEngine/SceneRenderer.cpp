@@ -1,5 +1,7 @@
 #include "SceneRenderer.h"
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 
@@ -45,6 +47,31 @@ VkRenderingAttachmentInfo Attachment(VkImageView view, VkImageLayout layout, VkC
 }
 
 }  // namespace
+
+uint64_t ReadbackBytes(uint32_t width, uint32_t height) {
+    return uint64_t{width} * height * 4 * kSectionCount;
+}
+
+std::string ReadbackRefusal(uint32_t width, uint32_t height, uint64_t maxAllocationBytes) {
+    const uint64_t bytes = ReadbackBytes(width, height);
+    if (bytes <= maxAllocationBytes) return {};
+    const uint64_t texels = maxAllocationBytes / (4 * kSectionCount);
+    auto side = static_cast<uint64_t>(std::sqrt(double(texels)));
+    while (side * side > texels)
+        --side;
+    while ((side + 1) * (side + 1) <= texels)
+        ++side;
+    char text[320];
+    std::snprintf(text, sizeof(text),
+                  "a %ux%u frame: its readback buffer needs %llu bytes (%.2f GiB) in one "
+                  "allocation, more than the device's maxMemoryAllocationSize, %llu bytes "
+                  "(%.2f GiB); the largest square frame that fits is %llux%llu",
+                  width, height, static_cast<unsigned long long>(bytes), double(bytes) / (1 << 30),
+                  static_cast<unsigned long long>(maxAllocationBytes),
+                  double(maxAllocationBytes) / (1 << 30), static_cast<unsigned long long>(side),
+                  static_cast<unsigned long long>(side));
+    return text;
+}
 
 SceneRenderer::SceneRenderer(RenderDevice& device, const GltfScene& scene)
     : device_(device), draws_(scene.draws) {
@@ -197,6 +224,8 @@ void SceneRenderer::DestroyTargets() {
 
 void SceneRenderer::Resize(uint32_t width, uint32_t height) {
     if (width == targets_.width && height == targets_.height) return;
+    const std::string refused = ReadbackRefusal(width, height, device_.maxAllocationBytes());
+    if (!refused.empty()) throw VulkanError(refused);
     Check(vkDeviceWaitIdle(device_.device()), "vkDeviceWaitIdle");
     DestroyTargets();
     constexpr VkImageUsageFlags readable =

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "GltfScene.h"
@@ -33,6 +34,13 @@ struct FrameImages {
     Image<double> secondDepth;  // the second layer's (static geometry only)
 };
 
+// The readback buffer of a frame: every target's texels, 4 bytes each, in one allocation.
+uint64_t ReadbackBytes(uint32_t width, uint32_t height);
+// Empty when the readback buffer of a width x height frame fits one allocation of
+// `maxAllocationBytes` (the device's maxMemoryAllocationSize); else the refusal, naming the size,
+// the bytes needed, the limit and the largest square frame that fits.
+std::string ReadbackRefusal(uint32_t width, uint32_t height, uint64_t maxAllocationBytes);
+
 class SceneRenderer {
 public:
     SceneRenderer(RenderDevice& device, const GltfScene& scene);  // throws VulkanError
@@ -40,6 +48,8 @@ public:
     SceneRenderer(const SceneRenderer&) = delete;
     SceneRenderer& operator=(const SceneRenderer&) = delete;
 
+    // Throws VulkanError (ReadbackRefusal's message) before anything is freed or made when the
+    // frame's readback buffer exceeds the device's largest allocation.
     void Resize(uint32_t width, uint32_t height);
     const FrameTargets& targets() const { return targets_; }
 

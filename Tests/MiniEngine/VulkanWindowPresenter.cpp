@@ -251,7 +251,7 @@ public:
         presentInfo.pSwapchains = &swapchain_;
         presentInfo.pImageIndices = &index;
         const VkResult presented = vkQueuePresentKHR(device_.queue(), &presentInfo);
-        Check(vkWaitForFences(d, 1, &fence_, VK_TRUE, 60'000'000'000ull), "vkWaitForFences");
+        device_.WaitForGpu(fence_, {shown.width, shown.height}, "vkWaitForFences");
         vkFreeCommandBuffers(d, device_.commandPool(), 1, &cb);
         if (presented != VK_SUBOPTIMAL_KHR) Check(presented, "vkQueuePresentKHR");
         if (capture) SaveScreenshot(screenshotPath);

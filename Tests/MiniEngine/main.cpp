@@ -10,6 +10,8 @@
 using namespace hbao::mini;
 
 int main(int argc, char** argv) {
+    // Line by line even into a pipe or a file: the lines before a failure are what places it.
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     // -cvar overrides are the plugin's to read (ApplyCommandLine); CLI11 sees the rest.
     const SplitArguments split = SplitCvarArguments(argc, argv);
     CLI::App app{
@@ -33,6 +35,11 @@ int main(int argc, char** argv) {
                    "vulkan, or gl (a GL 4.5 context: headless through EGL, or the window's)")
         ->check(CLI::IsMember({"vulkan", "gl"}));
     app.add_option("--gpu", o.gpu, "use the Vulkan device whose name contains this");
+    app.add_option("--gpu-timeout", o.gpuTimeoutSeconds,
+                   "Vulkan: seconds a frame may keep the GPU busy before the run stops, reporting "
+                   "it hung")
+        ->default_str("60 plus 5 per megapixel")
+        ->check(CLI::Range(0.001, 1e9));
     app.add_option("--exec", o.exec,
                    "a console command run after start-up, e.g. \"r.HBAO.Radius 2\" (repeatable)");
     app.add_option("--config", o.userConfig, "an ini file ([SystemSettings]) applied on top");
