@@ -2,6 +2,8 @@
 // anything is recorded; then each pass binds the slots of the core's binding table and runs as a
 // compute dispatch or, on the fragment path, as the full-screen draws that cover what its threads
 // would. Every piece of state it touches is restored when it returns (GLStateGuard).
+#include <array>
+
 #include "Core/FrameConstants.h"
 #include "Core/ResultBuilder.h"
 #include "RHI/GL/GLContextImpl.h"
@@ -58,17 +60,25 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
     return CheckErrors("RenderAO");
 }
 
+namespace {
+
+// Each input texture with its field name, and whether the call reads it.
+struct NamedInput {
+    const Texture* texture;
+    const char* name;
+    bool used;
+};
+std::array<NamedInput, 3> InputsOf(const InputData& input) {
+    return {{{&input.depthTexture, "depthTexture", true},
+             {&input.secondDepthTexture, "secondDepthTexture", input.secondDepthTexture.name != 0},
+             {&input.normalTexture, "normalTexture", input.normals.enable}}};
+}
+
+}  // namespace
+
 Result ContextImpl::CheckArguments(const InputData& input, const OutputData& output) {
-    struct Named {
-        const Texture* texture;
-        const char* name;
-        bool used;
-    };
-    const Named inputs[] = {
-        {&input.depthTexture, "depthTexture", true},
-        {&input.secondDepthTexture, "secondDepthTexture", input.secondDepthTexture.name != 0},
-        {&input.normalTexture, "normalTexture", input.normals.enable}};
-    for (const Named& n : inputs) {
+    const std::array<NamedInput, 3> inputs = InputsOf(input);
+    for (const NamedInput& n : inputs) {
         if (!n.used) continue;
         if (n.texture->name == 0) {
             return Fail(Status::GLInvalidTextureObject, "input.%s.name is 0", n.name);
@@ -118,17 +128,9 @@ Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input, const Outpu
                                                     &outputName);
         }
     }
-    struct Named {
-        const Texture* texture;
-        const char* name;
-        bool used;
-    };
-    const Named inputs[] = {
-        {&input.depthTexture, "depthTexture", true},
-        {&input.secondDepthTexture, "secondDepthTexture", input.secondDepthTexture.name != 0},
-        {&input.normalTexture, "normalTexture", input.normals.enable}};
+    const std::array<NamedInput, 3> inputs = InputsOf(input);
     gl_.ActiveTexture(GL_TEXTURE0);
-    for (const Named& n : inputs) {
+    for (const NamedInput& n : inputs) {
         if (!n.used) continue;
         if (outputType == GL_TEXTURE && static_cast<GLuint>(outputName) == n.texture->name) {
             return Fail(Status::OutputAliasesInput,
