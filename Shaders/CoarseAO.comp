@@ -62,8 +62,7 @@ layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; 
 const float HBAO_MAX_OFFSET = 1048576.0;
 
 // The nearest whole number, by adding and taking away 1.5 * 2^23: the sum of a |v| < 2^22 keeps
-// no fraction bits, so the addition rounds (ties to even, where the reference rounds them away
-// from zero: only an offset of exactly k + 0.5 texels, which the rotated directions do not meet).
+// no fraction bits, so the addition rounds it (to nearest, ties to even, as the reference rounds).
 // Two full-rate additions per axis, where rounding and converting to int and back took
 // conversion instructions that run at a fraction of the rate of arithmetic on GPUs.
 // GLSL before 4.00 has no `precise`, and without it a compiler may fold the two additions away:
