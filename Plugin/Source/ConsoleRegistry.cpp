@@ -133,7 +133,11 @@ SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy sour
         return {};
     }
     // A preset's values count as set by a preset: whatever a config file, the command line or
-    // the console set stays.
+    // the console set stays. From the console the preset is one change, refused whole (nothing
+    // kept) where it leaves a feature without the value it needs; the other sources settle once
+    // they are done, like their single values.
+    const ViewSettings before = settings_;
+    const std::map<std::string, SetBy> setByBefore = setBy_;
     for (const auto& [name, value] : it->second) {
         const ConsoleVariable* variable = FindConsoleVariable(name);
         if (variable == nullptr) continue;
@@ -143,16 +147,17 @@ SetResult ConsoleRegistry::ApplyPresetLocked(std::string_view preset, SetBy sour
             setBy_[variable->name] = SetBy::Preset;
         }
     }
+    if (source == SetBy::Console) {
+        if (const std::optional<CombinationProblem> problem = FindCombinationProblem(settings_)) {
+            settings_ = before;
+            setBy_ = setByBefore;
+            return {false, std::string(kQuality) + ": preset '" + it->first +
+                               "' is refused: " + problem->message + "; kept " + quality_};
+        }
+    }
     quality_ = it->first;
     qualitySetBy_ = source;
     ++generation_;
-    std::string problems;
-    for (const std::string& m : SettleCombinationsLocked())
-        problems += (problems.empty() ? "" : "; ") + m;
-    if (!problems.empty()) {
-        return {false,
-                std::string(kQuality) + ": preset '" + it->first + "' applied, but " + problems};
-    }
     return {};
 }
 

@@ -35,6 +35,9 @@ gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_
 add_executable(hbao_soak_tests SoakTests.cpp)
 target_link_libraries(hbao_soak_tests PRIVATE hbao_backends_under_test hbao_test_scenes
                       GTest::gtest GTest::gtest_main hbao_warnings)
+if(HBAO_SANITIZE)
+    target_compile_definitions(hbao_soak_tests PRIVATE HBAO_SOAK_SANITIZED=1)
+endif()
 gtest_discover_tests(hbao_soak_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 900 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
                                 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

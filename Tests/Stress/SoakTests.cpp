@@ -8,7 +8,10 @@
 //   - each frame's output is bit for bit the output of the same frame one cycle earlier (stale
 //     constants of a reused slot, a target of another size or a pass left out would change it),
 //     and every value is finite and in [0, 1].
-// HBAO_SOAK_CALLS sets the number of calls of each backend (default 3000).
+// HBAO_SOAK_CALLS sets the number of calls of each backend (default 3000). Under AddressSanitizer
+// the process's memory is not held: its quarantine keeps freed blocks (up to 256 MB) and its
+// allocator is not malloc's, so resident size grows and mallinfo2 reads 0 whatever the code does;
+// there its leak check at exit is what finds a leak.
 #include <gtest/gtest.h>
 #include <malloc.h>
 
@@ -173,6 +176,14 @@ ProcessMemory MeasureProcessMemory() {
     return m;
 }
 
+bool Sanitized() {
+#ifdef HBAO_SOAK_SANITIZED
+    return true;
+#else
+    return false;
+#endif
+}
+
 uint32_t SoakCalls() {
     const char* env = std::getenv("HBAO_SOAK_CALLS");
     const long n = env != nullptr ? std::strtol(env, nullptr, 10) : 0;
@@ -253,8 +264,10 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
     // A leak of one small object a call would be at least 32 bytes x the calls after warm-up; the
     // allowance is what the allocator's and the drivers' own bookkeeping may move by (1 MB).
     const double allowance = 1e6;
-    EXPECT_LE(double(endMemory.heapInUse), double(settledMemory.heapInUse) + allowance);
-    EXPECT_LE(double(endMemory.resident), double(settledMemory.resident) + 4 * allowance);
+    if (!Sanitized()) {
+        EXPECT_LE(double(endMemory.heapInUse), double(settledMemory.heapInUse) + allowance);
+        EXPECT_LE(double(endMemory.resident), double(settledMemory.resident) + 4 * allowance);
+    }
     // The overwriting AO frames of the courtyard do show occlusion: the soak is not of a no-op.
     EXPECT_GT(occludedFrames, 0u);
 }

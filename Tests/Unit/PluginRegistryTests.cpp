@@ -152,6 +152,36 @@ TEST(ConsoleCommands, AFeatureWithoutItsValueIsTurnedOffNamingBoth) {
     EXPECT_TRUE(ValidateParameters(s.parameters).Ok());
 }
 
+// A preset is one change: from the console, one that would leave a feature without its value is
+// refused whole, nothing of it kept (found by the console fuzzer: it was applied, then reported
+// as refused); from the command line it applies and the end of the command line settles it.
+TEST(ConsoleRegistry, APresetThatBreaksACombinationIsRefusedWholeAtTheConsole) {
+    ConsoleRegistry registry;
+    registry.DefinePreset("Broken", {{"r.HBAO.StepCount", "8"}, {"r.HBAO.ForegroundAO", "1"}});
+    const ViewSettings before = registry.Snapshot();
+    const uint64_t generation = registry.Generation();
+    const SetResult r = registry.Set("r.HBAO.Quality", "Broken", SetBy::Console);
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(Contains(r.message,
+                         "preset 'Broken' is refused: r.HBAO.ForegroundAO is on, so "
+                         "r.HBAO.ForegroundAO.ViewDepth must be > 0"))
+        << r.message;
+    EXPECT_EQ(registry.Generation(), generation);
+    const ViewSettings after = registry.Snapshot();
+    EXPECT_EQ(after.parameters.stepCount, before.parameters.stepCount) << "nothing of it kept";
+    EXPECT_FALSE(after.parameters.foregroundAO.enable);
+
+    const char* argv[] = {"engine", "-cvar", "r.HBAO.Quality=Broken", "-cvar",
+                          "r.HBAO.ForegroundAO.ViewDepth=5"};
+    const auto results = ApplyCommandLine(registry, 5, argv);
+    for (const CommandResult& c : results)
+        EXPECT_TRUE(c.ok) << c.output;
+    const ViewSettings s = registry.Snapshot();
+    EXPECT_EQ(s.parameters.stepCount, StepCount::Eight);
+    EXPECT_TRUE(s.parameters.foregroundAO.enable);
+    EXPECT_EQ(s.parameters.foregroundAO.foregroundViewDepth, 5.0f);
+}
+
 // An override with no value is refused naming the variable, as the same empty value in an ini
 // file is; the variable keeps its value.
 TEST(ConsoleCommands, ACommandLineOverrideWithoutAValueIsRefused) {
