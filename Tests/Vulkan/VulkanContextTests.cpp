@@ -106,6 +106,17 @@ TEST(VulkanBadInput, IsRefusedAndLeavesTheCommandBufferUsable) {
          Status::NullArgument},
         {"dual layer without a second layer",
          [](vk::InputData&, vk::OutputData&, const TestImage&) {}, Status::NoSecondLayerProvided},
+        {"depth info with 4 samples for a 1-sample image",
+         [](vk::InputData& i, vk::OutputData&, const TestImage&) {
+             i.depthTexture.info.sampleCount = 4;
+         },
+         Status::InvalidDepthTextureSampleCount},
+        {"depth info larger than the image",
+         [](vk::InputData& i, vk::OutputData& o, const TestImage&) {
+             i.depthTexture.info = {64, 48, 1};
+             o.target.info = {64, 48, 1};
+         },
+         Status::InvalidDepthTextureResolution},
         {"output view also the depth input",
          [](vk::InputData& i, vk::OutputData& o, const TestImage&) {
              i.depthTexture.view = o.target.view;

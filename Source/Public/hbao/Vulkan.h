@@ -34,8 +34,10 @@ struct Texture {
 };
 
 // A texture is absent (no second layer, no normals) when its view is VK_NULL_HANDLE. Vulkan has no
-// query for an image's size or sample count, so `info` is taken as given (GL checks it against the
-// texture); an output that is one of the inputs (the same view or image) is refused with
+// query for an image's size or sample count: an input whose `image` is given is refused when it
+// holds less memory than an image of its declared format, size and samples needs (a smaller size
+// or fewer samples than `info` says); a larger one cannot be told from other usages and is taken
+// as given. An output that is one of the inputs (the same view or image) is refused with
 // Status::OutputAliasesInput.
 using InputData = InputDataOf<Texture>;
 using OutputData = OutputDataOf<Texture>;

@@ -80,6 +80,9 @@ private:
                             VkPipeline (&pipelines)[core::PassPlan::kMaxPasses]);
 
     // VulkanRecording.cpp
+    Result CheckTexturesAgainstInfo(const InputData& input);
+    Result DeclaredImageBytes(VkFormat format, uint32_t width, uint32_t height, uint32_t samples,
+                              const char* field, VkDeviceSize* bytes);
     Result CheckArguments(VkCommandBuffer commandBuffer, const InputData& input,
                           const OutputData& output) const;
     void RecordEntry(VkCommandBuffer commandBuffer, const CallResources& call);
@@ -103,6 +106,15 @@ private:
     PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
     bool storageImageMultisample_ = false;
     ContextStatistics statistics_{};
+    // The memory an image of a texture's declared format, size and samples needs (a probe image
+    // made once per description and destroyed), for CheckTexturesAgainstInfo; replaced in turn.
+    struct DeclaredImageSize {
+        VkFormat format = VK_FORMAT_UNDEFINED;
+        uint32_t width = 0, height = 0, samples = 0;
+        VkDeviceSize bytes = 0;
+    };
+    DeclaredImageSize declaredSizes_[8] = {};
+    uint32_t nextDeclaredSize_ = 0;
 
     // Pipelines: one descriptor-set layout of every slot for the compute passes, one of the
     // composite's slots for its fragment stage.

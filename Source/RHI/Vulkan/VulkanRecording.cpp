@@ -22,6 +22,9 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     core::FrameSetup setup;
     r = core::PrepareFrame(ToFrameDesc(input, output, Capabilities()), parameters, &setup);
     if (!r) return r;
+    // After the core has checked each info on its own (sizes, sample counts), against the image.
+    r = CheckTexturesAgainstInfo(input);
+    if (!r) return r;
     const core::PassPlan& plan = setup.plan;
 
     CallResources call;
@@ -104,6 +107,91 @@ Result ContextImpl::CheckArguments(VkCommandBuffer commandBuffer, const InputDat
                     "R16G16B16A16_SFLOAT or R32G32B32A32_SFLOAT",
                     static_cast<int>(output.target.format));
     }
+    return Success();
+}
+
+// Vulkan has no query for an image's size or sample count, but its memory requirements tell when
+// it is smaller than the call says: an image of the declared format, size and samples (a probe,
+// sampled only) needs more memory than the image holds. A larger image is never refused (other
+// usages, layers or mip levels take more), so only what would be read past its end is caught.
+Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input) {
+    const Texture* inputs[] = {&input.depthTexture, &input.secondDepthTexture,
+                               &input.normalTexture};
+    const char* names[] = {"depthTexture", "secondDepthTexture", "normalTexture"};
+    const Status sizeStatus[] = {Status::InvalidDepthTextureResolution,
+                                 Status::InvalidSecondDepthTextureResolution,
+                                 Status::InvalidNormalTextureResolution};
+    const Status sampleStatus[] = {Status::InvalidDepthTextureSampleCount,
+                                   Status::InvalidSecondDepthTextureSampleCount,
+                                   Status::InvalidNormalTextureSampleCount};
+    for (int i = 0; i < 3; ++i) {
+        const Texture& t = *inputs[i];
+        if (t.view == VK_NULL_HANDLE || t.image == VK_NULL_HANDLE) continue;
+        if (i == 2 && !input.normals.enable) continue;
+        VkMemoryRequirements held{};
+        vkGetImageMemoryRequirements(info_.device, t.image, &held);
+        VkDeviceSize declared = 0;
+        Result r = DeclaredImageBytes(t.format, t.info.width, t.info.height, t.info.sampleCount,
+                                      names[i], &declared);
+        if (!r) return r;
+        if (held.size >= declared) continue;
+        VkDeviceSize oneSample = declared;
+        if (t.info.sampleCount > 1) {
+            r = DeclaredImageBytes(t.format, t.info.width, t.info.height, 1, names[i], &oneSample);
+            if (!r) return r;
+        }
+        const bool sizeWrong = held.size < oneSample;
+        return Fail(sizeWrong ? sizeStatus[i] : sampleStatus[i],
+                    "input.%s.info says %ux%u with %u sample(s), which needs %llu bytes, but the "
+                    "image holds %llu: its %s",
+                    names[i], t.info.width, t.info.height, t.info.sampleCount,
+                    static_cast<unsigned long long>(declared),
+                    static_cast<unsigned long long>(held.size),
+                    sizeWrong ? "size is smaller than info says" : "sample count is lower");
+    }
+    return Success();
+}
+
+Result ContextImpl::DeclaredImageBytes(VkFormat format, uint32_t width, uint32_t height,
+                                       uint32_t samples, const char* field, VkDeviceSize* bytes) {
+    for (const DeclaredImageSize& d : declaredSizes_) {
+        if (d.bytes != 0 && d.format == format && d.width == width && d.height == height &&
+            d.samples == samples) {
+            *bytes = d.bytes;
+            return Success();
+        }
+    }
+    VkImageFormatProperties properties{};
+    const VkResult supported = vkGetPhysicalDeviceImageFormatProperties(
+        info_.physicalDevice, format, VK_IMAGE_TYPE_2D, VK_IMAGE_TILING_OPTIMAL,
+        VK_IMAGE_USAGE_SAMPLED_BIT, 0, &properties);
+    if (supported != VK_SUCCESS || (properties.sampleCounts & samples) == 0 ||
+        properties.maxExtent.width < width || properties.maxExtent.height < height) {
+        return Fail(Status::UnsupportedTextureFormat,
+                    "input.%s: format %d, %ux%u with %u sample(s), cannot be sampled on this "
+                    "device",
+                    field, static_cast<int>(format), width, height, samples);
+    }
+    VkImageCreateInfo probe{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+    probe.imageType = VK_IMAGE_TYPE_2D;
+    probe.format = format;
+    probe.extent = {width, height, 1};
+    probe.mipLevels = 1;
+    probe.arrayLayers = 1;
+    probe.samples = static_cast<VkSampleCountFlagBits>(samples);
+    probe.tiling = VK_IMAGE_TILING_OPTIMAL;
+    probe.usage = VK_IMAGE_USAGE_SAMPLED_BIT;
+    VkImage image = VK_NULL_HANDLE;
+    const VkResult made = vkCreateImage(info_.device, &probe, info_.allocationCallbacks, &image);
+    if (made != VK_SUCCESS)
+        return VkFail("vkCreateImage (the size an input's info declares)", made);
+    VkMemoryRequirements needs{};
+    vkGetImageMemoryRequirements(info_.device, image, &needs);
+    vkDestroyImage(info_.device, image, info_.allocationCallbacks);
+    declaredSizes_[nextDeclaredSize_] = {format, width, height, samples, needs.size};
+    nextDeclaredSize_ =
+        (nextDeclaredSize_ + 1) % (sizeof(declaredSizes_) / sizeof(declaredSizes_[0]));
+    *bytes = needs.size;
     return Success();
 }
 
