@@ -375,6 +375,9 @@ protected:
             FAIL() << backend_->Name() << " cannot run in a process of its own: " << notHere;
         if (!notHere.empty()) {
             const std::string failed = RunThisTestInItsOwnProcess();
+            // The check: the child process ran exactly this test and it passed. The skip only
+            // keeps the body from running again here, where the backend cannot; it is never
+            // reached when the child failed, nor under CTest (one test a process, failed above).
             ASSERT_EQ(failed, "") << notHere;
             GTEST_SKIP() << "passed in a process of its own (" << notHere << ")";
         }

@@ -45,8 +45,13 @@ TEST(MiniEngineLimits, AFrameTooLargeToReadBackIsRefusedAndTheEngineRendersOn) {
     const auto engine = StartEngineWithScene(BundledScenePath(), &scene, true);
     const uint64_t limit = engine->Device().maxAllocationBytes();
     const auto side = static_cast<uint32_t>(std::sqrt(double(limit / 24))) + 1;
-    if (side > engine->Device().properties().limits.maxImageDimension2D)
-        GTEST_SKIP() << "this device's largest allocation holds a frame of its largest image";
+    const uint32_t largest = engine->Device().properties().limits.maxImageDimension2D;
+    if (side > largest) {
+        // A device whose largest allocation holds the readback of its largest image (GPUs with
+        // several GiB a block) has no square to refuse: there the check must refuse nothing.
+        EXPECT_EQ(ReadbackRefusal(largest, largest, limit), "");
+        return;
+    }
 
     FrameRequest request;
     std::string why;

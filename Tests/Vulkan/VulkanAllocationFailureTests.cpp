@@ -164,6 +164,16 @@ TEST(VulkanAllocationFailure, EveryAllocationFailingInTurnIsAStatusAndLeavesNoth
     ASSERT_TRUE(d.ok()) << d.error();
     Frame a = MakeFrame(d, 64, 48), b = MakeFrame(d, 40, 24);
     FailingAllocator allocator;
+    // Both frames from cleared outputs, in one command buffer that the application submits
+    // whatever the context returned.
+    auto renderBoth = [&](vk::Context* context, Result* ra, Result* rb) {
+        ClearOutput(d, a);
+        ClearOutput(d, b);
+        d.Submit([&](VkCommandBuffer cb) {
+            *ra = context->RenderAO(cb, a.input, FirstParameters(), a.output);
+            *rb = context->RenderAO(cb, b.input, SecondParameters(), b.output);
+        });
+    };
 
     // A run that never fails: what to expect, and how many allocations there are to fail.
     std::vector<float> expectedA, expectedB;
@@ -171,13 +181,8 @@ TEST(VulkanAllocationFailure, EveryAllocationFailingInTurnIsAStatusAndLeavesNoth
         vk::Context* context = nullptr;
         Result r = vk::CreateContext(CreateInfo(d, allocator), &context);
         ASSERT_TRUE(r.Ok()) << r.detail;
-        ClearOutput(d, a);
-        ClearOutput(d, b);
         Result ra, rb;
-        d.Submit([&](VkCommandBuffer cb) {
-            ra = context->RenderAO(cb, a.input, FirstParameters(), a.output);
-            rb = context->RenderAO(cb, b.input, SecondParameters(), b.output);
-        });
+        renderBoth(context, &ra, &rb);
         ASSERT_TRUE(ra.Ok() && rb.Ok()) << ra.detail << rb.detail;
         expectedA = ReadOutput(d, a);
         expectedB = ReadOutput(d, b);
@@ -206,14 +211,8 @@ TEST(VulkanAllocationFailure, EveryAllocationFailingInTurnIsAStatusAndLeavesNoth
             ASSERT_TRUE(messages.empty()) << "allocation " << k << ": " << messages.front();
             continue;
         }
-        ClearOutput(d, a);
-        ClearOutput(d, b);
         Result ra, rb;
-        // The application submits its command buffer whatever the context returned.
-        d.Submit([&](VkCommandBuffer cb) {
-            ra = context->RenderAO(cb, a.input, FirstParameters(), a.output);
-            rb = context->RenderAO(cb, b.input, SecondParameters(), b.output);
-        });
+        renderBoth(context, &ra, &rb);
         if (!ra.Ok() || !rb.Ok()) {
             ++failedRender;
             const Result& failure = !ra.Ok() ? ra : rb;
@@ -230,12 +229,7 @@ TEST(VulkanAllocationFailure, EveryAllocationFailingInTurnIsAStatusAndLeavesNoth
         }
         // Memory is back: the same context renders both frames as one that never failed.
         allocator.NeverFail();
-        ClearOutput(d, a);
-        ClearOutput(d, b);
-        d.Submit([&](VkCommandBuffer cb) {
-            ra = context->RenderAO(cb, a.input, FirstParameters(), a.output);
-            rb = context->RenderAO(cb, b.input, SecondParameters(), b.output);
-        });
+        renderBoth(context, &ra, &rb);
         EXPECT_TRUE(ra.Ok() && rb.Ok())
             << "allocation " << k << ", memory back: " << ra.detail << rb.detail;
         EXPECT_EQ(ReadOutput(d, a), expectedA) << "allocation " << k << ", memory back";

@@ -57,8 +57,9 @@ private:
     // Where the compute passes write the output: its texture and format, when image stores can
     // (else 0, and the composite or the fragment path draws it).
     struct OutputImage {
-        GLuint texture = 0;
+        GLuint texture = 0;  // what image stores write; 0: the composite draws the output
         GLint format = 0;
+        GLuint attachedTexture = 0;  // colour attachment 0's texture, whoever writes it; 0: none
     };
     // What one call records with, all made before its first command.
     struct CallResources {
@@ -104,7 +105,8 @@ private:
     // GLRecording.cpp
     Result CheckArguments(const InputData& input, const OutputData& output);
     Result ReadOutput(const OutputData& output, OutputImage* image);
-    Result CheckTexturesAgainstInfo(const InputData& input, const OutputData& output);
+    Result CheckTexturesAgainstInfo(const InputData& input, const OutputData& output,
+                                    GLuint outputTexture);
     void RecordEntry(const CallResources& call);
     void BindPass(const CallResources& call, const core::PlannedPass& pass);
     Result RecordPass(GLStateGuard& guard, const CallResources& call, uint32_t index);

@@ -26,9 +26,9 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
     CallResources call;
     call.input = &input;
     call.output = &output;
-    r = CheckTexturesAgainstInfo(input, output);
-    if (!r) return r;
     r = ReadOutput(output, &call.outputImage);
+    if (!r) return r;
+    r = CheckTexturesAgainstInfo(input, output, call.outputImage.attachedTexture);
     if (!r) return r;
     core::FrameSetup setup;
     r = core::PrepareFrame(ToFrameDesc(input, output, Capabilities(call.outputImage.texture != 0)),
@@ -113,26 +113,17 @@ Result ContextImpl::CheckArguments(const InputData& input, const OutputData& out
     return Success();
 }
 
-// What the textures are, against what the call says of them: GL, unlike Vulkan, can be asked. A
-// sample count or size that differs from the texture's would read or write outside it, and an
-// output that is also an input would be written while it is read.
-Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input, const OutputData& output) {
-    GLint outputType = GL_NONE, outputName = 0;
-    if (output.target.framebuffer != 0) {
-        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.target.framebuffer);
-        gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
-                                                GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &outputType);
-        if (outputType == GL_TEXTURE) {
-            gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
-                                                    GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
-                                                    &outputName);
-        }
-    }
+// What the textures are, against what the call says of them, asked of GL itself. A sample count
+// or size that differs from the texture's would read or write outside it, and an output that is
+// also an input (outputTexture, colour attachment 0 as ReadOutput found it) would be written
+// while it is read.
+Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input, const OutputData& output,
+                                             GLuint outputTexture) {
     const std::array<NamedInput, 3> inputs = InputsOf(input);
     gl_.ActiveTexture(GL_TEXTURE0);
     for (const NamedInput& n : inputs) {
         if (!n.used) continue;
-        if (outputType == GL_TEXTURE && static_cast<GLuint>(outputName) == n.texture->name) {
+        if (outputTexture != 0 && outputTexture == n.texture->name) {
             return Fail(Status::OutputAliasesInput,
                         "output.target.framebuffer %u: colour attachment 0 is texture %u, which "
                         "is also input.%s",
@@ -188,7 +179,8 @@ Result ContextImpl::CheckTexturesAgainstInfo(const InputData& input, const Outpu
 }
 
 // Whether the compute passes can write the output (colour attachment 0 a texture of a format
-// image stores write, multisampled within GL_MAX_IMAGE_SAMPLES), and if so which texture.
+// image stores write, multisampled within GL_MAX_IMAGE_SAMPLES), and if so which texture; on
+// either path, which texture colour attachment 0 is.
 Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
     *image = OutputImage{};
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, output.target.framebuffer);
@@ -200,18 +192,22 @@ Result ContextImpl::ReadOutput(const OutputData& output, OutputImage* image) {
             output.target.framebuffer, status,
             output.target.framebuffer == 0 ? ": a context without a default framebuffer?" : "");
     }
-    if (!compute_ || output.target.framebuffer == 0) return Success();
+    if (output.target.framebuffer == 0) return Success();
     GLint type = GL_NONE, name = 0, level = 0, layered = GL_FALSE;
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                             GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_TEXTURE) {
+        gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                                                GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
+        image->attachedTexture = static_cast<GLuint>(name);
+    }
+    if (!compute_) return Success();
     if (type == GL_NONE) {
         return Fail(Status::GLInvalidTextureObject,
                     "output.target.framebuffer %u has no colour attachment 0",
                     output.target.framebuffer);
     }
     if (type != GL_TEXTURE) return Success();  // a renderbuffer: drawn into
-    gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
-                                            GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &name);
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                             GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, &level);
     gl_.GetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
