@@ -115,10 +115,40 @@ float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
     return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
 }
 
+// The fused pass's skip, decided once for the whole group: its pixels widened by the blur
+// radius on every side reach every AO value its results depend on (the y taps read x-blurred
+// values that reach the radius across), and when every tile under that square is unoccluded all
+// of them are exactly 1, and so is every result. A group lies inside one tile and the square is
+// under two tiles across, so its four corners name every tile it touches. A group that is not
+// skipped blurs every pixel: where a pixel's own square is unoccluded its taps are all 1 and so
+// is its weighted mean, so no per-pixel test is needed.
+bool hbaoGroupBlurSkippable(ivec2 first) {
+    ivec2 low = first - HBAO_BLUR_RADIUS, high = first + (HBAO_GROUP_SIZE - 1 + HBAO_BLUR_RADIUS);
+    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(low)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(high)]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(ivec2(low.x, high.y))]) &&
+           hbaoTileUnoccluded(tileRange[hbaoTileIndex(ivec2(high.x, low.y))]);
+}
+
+void hbaoFusedWrite(ivec2 p, float result) {
+    if (HBAO_WRITE_OUTPUT) {
+        hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
+    } else {
+        imageStore(finalAOOut, p, vec4(result));
+    }
+}
+
 void hbaoFusedBlur() {
     const int tile = HBAO_FUSED_TILE, group = HBAO_GROUP_SIZE, apron = HBAO_FUSED_APRON;
     const uint threads = uint(group * group);
     ivec2 size = hbaoFullSize();
+    // The cheapest path, for sky and every other unoccluded region: no fetch, no barrier (the
+    // test is the same for every invocation of the group), the result written as is.
+    if (hbaoGroupBlurSkippable(ivec2(gl_WorkGroupID.xy) * group)) {
+        ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+        if (all(lessThan(p, size))) hbaoFusedWrite(p, 1.0);
+        return;
+    }
     ivec2 origin = ivec2(gl_WorkGroupID.xy) * group - apron;
     for (uint i = gl_LocalInvocationIndex; i < uint(tile * tile); i += threads) {
         ivec2 t = clamp(origin + ivec2(int(i) % tile, int(i) / tile), ivec2(0), size - 1);
@@ -129,9 +159,8 @@ void hbaoFusedBlur() {
     for (uint i = gl_LocalInvocationIndex; i < uint(tile * group); i += threads) {
         int row = int(i) / group, column = int(i) % group + apron;
         int c = row * tile + column;
-        ivec2 p = clamp(origin + ivec2(column, row), ivec2(0), size - 1);
         float z0 = fusedDepth[c], result = 1.0;
-        if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, ivec2(1, 0))) {
+        if (!hbaoIsSky(z0)) {
             float sharpness = hbaoSharpnessAt(z0), total = fusedAO[c], weights = 1.0;
             for (int side = -1; side <= 1; side += 2) {
                 float z1 = fusedDepth[c + side];
@@ -153,7 +182,7 @@ void hbaoFusedBlur() {
     if (any(greaterThanEqual(p, size))) return;
     int x = int(gl_LocalInvocationID.x), y = int(gl_LocalInvocationID.y) + apron;
     float z0 = fusedDepth[y * tile + x + apron], result = 1.0;
-    if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, ivec2(0, 1))) {
+    if (!hbaoIsSky(z0)) {
         float sharpness = hbaoSharpnessAt(z0), total = fusedX[y * group + x], weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
             float z1 = fusedDepth[(y + side) * tile + x + apron];
@@ -168,11 +197,7 @@ void hbaoFusedBlur() {
         }
         result = total / weights;
     }
-    if (HBAO_WRITE_OUTPUT) {
-        hbaoWriteOutput(p, vec3(pow(result, hbao.powerExponent)), false);
-    } else {
-        imageStore(finalAOOut, p, vec4(result));
-    }
+    hbaoFusedWrite(p, result);
 }
 #endif
 

@@ -56,25 +56,25 @@ layout(HBAO_STORAGE(SLICE_AO_OUT)) uniform writeonly image2DArray sliceAO;
 layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
 #endif
 
-// A sample's offset is bounded to 2^20 slice texels, as the reference bounds it: a projected
-// radius can get far beyond any image (a huge radius, a tiny depth), and the texel arithmetic
-// below is exact only well inside 2^22.
-const float HBAO_MAX_OFFSET = 1048576.0;
-
-// The nearest whole number, by adding and taking away 1.5 * 2^23: the sum of a |v| < 2^22 keeps
-// no fraction bits, so the addition rounds it (to nearest, ties to even, as the reference rounds).
-// Two full-rate additions per axis, where rounding and converting to int and back took
-// conversion instructions that run at a fraction of the rate of arithmetic on GPUs.
-// GLSL before 4.00 has no `precise`, and without it a compiler may fold the two additions away:
-// there roundEven does the same.
+// A sample's slice texel: its centre texel plus the offset, rounded to the nearest whole texel
+// with ties to even, as the reference rounds. The centre comes shifted by 1.5 * 2^23, where a
+// float keeps no fraction bits, so the one addition rounds (exactly: the centre is a whole number
+// under 2^12 and the radius bound, HBAO_MAX_RADIUS_PIXELS, keeps the offset under 2^20 + 1) and a
+// subtraction takes the shift away: two full-rate operations an axis, where rounding, converting
+// to int and back took conversions that run at a fraction of the rate of arithmetic on GPUs.
+// GLSL before 4.00 has neither `precise` (without which a compiler may fold the shift away) nor
+// fma: there roundEven does the same.
+const float HBAO_ROUNDING_SHIFT = 12582912.0;
 #if __VERSION__ >= 400
-vec2 hbaoRoundToWhole(vec2 v) {
-    precise vec2 shifted = v + 12582912.0;
-    precise vec2 whole = shifted - 12582912.0;
+vec2 hbaoSampleTexel(float ray, vec2 direction, vec2 shiftedCentre) {
+    precise vec2 shifted = fma(vec2(ray), direction, shiftedCentre);
+    precise vec2 whole = shifted - HBAO_ROUNDING_SHIFT;
     return whole;
 }
 #else
-vec2 hbaoRoundToWhole(vec2 v) { return roundEven(v); }
+vec2 hbaoSampleTexel(float ray, vec2 direction, vec2 shiftedCentre) {
+    return roundEven((shiftedCentre - HBAO_ROUNDING_SHIFT) + ray * direction);
+}
 #endif
 
 float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRadius2) {
@@ -119,6 +119,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
         invRadius2 /= s * s;
     }
     if (radiusPixels < 1.0) return 1.0;  // nothing resolvable: no samples
+    radiusPixels = min(radiusPixels, HBAO_MAX_RADIUS_PIXELS);
 
     HBAOSliceJitter jitter = hbao.sliceJitter[slice];
     float stepSize = (radiusPixels * 0.25) / float(HBAO_STEP_COUNT + 1);
@@ -130,18 +131,15 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     vec2 sliceToView = (vec2(ij) + 0.5) * hbao.invFullSize * hbao.uvToViewScale + hbao.uvToViewOffset;
     // Slice texels stay floats: the sampler's clamp to edge does what clamping the texel did
     // (nearest filtering at the texel's centre reads exactly that texel).
-    vec2 qf = vec2(q);
+    vec2 shiftedCentre = vec2(q) + HBAO_ROUNDING_SHIFT;
     vec2 texelToUV = hbao.invQuarterSize, uvAtTexel0 = 0.5 * hbao.invQuarterSize;
     float layer = float(slice);
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
-        float angle = 6.28318530717958647692 * float(d) / float(HBAO_DIRECTION_COUNT);
-        float c = cos(angle), s = sin(angle);
-        vec2 direction = vec2(c * jitter.cosAngle - s * jitter.sinAngle,
-                              s * jitter.cosAngle + c * jitter.sinAngle);
+        vec4 pair = jitter.directionPairs[d >> 1];
+        vec2 direction = (d & 1) == 0 ? pair.xy : pair.zw;
         float ray = 1.0 + jitter.startOffset * stepSize;
         for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
-            vec2 sq = hbaoRoundToWhole(
-                qf + clamp(ray * direction, vec2(-HBAO_MAX_OFFSET), vec2(HBAO_MAX_OFFSET)));
+            vec2 sq = hbaoSampleTexel(ray, direction, shiftedCentre);
             float term = 0.0;
             bool offImage = false;
             if (HBAO_CLAMP_TO_BORDER) {

@@ -15,48 +15,57 @@
 #define HBAO_NORMAL_DEPTH(viewDepth, p) texelFetch(viewDepth, ivec3(p, 0), 0).r
 #endif
 
-bool hbaoNeighbour(sampler2DArray viewDepth, ivec2 p, out vec3 position) {
-    position = vec3(0.0);
-    if (any(lessThan(p, ivec2(0))) || any(greaterThanEqual(p, hbaoFullSize()))) return false;
-    float z = HBAO_NORMAL_DEPTH(viewDepth, p);
-    if (hbaoIsSky(z)) return false;
-    position = hbaoViewPosition(p, z);
-    return true;
+// The difference of two view positions one pixel apart along an axis whose view-XY step (the
+// change of uv * uvToViewScale over a pixel) is `axisStep`, from the depths alone: the position of
+// pixel p at depth z is (xy(p) * k, z), k = z (perspective) or 1 (orthographic), so
+// P(p + e) - P(p) = (xy * (k' - k) + axisStep * k', z' - z) for the pixel whose xy is given and
+// the depth difference z' - z. Exact differences, where subtracting two rebuilt positions cancels.
+vec3 hbaoPixelDifference(vec2 xy, vec2 axisStep, float dz, float otherZ) {
+    vec2 d = HBAO_ORTHOGRAPHIC ? axisStep : xy * dz + axisStep * otherZ;
+    return vec3(d, dz);
 }
 
-bool hbaoAxisDifference(sampler2DArray viewDepth, ivec2 p, ivec2 axis, vec3 centre,
-                        out vec3 difference) {
-    vec3 forward, backward;
-    bool haveForward = hbaoNeighbour(viewDepth, p + axis, forward);
-    bool haveBackward = hbaoNeighbour(viewDepth, p - axis, backward);
-    vec3 f = forward - centre, b = centre - backward;
-    difference = f;
-    if (haveForward && haveBackward) {
-        difference = dot(b, b) < dot(f, f) ? b : f;
-    } else if (haveBackward) {
-        difference = b;
-    }
+// The difference along one axis: the shorter of the two one-sided differences, or the only
+// usable one (a neighbour off the image or in the sky is not used). False when neither is.
+bool hbaoAxisDifference(sampler2DArray viewDepth, ivec2 p, ivec2 axis, vec2 xy, vec2 axisStep,
+                        float z, out vec3 difference) {
+    // Both neighbours are fetched unconditionally, clamped to the image, then discarded if off it.
+    ivec2 size = hbaoFullSize();
+    bool haveForward = all(lessThan(p + axis, size));
+    bool haveBackward = all(greaterThanEqual(p - axis, ivec2(0)));
+    float zf = HBAO_NORMAL_DEPTH(viewDepth, min(p + axis, size - 1));
+    float zb = HBAO_NORMAL_DEPTH(viewDepth, max(p - axis, ivec2(0)));
+    haveForward = haveForward && !hbaoIsSky(zf);
+    haveBackward = haveBackward && !hbaoIsSky(zb);
+    // Forward: P(p + e) - P(p), taken at p's xy; backward: P(p) - P(p - e) = at p's xy as well,
+    // since xy(p - e) * (k - kb) + axisStep * k = xy(p) * (k - kb) + axisStep * kb.
+    vec3 f = hbaoPixelDifference(xy, axisStep, zf - z, zf);
+    vec3 b = hbaoPixelDifference(xy, axisStep, z - zb, zb);
+    difference = (haveForward && haveBackward) ? (dot(b, b) < dot(f, f) ? b : f)
+                                               : (haveBackward ? b : f);
     return haveForward || haveBackward;
 }
 
 vec3 hbaoReconstructNormal(sampler2DArray viewDepth, ivec2 p, float z) {
     vec3 n = vec3(0.0, 0.0, -1.0);
     if (hbaoIsSky(z)) return n;
-    vec3 centre = hbaoViewPosition(p, z);
+    vec2 step = hbao.invFullSize * hbao.uvToViewScale;
+    vec2 xy = (vec2(p) + 0.5) * step + hbao.uvToViewOffset;
     vec3 ddx, ddy;
-    if (hbaoAxisDifference(viewDepth, p, ivec2(1, 0), centre, ddx) &&
-        hbaoAxisDifference(viewDepth, p, ivec2(0, 1), centre, ddy)) {
+    if (hbaoAxisDifference(viewDepth, p, ivec2(1, 0), xy, vec2(step.x, 0.0), z, ddx) &&
+        hbaoAxisDifference(viewDepth, p, ivec2(0, 1), xy, vec2(0.0, step.y), z, ddy)) {
         vec3 c = cross(ddx, ddy);
-        float len = length(c);
-        if (len > 0.0) {
-            c /= len;
-            vec3 viewRay = HBAO_ORTHOGRAPHIC ? vec3(0.0, 0.0, 1.0) : centre;
+        float length2 = dot(c, c);
+        if (length2 > 0.0) {
+            c *= inversesqrt(length2);
+            // The view ray (perspective: the centre's position over its depth, z > 0, so the same
+            // direction) or the view axis (orthographic). Edge-on when |cos| <= 1e-4, tested on the
+            // squares, which needs no square root.
+            vec3 viewRay = HBAO_ORTHOGRAPHIC ? vec3(0.0, 0.0, 1.0) : vec3(xy, 1.0);
             float facing = dot(c, viewRay);
-            if (abs(facing) <= 1.0e-4 * length(viewRay)) {
-                n = (c.y < 0.0 || (c.y == 0.0 && c.x < 0.0)) ? -c : c;
-            } else {
-                n = facing > 0.0 ? -c : c;
-            }
+            bool edgeOn = facing * facing <= 1.0e-8 * dot(viewRay, viewRay);
+            bool flip = edgeOn ? (c.y < 0.0 || (c.y == 0.0 && c.x < 0.0)) : facing > 0.0;
+            n = flip ? -c : c;
         }
     }
     return n;

@@ -38,14 +38,19 @@ struct uvec2 {
 // second blur axis) is bound by how fast the GPU starts groups, not by its memory (H100, 1080p:
 // 23 us a pass of 8x8 groups however little they do).
 #define HBAO_GROUP_SIZE 16
+// The most full-resolution pixels a projected radius reaches (Source/Core/FrameSetup.h says why).
+#define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4
 
-// One slice's jitter: its directions rotated by an angle, its steps started at an offset.
+// One slice's jitter: its directions rotated by an angle, its steps started at an offset. The
+// rotated directions come from the core (Source/Core/Jitter.h), two to a row: (x, y) of direction
+// 2k, then of 2k + 1 in row k; a shader does not rebuild them with cos and sin per pixel.
 HBAO_STRUCT(HBAOSliceJitter) {
-    float cosAngle;
-    float sinAngle;
+    vec4 directionPairs[HBAO_DIRECTION_COUNT / 2];
     float startOffset;  // in steps, [0, 1)
-    float padding;
+    float padding0;
+    float padding1;
+    float padding2;
 };
 
 // Per-call constants. Booleans are not here: they are specialisation constants (Vulkan) or

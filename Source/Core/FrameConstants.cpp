@@ -81,7 +81,14 @@ void BuildFrameConstants(const FrameSetup& s, const OutputDesc& output,
     c->padding2 = 0;
     for (int i = 0; i < kSliceCount; ++i) {
         const SliceJitter& j = (*s.jitters)[i];
-        c->sliceJitter[i] = {F(j.cosAngle), F(j.sinAngle), F(j.startOffset), 0.0f};
+        shader::HBAOSliceJitter& out = c->sliceJitter[i];
+        for (int row = 0; row < kDirectionCount / 2; ++row) {
+            const auto& a = j.directions[2 * row];
+            const auto& b = j.directions[2 * row + 1];
+            out.directionPairs[row] = shader::vec4{F(a[0]), F(a[1]), F(b[0]), F(b[1])};
+        }
+        out.startOffset = F(j.startOffset);
+        out.padding0 = out.padding1 = out.padding2 = 0.0f;
     }
 }
 

@@ -12,6 +12,7 @@
 #include "Core/Jitter.h"
 #include "Core/PassPlan.h"
 #include "Core/Projection.h"
+#include "HBAOShared.h"
 
 namespace hbao::core {
 
@@ -59,6 +60,13 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
 // finds its targets made.
 Result PreparePreCreateFrame(const Parameters& parameters, const PreCreateDesc& views,
                              const FrameDesc& backend, FrameSetup* setup);
+
+// The most full-resolution pixels a projected radius reaches, after the background and foreground
+// scaling: 2^22, so that a sample's offset stays under 2^20 + 1 slice texels, far past any image
+// the library takes (a bounded sample is off the image exactly when the unbounded one is) and well
+// inside the 2^22 within which the GPU's rounding by addition is exact. A radius gets there only
+// when huge or at a tiny depth; bounding it once per pixel spares the GPU a clamp per sample.
+inline constexpr double kMaxRadiusPixels = HBAO_MAX_RADIUS_PIXELS;
 
 // The view depth that a projected radius in pixels drops to radiusPixels at, used to turn the
 // radius-in-pixels rule into a per-tile test.

@@ -5,6 +5,17 @@
 #include <random>
 
 namespace hbao::core {
+
+SliceJitter MakeSliceJitter(double cosAngle, double sinAngle, double startOffset) {
+    SliceJitter jitter{cosAngle, sinAngle, startOffset, {}};
+    for (int d = 0; d < kDirectionCount; ++d) {
+        const double angle = 2.0 * std::numbers::pi * d / kDirectionCount;
+        const double c = std::cos(angle), s = std::sin(angle);
+        jitter.directions[d] = {c * cosAngle - s * sinAngle, s * cosAngle + c * sinAngle};
+    }
+    return jitter;
+}
+
 namespace {
 
 std::array<SliceJitter, kSliceCount> MakeJitters() {
@@ -14,7 +25,7 @@ std::array<SliceJitter, kSliceCount> MakeJitters() {
         const double r1 = static_cast<double>(generator()) / 4294967296.0;
         const double r2 = static_cast<double>(generator()) / 4294967296.0;
         const double angle = 2.0 * std::numbers::pi * r1 / kDirectionCount;
-        jitter = SliceJitter{std::cos(angle), std::sin(angle), r2};
+        jitter = MakeSliceJitter(std::cos(angle), std::sin(angle), r2);
     }
     return jitters;
 }

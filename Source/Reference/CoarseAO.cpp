@@ -1,7 +1,6 @@
 // CoarseAO: the horizon-based estimator on each quarter-resolution slice, and ReinterleaveAO.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <glm/geometric.hpp>
 
@@ -16,14 +15,10 @@ double Saturate(double v) {
 
 // A sample's slice texel is its centre's plus the offset, rounded to the nearest whole texel
 // with ties to even (what the GPU's rounding by addition gives for free), so every sample reads
-// one texel of the slice and no filtering mixes depths across an edge. The offset is first
-// bounded to 2^20 texels (the GPU does the same): far beyond any image the library accepts, so a
-// bounded sample is off-screen exactly when the unbounded one is, and a projected radius near
-// 2^31 pixels (a huge radius, or a texel that linearises to a tiny depth) cannot overflow int.
-constexpr double kMaxSampleOffset = 1048576.0;
+// one texel of the slice and no filtering mixes depths across an edge. Offsets stay under
+// 2^20 + 1 texels because the radius is bounded (kMaxRadiusPixels), so int cannot overflow.
 int SampleTexel(int centre, double offset) {
-    return static_cast<int>(
-        std::nearbyint(centre + std::clamp(offset, -kMaxSampleOffset, kMaxSampleOffset)));
+    return static_cast<int>(std::nearbyint(centre + offset));
 }
 
 double SampleTerm(const glm::dvec3& centre, const glm::dvec3& normal, const glm::dvec3& sample,
@@ -72,14 +67,12 @@ SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<do
                 }
                 // Under one pixel nothing can be resolved: unoccluded, no samples taken.
                 if (radiusPixels < 1.0) continue;
+                radiusPixels = std::min(radiusPixels, core::kMaxRadiusPixels);
 
                 const double stepSize = (radiusPixels / 4.0) / (steps + 1);  // quarter-res texels
                 double smallScale = 0.0, largeScale = 0.0;
                 for (int d = 0; d < core::kDirectionCount; ++d) {
-                    const double angle = 2.0 * std::numbers::pi * d / core::kDirectionCount;
-                    const double c = std::cos(angle), s = std::sin(angle);
-                    const double dirX = c * jitter.cosAngle - s * jitter.sinAngle;
-                    const double dirY = s * jitter.cosAngle + c * jitter.sinAngle;
+                    const double dirX = jitter.directions[d][0], dirY = jitter.directions[d][1];
                     double ray = 1.0 + jitter.startOffset * stepSize;
                     for (int step = 0; step < steps; ++step, ray += stepSize) {
                         const int sqx = SampleTexel(qx, ray * dirX);

@@ -7,6 +7,8 @@
 // hardware's own image copy. With --statistics it prints the driver's statistics of every
 // pipeline (VK_KHR_pipeline_executable_properties: registers, spills, instruction counts).
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -161,7 +163,8 @@ public:
     VkBuffer MakeBuffer(VkDeviceSize bytes) {
         VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
         info.size = bytes;
-        info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
         VkBuffer b = VK_NULL_HANDLE;
         Check(vkCreateBuffer(d_.device(), &info, nullptr, &b), "vkCreateBuffer");
         VkMemoryRequirements req;
@@ -263,10 +266,22 @@ public:
     }
 
     // Runs `record` `runs` times, each between two timestamps with a barrier after, and returns
-    // the median of the runs after the first `warmup`.
+    // the median of the runs after the first `warmup`. Before that it keeps the GPU busy with the
+    // same work for at least 0.2 s of wall time: after the CPU's ray cast (seconds at 3840x2160)
+    // a GPU sits at idle clocks (an H200 here read 345 MHz idle and 1980 MHz under load), and
+    // runs that end before the clocks come back up time the clock's ramp, not the pass.
     double Time(uint32_t warmup, uint32_t runs,
                 const std::function<void(VkCommandBuffer)>& record) {
         const uint32_t total = std::min(warmup + runs, kMaxRuns);
+        const auto spinStart = std::chrono::steady_clock::now();
+        do {
+            d_.Submit([&](VkCommandBuffer cb) {
+                for (uint32_t i = 0; i < total; ++i) {
+                    record(cb);
+                    Barrier(cb);
+                }
+            });
+        } while (std::chrono::steady_clock::now() - spinStart < std::chrono::milliseconds(200));
         d_.Submit([&](VkCommandBuffer cb) {
             vkCmdResetQueryPool(cb, queries_, 0, 2 * total);
             for (uint32_t i = 0; i < total; ++i) {
@@ -397,6 +412,7 @@ int main(int argc, char** argv) {
     Profiler prof(d);
     std::vector<Row> rows;
     bool statisticsPrinted = false;
+    VkBuffer dramFrom = VK_NULL_HANDLE, dramTo = VK_NULL_HANDLE;  // the DRAM floor's, made once
 
     for (const std::string& size : sizes) {
         uint32_t w = 0, h = 0;
@@ -774,6 +790,24 @@ int main(int argc, char** argv) {
             });
             rows.push_back({size, "floor", "vkCmdCopyImage R32F -> R32F", ms,
                             pixels * 8 / (ms * 1e-3) * 1e-9});
+        }
+        {
+            // The device's memory itself: a buffer copy of 256 MB, five times the largest L2 of
+            // these GPUs, so that it reads and writes DRAM (bytes read plus bytes written).
+            const VkDeviceSize bytes = VkDeviceSize{256} << 20;
+            if (dramFrom == VK_NULL_HANDLE) {
+                dramFrom = prof.MakeBuffer(bytes);
+                dramTo = prof.MakeBuffer(bytes);
+                d.Submit([&](VkCommandBuffer cb) {
+                    vkCmdFillBuffer(cb, dramFrom, 0, bytes, 0x3f800000u);
+                });
+            }
+            const double ms = prof.Time(warmup, std::min(frames, 20u), [&](VkCommandBuffer cb) {
+                VkBufferCopy region{0, 0, bytes};
+                vkCmdCopyBuffer(cb, dramFrom, dramTo, 1, &region);
+            });
+            rows.push_back({size, "floor", "vkCmdCopyBuffer 256 MB (DRAM)", ms,
+                            2.0 * double(bytes) / (ms * 1e-3) * 1e-9});
         }
         if (statistics && !statisticsPrinted) {
             prof.PrintStatistics();

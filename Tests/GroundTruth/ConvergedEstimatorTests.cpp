@@ -198,7 +198,7 @@ TEST(ConvergedEstimator, CreaseApproachesTheContinuumLimitAsDirectionsAndStepsGr
 // jitter, the estimator is the reference's CoarseAO run with a zero jitter table, to the bit.
 TEST(ConvergedEstimator, EqualsTheReferenceWithoutJitter) {
     std::array<core::SliceJitter, core::kSliceCount> zero;
-    zero.fill(core::SliceJitter{1.0, 0.0, 0.0});
+    zero.fill(core::MakeSliceJitter(1.0, 0.0, 0.0));
     struct Case {
         Convention convention;
         uint32_t steps;

@@ -1112,8 +1112,9 @@ INSTANTIATE_TEST_SUITE_P(
 // a child process (a death test), expected to finish with finite output in [0,1]. These found a
 // crash: Source/Reference/CoarseAO.cpp rounded ray * direction (up to radiusPx / 4 quarter texels)
 // with static_cast<int>(std::round(...)) and computed 4 * sqx + i in int, both undefined once the
-// radius nears 2^31 pixels (a segfault in release, a signed overflow under UBSan). The offsets are
-// now bounded to 2^20 texels first, in the reference and in Shaders/CoarseAO.comp alike.
+// radius nears 2^31 pixels (a segfault in release, a signed overflow under UBSan). The projected
+// radius is bounded to 2^22 pixels (core::kMaxRadiusPixels), in the reference and in
+// Shaders/CoarseAO.comp alike, which keeps every offset under 2^20 + 1 texels.
 struct OverflowCase {
     const char* name;
     Convention convention;

@@ -15,7 +15,9 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -211,6 +213,12 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
     ContextStatistics settled{};
     uint64_t settledBytes = 0;
     ProcessMemory settledMemory;
+    // The process's memory every kCycle calls after warm-up. Drivers hold memory for work in flight
+    // (llvmpipe's scenes and queues) whose amount at any one moment depends on how its threads
+    // were scheduled: under a loaded CI machine one reading came 1.05 MB over the one before it
+    // with nothing leaked. A leak raises the floor under every later reading, a driver's transient
+    // raises single readings, so the least reading of the first and the last quarter are compared.
+    std::vector<ProcessMemory> readings;
     size_t occludedFrames = 0;
     for (uint32_t call = 0; call < calls; ++call) {
         const SoakFrame& f = frames[call % kCycle];
@@ -242,16 +250,28 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
         if (call + 1 == warmUp) {
             settled = backend.Context()->GetStatistics();
             settledBytes = backend.Context()->GetAllocatedGpuMemoryBytes();
-            settledMemory = MeasureProcessMemory();
         }
+        if (call + 1 >= warmUp && (call + 1 - warmUp) % kCycle == 0)
+            readings.push_back(MeasureProcessMemory());
     }
     backend.ReleaseFrame();
     const ContextStatistics end = backend.Context()->GetStatistics();
-    const ProcessMemory endMemory = MeasureProcessMemory();
+    readings.push_back(MeasureProcessMemory());
+    const size_t quarter = std::max<size_t>(1, readings.size() / 4);
+    const auto least = [](auto first, auto last) {
+        ProcessMemory m{SIZE_MAX, SIZE_MAX};
+        for (auto it = first; it != last; ++it) {
+            m.heapInUse = std::min(m.heapInUse, it->heapInUse);
+            m.resident = std::min(m.resident, it->resident);
+        }
+        return m;
+    };
+    settledMemory = least(readings.begin(), readings.begin() + quarter);
+    const ProcessMemory endMemory = least(readings.end() - quarter, readings.end());
     std::printf(
         "  %u calls: %llu pipelines, %llu images, %llu allocations created in all; "
         "%.2f MB GPU memory; heap in use %.2f -> %.2f MB, resident %.1f -> %.1f MB "
-        "(after %u calls -> end)\n",
+        "(least of the first and the last quarter of the readings after %u calls)\n",
         calls, (unsigned long long)end.pipelinesCreated, (unsigned long long)end.imagesCreated,
         (unsigned long long)end.memoryAllocations, double(settledBytes) / 1e6,
         double(settledMemory.heapInUse) / 1e6, double(endMemory.heapInUse) / 1e6,
@@ -261,8 +281,9 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
     EXPECT_EQ(end.imagesCreated, settled.imagesCreated);
     EXPECT_EQ(end.memoryAllocations, settled.memoryAllocations);
     EXPECT_EQ(backend.Context()->GetAllocatedGpuMemoryBytes(), settledBytes);
-    // A leak of one small object a call would be at least 32 bytes x the calls after warm-up; the
-    // allowance is what the allocator's and the drivers' own bookkeeping may move by (1 MB).
+    // The allowance is what the allocator's and the drivers' own bookkeeping may move by (1 MB):
+    // the two quarters lie about half the calls apart, so a leak of about 700 bytes a call or more
+    // (one small object and its allocator overhead a call leaks less) exceeds it at 3000 calls.
     const double allowance = 1e6;
     if (!Sanitized()) {
         EXPECT_LE(double(endMemory.heapInUse), double(settledMemory.heapInUse) + allowance);

@@ -84,12 +84,13 @@ const Member kMembers[] = {
 };
 #undef HBAO_MEMBER
 
-// The slice jitter array's members, at element 0.
+// The slice jitter array's members, at element 0 (directionPairs: its first row).
 const Member kJitterMembers[] = {
-    {"cosAngle", offsetof(shader::HBAOSliceJitter, cosAngle), Kind::Scalar},
-    {"sinAngle", offsetof(shader::HBAOSliceJitter, sinAngle), Kind::Scalar},
+    {"directionPairs", offsetof(shader::HBAOSliceJitter, directionPairs), Kind::Vec4},
     {"startOffset", offsetof(shader::HBAOSliceJitter, startOffset), Kind::Scalar},
-    {"padding", offsetof(shader::HBAOSliceJitter, padding), Kind::Scalar},
+    {"padding0", offsetof(shader::HBAOSliceJitter, padding0), Kind::Scalar},
+    {"padding1", offsetof(shader::HBAOSliceJitter, padding1), Kind::Scalar},
+    {"padding2", offsetof(shader::HBAOSliceJitter, padding2), Kind::Scalar},
 };
 
 TEST(Constants, GlslStd140LayoutMatchesCpp) {
@@ -121,8 +122,12 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
                     break;
             }
         }
-        for (const Member& m : kJitterMembers)
-            out << "  s.x += hbao.sliceJitter[15]." << m.name << ";\n";
+        for (const Member& m : kJitterMembers) {
+            if (m.kind == Kind::Vec4)
+                out << "  s += hbao.sliceJitter[15]." << m.name << "[3];\n";
+            else
+                out << "  s.x += hbao.sliceJitter[15]." << m.name << ";\n";
+        }
         out << "  result = s;\n}\n";
     }
     const std::filesystem::path log = dir / "reflection.txt";
@@ -164,6 +169,12 @@ TEST(Constants, GlslStd140LayoutMatchesCpp) {
             << name;
         EXPECT_EQ(strides[name], static_cast<long>(sizeof(shader::HBAOSliceJitter))) << name;
     }
+    // The direction rows are one vec4 apart in GLSL as in C++.
+    EXPECT_NE(reflection.find("hbao.sliceJitter.directionPairs: offset"), std::string::npos);
+    EXPECT_NE(reflection.find("arrayStride " + std::to_string(sizeof(shader::vec4)) +
+                              ", topLevelArrayStride"),
+              std::string::npos)
+        << reflection;
     EXPECT_EQ(blockSize, static_cast<long>(sizeof(HBAOFrameConstants))) << reflection;
 }
 
@@ -198,6 +209,11 @@ TEST(Constants, AreFilledFromTheFrameSetup) {
     EXPECT_EQ(c.tileCount, 6u);
     EXPECT_FLOAT_EQ(c.sliceJitter[3].startOffset,
                     static_cast<float>(core::SliceJitters()[3].startOffset));
+    // Direction 5 of slice 3: row 2's second half, the core's rotated direction.
+    EXPECT_FLOAT_EQ(c.sliceJitter[3].directionPairs[2].z,
+                    static_cast<float>(core::SliceJitters()[3].directions[5][0]));
+    EXPECT_FLOAT_EQ(c.sliceJitter[3].directionPairs[2].w,
+                    static_cast<float>(core::SliceJitters()[3].directions[5][1]));
 }
 
 // Valid inputs can give values no float holds: they arrive as the largest float, never as an

@@ -34,5 +34,17 @@ TEST(Jitter, ValuesAreInRangeDistinctAndStable) {
     EXPECT_EQ(&core::SliceJitters(), &jitters);
 }
 
+// Direction d of a slice is the unit vector at 2 pi d / 8 plus the slice's angle.
+TEST(Jitter, DirectionsAreTheEightAnglesRotatedByTheSlicesAngle) {
+    for (const core::SliceJitter& j : core::SliceJitters()) {
+        const double rotation = std::atan2(j.sinAngle, j.cosAngle);
+        for (int d = 0; d < core::kDirectionCount; ++d) {
+            const double angle = rotation + 2.0 * std::numbers::pi * d / 8.0;
+            EXPECT_NEAR(j.directions[d][0], std::cos(angle), 1e-15) << d;
+            EXPECT_NEAR(j.directions[d][1], std::sin(angle), 1e-15) << d;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace hbao
