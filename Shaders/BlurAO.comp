@@ -49,6 +49,10 @@ float hbaoAOAt(ivec2 t) {
     return texelFetch(blurredX, t, 0).r;
 }
 
+// A weighted mean of AO values in [0, 1]. GPUs divide through an approximate reciprocal, so the
+// mean of taps that are all 1 can come out a step above 1: it is held to 1.
+float hbaoWeightedMean(float total, float weights) { return min(total / weights, 1.0); }
+
 // The blurred AO of viewport pixel p, before the power exponent.
 float hbaoBlurredAO(ivec2 p) {
     ivec2 size = hbaoFullSize();
@@ -83,7 +87,7 @@ float hbaoBlurredAO(ivec2 p) {
                 weights += w;
             }
         }
-        result = total / weights;
+        result = hbaoWeightedMean(total, weights);
     }
     return result;
 }
@@ -173,7 +177,7 @@ void hbaoFusedBlur() {
                     weights += w;
                 }
             }
-            result = total / weights;
+            result = hbaoWeightedMean(total, weights);
         }
         fusedX[row * group + column - apron] = result;
     }
@@ -195,7 +199,7 @@ void hbaoFusedBlur() {
                 weights += w;
             }
         }
-        result = total / weights;
+        result = hbaoWeightedMean(total, weights);
     }
     hbaoFusedWrite(p, result);
 }
