@@ -8,8 +8,10 @@
 
 // Profiling variants, compiled only by Tests/Benchmarks/PassProfile: HBAO_PROFILE_CONSTANT_BLUR_DEPTH
 // takes every tap's depth as the centre's (one depth fetch), HBAO_PROFILE_CONSTANT_BLUR_AO makes
-// every tap's AO from its position instead of fetching it, and HBAO_PROFILE_FUSED_BLUR runs the
-// fused pass whatever the switches say (the profile times it against BlurY's switches).
+// every tap's AO from its position instead of fetching it (in the fused pass: the tile's loads),
+// HBAO_PROFILE_CHEAP_BLUR_WEIGHT gives the fused pass's taps a weight without exp2, and
+// HBAO_PROFILE_FUSED_BLUR runs the fused pass whatever the switches say (the profile times it
+// against BlurY's switches).
 
 layout(HBAO_SAMPLED(BLURRED_X)) uniform sampler2D blurredX;  // read by BlurY
 layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;  // read by BlurX
@@ -115,6 +117,9 @@ float hbaoSharpnessAt(float z0) {
 }
 
 float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
+#ifdef HBAO_PROFILE_CHEAP_BLUR_WEIGHT
+    return 1.0 / float(r * r + 1) + 1.0e-6 * (z - z0);  // a constant per tap, one fma: no exp2
+#endif
     float delta = (z - slope * float(r) - z0) * sharpness;
     return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
 }
@@ -156,8 +161,16 @@ void hbaoFusedBlur() {
     ivec2 origin = ivec2(gl_WorkGroupID.xy) * group - apron;
     for (uint i = gl_LocalInvocationIndex; i < uint(tile * tile); i += threads) {
         ivec2 t = clamp(origin + ivec2(int(i) % tile, int(i) / tile), ivec2(0), size - 1);
+#ifdef HBAO_PROFILE_CONSTANT_BLUR_DEPTH
+        fusedDepth[i] = 4.0 + 1.0e-3 * float(t.x - t.y);
+#else
         fusedDepth[i] = texelFetch(viewDepth, ivec3(t, 0), 0).r;
+#endif
+#ifdef HBAO_PROFILE_CONSTANT_BLUR_AO
+        fusedAO[i] = 0.5 + 1.0e-3 * float(t.x - t.y);
+#else
         fusedAO[i] = texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
+#endif
     }
     barrier();
     for (uint i = gl_LocalInvocationIndex; i < uint(tile * group); i += threads) {

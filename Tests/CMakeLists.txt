@@ -166,6 +166,8 @@ set(HBAO_PROFILE_VARIANTS
     "BlurAO_constant_depth|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_DEPTH"
     "BlurAO_constant_ao|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_AO"
     "BlurAO_fused|Shaders/BlurAO.comp|HBAO_PROFILE_FUSED_BLUR"
+    "BlurAO_fused_constant_loads|Shaders/BlurAO.comp|HBAO_PROFILE_FUSED_BLUR|HBAO_PROFILE_CONSTANT_BLUR_DEPTH|HBAO_PROFILE_CONSTANT_BLUR_AO"
+    "BlurAO_fused_cheap_weight|Shaders/BlurAO.comp|HBAO_PROFILE_FUSED_BLUR|HBAO_PROFILE_CHEAP_BLUR_WEIGHT"
     "BlurAO_store_only|Shaders/BlurAO.comp|HBAO_PROFILE_STORE_ONLY"
     "CopyDepth|Tests/Benchmarks/CopyDepth.comp"
     "CopyDepth_r32f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r32f"

@@ -699,6 +699,21 @@ int main(int argc, char** argv) {
                                 pixels * (2 + 4 + 4) / (ms * 1e-3) * 1e-9});
                 fusedRow = rows.size() - 1;
                 fusedOutput = snapshot(core::PassKind::BlurY);
+                // The fused pass's ablations: what its loads into shared memory cost, and what
+                // its taps' weights cost.
+                const std::pair<const char*, Code> ablations[] = {
+                    {"tile loads made from positions", PROFILE_CODE(BlurAO_fused_constant_loads)},
+                    {"tap weights without exp2", PROFILE_CODE(BlurAO_fused_cheap_weight)}};
+                for (const auto& [what, code] : ablations) {
+                    VkPipeline ablated =
+                        prof.MakePipeline(std::string("BlurXY / ") + what, code, sw);
+                    const double ablatedMs = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
+                        prof.Push(cb, ablated, writes);
+                        vkCmdDispatch(cb, pass.groups[0], pass.groups[1], pass.groups[2]);
+                    });
+                    rows.push_back({size, "BlurXY", what, ablatedMs,
+                                    pixels * (2 + 4 + 4) / (ablatedMs * 1e-3) * 1e-9});
+                }
             }
             std::vector<float> shipped;
             for (const Variant& v : found->second) {
