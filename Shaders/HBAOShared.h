@@ -38,6 +38,13 @@ struct uvec2 {
 // second blur axis) is bound by how fast the GPU starts groups, not by its memory (H100, 1080p:
 // 23 us a pass of 8x8 groups however little they do).
 #define HBAO_GROUP_SIZE 16
+// LinearizeDepth's groups: 32x8 pixels, a tile wide (one tile per group still, so one atomic per
+// group). It reads the application's depth buffer, and an H100 read a D32_SFLOAT depth image at
+// 3840x2160 3.4 times slower in 16x16 groups than in 32x8 or 64x4 ones (0.106 against 0.037 and
+// 0.033 ms for a plain copy; an R32F colour image read as fast in 16x16 groups): the depth
+// layout favours wide rows (Tests/Benchmarks/Results/pass_profile.md).
+#define HBAO_LINEARIZE_GROUP_X 32
+#define HBAO_LINEARIZE_GROUP_Y 8
 // The most full-resolution pixels a projected radius reaches (Source/Core/FrameSetup.h says why).
 #define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4

@@ -11,7 +11,7 @@
 layout(HBAO_SAMPLED(INPUT_DEPTH)) uniform HBAO_INPUT_SAMPLER inputDepth;
 layout(HBAO_SAMPLED(INPUT_SECOND_DEPTH)) uniform HBAO_INPUT_SAMPLER inputSecondDepth;
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
+layout(local_size_x = HBAO_LINEARIZE_GROUP_X, local_size_y = HBAO_LINEARIZE_GROUP_Y) in;
 layout(HBAO_STORAGE(VIEW_DEPTH_OUT)) uniform writeonly image2DArray viewDepth;
 layout(HBAO_STORAGE(SLICE_DEPTH_OUT)) uniform writeonly image2DArray sliceDepth;
 // Tile depth ranges: nearest keys in [0, tiles), farthest in [tiles, 2 tiles); reset before.
@@ -21,8 +21,8 @@ shared uint groupNearest, groupFarthest;
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
 // Profiling candidate (Tests/Benchmarks/PassProfile): the group's depths go through shared memory
 // so that each warp stores texels of two slices rather than one texel of eight.
-shared float groupDepth[HBAO_GROUP_SIZE * HBAO_GROUP_SIZE];
-shared float groupSecond[HBAO_GROUP_SIZE * HBAO_GROUP_SIZE];
+shared float groupDepth[HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y];
+shared float groupSecond[HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y];
 #endif
 #endif
 
@@ -100,15 +100,17 @@ void main() {
     barrier();
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
     {
-        // Thread t stores texel t % 16 of slice t / 16 of the group's 4x4 texels.
-        const int texelsAcross = HBAO_GROUP_SIZE / 4;
+        // Thread t stores texel t % n of slice t / n of the group's n slice texels of each slice.
+        const int texelsAcross = HBAO_LINEARIZE_GROUP_X / 4;
+        const int texels = texelsAcross * (HBAO_LINEARIZE_GROUP_Y / 4);
         int t = int(gl_LocalInvocationIndex);
-        int slice = t / (texelsAcross * texelsAcross), texel = t % (texelsAcross * texelsAcross);
+        int slice = t / texels, texel = t % texels;
         ivec2 local = 4 * ivec2(texel % texelsAcross, texel / texelsAcross) +
                       ivec2(slice & 3, slice >> 2);
-        ivec2 pixel = ivec2(gl_WorkGroupID.xy) * HBAO_GROUP_SIZE + local;
+        ivec2 pixel = ivec2(gl_WorkGroupID.xy) *
+                          ivec2(HBAO_LINEARIZE_GROUP_X, HBAO_LINEARIZE_GROUP_Y) + local;
         if (HBAO_RENDER_MASK == 0 && all(lessThan(pixel, 4 * hbaoQuarterSize()))) {
-            int i = local.y * HBAO_GROUP_SIZE + local.x;
+            int i = local.y * HBAO_LINEARIZE_GROUP_X + local.x;
             ivec2 q = pixel >> 2;
             imageStore(sliceDepth, ivec3(q, slice), vec4(hbaoSliceDepth(groupDepth[i])));
             if (HBAO_DUAL_LAYER)
@@ -116,7 +118,7 @@ void main() {
         }
     }
 #endif
-    // A group lies inside one tile (HBAO_TILE_SIZE % HBAO_GROUP_SIZE == 0): one global atomic per
+    // A group lies inside one tile (Source/Core/PassPlan.cpp asserts it): one global atomic per
     // group.
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupNearest != 0xffffffffu) {
         uint tile = hbaoTileIndex(p);

@@ -170,12 +170,12 @@ set(HBAO_PROFILE_VARIANTS
     "BlurAO_fused_cheap_weight|Shaders/BlurAO.comp|HBAO_PROFILE_FUSED_BLUR|HBAO_PROFILE_CHEAP_BLUR_WEIGHT"
     "BlurAO_store_only|Shaders/BlurAO.comp|HBAO_PROFILE_STORE_ONLY"
     "CopyDepth|Tests/Benchmarks/CopyDepth.comp"
-    "CopyDepth_r32f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r32f"
-    "CopyDepth_r16f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r16f"
-    "CopyDepth_r8|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r8"
-    "CopyDepth_32x8|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_GROUP_X=32|HBAO_COPY_GROUP_Y=8"
+    "CopyDepth_16x16|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_GROUP_X=16|HBAO_COPY_GROUP_Y=16"
+    "CopyDepth_r32f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r32f|HBAO_COPY_GROUP_X=16|HBAO_COPY_GROUP_Y=16"
+    "CopyDepth_r16f|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r16f|HBAO_COPY_GROUP_X=16|HBAO_COPY_GROUP_Y=16"
+    "CopyDepth_r8|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_OUTPUT_FORMAT=r8|HBAO_COPY_GROUP_X=16|HBAO_COPY_GROUP_Y=16"
     "CopyDepth_64x4|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_GROUP_X=64|HBAO_COPY_GROUP_Y=4"
-    "CopyDepth_4pt|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_PIXELS_PER_THREAD=4")
+    "CopyDepth_4pt|Tests/Benchmarks/CopyDepth.comp|HBAO_COPY_PIXELS_PER_THREAD=4|HBAO_COPY_GROUP_X=16|HBAO_COPY_GROUP_Y=16")
 set(HBAO_PROFILE_SPIRV ${CMAKE_CURRENT_BINARY_DIR}/profile_spirv)
 file(MAKE_DIRECTORY ${HBAO_PROFILE_SPIRV})
 file(GLOB HBAO_PROFILE_INCLUDES ${PROJECT_SOURCE_DIR}/Shaders/*.glsl ${PROJECT_SOURCE_DIR}/Shaders/*.h)

@@ -6,8 +6,11 @@
 #include "Core/ResultBuilder.h"
 #include "HBAOShared.h"
 
-static_assert(HBAO_TILE_SIZE % HBAO_GROUP_SIZE == 0,
+static_assert(HBAO_TILE_SIZE % HBAO_LINEARIZE_GROUP_X == 0 &&
+                  HBAO_TILE_SIZE % HBAO_LINEARIZE_GROUP_Y == 0,
               "LinearizeDepth: each group must lie inside one tile");
+static_assert(HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y <= HBAO_GROUP_SIZE * HBAO_GROUP_SIZE,
+              "CheckWorkgroupLimits counts the largest group as HBAO_GROUP_SIZE squared");
 static_assert(HBAO_SLICE_COUNT % HBAO_COARSE_GROUP_SLICES == 0, "CoarseAO: whole groups of slices");
 
 namespace hbao::core {
@@ -72,13 +75,19 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
             std::min<uint64_t>(uint64_t{4} * quarter, std::numeric_limits<uint32_t>::max()));
     };
     auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
-        // Per-slice passes: 8x8 texels (one tile) of HBAO_COARSE_GROUP_SLICES slices a group.
+        // Per-slice passes: 8x8 texels (one tile) of HBAO_COARSE_GROUP_SLICES slices a group;
+        // LinearizeDepth its own shape (HBAOShared.h says why); the rest HBAO_GROUP_SIZE squares.
         const bool perSlice = layers > 1;
-        const uint32_t side = perSlice ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE;
+        uint32_t across = perSlice ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE, down = across;
+        if (kind == PassKind::LinearizeDepth) {
+            across = HBAO_LINEARIZE_GROUP_X;
+            down = HBAO_LINEARIZE_GROUP_Y;
+        }
         const uint32_t depth = perSlice ? HBAO_COARSE_GROUP_SLICES : 1;
         plan.passes[plan.count++] = PlannedPass{
-            kind,   w,     h,
-            layers, false, {DivideRoundingUp(w, side), DivideRoundingUp(h, side), layers / depth}};
+            kind,  w,
+            h,     layers,
+            false, {DivideRoundingUp(w, across), DivideRoundingUp(h, down), layers / depth}};
     };
 
     const bool reconstruct = !features.inputNormals;
@@ -130,7 +139,7 @@ Result CheckWorkgroupLimits(uint32_t maxInvocations, const uint32_t (&maxSize)[3
                     "maxComputeWorkGroupInvocations = %u; the shaders' workgroups need %u",
                     maxInvocations, kInvocations);
     }
-    const uint32_t needed[3] = {kFull, kFull, kSlices};
+    const uint32_t needed[3] = {std::max(kFull, uint32_t{HBAO_LINEARIZE_GROUP_X}), kFull, kSlices};
     for (int axis = 0; axis < 3; ++axis) {
         if (maxSize[axis] < needed[axis]) {
             return Fail(Status::MissingDeviceFeature,

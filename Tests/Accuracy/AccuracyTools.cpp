@@ -80,7 +80,7 @@ struct ClassicHBAO::Impl {
     Impl(mini::MiniEngine& e)
         : engine(e),
           pipeline(e.Device().device(), e.Device().physicalDevice(), kSpirv_ClassicHBAO,
-                   sizeof(kSpirv_ClassicHBAO)) {
+                   sizeof(kSpirv_ClassicHBAO), HBAO_GROUP_SIZE, HBAO_GROUP_SIZE) {
         constants = e.Device().CreateHostBuffer(sizeof(shader::HBAOFrameConstants),
                                                 VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     }

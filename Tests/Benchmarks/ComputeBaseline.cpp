@@ -16,8 +16,9 @@ void Check(VkResult r, const char* what) {
 }  // namespace
 
 ComputeBaseline::ComputeBaseline(VkDevice device, VkPhysicalDevice physicalDevice,
-                                 const uint32_t* code, size_t bytes)
-    : device_(device) {
+                                 const uint32_t* code, size_t bytes, uint32_t groupX,
+                                 uint32_t groupY)
+    : device_(device), groupX_(groupX), groupY_(groupY) {
     VkDescriptorSetLayoutBinding b[3] = {
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
@@ -99,8 +100,7 @@ void ComputeBaseline::Record(VkCommandBuffer cb, VkBuffer constants, VkDeviceSiz
         vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
                              nullptr);
-        vkCmdDispatch(cb, (width + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE,
-                      (height + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE, 1);
+        vkCmdDispatch(cb, (width + groupX_ - 1) / groupX_, (height + groupY_ - 1) / groupY_, 1);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);
         VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         m.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;

@@ -13,8 +13,9 @@ namespace hbao::bench {
 class ComputeBaseline {
 public:
     static constexpr uint32_t kMaxRuns = 1024;
+    // `groupX` x `groupY`: the shader's workgroup, which the dispatches cover the image with.
     ComputeBaseline(VkDevice device, VkPhysicalDevice physicalDevice, const uint32_t* code,
-                    size_t bytes);
+                    size_t bytes, uint32_t groupX, uint32_t groupY);
     ~ComputeBaseline();
     ComputeBaseline(const ComputeBaseline&) = delete;
     ComputeBaseline& operator=(const ComputeBaseline&) = delete;
@@ -37,6 +38,7 @@ private:
     PFN_vkCmdPushDescriptorSetKHR push_{};
     double period_ = 1.0;
     uint32_t recorded_ = 0;
+    uint32_t groupX_, groupY_;
 };
 
 }  // namespace hbao::bench

@@ -6,16 +6,18 @@
 // The floor study (Tests/Benchmarks/PassProfile) compiles variants of it: another output format
 // (HBAO_COPY_OUTPUT_FORMAT), group shape (HBAO_COPY_GROUP_X, _Y) or pixels per thread
 // (HBAO_COPY_PIXELS_PER_THREAD, a thread's pixels one group width apart so that a warp's
-// accesses stay contiguous). The benchmark's floor is the default: the same workgroups as
-// HBAO+'s full-resolution passes, so neither side is timed at a worse size.
+// accesses stay contiguous). The benchmark's floor is the default: the workgroups of
+// LinearizeDepth, the pass that reads the application's depth buffer (a depth image reads far
+// slower in 16x16 groups at 3840x2160 on an H100: HBAOShared.h), so neither side is timed at a
+// worse shape.
 #ifndef HBAO_COPY_OUTPUT_FORMAT
 #define HBAO_COPY_OUTPUT_FORMAT rgba8
 #endif
 #ifndef HBAO_COPY_GROUP_X
-#define HBAO_COPY_GROUP_X HBAO_GROUP_SIZE
+#define HBAO_COPY_GROUP_X HBAO_LINEARIZE_GROUP_X
 #endif
 #ifndef HBAO_COPY_GROUP_Y
-#define HBAO_COPY_GROUP_Y HBAO_GROUP_SIZE
+#define HBAO_COPY_GROUP_Y HBAO_LINEARIZE_GROUP_Y
 #endif
 #ifndef HBAO_COPY_PIXELS_PER_THREAD
 #define HBAO_COPY_PIXELS_PER_THREAD 1

@@ -134,7 +134,10 @@ public:
         if (ok != GL_TRUE) {
             gl.GetProgramInfoLog(program_, sizeof(log), nullptr, log);
             error_ = std::string("linking: ") + log;
+            return;
         }
+        // The dispatches cover the image in the shader's own workgroups.
+        gl.GetProgramiv(program_, GL_COMPUTE_WORK_GROUP_SIZE, group_);
     }
     ~Baseline() {
         if (program_ != 0) d_.gl().DeleteProgram(program_);
@@ -164,8 +167,8 @@ public:
         gl.MemoryBarrier(GL_ALL_BARRIER_BITS);
         for (uint32_t i = 0; i < runs; ++i) {
             t_.QueryCounter(queries_[2 * i], GL_TIMESTAMP);
-            gl.DispatchCompute((width + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE,
-                               (height + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE, 1);
+            const auto gx = static_cast<uint32_t>(group_[0]), gy = static_cast<uint32_t>(group_[1]);
+            gl.DispatchCompute((width + gx - 1) / gx, (height + gy - 1) / gy, 1);
             t_.QueryCounter(queries_[2 * i + 1], GL_TIMESTAMP);
             gl.MemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
         }
@@ -190,6 +193,7 @@ private:
     const TimerQueries& t_;
     std::string error_;
     GLuint program_ = 0;
+    GLint group_[3] = {1, 1, 1};
     std::vector<GLuint> queries_;
 };
 

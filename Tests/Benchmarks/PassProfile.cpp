@@ -756,13 +756,14 @@ int main(int argc, char** argv) {
             double bytesPerPixel;
         };
         const Copy copies[] = {
-            {"D32 -> RGBA8, 16x16 (the benchmark's floor)", PROFILE_CODE(CopyDepth), &depth,
-             &output, 16, 16, 1, 8},
-            {"R32F -> RGBA8, 16x16", PROFILE_CODE(CopyDepth), &colourDepth, &output, 16, 16, 1, 8},
+            {"D32 -> RGBA8, 32x8 (the benchmark's floor)", PROFILE_CODE(CopyDepth), &depth, &output,
+             HBAO_LINEARIZE_GROUP_X, HBAO_LINEARIZE_GROUP_Y, 1, 8},
+            {"D32 -> RGBA8, 16x16", PROFILE_CODE(CopyDepth_16x16), &depth, &output, 16, 16, 1, 8},
+            {"R32F -> RGBA8, 16x16", PROFILE_CODE(CopyDepth_16x16), &colourDepth, &output, 16, 16,
+             1, 8},
             {"D32 -> R32F, 16x16", PROFILE_CODE(CopyDepth_r32f), &depth, &outputR32, 16, 16, 1, 8},
             {"D32 -> R16F, 16x16", PROFILE_CODE(CopyDepth_r16f), &depth, &outputR16, 16, 16, 1, 6},
             {"D32 -> R8, 16x16", PROFILE_CODE(CopyDepth_r8), &depth, &outputR8, 16, 16, 1, 5},
-            {"D32 -> RGBA8, 32x8", PROFILE_CODE(CopyDepth_32x8), &depth, &output, 32, 8, 1, 8},
             {"D32 -> RGBA8, 64x4", PROFILE_CODE(CopyDepth_64x4), &depth, &output, 64, 4, 1, 8},
             {"D32 -> RGBA8, 16x16, 4 pixels a thread", PROFILE_CODE(CopyDepth_4pt), &depth, &output,
              16, 16, 4, 8},

@@ -44,8 +44,10 @@ struct Row {
 struct Baseline {
     VulkanTestDevice& d;
     hbao::bench::ComputeBaseline pipeline;
-    Baseline(VulkanTestDevice& device, const uint32_t* code, size_t bytes)
-        : d(device), pipeline(device.device(), device.physicalDevice(), code, bytes) {}
+    Baseline(VulkanTestDevice& device, const uint32_t* code, size_t bytes, uint32_t groupX,
+             uint32_t groupY)
+        : d(device),
+          pipeline(device.device(), device.physicalDevice(), code, bytes, groupX, groupY) {}
     std::vector<double> Run(VkBuffer constants, const TestImage& depth, const TestImage& out,
                             uint32_t runs) {
         d.Submit([&](VkCommandBuffer cb) {
@@ -90,8 +92,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "error: CreateContext: %s\n", r.detail);
         return 1;
     }
-    Baseline classic(d, kSpirv_ClassicHBAO, sizeof(kSpirv_ClassicHBAO));
-    Baseline copy(d, kSpirv_CopyDepth, sizeof(kSpirv_CopyDepth));
+    // Classic HBAO in HBAO+'s full-resolution groups; the copy in LinearizeDepth's
+    // (CopyDepth.comp).
+    Baseline classic(d, kSpirv_ClassicHBAO, sizeof(kSpirv_ClassicHBAO), HBAO_GROUP_SIZE,
+                     HBAO_GROUP_SIZE);
+    Baseline copy(d, kSpirv_CopyDepth, sizeof(kSpirv_CopyDepth), HBAO_LINEARIZE_GROUP_X,
+                  HBAO_LINEARIZE_GROUP_Y);
 
     // A host-visible uniform buffer for the baselines' constants.
     VulkanTestDevice::HelperBuffer ubo = d.CreateHostBuffer(

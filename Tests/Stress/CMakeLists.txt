@@ -38,6 +38,10 @@ target_link_libraries(hbao_soak_tests PRIVATE hbao_backends_under_test hbao_test
 if(HBAO_SANITIZE)
     target_compile_definitions(hbao_soak_tests PRIVATE HBAO_SOAK_SANITIZED=1)
 endif()
+# Each runs alone (RUN_SERIAL): the process's memory readings move with how the drivers' threads
+# get scheduled, and beside other tests on a 2-core machine llvmpipe's GL path held 1.05 MB more
+# at one reading than at the reading before, with nothing leaked.
 gtest_discover_tests(hbao_soak_tests DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 900 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
+                     PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE
+                                ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
                                 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

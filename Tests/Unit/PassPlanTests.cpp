@@ -50,7 +50,9 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_EQ(blurX->groups[1], (359u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
     EXPECT_EQ(blurX->groups[2], 1u);
     EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->groups[0],
-              (644u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
+              (644u + HBAO_LINEARIZE_GROUP_X - 1) / HBAO_LINEARIZE_GROUP_X);
+    EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->groups[1],
+              (360u + HBAO_LINEARIZE_GROUP_Y - 1) / HBAO_LINEARIZE_GROUP_Y);
     EXPECT_TRUE(plan.passes[plan.count - 1].writesOutput);
     for (uint32_t i = 0; i + 1 < plan.count; ++i)
         EXPECT_FALSE(plan.passes[i].writesOutput);
@@ -92,9 +94,13 @@ TEST(PassPlan, HugeViewportsSaturateRatherThanWrap) {
     EXPECT_EQ(coarse->groups[0], 1u << 27) << "ceil(2^30 / 8)";
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
-        const uint64_t side = pass.layers > 1 ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE;
-        EXPECT_GE(pass.groups[0] * side, pass.width) << core::PassName(pass.kind);
-        EXPECT_GE(pass.groups[1] * side, pass.height) << core::PassName(pass.kind);
+        uint64_t across = pass.layers > 1 ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE, down = across;
+        if (pass.kind == PassKind::LinearizeDepth) {
+            across = HBAO_LINEARIZE_GROUP_X;
+            down = HBAO_LINEARIZE_GROUP_Y;
+        }
+        EXPECT_GE(pass.groups[0] * across, pass.width) << core::PassName(pass.kind);
+        EXPECT_GE(pass.groups[1] * down, pass.height) << core::PassName(pass.kind);
     }
     EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->width, kMax) << "4 * 2^30, saturated";
     EXPECT_EQ(plan.tileCount, kMax);
@@ -163,7 +169,9 @@ TEST(PassPlan, EveryPassHasAName) {
 TEST(PassPlan, WorkgroupLimitsNameTheOneThatIsShort) {
     const uint32_t invocations =
         std::max(HBAO_GROUP_SIZE * HBAO_GROUP_SIZE, 8 * 8 * HBAO_COARSE_GROUP_SLICES);
-    const uint32_t enough[3] = {HBAO_GROUP_SIZE, HBAO_GROUP_SIZE, HBAO_COARSE_GROUP_SLICES};
+    // LinearizeDepth's groups are the widest, the full-resolution passes' the tallest.
+    const uint32_t enough[3] = {std::max(HBAO_GROUP_SIZE, HBAO_LINEARIZE_GROUP_X), HBAO_GROUP_SIZE,
+                                HBAO_COARSE_GROUP_SLICES};
     EXPECT_TRUE(core::CheckWorkgroupLimits(invocations, enough).Ok());
 
     Result r = core::CheckWorkgroupLimits(128, enough);
