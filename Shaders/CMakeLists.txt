@@ -108,3 +108,9 @@ add_custom_target(hbao_glsl_text DEPENDS ${HBAO_GLSL_TEXT})
 add_library(hbao_glsl_sources INTERFACE)
 target_include_directories(hbao_glsl_sources INTERFACE ${HBAO_SHADER_OUT})
 add_dependencies(hbao_glsl_sources hbao_glsl_text)
+
+# The same compute shaders for D3D, as DXBC (Shaders/D3D). Not in the fuzz build, which fuzzes no
+# backend.
+if(HBAO_BUILD_D3D12 AND NOT HBAO_FUZZ)
+    add_subdirectory(D3D)
+endif()
