@@ -117,6 +117,23 @@ target_compile_definitions(hbao_vulkan_tests PRIVATE
 gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
+# The D3D12 shaders (Shaders/D3D) on native D3D12, libvkd3d-utils over lavapipe, against the
+# reference. vkd3d's headers need NOMINMAX and, for the methods that return a struct,
+# WIDL_EXPLICIT_AGGREGATE_RETURNS.
+if(HBAO_BUILD_D3D12)
+    add_executable(hbao_d3d12_shader_tests D3D12/D3D12ShaderTests.cpp)
+    target_link_libraries(hbao_d3d12_shader_tests PRIVATE hbao_dxbc hbao_test_scenes hbao_reference
+                          PkgConfig::VKD3D_UTILS GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_definitions(hbao_d3d12_shader_tests PRIVATE NOMINMAX
+                               WIDL_EXPLICIT_AGGREGATE_RETURNS)
+    gtest_discover_tests(hbao_d3d12_shader_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+else()
+    add_test(NAME D3D12Shaders.SkippedWithoutVkd3d
+             COMMAND sh -c "echo 'skipped: HBAO_BUILD_D3D12 is off (spirv-cross or libvkd3d-utils not found: install spirv-cross, libvkd3d-dev and libvkd3d-utils1, or run ThirdParty/install-packages.sh), so the D3D12 shaders were not built or tested'; exit 77")
+    set_tests_properties(D3D12Shaders.SkippedWithoutVkd3d PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # Every backend against the CPU reference (Tests/Conformance), and the numerical stress suite,
 # through the backends under test.
 add_subdirectory(Conformance)
