@@ -130,7 +130,7 @@ if(HBAO_BUILD_D3D12)
                          PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 else()
     add_test(NAME D3D12Shaders.SkippedWithoutVkd3d
-             COMMAND sh -c "echo 'skipped: HBAO_BUILD_D3D12 is off (spirv-cross or libvkd3d-utils not found: install spirv-cross, libvkd3d-dev and libvkd3d-utils1, or run ThirdParty/install-packages.sh), so the D3D12 shaders were not built or tested'; exit 77")
+             COMMAND sh -c "echo 'skipped: the D3D12 shaders were not built or tested: HBAO_BUILD_D3D12 is off, its default where spirv-cross or libvkd3d-utils is not found (install spirv-cross, libvkd3d-dev and libvkd3d-utils1, or run ThirdParty/install-packages.sh)'; exit 77")
     set_tests_properties(D3D12Shaders.SkippedWithoutVkd3d PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 

@@ -13,6 +13,11 @@ target_compile_options(hbao_backends_under_test PRIVATE -Wno-missing-field-initi
 add_executable(hbao_conformance_tests ConformanceTests.cpp)
 target_link_libraries(hbao_conformance_tests PRIVATE hbao_backends_under_test hbao_test_scenes
                       hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+# With the D3D shaders built, the suite also checks that every compute pass it runs is prebuilt.
+if(HBAO_BUILD_D3D12)
+    target_link_libraries(hbao_conformance_tests PRIVATE hbao_dxbc)
+    target_compile_definitions(hbao_conformance_tests PRIVATE HBAO_DXBC_TABLE)
+endif()
 gtest_discover_tests(hbao_conformance_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 600 ENVIRONMENT_MODIFICATION "HBAO_ONE_TEST_PER_PROCESS=set:1"
                                 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

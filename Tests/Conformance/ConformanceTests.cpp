@@ -21,6 +21,10 @@
 #include "../Unit/ConformanceChecks.h"
 #include "../Unit/ReferenceHarness.h"
 #include "BackendUnderTest.h"
+#ifdef HBAO_DXBC_TABLE
+#include "Core/ShaderVariants.h"
+#include "DXBCShaders.h"
+#endif
 
 namespace hbao::testing {
 namespace {
@@ -846,6 +850,70 @@ INSTANTIATE_TEST_SUITE_P(Backends, OnBackend, ::testing::ValuesIn(BackendNames()
                          [](const ::testing::TestParamInfo<std::string>& param) {
                              return param.param;
                          });
+
+#ifdef HBAO_DXBC_TABLE
+// The D3D shaders are built ahead of time for a list of switch combinations (D3D has no
+// specialisation constants; Shaders/D3D/PrebuiltSwitches.txt): every compute pass of every case
+// here, planned as a D3D backend plans it (no multisampled UAVs, so a multisampled output goes
+// through the composite; with either blur), must find its DXBC, so that the suite can run on D3D.
+TEST(D3DShaders, EveryComputePassOfEveryCaseIsPrebuilt) {
+    uint32_t checked = 0;
+    for (const Case& testCase : Cases()) {
+        for (const CaseRun& c : testCase.runs) {
+            for (bool fused : {false, true}) {
+                const RunOptions options = OptionsOf(c);
+                core::FrameDesc frame;
+                frame.depth.type = options.depthType;
+                frame.depth.projection = scenes::ToProjection(c.camera);
+                frame.depth.metersToViewSpaceUnits = options.metersToViewSpaceUnits;
+                frame.depth.viewport = options.viewport;
+                frame.depthTexture = {c.width, c.height, c.inputSamples};
+                frame.hasSecondDepth = options.provideSecondLayer;
+                frame.secondDepthTexture = {c.width, c.height, 1};
+                if (options.inputNormals) {
+                    frame.normals.enable = true;
+                    frame.normals.worldToView = scenes::ToMatrix4(c.camera.view);
+                    frame.normals.decodeScale = 2.0f;
+                    frame.normals.decodeBias = -1.0f;
+                    frame.normalTexture = {c.width, c.height, 1};
+                }
+                frame.output = options.output;
+                frame.outputTexture = {c.width, c.height, c.outputSamples};
+                frame.computeWritesMultisampledOutput = false;
+                frame.fusedBlur = fused;
+                core::FrameSetup setup;
+                const Result prepared = core::PrepareFrame(frame, c.parameters, &setup);
+                ASSERT_TRUE(prepared.Ok()) << c.name << ": " << prepared.detail;
+                const char* format = c.outputFormat == OutputFormat::RGBA8     ? "rgba8"
+                                     : c.outputFormat == OutputFormat::RGBA16F ? "rgba16f"
+                                                                               : "rgba32f";
+                for (uint32_t i = 0; i < setup.plan.count; ++i) {
+                    const core::PlannedPass& pass = setup.plan.passes[i];
+                    if (pass.kind == core::PassKind::Composite) continue;  // a graphics pass
+                    char variant[core::kVariantNameSize];
+                    core::ShaderVariantName(core::ShaderFor(pass.kind), format, c.inputSamples > 1,
+                                            false, variant);
+                    const core::SwitchValues values =
+                        core::PassSwitchValues(setup.plan.features, pass);
+                    std::string switches;
+                    for (uint32_t s = 0; s < core::kSwitchCount; ++s) {
+                        char assignment[32];
+                        std::snprintf(assignment, sizeof(assignment), " %u=%d", s,
+                                      values.values[s]);
+                        switches.append(assignment);
+                    }
+                    EXPECT_NE(dxbc::FindDxbc(variant, values.values), nullptr)
+                        << c.name << (fused ? " (fused blur): " : ": ") << core::PassName(pass.kind)
+                        << " needs " << variant << " with switches" << switches;
+                    ++checked;
+                }
+            }
+        }
+    }
+    std::printf("    %u compute passes checked\n", checked);
+    EXPECT_GT(checked, 0u);
+}
+#endif
 
 }  // namespace
 }  // namespace hbao::testing

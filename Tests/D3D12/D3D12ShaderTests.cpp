@@ -805,7 +805,8 @@ TEST_F(D3D12Shaders, ClampToBorderWithForegroundAndBackgroundAOMatchesTheReferen
 }
 
 // The library's defaults (FP16 slice depths, blur radius 4) are prebuilt for every pass, output
-// format and blur mode; so is every combination the cases above run.
+// format and blur mode, and for the normals debug view. (The cases above fail, naming the pass
+// and its switches, when a combination they run is not.)
 TEST(D3D12ShaderTable, EveryPassOfTheDefaultFrameHasItsDxbc) {
     for (const char* format : {"rgba8", "rgba16f", "rgba32f"}) {
         for (bool fused : {false, true}) {
