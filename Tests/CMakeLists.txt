@@ -126,6 +126,11 @@ if(HBAO_BUILD_D3D12)
                           PkgConfig::VKD3D_UTILS GTest::gtest GTest::gtest_main hbao_warnings)
     target_compile_definitions(hbao_d3d12_shader_tests PRIVATE NOMINMAX
                                WIDL_EXPLICIT_AGGREGATE_RETURNS)
+    # vkd3d's D3D12 objects are C structures behind COM vtables, with no C++ type information, so
+    # UBSan's vptr check would flag every method call through the C++ declarations of d3d12.h.
+    if(HBAO_SANITIZE)
+        target_compile_options(hbao_d3d12_shader_tests PRIVATE -fno-sanitize=vptr)
+    endif()
     gtest_discover_tests(hbao_d3d12_shader_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 else()
