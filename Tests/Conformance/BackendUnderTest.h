@@ -106,6 +106,12 @@ bool OneTestPerProcess();
 // process ran exactly this one test and it passed; otherwise why not, with the process's output.
 std::string RunThisTestInItsOwnProcess();
 
+// For a test's SetUp, where `backend` cannot run in this process: under CTest (one test a
+// process) why the test fails; elsewhere it runs the test in a process of its own and returns why
+// that failed, or sets *passedThere when it passed. Empty and *passedThere false where the backend
+// can run here.
+std::string RunWhereTheBackendCan(const BackendUnderTest& backend, bool* passedThere);
+
 // Factories, each in its backend's test folder.
 std::unique_ptr<BackendUnderTest> MakeVulkanBackend();
 enum class GLPath { Compute, ForcedFragment, GL32 };

@@ -83,4 +83,16 @@ BackendUnderTest& Backend(const std::string& name) {
     return *backend;
 }
 
+std::string RunWhereTheBackendCan(const BackendUnderTest& backend, bool* passedThere) {
+    *passedThere = false;
+    const std::string notHere = backend.NotRunnableHere();
+    if (notHere.empty()) return {};
+    if (OneTestPerProcess())
+        return backend.Name() + " cannot run in a process of its own: " + notHere;
+    const std::string failed = RunThisTestInItsOwnProcess();
+    if (!failed.empty()) return notHere + "\n" + failed;
+    *passedThere = true;
+    return {};
+}
+
 }  // namespace hbao::testing

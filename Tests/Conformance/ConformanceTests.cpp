@@ -370,21 +370,13 @@ protected:
     void SetUp() override {
         backend_ = &Backend(BackendName());
         ASSERT_EQ(backend_->DeviceError(), "");
-        // A backend that cannot run in this process (OneTestPerProcess says why) fails under
-        // CTest, one test a process; where several tests share the process, the test runs in a
-        // process of its own and must pass there, and this one reports that it did instead of
-        // running the body a second time.
-        const std::string notHere = backend_->NotRunnableHere();
-        if (!notHere.empty() && OneTestPerProcess())
-            FAIL() << backend_->Name() << " cannot run in a process of its own: " << notHere;
-        if (!notHere.empty()) {
-            const std::string failed = RunThisTestInItsOwnProcess();
-            // The check: the child process ran exactly this test and it passed. The skip only
-            // keeps the body from running again here, where the backend cannot; it is never
-            // reached when the child failed, nor under CTest (one test a process, failed above).
-            ASSERT_EQ(failed, "") << notHere;
-            GTEST_SKIP() << "passed in a process of its own (" << notHere << ")";
-        }
+        bool passedThere = false;
+        const std::string failure = RunWhereTheBackendCan(*backend_, &passedThere);
+        if (!failure.empty()) FAIL() << failure;
+        // Checked: a process of its own ran exactly this test and it passed. The body cannot run
+        // here (this backend cannot share the process), so it is not run twice; under CTest,
+        // one test a process, this is never reached.
+        if (passedThere) GTEST_SKIP() << "passed in a process of its own";
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});
         ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
