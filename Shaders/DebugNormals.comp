@@ -9,6 +9,11 @@ layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
 #endif
 layout(HBAO_SAMPLED(INPUT_NORMALS)) uniform HBAO_INPUT_SAMPLER inputNormals;
 layout(HBAO_SAMPLED(NORMALS)) uniform sampler2D reconstructedNormals;
+#ifndef HBAO_FRAGMENT
+// Where the colours go when the graphics composite writes the output (a D3D backend's
+// multisampled output): the composite draws them from there, viewport-relative.
+layout(HBAO_STORAGE(FINAL_AO_OUT)) uniform writeonly image2D debugColours;
+#endif
 
 void main() {
 #ifdef HBAO_FRAGMENT
@@ -24,5 +29,11 @@ void main() {
     vec3 colour = HBAO_RENDER_MASK == 2 ? e.xxx
                 : HBAO_RENDER_MASK == 3 ? e.yyy
                 : HBAO_RENDER_MASK == 4 ? e.zzz : e;
+#ifndef HBAO_FRAGMENT
+    if (!HBAO_WRITE_OUTPUT) {
+        imageStore(debugColours, p, vec4(colour, 1.0));
+        return;
+    }
+#endif
     hbaoWriteOutput(p, colour, true);
 }

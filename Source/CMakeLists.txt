@@ -75,3 +75,34 @@ target_include_directories(hbao_gl PRIVATE ${HBAO_GLCOREARB_INCLUDE_DIR})
 target_link_libraries(hbao_gl PUBLIC hbao_core
                       PRIVATE $<BUILD_INTERFACE:hbao_core_internal>
                               $<BUILD_INTERFACE:hbao_glsl_sources> $<BUILD_INTERFACE:hbao_warnings>)
+
+# The D3D12 backend: the same pass plan as compute dispatches and the graphics composite, from the
+# DXBC of Shaders/D3D. On Linux it builds against vkd3d's D3D12 (libvkd3d-utils gives
+# D3D12SerializeRootSignature), which runs it over Vulkan for the tests; on Windows against d3d12.h.
+if(HBAO_BUILD_D3D12)
+    add_library(hbao_d3d12 STATIC
+        RHI/D3D12/D3D12Composite.cpp
+        RHI/D3D12/D3D12Context.cpp
+        RHI/D3D12/D3D12Conversions.cpp
+        RHI/D3D12/D3D12Pipelines.cpp
+        RHI/D3D12/D3D12Recording.cpp
+        RHI/D3D12/D3D12Targets.cpp)
+    # The methods that return a structure follow the Windows calling convention only with
+    # WIDL_EXPLICIT_AGGREGATE_RETURNS (vkd3d's and MinGW's headers alike).
+    target_compile_definitions(hbao_d3d12 PUBLIC NOMINMAX WIDL_EXPLICIT_AGGREGATE_RETURNS)
+    if(WIN32)
+        target_link_libraries(hbao_d3d12 PUBLIC d3d12)
+    else()
+        target_link_libraries(hbao_d3d12 PUBLIC PkgConfig::VKD3D_UTILS)
+    endif()
+    target_link_libraries(hbao_d3d12 PUBLIC hbao_core
+                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> $<BUILD_INTERFACE:hbao_dxbc>
+                                  $<BUILD_INTERFACE:hbao_warnings>)
+    # `D3D12_XXX_DESC desc{}` zero-fills the rest on purpose.
+    target_compile_options(hbao_d3d12 PRIVATE -Wno-missing-field-initializers)
+    # Calls through vkd3d's COM vtables (C structures, no C++ type information) are what UBSan's
+    # vptr check cannot follow.
+    if(HBAO_SANITIZE)
+        target_compile_options(hbao_d3d12 PRIVATE -fno-sanitize=vptr)
+    endif()
+endif()

@@ -18,7 +18,6 @@
 
 # The HLSL compiler: Debian testing's vkd3d-compiler, fetched into the build tree at configure time
 # (Debian 12 has no HLSL compiler). The second configure finds it there and only self-tests it.
-set(HBAO_HLSL_COMPILER_DIR ${PROJECT_BINARY_DIR}/hlsl-compiler)
 execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/ThirdParty/setup-hlsl-compiler.sh
                         ${HBAO_HLSL_COMPILER_DIR}
                 RESULT_VARIABLE hbao_hlsl_setup_result)
@@ -47,7 +46,9 @@ set(HBAO_DXBC_INCLUDE_LINES "")
 set(HBAO_DXBC_ENTRY_LINES "")
 set(hbao_checked_modules)
 
-function(hbao_dxbc_variant module name)
+# One module variant: Shaders/<source> (a stage of `module`, as PrebuiltSwitches.txt names it)
+# compiled for `profile`, with the defines after the name.
+function(hbao_dxbc_variant module source profile name)
     set(defines)
     foreach(define IN LISTS ARGN)
         list(APPEND defines -D${define})
@@ -57,13 +58,13 @@ function(hbao_dxbc_variant module name)
     add_custom_command(
         OUTPUT ${base}.hlsl
         COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${HBAO_SHADER_SOURCE}
-                ${defines} -o ${base}.spv ${HBAO_SHADER_SOURCE}/${module}.comp
+                ${defines} -o ${base}.spv ${HBAO_SHADER_SOURCE}/${source}
         COMMAND ${HBAO_SPIRV_CROSS} ${HBAO_SPIRV_CROSS_OPTIONS} --output ${base}.raw.hlsl ${base}.spv
         COMMAND ${HBAO_DEBIAN_PYTHON3} ${HBAO_D3D_SCRIPTS}/fixup_hlsl.py ${base}.raw.hlsl
                 ${base}.hlsl
-        DEPENDS ${HBAO_SHADER_SOURCE}/${module}.comp ${hbao_d3d_shader_includes}
+        DEPENDS ${HBAO_SHADER_SOURCE}/${source} ${hbao_d3d_shader_includes}
                 ${HBAO_D3D_SCRIPTS}/fixup_hlsl.py
-        COMMENT "spirv-cross: ${module}.comp -> ${name}.hlsl"
+        COMMENT "spirv-cross: ${source} -> ${name}.hlsl"
         VERBATIM)
     # The module's first variant also checks that the switches it is looked up on are all that
     # change its code (build_dxbc.py --check-reads).
@@ -78,7 +79,7 @@ function(hbao_dxbc_variant module name)
                 --switches ${HBAO_SHADER_SOURCE}/HBAOSwitches.h
                 --list ${HBAO_D3D_SCRIPTS}/PrebuiltSwitches.txt --module ${module}
                 --variant ${name} --hlsl ${base}.hlsl --compiler ${HBAO_HLSL_COMPILER_DIR}/bin
-                --profile ${HBAO_DXBC_PROFILE} --work ${base}.work --output ${base}.inc ${check}
+                --profile ${profile} --work ${base}.work --output ${base}.inc ${check}
         DEPENDS ${base}.hlsl ${HBAO_D3D_SCRIPTS}/build_dxbc.py
                 ${HBAO_D3D_SCRIPTS}/check_dxbc_types.py ${HBAO_D3D_SCRIPTS}/PrebuiltSwitches.txt
                 ${HBAO_SHADER_SOURCE}/HBAOSwitches.h ${HBAO_HLSL_COMPILER_STAMP}
@@ -107,15 +108,22 @@ foreach(line IN LISTS hbao_module_lines)
             set(input_define HBAO_MSAA_INPUT)
         endif()
         if(NOT stores_output)
-            hbao_dxbc_variant(${module} ${module}${input} ${input_define})
+            hbao_dxbc_variant(${module} ${module}.comp ${HBAO_DXBC_PROFILE} ${module}${input}
+                              ${input_define})
             continue()
         endif()
         foreach(format IN LISTS hbao_formats)
-            hbao_dxbc_variant(${module} ${module}_${format}${input} HBAO_OUTPUT_FORMAT=${format}
+            hbao_dxbc_variant(${module} ${module}.comp ${HBAO_DXBC_PROFILE}
+                              ${module}_${format}${input} HBAO_OUTPUT_FORMAT=${format}
                               ${input_define})
         endforeach()
     endforeach()
 endforeach()
+
+# The graphics composite's two stages (a full-screen triangle and the AO with the power), for what
+# the compute passes cannot write.
+hbao_dxbc_variant(Composite Composite.vert vs_5_0 CompositeVertex)
+hbao_dxbc_variant(Composite Composite.frag ps_5_0 CompositeFragment)
 
 # Written only when it changes, so that a reconfigure rebuilds nothing.
 file(WRITE ${HBAO_DXBC_OUT}/DXBCVariants.inc.new

@@ -66,7 +66,7 @@ def read_list(path, switches):
             where = f"{path}:{number}"
             if not words:
                 continue
-            if words[0] == "module" and len(words) >= 4 and words[2] == "reads":
+            if words[0] == "module" and len(words) >= 3 and words[2] == "reads":
                 rest = words[3:]
                 roles = [{}]
                 if "roles" in rest:

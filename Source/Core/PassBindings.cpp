@@ -141,8 +141,10 @@ PassBindingList DeclaredBindings(PassKind kind) {
                          StandIn(HBAO_SLOT_BLURRED_X), StandIn(HBAO_SLOT_BLURRED_X_OUT),
                          Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::FinalAO), Output(), Tiles()});
         case PassKind::DebugNormals:
+            // The colours go to the output, or to FinalAO for the composite to draw.
             return List({Constants(), Input(HBAO_SLOT_INPUT_NORMALS, Resource::InputNormals),
-                         Target(HBAO_SLOT_NORMALS, TargetId::Normals), Output()});
+                         Target(HBAO_SLOT_NORMALS, TargetId::Normals),
+                         Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::FinalAO), Output()});
         case PassKind::Composite:
             // The AO the output gets: BlurY's result, or ReinterleaveAO's without a blur.
             return List({Constants(), Target(HBAO_SLOT_FINAL_AO, TargetId::FinalAO)});

@@ -116,5 +116,6 @@ std::string RunWhereTheBackendCan(const BackendUnderTest& backend, bool* passedT
 std::unique_ptr<BackendUnderTest> MakeVulkanBackend();
 enum class GLPath { Compute, ForcedFragment, GL32 };
 std::unique_ptr<BackendUnderTest> MakeGLBackend(GLPath path);
+std::unique_ptr<BackendUnderTest> MakeD3D12Backend();
 
 }  // namespace hbao::testing

@@ -26,6 +26,9 @@ const Entry kBackends[] = {
     {"GLCompute", [] { return MakeGLBackend(GLPath::Compute); }},
     {"GLFragment", [] { return MakeGLBackend(GLPath::ForcedFragment); }},
     {"GL32", [] { return MakeGLBackend(GLPath::GL32); }},
+#ifdef HBAO_D3D12_BACKEND
+    {"D3D12", [] { return MakeD3D12Backend(); }},
+#endif
 };
 
 }  // namespace

@@ -6,6 +6,11 @@ target_include_directories(hbao_backends_under_test PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(hbao_backends_under_test PUBLIC hbao_vulkan hbao_gl hbao_vulkan_test_device
                       hbao_gl_test_device hbao_reference GTest::gtest PRIVATE hbao_warnings)
 target_compile_options(hbao_backends_under_test PRIVATE -Wno-missing-field-initializers)
+# With the D3D12 backend built, the suites run on it too.
+if(HBAO_BUILD_D3D12)
+    target_link_libraries(hbao_backends_under_test PUBLIC hbao_d3d12_test_device)
+    target_compile_definitions(hbao_backends_under_test PRIVATE HBAO_D3D12_BACKEND)
+endif()
 
 # One suite, every backend: each case on Vulkan, GL compute, GL with the fragment path forced and
 # GL 3.2 (a real 3.2 context through Mesa's version override, which the GL backend under test sets

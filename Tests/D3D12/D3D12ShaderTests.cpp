@@ -5,9 +5,7 @@
 // (BuildFrameConstants) and resolves each pass's slots (ResolveBindings); the harness binds them
 // through one root signature made from the slot table, descriptor i of a pass's table being slot
 // i, as spirv-cross numbers the registers (register = Vulkan binding = slot).
-#define INITGUID
 #include <gtest/gtest.h>
-#include <vkd3d_utils.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,93 +20,24 @@
 #include "Core/PassBindings.h"
 #include "Core/ShaderVariants.h"
 #include "Core/TargetLayout.h"
+#include "D3D12TestDevice.h"
 #include "DXBCShaders.h"
 #include "HBAOShared.h"
 
 namespace hbao::testing {
 namespace {
 
-// Every HRESULT goes through this: a failure ends the test, naming the call.
-void Check(HRESULT hr, const char* what) {
-    if (SUCCEEDED(hr)) return;
-    char text[160];
-    std::snprintf(text, sizeof(text), "%s failed: HRESULT 0x%08x", what, static_cast<unsigned>(hr));
-    throw std::runtime_error(text);
-}
+using Texture = D3D12TestTexture;
+using Buffer = D3D12TestBuffer;
 
-// Owns one COM reference.
-template <typename T>
-class Com {
-public:
-    Com() = default;
-    Com(const Com&) = delete;
-    Com& operator=(const Com&) = delete;
-    Com(Com&& other) noexcept : p_(other.p_) { other.p_ = nullptr; }
-    Com& operator=(Com&& other) noexcept {
-        std::swap(p_, other.p_);
-        return *this;
-    }
-    ~Com() {
-        if (p_ != nullptr) p_->Release();
-    }
-    T* operator->() const { return p_; }
-    T* Get() const { return p_; }
-    void** Out() { return reinterpret_cast<void**>(&p_); }
-
-private:
-    T* p_ = nullptr;
-};
-
-// IEEE half to float, for reading R16F and RGBA16F targets back.
-float HalfToFloat(uint16_t h) {
-    const uint32_t sign = (h & 0x8000u) << 16, exponent = (h >> 10) & 0x1fu, mantissa = h & 0x3ffu;
-    if (exponent == 0) {
-        const float value = std::ldexp(static_cast<float>(mantissa), -24);
-        return sign ? -value : value;
-    }
-    uint32_t bits = sign | ((exponent + 112u) << 23) | (mantissa << 13);
-    if (exponent == 31) bits = sign | 0x7f800000u | (mantissa << 13);
-    float f;
-    std::memcpy(&f, &bits, 4);
-    return f;
-}
-
-struct Texture {
-    Com<ID3D12Resource> resource;
-    DXGI_FORMAT format = DXGI_FORMAT_UNKNOWN;
-    uint32_t width = 0, height = 0, layers = 1;
-    uint32_t bytesPerTexel = 4, channels = 1;
-    D3D12_RESOURCE_STATES state = D3D12_RESOURCE_STATE_COMMON;
-
-    uint32_t RowPitch() const {
-        const uint32_t a = D3D12_TEXTURE_DATA_PITCH_ALIGNMENT;
-        return (width * bytesPerTexel + a - 1) / a * a;
-    }
-    uint64_t LayerBytes() const {
-        const uint64_t a = D3D12_TEXTURE_DATA_PLACEMENT_ALIGNMENT;
-        return (uint64_t{RowPitch()} * height + a - 1) / a * a;
-    }
-};
-
-struct Buffer {
-    Com<ID3D12Resource> resource;
-    uint64_t bytes = 0;
-    D3D12_RESOURCE_STATES state = D3D12_RESOURCE_STATE_COMMON;
-};
-
-struct FormatInfo {
-    DXGI_FORMAT format;
-    uint32_t bytesPerTexel, channels;
-};
-
-FormatInfo TargetFormatInfo(core::TargetFormat format) {
+DXGI_FORMAT TargetFormat(core::TargetFormat format) {
     switch (format) {
         case core::TargetFormat::R16F:
-            return {DXGI_FORMAT_R16_FLOAT, 2, 1};
+            return DXGI_FORMAT_R16_FLOAT;
         case core::TargetFormat::R32F:
-            return {DXGI_FORMAT_R32_FLOAT, 4, 1};
+            return DXGI_FORMAT_R32_FLOAT;
         case core::TargetFormat::RGBA16F:
-            return {DXGI_FORMAT_R16G16B16A16_FLOAT, 8, 4};
+            return DXGI_FORMAT_R16G16B16A16_FLOAT;
     }
     throw std::runtime_error("unknown target format");
 }
@@ -125,221 +54,6 @@ D3D12_DESCRIPTOR_RANGE_TYPE RangeTypeOf(core::SlotAccess access) {
     }
     throw std::runtime_error("unknown slot access");
 }
-
-// The D3D12 device, one queue and command list, and the transfers the test needs.
-class D3D12Device {
-public:
-    D3D12Device() {
-        Check(D3D12CreateDevice(nullptr, D3D_FEATURE_LEVEL_11_0, IID_ID3D12Device, device_.Out()),
-              "D3D12CreateDevice");
-        D3D12_COMMAND_QUEUE_DESC queue = {};
-        queue.Type = D3D12_COMMAND_LIST_TYPE_DIRECT;
-        Check(device_->CreateCommandQueue(&queue, IID_ID3D12CommandQueue, queue_.Out()),
-              "CreateCommandQueue");
-        Check(device_->CreateCommandAllocator(D3D12_COMMAND_LIST_TYPE_DIRECT,
-                                              IID_ID3D12CommandAllocator, allocator_.Out()),
-              "CreateCommandAllocator");
-        Check(device_->CreateCommandList(0, D3D12_COMMAND_LIST_TYPE_DIRECT, allocator_.Get(),
-                                         nullptr, IID_ID3D12GraphicsCommandList, list_.Out()),
-              "CreateCommandList");
-        Check(device_->CreateFence(0, D3D12_FENCE_FLAG_NONE, IID_ID3D12Fence, fence_.Out()),
-              "CreateFence");
-    }
-
-    ID3D12Device* Device() const { return device_.Get(); }
-    ID3D12GraphicsCommandList* List() const { return list_.Get(); }
-
-    // Runs what was recorded and waits for it: vkd3d implements no timed wait, so the wait is
-    // infinite.
-    void Submit() {
-        Check(list_->Close(), "ID3D12GraphicsCommandList::Close");
-        ID3D12CommandList* lists[] = {list_.Get()};
-        queue_->ExecuteCommandLists(1, lists);
-        Check(queue_->Signal(fence_.Get(), ++fenceValue_), "ID3D12CommandQueue::Signal");
-        HANDLE event = vkd3d_create_event();
-        if (event == nullptr) throw std::runtime_error("vkd3d_create_event failed");
-        const HRESULT set = fence_->SetEventOnCompletion(fenceValue_, event);
-        const unsigned waited = SUCCEEDED(set) ? vkd3d_wait_event(event, VKD3D_INFINITE) : 0;
-        vkd3d_destroy_event(event);
-        Check(set, "ID3D12Fence::SetEventOnCompletion");
-        if (waited != VKD3D_WAIT_OBJECT_0) throw std::runtime_error("vkd3d_wait_event failed");
-        Check(allocator_->Reset(), "ID3D12CommandAllocator::Reset");
-        Check(list_->Reset(allocator_.Get(), nullptr), "ID3D12GraphicsCommandList::Reset");
-    }
-
-    Buffer MakeBuffer(D3D12_HEAP_TYPE heap, uint64_t bytes, bool unorderedAccess,
-                      D3D12_RESOURCE_STATES state) {
-        Buffer b;
-        b.bytes = bytes;
-        b.state = state;
-        D3D12_HEAP_PROPERTIES properties = {};
-        properties.Type = heap;
-        D3D12_RESOURCE_DESC desc = {};
-        desc.Dimension = D3D12_RESOURCE_DIMENSION_BUFFER;
-        desc.Width = bytes;
-        desc.Height = 1;
-        desc.DepthOrArraySize = 1;
-        desc.MipLevels = 1;
-        desc.SampleDesc.Count = 1;
-        desc.Layout = D3D12_TEXTURE_LAYOUT_ROW_MAJOR;
-        desc.Flags =
-            unorderedAccess ? D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS : D3D12_RESOURCE_FLAG_NONE;
-        Check(device_->CreateCommittedResource(&properties, D3D12_HEAP_FLAG_NONE, &desc, state,
-                                               nullptr, IID_ID3D12Resource, b.resource.Out()),
-              "CreateCommittedResource (buffer)");
-        return b;
-    }
-
-    Texture MakeTexture(FormatInfo format, uint32_t width, uint32_t height, uint32_t layers) {
-        Texture t;
-        t.format = format.format;
-        t.bytesPerTexel = format.bytesPerTexel;
-        t.channels = format.channels;
-        t.width = width;
-        t.height = height;
-        t.layers = layers;
-        t.state = D3D12_RESOURCE_STATE_COPY_DEST;
-        D3D12_HEAP_PROPERTIES properties = {};
-        properties.Type = D3D12_HEAP_TYPE_DEFAULT;
-        D3D12_RESOURCE_DESC desc = {};
-        desc.Dimension = D3D12_RESOURCE_DIMENSION_TEXTURE2D;
-        desc.Width = width;
-        desc.Height = height;
-        desc.DepthOrArraySize = static_cast<UINT16>(layers);
-        desc.MipLevels = 1;
-        desc.Format = format.format;
-        desc.SampleDesc.Count = 1;
-        desc.Layout = D3D12_TEXTURE_LAYOUT_UNKNOWN;
-        desc.Flags = D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS;
-        Check(device_->CreateCommittedResource(&properties, D3D12_HEAP_FLAG_NONE, &desc, t.state,
-                                               nullptr, IID_ID3D12Resource, t.resource.Out()),
-              "CreateCommittedResource (texture)");
-        return t;
-    }
-
-    void Transition(ID3D12Resource* resource, D3D12_RESOURCE_STATES* state,
-                    D3D12_RESOURCE_STATES to) {
-        if (*state == to) return;
-        D3D12_RESOURCE_BARRIER barrier = {};
-        barrier.Type = D3D12_RESOURCE_BARRIER_TYPE_TRANSITION;
-        barrier.Transition.pResource = resource;
-        barrier.Transition.Subresource = D3D12_RESOURCE_BARRIER_ALL_SUBRESOURCES;
-        barrier.Transition.StateBefore = *state;
-        barrier.Transition.StateAfter = to;
-        list_->ResourceBarrier(1, &barrier);
-        *state = to;
-    }
-    void Transition(Texture& t, D3D12_RESOURCE_STATES to) {
-        Transition(t.resource.Get(), &t.state, to);
-    }
-    void Transition(Buffer& b, D3D12_RESOURCE_STATES to) {
-        Transition(b.resource.Get(), &b.state, to);
-    }
-
-    // Texels tightly packed, layer after layer.
-    void Upload(Texture& t, const void* texels) {
-        Buffer staging = MakeBuffer(D3D12_HEAP_TYPE_UPLOAD, t.LayerBytes() * t.layers, false,
-                                    D3D12_RESOURCE_STATE_GENERIC_READ);
-        uint8_t* mapped = nullptr;
-        Check(staging.resource->Map(0, nullptr, reinterpret_cast<void**>(&mapped)),
-              "ID3D12Resource::Map (upload)");
-        const size_t row = size_t{t.width} * t.bytesPerTexel;
-        for (uint32_t layer = 0; layer < t.layers; ++layer)
-            for (uint32_t y = 0; y < t.height; ++y)
-                std::memcpy(
-                    mapped + layer * t.LayerBytes() + y * t.RowPitch(),
-                    static_cast<const uint8_t*>(texels) + (size_t{layer} * t.height + y) * row,
-                    row);
-        staging.resource->Unmap(0, nullptr);
-        Transition(t, D3D12_RESOURCE_STATE_COPY_DEST);
-        for (uint32_t layer = 0; layer < t.layers; ++layer)
-            Copy(t, layer, staging, true);
-        Submit();
-    }
-
-    // One layer, every channel as float, row-major.
-    std::vector<float> Read(Texture& t, uint32_t layer) {
-        Buffer staging = MakeBuffer(D3D12_HEAP_TYPE_READBACK, t.LayerBytes(), false,
-                                    D3D12_RESOURCE_STATE_COPY_DEST);
-        Transition(t, D3D12_RESOURCE_STATE_COPY_SOURCE);
-        Copy(t, layer, staging, false);
-        Submit();
-        void* pointer = nullptr;
-        D3D12_RANGE range = {0, static_cast<SIZE_T>(t.LayerBytes())};
-        Check(staging.resource->Map(0, &range, &pointer), "ID3D12Resource::Map (readback)");
-        const uint8_t* mapped = static_cast<const uint8_t*>(pointer);
-        std::vector<float> values(size_t{t.width} * t.height * t.channels);
-        const uint32_t bytesPerValue = t.bytesPerTexel / t.channels;
-        for (uint32_t y = 0; y < t.height; ++y) {
-            const uint8_t* row = mapped + size_t{y} * t.RowPitch();
-            for (size_t i = 0; i < size_t{t.width} * t.channels; ++i) {
-                float& v = values[size_t{y} * t.width * t.channels + i];
-                if (bytesPerValue == 2) {
-                    uint16_t h;
-                    std::memcpy(&h, row + 2 * i, 2);
-                    v = HalfToFloat(h);
-                } else {
-                    std::memcpy(&v, row + 4 * i, 4);
-                }
-            }
-        }
-        D3D12_RANGE nothingWritten = {0, 0};
-        staging.resource->Unmap(0, &nothingWritten);
-        return values;
-    }
-
-    void UploadBuffer(Buffer& b, const void* data) {
-        Buffer staging =
-            MakeBuffer(D3D12_HEAP_TYPE_UPLOAD, b.bytes, false, D3D12_RESOURCE_STATE_GENERIC_READ);
-        void* mapped = nullptr;
-        Check(staging.resource->Map(0, nullptr, &mapped), "ID3D12Resource::Map (upload)");
-        std::memcpy(mapped, data, b.bytes);
-        staging.resource->Unmap(0, nullptr);
-        Transition(b, D3D12_RESOURCE_STATE_COPY_DEST);
-        list_->CopyBufferRegion(b.resource.Get(), 0, staging.resource.Get(), 0, b.bytes);
-        Submit();
-    }
-
-    std::vector<uint32_t> ReadBuffer(Buffer& b) {
-        Buffer staging =
-            MakeBuffer(D3D12_HEAP_TYPE_READBACK, b.bytes, false, D3D12_RESOURCE_STATE_COPY_DEST);
-        Transition(b, D3D12_RESOURCE_STATE_COPY_SOURCE);
-        list_->CopyBufferRegion(staging.resource.Get(), 0, b.resource.Get(), 0, b.bytes);
-        Submit();
-        void* mapped = nullptr;
-        D3D12_RANGE range = {0, static_cast<SIZE_T>(b.bytes)};
-        Check(staging.resource->Map(0, &range, &mapped), "ID3D12Resource::Map (readback)");
-        std::vector<uint32_t> words(b.bytes / 4);
-        std::memcpy(words.data(), mapped, words.size() * 4);
-        D3D12_RANGE nothingWritten = {0, 0};
-        staging.resource->Unmap(0, &nothingWritten);
-        return words;
-    }
-
-private:
-    void Copy(Texture& t, uint32_t layer, Buffer& staging, bool toTexture) {
-        D3D12_TEXTURE_COPY_LOCATION linear = {}, texture = {};
-        linear.pResource = staging.resource.Get();
-        linear.Type = D3D12_TEXTURE_COPY_TYPE_PLACED_FOOTPRINT;
-        linear.PlacedFootprint.Offset = toTexture ? layer * t.LayerBytes() : 0;
-        linear.PlacedFootprint.Footprint = {t.format, t.width, t.height, 1, t.RowPitch()};
-        texture.pResource = t.resource.Get();
-        texture.Type = D3D12_TEXTURE_COPY_TYPE_SUBRESOURCE_INDEX;
-        texture.SubresourceIndex = layer;
-        if (toTexture) {
-            list_->CopyTextureRegion(&texture, 0, 0, 0, &linear, nullptr);
-        } else {
-            list_->CopyTextureRegion(&linear, 0, 0, 0, &texture, nullptr);
-        }
-    }
-
-    Com<ID3D12Device> device_;
-    Com<ID3D12CommandQueue> queue_;
-    Com<ID3D12CommandAllocator> allocator_;
-    Com<ID3D12GraphicsCommandList> list_;
-    Com<ID3D12Fence> fence_;
-    uint64_t fenceValue_ = 0;
-};
 
 // One root signature for every pass, from the slot table: one descriptor table whose consecutive
 // slots of one descriptor type form one range (register = slot), and a point, clamp-to-edge static
@@ -384,7 +98,7 @@ Com<ID3D12RootSignature> MakeRootSignature(ID3D12Device* device) {
           "D3D12SerializeRootSignature");
     Com<ID3D12RootSignature> signature;
     Check(device->CreateRootSignature(0, blob->GetBufferPointer(), blob->GetBufferSize(),
-                                      IID_ID3D12RootSignature, signature.Out()),
+                                      Iid<ID3D12RootSignature>(), signature.Out()),
           "CreateRootSignature");
     return signature;
 }
@@ -486,49 +200,47 @@ protected:
             D3D12_COMPUTE_PIPELINE_STATE_DESC pipeline = {};
             pipeline.pRootSignature = rootSignature_.Get();
             pipeline.CS = {shader->code, shader->size};
-            Check(device->CreateComputePipelineState(&pipeline, IID_ID3D12PipelineState,
+            Check(device->CreateComputePipelineState(&pipeline, Iid<ID3D12PipelineState>(),
                                                      pipelines[i].Out()),
                   "CreateComputePipelineState");
         }
 
         // Inputs, targets, the tile buffer (nearest keys reset high, farthest low) and the output.
-        const FormatInfo r32f{DXGI_FORMAT_R32_FLOAT, 4, 1};
-        const FormatInfo rgba32f{DXGI_FORMAT_R32G32B32A32_FLOAT, 16, 4};
-        Texture depth = gpu_.MakeTexture(r32f, kWidth, kHeight, 1);
+        const DXGI_FORMAT r32f = DXGI_FORMAT_R32_FLOAT;
+        const DXGI_FORMAT rgba32f = DXGI_FORMAT_R32G32B32A32_FLOAT;
+        const D3D12_RESOURCE_FLAGS uav = D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS;
+        Texture depth = gpu_.MakeTexture(r32f, kWidth, kHeight, 1, 1, uav);
         gpu_.Upload(depth, ref.scene.hardwareDepth.texels.data());
         Texture normals;
         if (c.options.inputNormals) {
-            normals = gpu_.MakeTexture(rgba32f, kWidth, kHeight, 1);
+            normals = gpu_.MakeTexture(rgba32f, kWidth, kHeight, 1, 1, uav);
             gpu_.Upload(normals, ref.scene.worldNormals.texels.data());
         }
         frame->layout = core::BuildTargetLayout(plan);
         for (uint32_t i = 0; i < frame->layout.count; ++i) {
             const core::InternalTarget& t = frame->layout.targets[i];
             frame->targets.push_back(
-                gpu_.MakeTexture(TargetFormatInfo(t.format), t.width, t.height, t.layers));
+                gpu_.MakeTexture(TargetFormat(t.format), t.width, t.height, t.layers, 1, uav));
         }
         const uint32_t tileWords = std::max(2 * plan.tileCount, 1u);
-        frame->tiles = gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 4ull * tileWords, true,
-                                       D3D12_RESOURCE_STATE_COPY_DEST);
+        frame->tiles = gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 4ull * tileWords, true);
         std::vector<uint32_t> tileReset(tileWords, 0u);
         std::fill(tileReset.begin(), tileReset.begin() + plan.tileCount, 0xffffffffu);
         gpu_.UploadBuffer(frame->tiles, tileReset.data());
-        frame->output = gpu_.MakeTexture(rgba32f, kWidth, kHeight, 1);
+        frame->output = gpu_.MakeTexture(rgba32f, kWidth, kHeight, 1, 1, uav);
         const std::vector<reference::Float4> clear(size_t{kWidth} * kHeight, c.options.outputClear);
         gpu_.Upload(frame->output, clear.data());
-        Texture standInSampled = gpu_.MakeTexture(r32f, 1, 1, 1);
-        Texture standInStorage = gpu_.MakeTexture(r32f, 1, 1, 1);
+        Texture standInSampled = gpu_.MakeTexture(r32f, 1, 1, 1, 1, uav);
+        Texture standInStorage = gpu_.MakeTexture(r32f, 1, 1, 1, 1, uav);
         const float zero = 0.0f;
         gpu_.Upload(standInSampled, &zero);
-        Buffer standInBuffer =
-            gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 256, true, D3D12_RESOURCE_STATE_COMMON);
+        Buffer standInBuffer = gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 256, true);
 
         // The constants, filled by the core as every backend fills them.
         shader::HBAOFrameConstants constants;
         core::BuildFrameConstants(frame->setup, desc.output, &constants);
         const uint64_t constantBytes = (sizeof(constants) + 255) / 256 * 256;
-        Buffer constantBuffer = gpu_.MakeBuffer(D3D12_HEAP_TYPE_UPLOAD, constantBytes, false,
-                                                D3D12_RESOURCE_STATE_GENERIC_READ);
+        Buffer constantBuffer = gpu_.MakeBuffer(D3D12_HEAP_TYPE_UPLOAD, constantBytes, false);
         void* mapped = nullptr;
         Check(constantBuffer.resource->Map(0, nullptr, &mapped), "ID3D12Resource::Map (constants)");
         std::memcpy(mapped, &constants, sizeof(constants));
@@ -539,7 +251,7 @@ protected:
         heapDesc.NumDescriptors = core::kSlotCount * plan.count;
         heapDesc.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
         Com<ID3D12DescriptorHeap> heap;
-        Check(device->CreateDescriptorHeap(&heapDesc, IID_ID3D12DescriptorHeap, heap.Out()),
+        Check(device->CreateDescriptorHeap(&heapDesc, Iid<ID3D12DescriptorHeap>(), heap.Out()),
               "CreateDescriptorHeap");
         const UINT increment =
             device->GetDescriptorHandleIncrementSize(D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV);
@@ -559,7 +271,7 @@ protected:
                 const bool array = info.shape == core::SlotShape::Array2D;
                 if (info.access == core::SlotAccess::Sampled) {
                     D3D12_SHADER_RESOURCE_VIEW_DESC view = {};
-                    view.Format = t.format;
+                    view.Format = t.format.format;
                     view.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
                     view.ViewDimension =
                         array ? D3D12_SRV_DIMENSION_TEXTURE2DARRAY : D3D12_SRV_DIMENSION_TEXTURE2D;
@@ -573,7 +285,7 @@ protected:
                     gpu_.Transition(t, D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE);
                 } else {
                     D3D12_UNORDERED_ACCESS_VIEW_DESC view = {};
-                    view.Format = t.format;
+                    view.Format = t.format.format;
                     view.ViewDimension =
                         array ? D3D12_UAV_DIMENSION_TEXTURE2DARRAY : D3D12_UAV_DIMENSION_TEXTURE2D;
                     if (array) view.Texture2DArray.ArraySize = t.layers;
@@ -589,7 +301,7 @@ protected:
                 view.Buffer.NumElements = static_cast<UINT>(b.bytes / 4);
                 view.Buffer.StructureByteStride = 4;  // RWStructuredBuffer<uint> (fixup_hlsl.py)
                 device->CreateUnorderedAccessView(b.resource.Get(), nullptr, &view, handle(slot));
-                gpu_.Transition(b, D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
+                gpu_.Transition(b.resource.Get(), &b.state, D3D12_RESOURCE_STATE_UNORDERED_ACCESS);
             };
             const auto bindStandIn = [&](uint32_t slot) {
                 const core::SlotInfo& info = core::Slot(slot);
@@ -676,7 +388,9 @@ protected:
             EXPECT_TRUE(plan.Contains(kind)) << "the plan has no " << core::PassName(kind);
         const reference::Intermediates& p = ref.passes;
 
-        CompareTiles(gpu_.ReadBuffer(frame.tiles), plan.tileCount, p.viewDepth[0]);
+        CompareTiles(
+            gpu_.ReadBuffer(frame.tiles.resource.Get(), frame.tiles.bytes, frame.tiles.state),
+            plan.tileCount, p.viewDepth[0]);
         if (Texture* t = TargetOf(frame, core::TargetId::ViewDepth))
             ExpectSameDepths("ViewDepth", gpu_.Read(*t, 0), p.viewDepth[0].texels);
         if (Texture* t = TargetOf(frame, core::TargetId::SliceDepth)) {
@@ -755,9 +469,16 @@ protected:
         EXPECT_EQ(wrong, 0u);
     }
 
-    void SetUp() override { rootSignature_ = MakeRootSignature(gpu_.Device()); }
+    void SetUp() override {
+        ASSERT_TRUE(gpu_.ok()) << gpu_.error();
+        rootSignature_ = MakeRootSignature(gpu_.Device());
+    }
+    void TearDown() override {
+        for (const std::string& m : gpu_.TakeMessages())
+            ADD_FAILURE() << "validation: " << m;
+    }
 
-    D3D12Device gpu_;
+    D3D12TestDevice gpu_;
     Com<ID3D12RootSignature> rootSignature_;
 };
 
