@@ -52,6 +52,7 @@ add_subdirectory(Shaders)
 add_subdirectory(Source)
 add_subdirectory(Plugin)
 include(ThirdParty/Install.cmake)
-if(HBAO_BUILD_TESTS)
+# Tests/ is the Linux suite (lavapipe, EGL, GoogleTest, ...).
+if(HBAO_BUILD_TESTS AND NOT WIN32)
     add_subdirectory(Tests)
 endif()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs every test: the release configuration, then the same tests under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then the plugin's tests under ThreadSanitizer;
-# then fuzzes each libFuzzer target for a fixed time (Tests/Fuzz/run-fuzzers.sh; HBAO_FUZZ_SECONDS
-# each, 40 by default). Exits non-zero if any test fails or any fuzzer finds anything.
+# then cross-builds the Windows libraries (the windows preset, mingw-w64); then fuzzes each
+# libFuzzer target for a fixed time (Tests/Fuzz/run-fuzzers.sh; HBAO_FUZZ_SECONDS each, 40 by
+# default). Exits non-zero if any build or test fails or any fuzzer finds anything.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,5 +19,10 @@ for preset in release asan tsan; do
     echo "=== ${preset}: tests"
     ctest --preset "${preset}" -j "${jobs}" || status=1
 done
+echo "=== windows: configure and build"
+if ! cmake --preset windows >/dev/null || ! cmake --build --preset windows -j "${jobs}"; then
+    echo "=== windows: BUILD FAILED"
+    status=1
+fi
 bash Tests/Fuzz/run-fuzzers.sh || status=1
 exit ${status}
