@@ -52,7 +52,9 @@ add_subdirectory(Shaders)
 add_subdirectory(Source)
 add_subdirectory(Plugin)
 include(ThirdParty/Install.cmake)
-# Tests/ is the Linux suite (lavapipe, EGL, GoogleTest, ...).
-if(HBAO_BUILD_TESTS AND NOT WIN32)
+if(HBAO_BUILD_TESTS AND WIN32)
+    # The Windows build's own tests: Tests/ is the Linux suite (lavapipe, EGL, GoogleTest, ...).
+    add_subdirectory(Tests/Windows)
+elseif(HBAO_BUILD_TESTS)
     add_subdirectory(Tests)
 endif()
