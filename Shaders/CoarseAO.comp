@@ -63,9 +63,12 @@ layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; 
 // subtraction takes the shift away: two full-rate operations an axis, where rounding, converting
 // to int and back took conversions that run at a fraction of the rate of arithmetic on GPUs.
 // GLSL before 4.00 has neither `precise` (without which a compiler may fold the shift away) nor
-// fma: there roundEven does the same.
+// fma: there roundEven does the same. So does the D3D build (HBAO_EXPLICIT_ROUNDING): spirv-cross
+// drops `precise` from the fma, and vkd3d's translation of the DXBC to SPIR-V marks nothing
+// exact, so lavapipe folded the shift away and the samples went unrounded (the D3D12 scene
+// test's odd-size frame read 23/255 from the reference).
 const float HBAO_ROUNDING_SHIFT = 12582912.0;
-#if __VERSION__ >= 400
+#if __VERSION__ >= 400 && !defined(HBAO_EXPLICIT_ROUNDING)
 vec2 hbaoSampleTexel(float ray, vec2 direction, vec2 shiftedCentre) {
     precise vec2 shifted = fma(vec2(ray), direction, shiftedCentre);
     precise vec2 whole = shifted - HBAO_ROUNDING_SHIFT;

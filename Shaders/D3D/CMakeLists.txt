@@ -54,11 +54,13 @@ function(hbao_dxbc_variant module source profile name)
         list(APPEND defines -D${define})
     endforeach()
     set(base ${HBAO_DXBC_OUT}/${name})
-    # The glslang command of the Vulkan build (Shaders/CMakeLists.txt), to a .spv file.
+    # The glslang command of the Vulkan build (Shaders/CMakeLists.txt), to a .spv file, with
+    # HBAO_EXPLICIT_ROUNDING: no compiler on the way to DXBC and back keeps `precise`
+    # (CoarseAO.comp says where that matters).
     add_custom_command(
         OUTPUT ${base}.hlsl
         COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${HBAO_SHADER_SOURCE}
-                ${defines} -o ${base}.spv ${HBAO_SHADER_SOURCE}/${source}
+                ${defines} -DHBAO_EXPLICIT_ROUNDING -o ${base}.spv ${HBAO_SHADER_SOURCE}/${source}
         COMMAND ${HBAO_SPIRV_CROSS} ${HBAO_SPIRV_CROSS_OPTIONS} --output ${base}.raw.hlsl ${base}.spv
         COMMAND ${HBAO_DEBIAN_PYTHON3} ${HBAO_D3D_SCRIPTS}/fixup_hlsl.py ${base}.raw.hlsl
                 ${base}.hlsl

@@ -267,9 +267,14 @@ public:
 
     // Runs `record` `runs` times, each between two timestamps with a barrier after, and returns
     // the median of the runs after the first `warmup`. Before that it keeps the GPU busy with the
-    // same work for at least 0.2 s of wall time: after the CPU's ray cast (seconds at 3840x2160)
-    // a GPU sits at idle clocks (an H200 here read 345 MHz idle and 1980 MHz under load), and
-    // runs that end before the clocks come back up time the clock's ramp, not the pass.
+    // same work for at least 0.2 s of wall time, 1.5 s on the first call after the CPU's ray cast
+    // (seconds at 3840x2160, see ClockWentIdle): there a GPU sits at idle clocks (an H200 here
+    // read 345 MHz idle and 1980 MHz under load), and runs that end before the clocks come back
+    // up time the clock's ramp, not the pass. 0.2 s after the ray cast was not enough: an H200's
+    // first 4K rows read 1.8-2.6x the benchmark's figures for the same passes.
+    // After CPU work long enough for the GPU to clock down: the next Time spins longer.
+    void ClockWentIdle() { spin_ = std::chrono::milliseconds(1500); }
+
     double Time(uint32_t warmup, uint32_t runs,
                 const std::function<void(VkCommandBuffer)>& record) {
         const uint32_t total = std::min(warmup + runs, kMaxRuns);
@@ -281,7 +286,8 @@ public:
                     Barrier(cb);
                 }
             });
-        } while (std::chrono::steady_clock::now() - spinStart < std::chrono::milliseconds(200));
+        } while (std::chrono::steady_clock::now() - spinStart < spin_);
+        spin_ = std::chrono::milliseconds(200);
         d_.Submit([&](VkCommandBuffer cb) {
             vkCmdResetQueryPool(cb, queries_, 0, 2 * total);
             for (uint32_t i = 0; i < total; ++i) {
@@ -346,6 +352,7 @@ public:
 private:
     static constexpr uint32_t kMaxRuns = 512;
     VulkanTestDevice& d_;
+    std::chrono::milliseconds spin_{1500};
     double period_ = 1.0;
     VkPhysicalDeviceMemoryProperties memory_{};
     PFN_vkCmdPushDescriptorSetKHR push_ = nullptr;
@@ -421,6 +428,7 @@ int main(int argc, char** argv) {
         hbao::scenes::Camera camera;
         const auto scene =
             hbao::testing::RenderBenchmarkView(view, hbao::scenes::Convention::D3D, w, h, &camera);
+        prof.ClockWentIdle();
 
         hbao::Parameters parameters = hbao::testing::BenchmarkConfigs(view).front().parameters;
         core::FrameDesc frame;

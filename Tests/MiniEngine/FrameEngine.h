@@ -22,6 +22,7 @@ struct FrameRequest {
     bool composite = true;       // the frame's main view: AO multiplied over the lit image
     bool debugNormals = false;   // also HBAO+'s normals debug view
     bool readBack = false;
+    bool readBackNormals = false;  // also the G-buffer's normals (the Vulkan engine only)
 };
 
 struct FrameResult {

@@ -75,6 +75,7 @@ FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
     try {
         result.status = RecordViews(cb, request);
         if (request.readBack && renderer_) renderer_->RecordReadback(cb);
+        if (request.readBackNormals && renderer_) renderer_->RecordNormalsReadback(cb);
     } catch (...) {
         // Never submitted: nothing on the GPU uses it.
         vkFreeCommandBuffers(device_->device(), device_->commandPool(), 1, &cb);
@@ -84,6 +85,7 @@ FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
     if (!result.status) return result;
     result.status = plugin_.GetTimings(&result.timings);
     if (request.readBack) result.images = renderer_->ReadBack();
+    if (request.readBackNormals) result.images.normals = renderer_->ReadBackNormals();
     return result;
 }
 

@@ -219,6 +219,7 @@ void SceneRenderer::DestroyTargets() {
           &targets_.composite, &targets_.ao, &targets_.debugNormals})
         device_.Destroy(*image);
     device_.Destroy(readback_);
+    device_.Destroy(normalsReadback_);
     targets_ = FrameTargets{};
 }
 
@@ -385,6 +386,49 @@ void SceneRenderer::RecordReadback(VkCommandBuffer cb) {
     toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
     vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
                          &toHost, 0, nullptr, 0, nullptr);
+}
+
+void SceneRenderer::RecordNormalsReadback(VkCommandBuffer cb) {
+    const FrameTargets& t = targets_;
+    if (normalsReadback_.buffer == VK_NULL_HANDLE) {
+        normalsReadback_ = device_.CreateHostBuffer(VkDeviceSize{t.width} * t.height * 8,
+                                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    }
+    const VkImageAspectFlags colour = VK_IMAGE_ASPECT_COLOR_BIT;
+    TransitionImage(cb, t.normals.image, colour, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {colour, 0, 0, 1};
+    region.imageExtent = {t.width, t.height, 1};
+    vkCmdCopyImageToBuffer(cb, t.normals.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                           normalsReadback_.buffer, 1, &region);
+    TransitionImage(cb, t.normals.image, colour, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1,
+                         &toHost, 0, nullptr, 0, nullptr);
+}
+
+Image<Float4> SceneRenderer::ReadBackNormals() const {
+    const uint32_t w = targets_.width, h = targets_.height;
+    const auto half = [](uint16_t bits) {
+        const int exponent = (bits >> 10) & 0x1f;
+        const double mantissa = bits & 0x3ff;
+        const double magnitude = exponent == 0    ? std::ldexp(mantissa, -24)
+                                 : exponent == 31 ? (mantissa != 0 ? NAN : INFINITY)
+                                                  : std::ldexp(1024.0 + mantissa, exponent - 25);
+        return static_cast<float>((bits & 0x8000) ? -magnitude : magnitude);
+    };
+    Image<Float4> normals(w, h);
+    const auto* bytes = static_cast<const uint8_t*>(normalsReadback_.mapped);
+    for (size_t i = 0; i < normals.texels.size(); ++i) {
+        uint16_t texel[4];
+        std::memcpy(texel, bytes + 8 * i, 8);
+        normals.texels[i] = {half(texel[0]), half(texel[1]), half(texel[2]), half(texel[3])};
+    }
+    return normals;
 }
 
 FrameImages SceneRenderer::ReadBack() const {

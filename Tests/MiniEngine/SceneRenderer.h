@@ -32,6 +32,7 @@ struct FrameImages {
     Image<Float4> lit, composite, debugNormals;
     Image<double> depth;        // the hardware depth buffer (reversed-Z)
     Image<double> secondDepth;  // the second layer's (static geometry only)
+    Image<Float4> normals;      // the G-buffer's world normals (RGBA16F, 0 over the sky)
 };
 
 // The readback buffer of a frame: every target's texels, 4 bytes each, in one allocation.
@@ -61,6 +62,10 @@ public:
     void RecordReadback(VkCommandBuffer commandBuffer);
     // Valid once the command buffer of RecordReadback has completed.
     FrameImages ReadBack() const;
+    // The G-buffer's normals into a host buffer of their own (made on first use, 8 bytes a
+    // texel), for tests that hand another backend the same inputs; read with ReadBackNormals.
+    void RecordNormalsReadback(VkCommandBuffer commandBuffer);
+    Image<Float4> ReadBackNormals() const;
 
 private:
     void CreatePipelines();
@@ -75,6 +80,7 @@ private:
     VkPipeline depthOnlyPipeline_ = VK_NULL_HANDLE;
     FrameTargets targets_;
     GpuBuffer readback_;
+    GpuBuffer normalsReadback_;
 };
 
 }  // namespace hbao::mini

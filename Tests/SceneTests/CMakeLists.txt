@@ -8,6 +8,16 @@ target_compile_definitions(hbao_scene_tests PRIVATE
     HBAO_SCENE_TESTS_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
     HBAO_ASSIMP_MODELS="/usr/share/assimp/models"
     HBAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# With the D3D12 backend built, every case also runs through the D3D12 context on the Vulkan
+# engine's inputs (D3D12SceneRun.cpp) and must agree with Vulkan.
+if(HBAO_BUILD_D3D12)
+    target_sources(hbao_scene_tests PRIVATE D3D12SceneRun.cpp)
+    target_link_libraries(hbao_scene_tests PRIVATE hbao_d3d12_test_device)
+    target_compile_definitions(hbao_scene_tests PRIVATE HBAO_D3D12_SCENES)
+    if(HBAO_SANITIZE)
+        set_source_files_properties(D3D12SceneRun.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+    endif()
+endif()
 gtest_discover_tests(hbao_scene_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 # The same cases on OpenGL (llvmpipe through EGL, KHR_debug on) against Goldens/gl/.

@@ -22,6 +22,9 @@
 #include <vector>
 
 #include "CommandLine.h"
+#ifdef HBAO_D3D12_SCENES
+#include "D3D12SceneRun.h"
+#endif
 #include "GLMiniEngine.h"
 #include "ImageCompare.h"
 #include "MiniEngine.h"
@@ -168,6 +171,30 @@ public:
 
     // Renders a case; false with *why on any refusal.
     bool Render(const SceneCase& c, Image<Float4>* out, std::string* why) {
+        CaseFrame frame;
+        if (!RenderFrame(c, false, &frame, why)) return false;
+        if (c.image == "composite") {
+            *out = frame.result.images.composite;
+        } else if (c.image == "normals") {
+            *out = frame.result.images.debugNormals;
+        } else {
+            *out = Image<Float4>(c.width, c.height);
+            for (size_t i = 0; i < out->texels.size(); ++i) {
+                const float a = static_cast<float>(frame.result.images.ao.texels[i]);
+                out->texels[i] = {a, a, a, 1.0f};
+            }
+        }
+        return true;
+    }
+
+    // A case's frame with what it was made from: the request (camera, size, normals) and the
+    // plugin's settings for it.
+    struct CaseFrame {
+        FrameRequest request;
+        plugin::ViewSettings settings;
+        FrameResult result;
+    };
+    bool RenderFrame(const SceneCase& c, bool readBackNormals, CaseFrame* frame, std::string* why) {
         if (!engine_) {
             *why = "the engine did not start: " + error_;
             return false;
@@ -190,7 +217,8 @@ public:
             *why = "cvars: " + set.message;
             return false;
         }
-        FrameRequest request;
+        frame->settings = console.Snapshot();
+        FrameRequest& request = frame->request;
         if (!mini::ChooseCamera(scene_, c.camera, double(c.width) / c.height, &request.camera, why))
             return false;
         request.width = c.width;
@@ -199,21 +227,12 @@ public:
         request.composite = c.image == "composite";
         request.debugNormals = c.image == "normals";
         request.readBack = true;
-        const FrameResult frame = engine_->RenderFrame(request);
-        if (!frame.status) {
-            *why = std::string(StatusName(frame.status.status)) + ": " + frame.status.detail;
+        request.readBackNormals = readBackNormals;
+        frame->result = engine_->RenderFrame(request);
+        if (!frame->result.status) {
+            *why = std::string(StatusName(frame->result.status.status)) + ": " +
+                   frame->result.status.detail;
             return false;
-        }
-        if (c.image == "composite") {
-            *out = frame.images.composite;
-        } else if (c.image == "normals") {
-            *out = frame.images.debugNormals;
-        } else {
-            *out = Image<Float4>(c.width, c.height);
-            for (size_t i = 0; i < out->texels.size(); ++i) {
-                const float a = static_cast<float>(frame.images.ao.texels[i]);
-                out->texels[i] = {a, a, a, 1.0f};
-            }
         }
         const std::vector<std::string> messages = engine_->DriverMessages();
         if (messages.size() > reportedMessages_) {
@@ -329,6 +348,98 @@ TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
     std::printf("  %zu cases: %zu differ at all, the largest difference %.2f/255 (%s)\n",
                 TheManifest().cases.size(), differing, worst * 255.0, worstCase.c_str());
 }
+
+#ifdef HBAO_D3D12_SCENES
+// Every case through the D3D12 context on the Vulkan engine's inputs for it (its depth buffers,
+// G-buffer normals, camera and the plugin's parameters), agreeing with what the plugin drew on
+// Vulkan within 2/255 on every pixel: the AO view's AO, the main view's and the debug view's
+// colours.
+TEST(SceneBackends, D3D12AgreesWithVulkanWithinTwo255ths) {
+    // The D3D12 device first: the validation layer reads its settings (the log the D3D12 test
+    // device reads) once per process, when the process's first instance loads it. CTest runs
+    // this test in a process of its own.
+    D3D12SceneRunner d3d12;
+    ASSERT_TRUE(d3d12.error().empty()) << d3d12.error();
+    Engine vulkan("vulkan");
+    double worst = 0.0;
+    std::string worstCase;
+    size_t compared = 0;
+    for (const SceneCase& c : TheManifest().cases) {
+        Engine::CaseFrame frame;
+        std::string why;
+        ASSERT_TRUE(vulkan.RenderFrame(c, true, &frame, &why)) << c.name << " on Vulkan: " << why;
+        // With r.HBAO.Enable 0 the plugin draws nothing: there is no view to compare.
+        if (!frame.settings.enable) continue;
+        D3D12SceneInputs in;
+        in.images = &frame.result.images;
+        in.projection = frame.request.camera.ForLibrary();
+        in.givenNormals = frame.request.gbufferNormals;
+        in.worldToView = frame.request.camera.WorldToViewForLibrary();
+        in.parameters = frame.settings.parameters;
+        in.renderMask = frame.settings.debugView;
+        const Image<Float4>* vulkanImage = &frame.result.images.debugNormals;
+        Image<Float4> vulkanAO(c.width, c.height);
+        for (size_t i = 0; i < vulkanAO.texels.size(); ++i) {
+            const float a = static_cast<float>(frame.result.images.ao.texels[i]);
+            vulkanAO.texels[i] = {a, a, a, 1.0f};
+        }
+        if (c.image == "normals") {
+            in.view = D3D12SceneInputs::View::DebugNormals;
+            in.renderMask = RenderMask::DebugNormals;
+        } else if (c.image == "composite") {
+            in.view = D3D12SceneInputs::View::Composite;
+            vulkanImage = &frame.result.images.composite;
+        }
+        Image<Float4> d3d12Image;
+        if (!d3d12.Render(in, &d3d12Image, &why)) {
+            ADD_FAILURE() << c.name << " on D3D12: " << why;
+            continue;
+        }
+        ASSERT_EQ(d3d12Image.texels.size(), frame.result.images.ao.texels.size()) << c.name;
+        double caseWorst = 0.0;
+        size_t worstTexel = 0;
+        for (size_t i = 0; i < d3d12Image.texels.size(); ++i) {
+            const Float4& x = d3d12Image.texels[i];
+            double difference = 0.0;
+            if (in.view == D3D12SceneInputs::View::AO) {
+                difference = std::abs(double(x.r) - frame.result.images.ao.texels[i]);
+            } else {
+                const Float4& y = vulkanImage->texels[i];
+                difference = std::max({double(std::abs(x.r - y.r)), double(std::abs(x.g - y.g)),
+                                       double(std::abs(x.b - y.b))});
+            }
+            if (difference > caseWorst) {
+                caseWorst = difference;
+                worstTexel = i;
+            }
+        }
+        ++compared;
+        if (caseWorst > worst) {
+            worst = caseWorst;
+            worstCase = c.name;
+        }
+        if (caseWorst > 2.0 / 255.0 + 1e-6) {
+            // The two images and where they differ, beside the golden test's outputs.
+            const Image<Float4>& vulkanView =
+                in.view == D3D12SceneInputs::View::AO ? vulkanAO : *vulkanImage;
+            Image<Float4> d3d12View = d3d12Image;
+            if (in.view == D3D12SceneInputs::View::AO)
+                for (Float4& t : d3d12View.texels)
+                    t = {t.r, t.r, t.r, 1.0f};
+            const auto d3d12Path = OutputPath(c.name + ".d3d12.png");
+            const auto diffPath = OutputPath(c.name + ".d3d12-vs-vulkan.png");
+            WriteImage(d3d12Path, d3d12View);
+            WriteImage(diffPath, DifferenceHeatMap(d3d12View, vulkanView, Tolerance{2, 0.0}));
+            ADD_FAILURE() << c.name << ": D3D12 and Vulkan differ by " << caseWorst * 255.0
+                          << "/255 at (" << worstTexel % c.width << ", " << worstTexel / c.width
+                          << ")\n  D3D12: " << d3d12Path.string()
+                          << "\n  difference: " << diffPath.string();
+        }
+    }
+    std::printf("  %zu cases compared: the largest difference %.2f/255 (%s)\n", compared,
+                worst * 255.0, worstCase.c_str());
+}
+#endif
 
 // The first pass is timed from its own start when the scene was rendered just before in the same
 // command buffer. lavapipe takes a timestamp only at its next flush but runs a dispatch at once,
