@@ -121,8 +121,13 @@ core::FrameDesc ContextImpl::Capabilities(bool computeWritesOutput) const {
 }
 
 Result ContextImpl::PreCreateTargets(const Parameters& parameters, const PreCreateDesc& views) {
+    // The views name no output format, but the three output formats are one of D3D12's sets for
+    // typed UAV loads (a device supports loads of all or none), so compute either writes every
+    // single-sampled output as RenderAO plans it, or none.
+    const bool computeWritesOutput = typedUavLoads_[0] && typedUavLoads_[1] && typedUavLoads_[2];
     core::FrameSetup setup;
-    Result r = core::PreparePreCreateFrame(parameters, views, Capabilities(true), &setup);
+    Result r =
+        core::PreparePreCreateFrame(parameters, views, Capabilities(computeWritesOutput), &setup);
     if (!r) return r;
     Targets* targets = nullptr;
     return FindOrCreateTargets(core::BuildTargetLayout(setup.plan), setup.plan.tileCount, &targets);
