@@ -121,34 +121,8 @@ gtest_discover_tests(hbao_vulkan_tests DISCOVERY_TIMEOUT 60
 # reference. vkd3d's headers need NOMINMAX and, for the methods that return a struct,
 # WIDL_EXPLICIT_AGGREGATE_RETURNS.
 if(HBAO_BUILD_D3D12)
-    # The test device's helpers for multisampled images, compiled by the library's HLSL compiler.
-    set(hbao_d3d12_helpers ${CMAKE_CURRENT_BINARY_DIR}/D3D12TestShaders)
-    set(hbao_hlsl2dxbc ${HBAO_HLSL_COMPILER_DIR}/bin/hlsl2dxbc)
-    set(hbao_d3d12_helper_source ${CMAKE_CURRENT_SOURCE_DIR}/D3D12/D3D12TestShaders.hlsl)
-    add_custom_command(
-        OUTPUT ${hbao_d3d12_helpers}/D3D12TestShaders.inc
-        COMMAND ${CMAKE_COMMAND} -E make_directory ${hbao_d3d12_helpers}
-        COMMAND ${hbao_hlsl2dxbc} -T vs_5_0 -E FullScreen -o ${hbao_d3d12_helpers}/FullScreen.dxbc
-                ${hbao_d3d12_helper_source}
-        COMMAND ${hbao_hlsl2dxbc} -T ps_5_0 -E WriteSample -o ${hbao_d3d12_helpers}/WriteSample.dxbc
-                ${hbao_d3d12_helper_source}
-        COMMAND ${hbao_hlsl2dxbc} -T cs_5_0 -E ReadSamples -o ${hbao_d3d12_helpers}/ReadSamples.dxbc
-                ${hbao_d3d12_helper_source}
-        COMMAND ${CMAKE_COMMAND} -DOUTPUT=${hbao_d3d12_helpers}/D3D12TestShaders.inc
-                "-DINPUTS=kTestFullScreen=${hbao_d3d12_helpers}/FullScreen.dxbc;kTestWriteSample=${hbao_d3d12_helpers}/WriteSample.dxbc;kTestReadSamples=${hbao_d3d12_helpers}/ReadSamples.dxbc"
-                -P ${CMAKE_CURRENT_SOURCE_DIR}/D3D12/EmbedDxbc.cmake
-        DEPENDS ${hbao_d3d12_helper_source} ${CMAKE_CURRENT_SOURCE_DIR}/D3D12/EmbedDxbc.cmake
-                ${HBAO_HLSL_COMPILER_DIR}/.complete
-        COMMENT "hlsl2dxbc: the D3D12 test device's helpers"
-        VERBATIM)
     # The test device and the backend under test (BackendUnderTest.h) of the D3D12 context.
-    add_library(hbao_d3d12_test_device STATIC D3D12/D3D12TestDevice.cpp
-                D3D12/D3D12BackendUnderTest.cpp ${hbao_d3d12_helpers}/D3D12TestShaders.inc)
-    target_include_directories(hbao_d3d12_test_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/D3D12
-                               PRIVATE ${hbao_d3d12_helpers} ${CMAKE_CURRENT_SOURCE_DIR}/Conformance)
-    target_link_libraries(hbao_d3d12_test_device PUBLIC hbao_d3d12 PkgConfig::VKD3D_UTILS
-                          PRIVATE hbao_core_internal hbao_reference hbao_warnings)
-    target_compile_options(hbao_d3d12_test_device PRIVATE -Wno-missing-field-initializers)
+    include(D3D12/D3D12TestDevice.cmake)
 
     add_executable(hbao_d3d12_shader_tests D3D12/D3D12ShaderTests.cpp)
     target_link_libraries(hbao_d3d12_shader_tests PRIVATE hbao_d3d12_test_device hbao_dxbc

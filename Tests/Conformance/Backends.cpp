@@ -2,8 +2,10 @@
 // here.
 #include <gtest/gtest.h>
 
+#ifndef _WIN32
 #include <sys/wait.h>
 #include <unistd.h>
+#endif
 
 #include <cstdio>
 #include <cstdlib>
@@ -21,11 +23,15 @@ struct Entry {
     std::unique_ptr<BackendUnderTest> (*make)();
 };
 
+// The Windows build (Tests/Windows, run under wine) has D3D12 alone: its Vulkan and GL backends
+// under test stand on Linux devices (lavapipe through the Vulkan loader, llvmpipe through EGL).
 const Entry kBackends[] = {
+#ifndef _WIN32
     {"Vulkan", [] { return MakeVulkanBackend(); }},
     {"GLCompute", [] { return MakeGLBackend(GLPath::Compute); }},
     {"GLFragment", [] { return MakeGLBackend(GLPath::ForcedFragment); }},
     {"GL32", [] { return MakeGLBackend(GLPath::GL32); }},
+#endif
 #ifdef HBAO_D3D12_BACKEND
     {"D3D12", [] { return MakeD3D12Backend(); }},
 #endif
@@ -48,6 +54,10 @@ bool OneTestPerProcess() {
 }
 
 std::string RunThisTestInItsOwnProcess() {
+#ifdef _WIN32
+    // Only a GL backend needs a process of its own, and the Windows build has none.
+    return "running a test in a process of its own is implemented on Linux only";
+#else
     const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
     if (test == nullptr) return "no test is running";
     const std::string name = std::string(test->test_suite_name()) + "." + test->name();
@@ -73,6 +83,7 @@ std::string RunThisTestInItsOwnProcess() {
     if (output.find("[  PASSED  ] 1 test.") == std::string::npos)
         return command + " did not run exactly this test:\n" + output;
     return {};
+#endif
 }
 
 BackendUnderTest& Backend(const std::string& name) {

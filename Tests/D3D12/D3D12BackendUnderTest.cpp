@@ -1,7 +1,8 @@
-// The D3D12 backend under test: native D3D12 from libvkd3d-utils over lavapipe, with the Khronos
-// validation layer under vkd3d. The inputs come as an engine's would (a depth buffer in
-// DEPTH_READ | NON_PIXEL_SHADER_RESOURCE, the rest shader resources), the output as the render
-// target it was cleared as, and the context makes every view itself.
+// The D3D12 backend under test, on the test device's D3D12 (D3D12TestDevice.h: libvkd3d-utils over
+// lavapipe with the Khronos validation layer on Linux, d3d12.dll on Windows). The inputs come as
+// an engine's would (a depth buffer in DEPTH_READ | NON_PIXEL_SHADER_RESOURCE, the rest shader
+// resources), the output as the render target it was cleared as, and the context makes every view
+// itself.
 #include <hbao/D3D12.h>
 
 #include "../Conformance/BackendUnderTest.h"
@@ -45,7 +46,7 @@ public:
         ReleaseContext();
     }
     std::string Name() const override { return "D3D12"; }
-    std::string Describe() const override { return "D3D12 on vkd3d (libvkd3d-utils)"; }
+    std::string Describe() const override { return D3D12TestDevice::Runtime(); }
     std::string DeviceError() const override { return device_.ok() ? "" : device_.error(); }
 
     Result CreateContext(const ContextOptions& options) override {

@@ -1,6 +1,8 @@
 #include "D3D12TestDevice.h"
 
+#ifndef _WIN32
 #include <unistd.h>
+#endif
 
 #include <cmath>
 #include <cstdio>
@@ -36,6 +38,7 @@ float HalfToFloat(uint16_t h) {
     return f;
 }
 
+#ifndef _WIN32
 // Sets an environment variable for the lifetime of the object, then puts the old value back.
 class ScopedEnvironment {
 public:
@@ -58,8 +61,25 @@ private:
     bool had_ = false;
     std::string old_;
 };
+#endif
 
 }  // namespace
+
+const char* D3D12TestDevice::Runtime() {
+#ifdef _WIN32
+    return "D3D12 (d3d12.dll)";
+#else
+    return "D3D12 on vkd3d (libvkd3d-utils)";
+#endif
+}
+
+bool D3D12TestDevice::RuntimeValidates() {
+#ifdef _WIN32
+    return false;
+#else
+    return true;
+#endif
+}
 
 FormatInfo FormatInfoOf(DXGI_FORMAT format) {
     switch (format) {
@@ -95,6 +115,13 @@ uint64_t D3D12TestTexture::LayerBytes() const {
 
 D3D12TestDevice::D3D12TestDevice(bool validation) {
     try {
+#ifdef _WIN32
+        // No validation layer to enable under d3d12.dll (RuntimeValidates).
+        static_cast<void>(validation);
+        Check(
+            D3D12CreateDevice(nullptr, D3D_FEATURE_LEVEL_11_0, Iid<ID3D12Device>(), device_.Out()),
+            "D3D12CreateDevice");
+#else
         if (validation) {
             // The layer reads its settings when vkd3d creates the instance: the variables are
             // set for that call only, so that other Vulkan devices of the process keep theirs.
@@ -121,6 +148,7 @@ D3D12TestDevice::D3D12TestDevice(bool validation) {
                                     device_.Out()),
                   "D3D12CreateDevice");
         }
+#endif
         D3D12_COMMAND_QUEUE_DESC queue = {};
         queue.Type = D3D12_COMMAND_LIST_TYPE_DIRECT;
         Check(device_->CreateCommandQueue(&queue, Iid<ID3D12CommandQueue>(), queue_.Out()),
@@ -171,6 +199,15 @@ void D3D12TestDevice::Submit() {
     ID3D12CommandList* lists[] = {list_.Get()};
     queue_->ExecuteCommandLists(1, lists);
     Check(queue_->Signal(fence_.Get(), ++fenceValue_), "ID3D12CommandQueue::Signal");
+#ifdef _WIN32
+    HANDLE event = CreateEventW(nullptr, FALSE, FALSE, nullptr);
+    if (event == nullptr) throw std::runtime_error("CreateEventW failed");
+    const HRESULT set = fence_->SetEventOnCompletion(fenceValue_, event);
+    const DWORD waited = SUCCEEDED(set) ? WaitForSingleObject(event, INFINITE) : WAIT_FAILED;
+    CloseHandle(event);
+    Check(set, "ID3D12Fence::SetEventOnCompletion");
+    if (waited != WAIT_OBJECT_0) throw std::runtime_error("WaitForSingleObject (fence) failed");
+#else
     HANDLE event = vkd3d_create_event();
     if (event == nullptr) throw std::runtime_error("vkd3d_create_event failed");
     const HRESULT set = fence_->SetEventOnCompletion(fenceValue_, event);
@@ -178,6 +215,7 @@ void D3D12TestDevice::Submit() {
     vkd3d_destroy_event(event);
     Check(set, "ID3D12Fence::SetEventOnCompletion");
     if (waited != VKD3D_WAIT_OBJECT_0) throw std::runtime_error("vkd3d_wait_event failed");
+#endif
     Check(allocator_->Reset(), "ID3D12CommandAllocator::Reset");
     Check(list_->Reset(allocator_.Get(), nullptr), "ID3D12GraphicsCommandList::Reset");
 }

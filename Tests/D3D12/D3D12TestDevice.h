@@ -1,10 +1,18 @@
-// A headless D3D12 device for the D3D12 tests: native D3D12 from libvkd3d-utils over Vulkan
+// A headless D3D12 device for the D3D12 tests, and helpers to make, fill and read back textures
+// and buffers, multisampled ones included. On Linux: native D3D12 from libvkd3d-utils over Vulkan
 // (lavapipe here), with the Khronos validation layer under it (every message of warning or error
-// severity is recorded for the test to fail on), and helpers to make, fill and read back
-// textures and buffers, multisampled ones included.
+// severity is recorded for the test to fail on). On Windows (the mingw-w64 build, run under wine
+// by Tests/Windows): d3d12.dll, with no validation messages (RuntimeValidates says why).
 #pragma once
 
+#ifdef _WIN32
+// clang-format off
+#include <windows.h>
+#include <d3d12.h>
+// clang-format on
+#else
 #include <vkd3d_utils.h>
+#endif
 
 #include <string>
 #include <utility>
@@ -40,11 +48,15 @@ private:
     T* p_ = nullptr;
 };
 
-// The interface ID of T (vkd3d's __uuidof needs `typeof`, which C++20 without GNU extensions
-// lacks).
+// The interface ID of T: MinGW's __uuidof on Windows; vkd3d's needs `typeof`, which C++20
+// without GNU extensions lacks, so its template is called directly.
 template <typename T>
 const GUID& Iid() {
+#ifdef _WIN32
+    return __uuidof(T);
+#else
     return __vkd3d_uuidof<T>();
+#endif
 }
 
 struct FormatInfo {
@@ -73,9 +85,15 @@ struct D3D12TestBuffer {
 
 class D3D12TestDevice {
 public:
-    // With validation, the Khronos layer is enabled under vkd3d for this device's Vulkan instance
-    // and logs to a file of its own, which TakeMessages reads.
+    // With validation on Linux, the Khronos layer is enabled under vkd3d for this device's Vulkan
+    // instance and logs to a file of its own, which TakeMessages reads.
     explicit D3D12TestDevice(bool validation = true);
+    // The D3D12 runtime the device runs on, for the test log.
+    static const char* Runtime();
+    // Whether TakeMessages can report anything: not on Windows, where no validation layer runs
+    // (wine's d3d12.dll has no debug layer: D3D12GetDebugInterface fails, and the device
+    // implements no ID3D12InfoQueue), so a test that expects no message checks nothing there.
+    static bool RuntimeValidates();
     ~D3D12TestDevice();
     D3D12TestDevice(const D3D12TestDevice&) = delete;
     D3D12TestDevice& operator=(const D3D12TestDevice&) = delete;
@@ -88,11 +106,12 @@ public:
     // The references held on the device: every D3D12 object made on it holds one, so this counts
     // what is still alive.
     unsigned long DeviceReferences() const;
-    // The validation layer's messages (warnings and errors) since the last call.
+    // The validation layer's messages (warnings and errors) since the last call; none on
+    // Windows.
     std::vector<std::string> TakeMessages();
 
-    // Runs what was recorded and waits for it (vkd3d implements no timed wait: the wait is
-    // infinite), then opens the list again.
+    // Runs what was recorded and waits for its fence (without a timeout: vkd3d-utils implements
+    // no timed wait), then opens the list again.
     void Submit();
 
     D3D12TestBuffer MakeBuffer(D3D12_HEAP_TYPE heap, uint64_t bytes, bool unorderedAccess);
