@@ -60,6 +60,11 @@ public:
     // the process creates its first GL context.
     virtual std::string NotRunnableHere() const { return {}; }
 
+    // Whether a single-sampled output of this format that allows unordered access is written by
+    // the compute passes; false where the backend draws it through its graphics composite (a
+    // D3D12 device without typed UAV loads of the format), which adds a pass to the plan.
+    virtual bool ComputeWritesOutput(OutputFormat) const { return true; }
+
     // Replaces the context (if any) by a new one; ContextOf is null after a failure.
     virtual Result CreateContext(const ContextOptions& options) = 0;
     virtual void ReleaseContext() = 0;

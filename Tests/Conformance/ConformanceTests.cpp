@@ -822,8 +822,15 @@ TEST_P(OnBackend, EveryPassIsTimed) {
     ASSERT_TRUE(backend_->GetTimings(&timings).Ok());
     ASSERT_TRUE(timings.valid);
     EXPECT_EQ(timings.call, 1u) << "the newest finished call";
-    EXPECT_EQ(timings.count, 4u) << "LinearizeDepth, CoarseAO (+ normals), BlurX, BlurY";
+    // A backend that cannot store to this output with compute draws it through its composite.
+    const bool composite = !backend_->ComputeWritesOutput(frame.outputFormat);
+    const uint32_t passes = composite ? 5u : 4u;
+    EXPECT_EQ(timings.count, passes)
+        << "LinearizeDepth, CoarseAO (+ normals), BlurX, BlurY" << (composite ? ", Composite" : "");
     EXPECT_STREQ(timings.passes[1].pass, "CoarseAO");
+    if (composite && timings.count == passes) {
+        EXPECT_STREQ(timings.passes[4].pass, "Composite");
+    }
     double sum = 0.0;
     for (uint32_t i = 0; i < timings.count; ++i) {
         std::printf("    %-14s %.3f ms\n", timings.passes[i].pass, timings.passes[i].milliseconds);
@@ -835,7 +842,7 @@ TEST_P(OnBackend, EveryPassIsTimed) {
     PassTimings first;
     ASSERT_TRUE(backend_->GetCallTimings(0, &first).Ok());
     EXPECT_TRUE(first.valid) << "the first call's timings are kept while its slot is not reused";
-    EXPECT_EQ(first.count, 4u);
+    EXPECT_EQ(first.count, passes);
     EXPECT_GT(Context().GetAllocatedGpuMemoryBytes(), 0u);
 }
 

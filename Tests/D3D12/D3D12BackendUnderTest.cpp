@@ -48,6 +48,9 @@ public:
     std::string Name() const override { return "D3D12"; }
     std::string Describe() const override { return D3D12TestDevice::Runtime(); }
     std::string DeviceError() const override { return device_.ok() ? "" : device_.error(); }
+    bool ComputeWritesOutput(OutputFormat f) const override {
+        return device_.TypedUavLoads(ToDxgi(f));
+    }
 
     Result CreateContext(const ContextOptions& options) override {
         ReleaseContext();

@@ -171,6 +171,13 @@ TEST(D3D12Context, CreateContextChecksItsArguments) {
 TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
+    // The context lends no RTV range, so that a composite is refused; the good calls need an output
+    // the compute passes write.
+    if (!d.TypedUavLoads(DXGI_FORMAT_R32G32B32A32_FLOAT)) {
+        GTEST_SKIP() << d.Runtime() << " reports no typed UAV loads of R32G32B32A32_FLOAT "
+                     << "(TypedUAVLoadAdditionalFormats is false), so every output is drawn "
+                     << "through the composite, which needs the RTV range this test lends none of";
+    }
     LentHeaps heaps(d.Device(), kCalls);
     d3d12::ContextCreateInfo withoutRtvs = heaps.Info(d.Device(), kCalls);
     withoutRtvs.renderTargetViews = {};

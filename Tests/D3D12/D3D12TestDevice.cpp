@@ -169,6 +169,20 @@ D3D12TestDevice::D3D12TestDevice(bool validation) {
 
 D3D12TestDevice::~D3D12TestDevice() = default;
 
+bool D3D12TestDevice::TypedUavLoads(DXGI_FORMAT format) const {
+    D3D12_FEATURE_DATA_D3D12_OPTIONS options = {};
+    if (SUCCEEDED(
+            device_->CheckFeatureSupport(D3D12_FEATURE_D3D12_OPTIONS, &options, sizeof(options))) &&
+        options.TypedUAVLoadAdditionalFormats) {
+        return true;
+    }
+    D3D12_FEATURE_DATA_FORMAT_SUPPORT support = {};
+    support.Format = format;
+    return SUCCEEDED(device_->CheckFeatureSupport(D3D12_FEATURE_FORMAT_SUPPORT, &support,
+                                                  sizeof(support))) &&
+           (support.Support2 & D3D12_FORMAT_SUPPORT2_UAV_TYPED_LOAD) != 0;
+}
+
 unsigned long D3D12TestDevice::DeviceReferences() const {
     device_->AddRef();
     return device_->Release();

@@ -103,6 +103,11 @@ public:
     ID3D12Device* Device() const { return device_.Get(); }
     ID3D12CommandQueue* Queue() const { return queue_.Get(); }
     ID3D12GraphicsCommandList* List() const { return list_.Get(); }
+    // Whether the device reports typed UAV loads of this format (TypedUAVLoadAdditionalFormats,
+    // or the format's own D3D12_FORMAT_SUPPORT2_UAV_TYPED_LOAD), as the context checks before
+    // its compute passes write (and so read) an output; without them it writes through the
+    // graphics composite.
+    bool TypedUavLoads(DXGI_FORMAT format) const;
     // The references held on the device: every D3D12 object made on it holds one, so this counts
     // what is still alive.
     unsigned long DeviceReferences() const;
