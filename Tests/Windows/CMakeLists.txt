@@ -1,6 +1,7 @@
 # The Windows build's tests: Windows executables run under Debian's wine (run-under-wine.sh), in a
 # wine prefix of this build tree. They share it one at a time (RESOURCE_LOCK), and each exits 77,
-# a skip, where wine is not installed.
+# a skip, where wine is not installed. The D3D12 ones are the Linux D3D12 tests' sources built for
+# Windows (Tests/D3D12, Tests/Conformance) and one check of the DXBC on D3D12 alone.
 set(HBAO_WINE_PREFIX ${CMAKE_CURRENT_BINARY_DIR}/wine-prefix)
 set(HBAO_RUN_UNDER_WINE ${CMAKE_CURRENT_SOURCE_DIR}/run-under-wine.sh)
 set(hbao_wine_tests)
@@ -12,21 +13,14 @@ add_test(NAME Windows.CvarTableMatchesReadme
                  ${PROJECT_SOURCE_DIR}/README.md $<TARGET_FILE:hbao_cvar_table>)
 list(APPEND hbao_wine_tests Windows.CvarTableMatchesReadme)
 
-# The embedded DXBC on a D3D12 runtime under wine: the LinearizeDepth pass against the reference.
-# Wine 8's own d3d12.dll reads back zeros on lavapipe, so ThirdParty/setup-wine-d3d12.sh fetches
-# wine 10's at configure time (about 110 MB once per build tree; HBAO_WINE_D3D12_TEST=OFF for a
-# build without network) and the executable is built beside it, where wine finds it first.
+# The D3D12 tests on a D3D12 runtime under wine. Wine 8's own d3d12.dll reads back zeros on
+# lavapipe, so ThirdParty/setup-wine-d3d12.sh fetches wine 10's at configure time (about 110 MB
+# once per build tree; HBAO_WINE_D3D12_TEST=OFF for a build without network) and the executables
+# are built beside it, where wine finds it first.
 option(HBAO_WINE_D3D12_TEST
-       "Fetch wine 10's d3d12.dll (Debian 13) and run the D3D12 test under wine" ON)
-if(TARGET hbao_dxbc)
+       "Fetch wine 10's d3d12.dll (Debian 13) and run the D3D12 tests under wine" ON)
+if(TARGET hbao_d3d12)
     set(HBAO_WINE_D3D12_DIR ${CMAKE_CURRENT_BINARY_DIR}/wine-d3d12)
-    add_executable(hbao_windows_d3d12_test D3D12LinearizeDepth.cpp)
-    target_link_libraries(hbao_windows_d3d12_test PRIVATE hbao_dxbc hbao_reference
-                          hbao_core_internal d3d12 hbao_warnings)
-    target_compile_definitions(hbao_windows_d3d12_test PRIVATE NOMINMAX
-                               WIDL_EXPLICIT_AGGREGATE_RETURNS)
-    set_target_properties(hbao_windows_d3d12_test PROPERTIES
-                          RUNTIME_OUTPUT_DIRECTORY ${HBAO_WINE_D3D12_DIR})
     set(hbao_wine_d3d12_why "")
     if(NOT HBAO_WINE_D3D12_TEST)
         set(hbao_wine_d3d12_why "HBAO_WINE_D3D12_TEST is off")
@@ -37,18 +31,70 @@ if(TARGET hbao_dxbc)
         if(NOT hbao_wine_d3d12_result EQUAL 0)
             set(hbao_wine_d3d12_why "ThirdParty/setup-wine-d3d12.sh failed at configure time")
             message(WARNING "HBAO+: ${hbao_wine_d3d12_why} (its message is above): the D3D12 "
-                            "test under wine is skipped; the Windows build goes on.")
+                            "tests under wine are skipped; the Windows build goes on.")
         endif()
     endif()
-    if(hbao_wine_d3d12_why STREQUAL "")
-        add_test(NAME WindowsD3D12.LinearizeDepthUnderWine
-                 COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d12
-                         $<TARGET_FILE:hbao_windows_d3d12_test>)
-    else()
-        add_test(NAME WindowsD3D12.LinearizeDepthUnderWine
-                 COMMAND sh -c "echo 'skipped: no D3D12 runtime for wine: ${hbao_wine_d3d12_why}'; exit 77")
+    # NAME runs the executable TARGET, built beside the fetched d3d12.dll, under wine with ARGS.
+    function(hbao_add_wine_d3d12_test name target)
+        set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${HBAO_WINE_D3D12_DIR})
+        if(hbao_wine_d3d12_why STREQUAL "")
+            add_test(NAME ${name}
+                     COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d12
+                             $<TARGET_FILE:${target}> ${ARGN})
+        else()
+            add_test(NAME ${name}
+                     COMMAND sh -c "echo 'skipped: no D3D12 runtime for wine: ${hbao_wine_d3d12_why}'; exit 77")
+        endif()
+        set(hbao_wine_tests ${hbao_wine_tests} ${name} PARENT_SCOPE)
+    endfunction()
+
+    # The embedded LinearizeDepth DXBC against the reference, on D3D12 alone (no test device).
+    add_executable(hbao_windows_d3d12_test D3D12LinearizeDepth.cpp)
+    target_link_libraries(hbao_windows_d3d12_test PRIVATE hbao_dxbc hbao_reference
+                          hbao_core_internal d3d12 hbao_warnings)
+    target_compile_definitions(hbao_windows_d3d12_test PRIVATE NOMINMAX
+                               WIDL_EXPLICIT_AGGREGATE_RETURNS)
+    hbao_add_wine_d3d12_test(WindowsD3D12.LinearizeDepthUnderWine hbao_windows_d3d12_test)
+
+    # The Linux D3D12 tests built for Windows, on GoogleTest built from Debian's sources (Debian has
+    # no Windows build of it): the D3D12 context's own tests, and the conformance suite with the
+    # D3D12 backend alone (Tests/Conformance/Backends.cpp). Each program runs in one wine process:
+    # a process a test would add a wine and Xvfb start (seconds) to each.
+    set(HBAO_GOOGLETEST_SOURCE /usr/src/googletest)
+    if(NOT EXISTS ${HBAO_GOOGLETEST_SOURCE}/CMakeLists.txt)
+        hbao_require_package(FALSE "GoogleTest's sources (${HBAO_GOOGLETEST_SOURCE})" "googletest")
     endif()
-    list(APPEND hbao_wine_tests WindowsD3D12.LinearizeDepthUnderWine)
+    set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+    set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+    add_subdirectory(${HBAO_GOOGLETEST_SOURCE} ${CMAKE_CURRENT_BINARY_DIR}/googletest
+                     EXCLUDE_FROM_ALL)
+
+    set(hbao_tests ${PROJECT_SOURCE_DIR}/Tests)
+    add_library(hbao_test_scenes STATIC ${hbao_tests}/Scenes/ProceduralScene.cpp)
+    target_include_directories(hbao_test_scenes PUBLIC ${hbao_tests}/Scenes)
+    target_link_libraries(hbao_test_scenes PUBLIC hbao_reference glm::glm PRIVATE hbao_warnings)
+    include(${hbao_tests}/D3D12/D3D12TestDevice.cmake)
+
+    add_executable(hbao_d3d12_tests ${hbao_tests}/D3D12/D3D12ContextTests.cpp
+                   ${hbao_tests}/Vulkan/AllocationCounter.cpp)
+    target_link_libraries(hbao_d3d12_tests PRIVATE hbao_d3d12_test_device hbao_test_scenes
+                          GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_options(hbao_d3d12_tests PRIVATE -Wno-missing-field-initializers)
+    hbao_add_wine_d3d12_test(WindowsD3D12.ContextTestsUnderWine hbao_d3d12_tests)
+
+    add_library(hbao_backends_under_test STATIC ${hbao_tests}/Conformance/Backends.cpp)
+    target_include_directories(hbao_backends_under_test PUBLIC ${hbao_tests}/Conformance)
+    target_link_libraries(hbao_backends_under_test PUBLIC hbao_d3d12_test_device hbao_reference
+                          GTest::gtest PRIVATE hbao_warnings)
+    target_compile_definitions(hbao_backends_under_test PRIVATE HBAO_D3D12_BACKEND)
+    add_executable(hbao_conformance_tests ${hbao_tests}/Conformance/ConformanceTests.cpp)
+    target_link_libraries(hbao_conformance_tests PRIVATE hbao_backends_under_test hbao_test_scenes
+                          hbao_reference hbao_dxbc GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_definitions(hbao_conformance_tests PRIVATE HBAO_DXBC_TABLE)
+    # The D3D12 cases, and the check that each compute pass they plan is prebuilt; FusedBlur names
+    # Vulkan and GL compute, which this build has not.
+    hbao_add_wine_d3d12_test(WindowsD3D12.ConformanceUnderWine hbao_conformance_tests
+                             "--gtest_filter=*D3D12*:D3DShaders.*")
 endif()
 
 set_tests_properties(${hbao_wine_tests} PROPERTIES ENVIRONMENT "WINEPREFIX=${HBAO_WINE_PREFIX}"
