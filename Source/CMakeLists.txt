@@ -86,6 +86,7 @@ if(HBAO_BUILD_D3D12)
         RHI/D3D12/D3D12Conversions.cpp
         RHI/D3D12/D3D12Pipelines.cpp
         RHI/D3D12/D3D12Recording.cpp
+        RHI/D3D12/D3D12RootSignature.cpp
         RHI/D3D12/D3D12Targets.cpp)
     # The methods that return a structure follow the Windows calling convention only with
     # WIDL_EXPLICIT_AGGREGATE_RETURNS (vkd3d's and MinGW's headers alike).

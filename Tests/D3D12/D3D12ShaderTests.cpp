@@ -3,8 +3,8 @@
 // pass under the conformance suite's tolerances (Tests/Unit/ConformanceChecks.h). This is a
 // minimal harness, not a backend: the core validates and plans the frame, fills the constants
 // (BuildFrameConstants) and resolves each pass's slots (ResolveBindings); the harness binds them
-// through one root signature made from the slot table, descriptor i of a pass's table being slot
-// i, as spirv-cross numbers the registers (register = Vulkan binding = slot).
+// through the context's root signature made from the slot table (D3D12RootSignature.h),
+// descriptor i of a pass's table being slot i.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,6 +23,8 @@
 #include "D3D12TestDevice.h"
 #include "DXBCShaders.h"
 #include "HBAOShared.h"
+#include "RHI/D3D12/D3D12Conversions.h"
+#include "RHI/D3D12/D3D12RootSignature.h"
 
 namespace hbao::testing {
 namespace {
@@ -30,76 +32,13 @@ namespace {
 using Texture = D3D12TestTexture;
 using Buffer = D3D12TestBuffer;
 
-DXGI_FORMAT TargetFormat(core::TargetFormat format) {
-    switch (format) {
-        case core::TargetFormat::R16F:
-            return DXGI_FORMAT_R16_FLOAT;
-        case core::TargetFormat::R32F:
-            return DXGI_FORMAT_R32_FLOAT;
-        case core::TargetFormat::RGBA16F:
-            return DXGI_FORMAT_R16G16B16A16_FLOAT;
-    }
-    throw std::runtime_error("unknown target format");
-}
-
-D3D12_DESCRIPTOR_RANGE_TYPE RangeTypeOf(core::SlotAccess access) {
-    switch (access) {
-        case core::SlotAccess::UniformBuffer:
-            return D3D12_DESCRIPTOR_RANGE_TYPE_CBV;
-        case core::SlotAccess::Sampled:
-            return D3D12_DESCRIPTOR_RANGE_TYPE_SRV;
-        case core::SlotAccess::StorageImage:
-        case core::SlotAccess::StorageBuffer:
-            return D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
-    }
-    throw std::runtime_error("unknown slot access");
-}
-
-// One root signature for every pass, from the slot table: one descriptor table whose consecutive
-// slots of one descriptor type form one range (register = slot), and a point, clamp-to-edge static
-// sampler at s<slot> for every sampled slot (spirv-cross declares one beside each texture; the
-// Vulkan backend's one sampler is the same).
+// The context's own root signature (the slot table's), so that the DXBC runs bound as it is
+// there.
 Com<ID3D12RootSignature> MakeRootSignature(ID3D12Device* device) {
-    std::vector<D3D12_DESCRIPTOR_RANGE> ranges;
-    std::vector<D3D12_STATIC_SAMPLER_DESC> samplers;
-    for (uint32_t slot = 0; slot < core::kSlotCount; ++slot) {
-        const core::SlotInfo& info = core::Slot(slot);
-        const D3D12_DESCRIPTOR_RANGE_TYPE type = RangeTypeOf(info.access);
-        if (!ranges.empty() && ranges.back().RangeType == type) {
-            ++ranges.back().NumDescriptors;
-        } else {
-            ranges.push_back({type, 1, slot, 0, slot});
-        }
-        if (info.access == core::SlotAccess::Sampled) {
-            D3D12_STATIC_SAMPLER_DESC s = {};
-            s.Filter = D3D12_FILTER_MIN_MAG_MIP_POINT;
-            s.AddressU = s.AddressV = s.AddressW = D3D12_TEXTURE_ADDRESS_MODE_CLAMP;
-            s.ComparisonFunc = D3D12_COMPARISON_FUNC_NEVER;
-            s.MaxLOD = D3D12_FLOAT32_MAX;
-            s.ShaderRegister = slot;
-            s.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-            samplers.push_back(s);
-        }
-    }
-    D3D12_ROOT_PARAMETER table = {};
-    table.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
-    table.DescriptorTable.NumDescriptorRanges = static_cast<UINT>(ranges.size());
-    table.DescriptorTable.pDescriptorRanges = ranges.data();
-    table.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-    D3D12_ROOT_SIGNATURE_DESC desc = {};
-    desc.NumParameters = 1;
-    desc.pParameters = &table;
-    desc.NumStaticSamplers = static_cast<UINT>(samplers.size());
-    desc.pStaticSamplers = samplers.data();
-    Com<ID3DBlob> blob, error;
-    Check(D3D12SerializeRootSignature(&desc, D3D_ROOT_SIGNATURE_VERSION_1,
-                                      reinterpret_cast<ID3DBlob**>(blob.Out()),
-                                      reinterpret_cast<ID3DBlob**>(error.Out())),
-          "D3D12SerializeRootSignature");
     Com<ID3D12RootSignature> signature;
-    Check(device->CreateRootSignature(0, blob->GetBufferPointer(), blob->GetBufferSize(),
-                                      Iid<ID3D12RootSignature>(), signature.Out()),
-          "CreateRootSignature");
+    const Result r = d3d12::CreateSlotRootSignature(
+        device, 1, reinterpret_cast<ID3D12RootSignature**>(signature.Out()));
+    if (!r) throw std::runtime_error(std::string("CreateSlotRootSignature: ") + r.detail);
     return signature;
 }
 
@@ -219,8 +158,8 @@ protected:
         frame->layout = core::BuildTargetLayout(plan);
         for (uint32_t i = 0; i < frame->layout.count; ++i) {
             const core::InternalTarget& t = frame->layout.targets[i];
-            frame->targets.push_back(
-                gpu_.MakeTexture(TargetFormat(t.format), t.width, t.height, t.layers, 1, uav));
+            frame->targets.push_back(gpu_.MakeTexture(d3d12::ToDxgiFormat(t.format), t.width,
+                                                      t.height, t.layers, 1, uav));
         }
         const uint32_t tileWords = std::max(2 * plan.tileCount, 1u);
         frame->tiles = gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 4ull * tileWords, true);

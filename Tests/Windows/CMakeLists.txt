@@ -48,14 +48,6 @@ if(TARGET hbao_d3d12)
         set(hbao_wine_tests ${hbao_wine_tests} ${name} PARENT_SCOPE)
     endfunction()
 
-    # The embedded LinearizeDepth DXBC against the reference, on D3D12 alone (no test device).
-    add_executable(hbao_windows_d3d12_test D3D12LinearizeDepth.cpp)
-    target_link_libraries(hbao_windows_d3d12_test PRIVATE hbao_dxbc hbao_reference
-                          hbao_core_internal d3d12 hbao_warnings)
-    target_compile_definitions(hbao_windows_d3d12_test PRIVATE NOMINMAX
-                               WIDL_EXPLICIT_AGGREGATE_RETURNS)
-    hbao_add_wine_d3d12_test(WindowsD3D12.LinearizeDepthUnderWine hbao_windows_d3d12_test)
-
     # The Linux D3D12 tests built for Windows, on GoogleTest built from Debian's sources (Debian has
     # no Windows build of it): the D3D12 context's own tests, and the conformance suite with the
     # D3D12 backend alone (Tests/Conformance/Backends.cpp). Each program runs in one wine process:

@@ -1,83 +1,21 @@
-// The D3D12 context's pipelines: the one root signature built from the core's slot table, and one
-// compute pipeline state per DXBC the passes run, found in the prebuilt table by the variant and
-// switch values every backend computes.
+// The D3D12 context's pipelines: the one root signature (D3D12RootSignature.h), and one compute
+// pipeline state per DXBC the passes run, found in the prebuilt table by the variant and switch
+// values every backend computes.
 #include <cstdio>
 
 #include "Core/ResultBuilder.h"
 #include "Core/ShaderVariants.h"
 #include "RHI/D3D12/D3D12ContextImpl.h"
 #include "RHI/D3D12/D3D12Conversions.h"
+#include "RHI/D3D12/D3D12RootSignature.h"
 
 namespace hbao::d3d12 {
 
 using core::Fail;
 using core::Success;
 
-namespace {
-
-D3D12_DESCRIPTOR_RANGE_TYPE RangeTypeOf(core::SlotAccess access) {
-    switch (access) {
-        case core::SlotAccess::UniformBuffer:
-            return D3D12_DESCRIPTOR_RANGE_TYPE_CBV;
-        case core::SlotAccess::Sampled:
-            return D3D12_DESCRIPTOR_RANGE_TYPE_SRV;
-        case core::SlotAccess::StorageImage:
-        case core::SlotAccess::StorageBuffer:
-            break;
-    }
-    return D3D12_DESCRIPTOR_RANGE_TYPE_UAV;
-}
-
-}  // namespace
-
-// One descriptor table whose entry i is slot i: consecutive slots of one descriptor type form
-// one range, each at register = slot (the shaders' registers are their Vulkan bindings, as
-// spirv-cross numbers them). A point, clamp-to-edge static sampler sits at s<slot> beside every
-// sampled slot, as spirv-cross declares one beside each texture; the shaders only texelFetch.
 Result ContextImpl::CreateRootSignature() {
-    D3D12_DESCRIPTOR_RANGE ranges[core::kSlotCount];
-    D3D12_STATIC_SAMPLER_DESC samplers[core::kSlotCount];
-    UINT rangeCount = 0, samplerCount = 0;
-    for (uint32_t slot = 0; slot < core::kSlotCount; ++slot) {
-        const core::SlotInfo& info = core::Slot(slot);
-        const D3D12_DESCRIPTOR_RANGE_TYPE type = RangeTypeOf(info.access);
-        if (rangeCount > 0 && ranges[rangeCount - 1].RangeType == type) {
-            ++ranges[rangeCount - 1].NumDescriptors;
-        } else {
-            ranges[rangeCount++] = {type, 1, slot, 0, slot};
-        }
-        if (info.access == core::SlotAccess::Sampled) {
-            D3D12_STATIC_SAMPLER_DESC& s = samplers[samplerCount++];
-            s = {};
-            s.Filter = D3D12_FILTER_MIN_MAG_MIP_POINT;
-            s.AddressU = s.AddressV = s.AddressW = D3D12_TEXTURE_ADDRESS_MODE_CLAMP;
-            s.ComparisonFunc = D3D12_COMPARISON_FUNC_NEVER;
-            s.MaxLOD = D3D12_FLOAT32_MAX;
-            s.ShaderRegister = slot;
-            s.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-        }
-    }
-    D3D12_ROOT_PARAMETER table{};
-    table.ParameterType = D3D12_ROOT_PARAMETER_TYPE_DESCRIPTOR_TABLE;
-    table.DescriptorTable.NumDescriptorRanges = rangeCount;
-    table.DescriptorTable.pDescriptorRanges = ranges;
-    table.ShaderVisibility = D3D12_SHADER_VISIBILITY_ALL;
-    D3D12_ROOT_SIGNATURE_DESC desc{};
-    desc.NumParameters = 1;
-    desc.pParameters = &table;
-    desc.NumStaticSamplers = samplerCount;
-    desc.pStaticSamplers = samplers;
-    ID3DBlob* blob = nullptr;
-    ID3DBlob* error = nullptr;
-    HRESULT hr = D3D12SerializeRootSignature(&desc, D3D_ROOT_SIGNATURE_VERSION_1, &blob, &error);
-    ReleaseComObject(error);
-    if (FAILED(hr)) return HrFail("D3D12SerializeRootSignature", hr);
-    hr = device_->CreateRootSignature(info_.nodeMask, blob->GetBufferPointer(),
-                                      blob->GetBufferSize(), IidOf<ID3D12RootSignature>(),
-                                      reinterpret_cast<void**>(&rootSignature_));
-    ReleaseComObject(blob);
-    if (FAILED(hr)) return HrFail("CreateRootSignature", hr);
-    return Success();
+    return CreateSlotRootSignature(device_, info_.nodeMask, &rootSignature_);
 }
 
 Result ContextImpl::GetComputePipeline(const dxbc::DxbcShader* shader, ID3D12PipelineState** out) {
