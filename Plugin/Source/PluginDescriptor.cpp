@@ -109,9 +109,15 @@ void Check(const json& root, PluginDescriptor* d) {
     const bool digitsOnly = std::all_of(version.begin(), version.end(), [](char c) {
         return std::isdigit(static_cast<unsigned char>(c)) || c == '.';
     });
+    // Written back, the numbers must give the same text: no leading zero (the schema's pattern
+    // refuses "00.1.0") and none past what an unsigned holds.
     if (!digitsOnly ||
-        std::sscanf(version.c_str(), "%u.%u.%u%c", &major, &minor, &patch, &extra) != 3) {
-        throw Invalid{"version", "'" + version + "' is not MAJOR.MINOR.PATCH"};
+        std::sscanf(version.c_str(), "%u.%u.%u%c", &major, &minor, &patch, &extra) != 3 ||
+        version !=
+            std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch)) {
+        throw Invalid{"version", "'" + version +
+                                     "' is not MAJOR.MINOR.PATCH (decimal numbers without "
+                                     "leading zeros)"};
     }
     const Version library = GetLibraryVersion();
     if (major != library.major || minor != library.minor) {

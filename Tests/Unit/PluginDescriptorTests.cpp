@@ -66,6 +66,8 @@ INSTANTIATE_TEST_SUITE_P(
         Broken{"SchemaTwo", [](json& j) { j["schemaVersion"] = 2; }, "schemaVersion: must be 1"},
         Broken{"VersionNotSemver", [](json& j) { j["version"] = "1.0"; },
                "version: '1.0' is not MAJOR.MINOR.PATCH"},
+        Broken{"VersionLeadingZero", [](json& j) { j["version"] = "00.1.0"; },
+               "version: '00.1.0' is not MAJOR.MINOR.PATCH"},
         Broken{"VersionIncompatible", [](json& j) { j["version"] = "9.0.0"; },
                "version: 9.0.0 is not served by library"},
         Broken{"VersionCodeZero", [](json& j) { j["versionCode"] = 0; },
