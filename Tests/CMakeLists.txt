@@ -141,6 +141,18 @@ if(HBAO_BUILD_D3D12)
             target_compile_options(${target} PRIVATE -fno-sanitize=vptr)
         endforeach()
     endif()
+    # The D3D12 benchmark (figures, not a test; one small run checks it works).
+    add_executable(hbao_d3d12_benchmark Benchmarks/D3D12Benchmark.cpp)
+    target_link_libraries(hbao_d3d12_benchmark PRIVATE hbao_d3d12_test_device hbao_test_scenes
+                          CLI11::CLI11 hbao_warnings)
+    target_compile_options(hbao_d3d12_benchmark PRIVATE -Wno-missing-field-initializers)
+    if(HBAO_SANITIZE)
+        target_compile_options(hbao_d3d12_benchmark PRIVATE -fno-sanitize=vptr)
+    endif()
+    add_test(NAME D3D12Benchmark.Runs
+             COMMAND hbao_d3d12_benchmark --size 64x36 --frames 3 --warmup 1)
+    set_tests_properties(D3D12Benchmark.Runs PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
     gtest_discover_tests(hbao_d3d12_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
     gtest_discover_tests(hbao_d3d12_shader_tests DISCOVERY_TIMEOUT 60

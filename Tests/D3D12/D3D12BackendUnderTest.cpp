@@ -47,7 +47,14 @@ public:
     }
     std::string Name() const override { return "D3D12"; }
     std::string Describe() const override { return D3D12TestDevice::Runtime(); }
-    std::string DeviceError() const override { return device_.ok() ? "" : device_.error(); }
+    std::string DeviceError() const override {
+        return device_.ok() || device_.validationLayerTakenByTheProcess() ? "" : device_.error();
+    }
+    // In a run of the whole program, the Vulkan backends' tests load the validation layer first;
+    // the D3D12 tests then run in processes of their own (CTest runs one test a process anyway).
+    std::string NotRunnableHere() const override {
+        return device_.validationLayerTakenByTheProcess() ? device_.error() : "";
+    }
     bool ComputeWritesOutput(OutputFormat f) const override {
         return device_.TypedUavLoads(ToDxgi(f));
     }

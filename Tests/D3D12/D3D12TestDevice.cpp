@@ -138,10 +138,16 @@ D3D12TestDevice::D3D12TestDevice(bool validation) {
             Check(D3D12CreateDevice(nullptr, D3D_FEATURE_LEVEL_11_0, Iid<ID3D12Device>(),
                                     device_.Out()),
                   "D3D12CreateDevice");
+            // The layer reads its settings once per process, when its first instance loads
+            // it: after another Vulkan instance of this process it logs elsewhere.
             if (access(logPath_.c_str(), F_OK) != 0) {
+                layerNotOurs_ = true;
                 throw std::runtime_error(
-                    "the Khronos validation layer did not start under vkd3d (no log at " +
-                    logPath_ + "; Debian: vulkan-validationlayers)");
+                    "the Khronos validation layer did not start under vkd3d with this device's "
+                    "settings (no log at " +
+                    logPath_ +
+                    "): another Vulkan instance of this process loaded it first, or it is not "
+                    "installed (Debian: vulkan-validationlayers)");
             }
         } else {
             Check(D3D12CreateDevice(nullptr, D3D_FEATURE_LEVEL_11_0, Iid<ID3D12Device>(),

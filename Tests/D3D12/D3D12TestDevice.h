@@ -99,6 +99,10 @@ public:
     D3D12TestDevice& operator=(const D3D12TestDevice&) = delete;
 
     bool ok() const { return error_.empty(); }
+    // Whether the device failed only because the validation layer was already loaded by another
+    // Vulkan instance of this process (it reads its settings once per process): in a process of
+    // its own the device comes up.
+    bool validationLayerTakenByTheProcess() const { return layerNotOurs_; }
     const std::string& error() const { return error_; }
     ID3D12Device* Device() const { return device_.Get(); }
     ID3D12CommandQueue* Queue() const { return queue_.Get(); }
@@ -154,6 +158,7 @@ private:
     void MakeSampleHelpers();
 
     std::string error_;
+    bool layerNotOurs_ = false;
     std::string logPath_;
     size_t logRead_ = 0;
     Com<ID3D12Device> device_;

@@ -281,6 +281,14 @@ void ContextImpl::RecordEntry(ID3D12GraphicsCommandList* list, const CallResourc
         // cleared, so that GetCallTimings sees which of this call's the GPU has resolved.
         std::memset(timestampsMapped_ + first, 0, (1 + plan.count) * sizeof(uint64_t));
         list->EndQuery(queries_, D3D12_QUERY_TYPE_TIMESTAMP, first);
+        // As on Vulkan: lavapipe (under vkd3d too) takes a timestamp at its next flush and runs a
+        // dispatch at once, so without a barrier here the start stamp came after LinearizeDepth
+        // (0.01 ms for 6 ms of work at 640x360). A barrier is a flush there; on a GPU it waits
+        // for nothing, the entry barriers having ordered everything before.
+        D3D12_RESOURCE_BARRIER flush{};
+        flush.Type = D3D12_RESOURCE_BARRIER_TYPE_UAV;
+        flush.UAV.pResource = nullptr;
+        list->ResourceBarrier(1, &flush);
     }
     ID3D12DescriptorHeap* heaps[] = {info_.shaderVisibleCbvSrvUav.heap};
     list->SetDescriptorHeaps(1, heaps);

@@ -1,0 +1,179 @@
+// The Vulkan benchmark's twin on D3D12 (Tests/Benchmarks/VulkanBenchmark.cpp): GPU time per pass
+// and in total (the D3D12 context's timestamps, GetCallTimings), median over many frames after
+// warm-up, for the same configurations over the same procedural scene and cameras (in the D3D
+// convention), on native D3D12 from libvkd3d-utils over whatever Vulkan driver the loader gives
+// (lavapipe here). Each frame is its own submission, waited for; "wall ms" is the CPU's elapsed
+// time per frame, submission and wait included: on a software rasterizer, the cost of a frame as
+// the application sees it. Not a test: figures only (a smoke run is registered as one).
+#include <hbao/D3D12.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "BenchmarkViews.h"
+#include "D3D12TestDevice.h"
+#include "ProceduralScene.h"
+
+namespace {
+
+using hbao::testing::Check;
+using hbao::testing::Com;
+using hbao::testing::D3D12TestDevice;
+using hbao::testing::D3D12TestTexture;
+using hbao::testing::Iid;
+namespace d3d12 = hbao::d3d12;
+
+constexpr uint32_t kCallsInFlight = 4;
+
+struct Figures {
+    double totalMs = 0.0, wallMs = 0.0;
+    std::vector<std::pair<std::string, double>> passes;  // median ms of each pass
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"HBAO+ D3D12 benchmark (vkd3d)"};
+    std::vector<std::string> sizes;
+    uint32_t frames = 50, warmup = 5;
+    std::string blur = "two";
+    app.add_option("--size", sizes, "WxH, repeatable")->default_val("640x360");
+    app.add_option("--frames", frames, "measured frames")->check(CLI::Range(1, 1000));
+    app.add_option("--warmup", warmup, "frames before measuring")->check(CLI::Range(0, 100));
+    app.add_option("--blur-passes", blur,
+                   "two (the plan Vulkan's Auto takes on a CPU device) or fused")
+        ->check(CLI::IsMember({"two", "fused"}));
+    CLI11_PARSE(app, argc, argv);
+    if (sizes.empty()) sizes.push_back("640x360");
+
+    D3D12TestDevice d(false);
+    if (!d.ok()) {
+        std::fprintf(stderr, "error: %s\n", d.error().c_str());
+        return 1;
+    }
+    try {
+        ID3D12Device* device = d.Device();
+        Com<ID3D12DescriptorHeap> views, rtvs;
+        D3D12_DESCRIPTOR_HEAP_DESC heap = {};
+        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
+        heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(kCallsInFlight);
+        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
+        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), views.Out()),
+              "CreateDescriptorHeap");
+        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
+        heap.NumDescriptors = d3d12::RenderTargetViewCount(kCallsInFlight);
+        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
+        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), rtvs.Out()),
+              "CreateDescriptorHeap");
+        d3d12::ContextCreateInfo info;
+        info.device = device;
+        info.maxCallsInFlight = kCallsInFlight;
+        info.shaderVisibleCbvSrvUav = {views.Get(), 0,
+                                       d3d12::CbvSrvUavDescriptorCount(kCallsInFlight)};
+        info.renderTargetViews = {rtvs.Get(), 0, d3d12::RenderTargetViewCount(kCallsInFlight)};
+        info.enableTimestamps = true;
+        info.timestampQueue = d.Queue();
+        info.blurPasses = blur == "fused" ? hbao::BlurPasses::Fused : hbao::BlurPasses::Two;
+        d3d12::Context* context = nullptr;
+        const hbao::Result made = d3d12::CreateContext(info, &context);
+        if (!made) {
+            std::fprintf(stderr, "error: CreateContext: %s\n", made.detail);
+            return 1;
+        }
+        std::printf("device: %s; blur: %s\n", D3D12TestDevice::Runtime(), blur.c_str());
+        std::vector<std::string> table;
+        for (const std::string& size : sizes) {
+            uint32_t w = 0, h = 0;
+            if (!hbao::testing::ParseBenchmarkSize(size, &w, &h)) return 2;
+            for (const hbao::testing::BenchmarkView& view : hbao::testing::kBenchmarkViews) {
+                hbao::scenes::Camera camera;
+                const auto scene = hbao::testing::RenderBenchmarkView(
+                    view, hbao::scenes::Convention::D3D, w, h, &camera);
+                D3D12TestTexture depth =
+                    d.MakeTexture(DXGI_FORMAT_D32_FLOAT, w, h, 1, 1, D3D12_RESOURCE_FLAG_NONE);
+                d.Upload(depth, scene.hardwareDepth.texels.data());
+                D3D12TestTexture second =
+                    d.MakeTexture(DXGI_FORMAT_D32_FLOAT, w, h, 1, 1, D3D12_RESOURCE_FLAG_NONE);
+                d.Upload(second, scene.secondHardwareDepth.texels.data());
+                const auto readable = D3D12_RESOURCE_STATE_DEPTH_READ |
+                                      D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE;
+                d.Transition(depth, readable);
+                d.Transition(second, readable);
+                D3D12TestTexture output =
+                    d.MakeTexture(DXGI_FORMAT_R8G8B8A8_UNORM, w, h, 1, 1,
+                                  D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS |
+                                      D3D12_RESOURCE_FLAG_ALLOW_RENDER_TARGET);
+                const float white[4] = {1, 1, 1, 1};
+                d.Clear(output, white);
+                for (const hbao::testing::BenchmarkConfig& config :
+                     hbao::testing::BenchmarkConfigs(view)) {
+                    d3d12::InputData input;
+                    input.depth.projection = hbao::scenes::ToProjection(camera);
+                    input.depthTexture = {depth.resource.Get(), {}, depth.state, {w, h, 1}};
+                    if (config.dualLayer)
+                        input.secondDepthTexture = {
+                            second.resource.Get(), {}, second.state, {w, h, 1}};
+                    d3d12::OutputData out;
+                    out.target.resource = output.resource.Get();
+                    out.target.state = output.state;
+                    out.target.info = {w, h, 1};
+                    std::vector<double> totals, walls;
+                    std::vector<std::vector<double>> passMs;
+                    std::vector<std::string> passNames;
+                    for (uint32_t frame = 0; frame < warmup + frames; ++frame) {
+                        const auto start = std::chrono::steady_clock::now();
+                        const hbao::Result r =
+                            context->RenderAO(d.List(), input, config.parameters, out);
+                        d.Submit();
+                        const double wall = std::chrono::duration<double, std::milli>(
+                                                std::chrono::steady_clock::now() - start)
+                                                .count();
+                        if (!r) {
+                            std::fprintf(stderr, "error: %s %s: %s\n", view.name, config.name,
+                                         r.detail);
+                            return 1;
+                        }
+                        if (frame < warmup) continue;
+                        hbao::PassTimings t;
+                        const hbao::Result got =
+                            context->GetCallTimings(context->GetStatistics().renderCalls - 1, &t);
+                        if (!got || !t.valid) {
+                            std::fprintf(stderr, "error: no timings for %s %s\n", view.name,
+                                         config.name);
+                            return 1;
+                        }
+                        totals.push_back(t.totalMilliseconds);
+                        walls.push_back(wall);
+                        passMs.resize(t.count);
+                        passNames.resize(t.count);
+                        for (uint32_t i = 0; i < t.count; ++i) {
+                            passNames[i] = t.passes[i].pass;
+                            passMs[i].push_back(t.passes[i].milliseconds);
+                        }
+                    }
+                    char row[512];
+                    int n =
+                        std::snprintf(row, sizeof(row), "%-10s %-34s %9.4f %9.3f  ", size.c_str(),
+                                      (std::string(view.name) + "/" + config.name).c_str(),
+                                      hbao::testing::Median(totals), hbao::testing::Median(walls));
+                    for (size_t i = 0; i < passNames.size() && n < 480; ++i)
+                        n += std::snprintf(row + n, sizeof(row) - size_t(n), " %s %.4f",
+                                           passNames[i].c_str(), hbao::testing::Median(passMs[i]));
+                    table.push_back(row);
+                }
+            }
+        }
+        std::printf("\n%-10s %-34s %9s %9s   %s\n", "size", "configuration", "total ms", "wall ms",
+                    "per pass (ms)");
+        for (const std::string& row : table)
+            std::printf("%s\n", row.c_str());
+        context->Release();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
