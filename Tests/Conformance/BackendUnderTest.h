@@ -108,14 +108,33 @@ bool OneTestPerProcess();
 
 // Runs the current test again, alone, in a new process of this program, which holds no GL
 // context yet, so a backend that cannot run in this process is still tested. Empty when that
-// process ran exactly this one test and it passed; otherwise why not, with the process's output.
-std::string RunThisTestInItsOwnProcess();
+// process ran exactly this one test and passed it (its "[  PASSED  ] 1 test." and this test's
+// "[       OK ]" line, which *verdict then holds); otherwise why not, with the process's output.
+std::string RunThisTestInItsOwnProcess(std::string* verdict);
 
 // For a test's SetUp, where `backend` cannot run in this process: under CTest (one test a
 // process) why the test fails; elsewhere it runs the test in a process of its own and returns why
-// that failed, or sets *passedThere when it passed. Empty and *passedThere false where the backend
-// can run here.
-std::string RunWhereTheBackendCan(const BackendUnderTest& backend, bool* passedThere);
+// that failed, or sets *passedThere to that process's "[       OK ]" line when it passed. Empty
+// and *passedThere empty where the backend can run here.
+std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* passedThere);
+
+// The start of a backend suite's SetUp (the conformance and stress suites): the backend came up,
+// and the test runs where the backend can. Where this process cannot hold the backend and the run
+// is not CTest's one test a process, the test runs alone in a new process of this program, and
+// its result there is its result here: a failure there fails it here with that process's output;
+// a pass there (checked above: exactly this test ran and passed) is reported here as a skip that
+// quotes that process's OK line, because the body cannot run in this process and would only
+// repeat what was checked. Under CTest the backend runs in the test's own process, or the test
+// fails; no test is skipped there.
+#define HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend)                                               \
+    do {                                                                                         \
+        ASSERT_EQ((backend).DeviceError(), "");                                                  \
+        std::string hbaoPassedThere;                                                             \
+        const std::string hbaoFailure = RunWhereTheBackendCan((backend), &hbaoPassedThere);      \
+        if (!hbaoFailure.empty()) FAIL() << hbaoFailure;                                         \
+        if (!hbaoPassedThere.empty())                                                            \
+            GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere; \
+    } while (false)
 
 // Factories, each in its backend's test folder.
 std::unique_ptr<BackendUnderTest> MakeVulkanBackend();

@@ -53,7 +53,8 @@ bool OneTestPerProcess() {
     return std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr;
 }
 
-std::string RunThisTestInItsOwnProcess() {
+std::string RunThisTestInItsOwnProcess(std::string* verdict) {
+    verdict->clear();
 #ifdef _WIN32
     // Only a GL backend needs a process of its own, and the Windows build has none.
     return "running a test in a process of its own is implemented on Linux only";
@@ -79,9 +80,12 @@ std::string RunThisTestInItsOwnProcess() {
     const int status = pclose(child);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         return command + " failed (status " + std::to_string(status) + "):\n" + output;
-    // A filter that matched nothing also exits 0.
-    if (output.find("[  PASSED  ] 1 test.") == std::string::npos)
-        return command + " did not run exactly this test:\n" + output;
+    // A filter that matched nothing also exits 0: the process must have run one test, this one,
+    // and passed it (a skip prints no OK line and passes no test).
+    const size_t ok = output.find("[       OK ] " + name + " (");
+    if (output.find("[  PASSED  ] 1 test.") == std::string::npos || ok == std::string::npos)
+        return command + " did not run exactly this test and pass it:\n" + output;
+    *verdict = output.substr(ok, output.find('\n', ok) - ok);
     return {};
 #endif
 }
@@ -97,15 +101,14 @@ BackendUnderTest& Backend(const std::string& name) {
     return *backend;
 }
 
-std::string RunWhereTheBackendCan(const BackendUnderTest& backend, bool* passedThere) {
-    *passedThere = false;
+std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* passedThere) {
+    passedThere->clear();
     const std::string notHere = backend.NotRunnableHere();
     if (notHere.empty()) return {};
     if (OneTestPerProcess())
         return backend.Name() + " cannot run in a process of its own: " + notHere;
-    const std::string failed = RunThisTestInItsOwnProcess();
+    const std::string failed = RunThisTestInItsOwnProcess(passedThere);
     if (!failed.empty()) return notHere + "\n" + failed;
-    *passedThere = true;
     return {};
 }
 

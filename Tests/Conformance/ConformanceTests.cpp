@@ -369,14 +369,7 @@ protected:
     virtual std::string BackendName() const = 0;
     void SetUp() override {
         backend_ = &Backend(BackendName());
-        ASSERT_EQ(backend_->DeviceError(), "");
-        bool passedThere = false;
-        const std::string failure = RunWhereTheBackendCan(*backend_, &passedThere);
-        if (!failure.empty()) FAIL() << failure;
-        // Checked: a process of its own ran exactly this test and it passed. The body cannot run
-        // here (this backend cannot share the process), so it is not run twice; under CTest,
-        // one test a process, this is never reached.
-        if (passedThere) GTEST_SKIP() << "passed in a process of its own";
+        HBAO_SET_UP_WHERE_THE_BACKEND_CAN(*backend_);
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});
         ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;

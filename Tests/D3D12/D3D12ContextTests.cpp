@@ -171,18 +171,18 @@ TEST(D3D12Context, CreateContextChecksItsArguments) {
 TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    // The context lends no RTV range, so that a composite is refused; the good calls need an output
-    // the compute passes write.
-    if (!d.TypedUavLoads(DXGI_FORMAT_R32G32B32A32_FLOAT)) {
-        GTEST_SKIP() << d.Runtime() << " reports no typed UAV loads of R32G32B32A32_FLOAT "
-                     << "(TypedUAVLoadAdditionalFormats is false), so every output is drawn "
-                     << "through the composite, which needs the RTV range this test lends none of";
-    }
+    // The context lends an RTV range, so that its calls work whichever way the runtime has the
+    // output written (vkd3d 1.2 here loads it from a typed UAV; wine's vkd3d 1.14 draws every
+    // output through the composite); a second one lends none, for the composite it must refuse.
     LentHeaps heaps(d.Device(), kCalls);
-    d3d12::ContextCreateInfo withoutRtvs = heaps.Info(d.Device(), kCalls);
-    withoutRtvs.renderTargetViews = {};
     d3d12::Context* context = nullptr;
-    Result r = d3d12::CreateContext(withoutRtvs, &context);
+    Result r = d3d12::CreateContext(heaps.Info(d.Device(), kCalls), &context);
+    ASSERT_TRUE(r.Ok()) << r.detail;
+    LentHeaps ownHeaps(d.Device(), kCalls);  // two contexts never share a lent range
+    d3d12::ContextCreateInfo withoutRtvs = ownHeaps.Info(d.Device(), kCalls);
+    withoutRtvs.renderTargetViews = {};
+    d3d12::Context* contextWithoutRtvs = nullptr;
+    r = d3d12::CreateContext(withoutRtvs, &contextWithoutRtvs);
     ASSERT_TRUE(r.Ok()) << r.detail;
     Frame f = MakeFrame(d);
     D3D12TestBuffer notATexture = d.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 4096, false);
@@ -199,6 +199,7 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
         std::function<void(d3d12::InputData&, d3d12::OutputData&, Parameters&)> mutate;
         Status status;
         const char* field;
+        bool withoutRtvRange = false;  // on the context that lends no RTV range
     };
     const Bad cases[] = {
         {"null depth", [](auto& i, auto&, auto&) { i.depthTexture.resource = nullptr; },
@@ -251,7 +252,7 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
          [&renderTarget](auto&, auto& o, auto&) {
              o.target.resource = renderTarget.resource.Get();
          },
-         Status::D3D12InsufficientDescriptors, "output.target.renderTargetView"},
+         Status::D3D12InsufficientDescriptors, "output.target.renderTargetView", true},
         {"parameters out of range", [](auto&, auto&, auto& p) { p.radius = -1.0f; },
          Status::ParameterOutOfRange, "radius"},
         {"a combination of switches not prebuilt",
@@ -267,12 +268,13 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
         d3d12::OutputData output = f.out;
         Parameters parameters;
         c.mutate(input, output, parameters);
-        const uint64_t calls = context->GetStatistics().renderCalls;
-        r = context->RenderAO(d.List(), input, parameters, output);
+        d3d12::Context* on = c.withoutRtvRange ? contextWithoutRtvs : context;
+        const uint64_t calls = on->GetStatistics().renderCalls;
+        r = on->RenderAO(d.List(), input, parameters, output);
         EXPECT_EQ(r.status, c.status) << c.name << ": " << StatusName(r.status) << ": " << r.detail;
         EXPECT_NE(std::string(r.detail).find(c.field), std::string::npos)
             << c.name << ": " << r.detail;
-        EXPECT_EQ(context->GetStatistics().renderCalls, calls) << c.name;
+        EXPECT_EQ(on->GetStatistics().renderCalls, calls) << c.name;
     }
     r = context->RenderAO(nullptr, f.input, Parameters{}, f.out);
     EXPECT_EQ(r.status, Status::NullArgument) << r.detail;
@@ -286,6 +288,7 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
     EXPECT_LT(*std::min_element(ao.begin(), ao.end()), 1.0f - 2.0f / 255)
         << "the good call drew AO";
     ExpectNoValidationMessages(d);
+    contextWithoutRtvs->Release();
     context->Release();
 }
 

@@ -541,14 +541,7 @@ protected:
     void SetUp() override {
         Current() = nullptr;
         BackendUnderTest& backend = Backend(BackendName());
-        ASSERT_EQ(backend.DeviceError(), "");
-        bool passedThere = false;
-        const std::string failure = RunWhereTheBackendCan(backend, &passedThere);
-        if (!failure.empty()) FAIL() << failure;
-        // Checked: a process of its own ran exactly this test and it passed. The body cannot run
-        // here (this backend cannot share the process), so it is not run twice; under CTest,
-        // one test a process, this is never reached.
-        if (passedThere) GTEST_SKIP() << "passed in a process of its own";
+        HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend);
         if (backend.Context() == nullptr) {
             const Result r = backend.CreateContext({});
             ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
