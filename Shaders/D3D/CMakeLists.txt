@@ -68,12 +68,13 @@ function(hbao_dxbc_variant module source profile name)
                 ${HBAO_D3D_SCRIPTS}/fixup_hlsl.py
         COMMENT "spirv-cross: ${source} -> ${name}.hlsl"
         VERBATIM)
-    # The module's first variant also checks that the switches it is looked up on are all that
-    # change its code (build_dxbc.py --check-reads).
+    # The first variant of each of the module's sources (the composite's two stages are two files
+    # of one module) also checks that the switches it is looked up on are all that change its code
+    # (build_dxbc.py --check-reads).
     set(check)
-    if(NOT module IN_LIST hbao_checked_modules)
+    if(NOT "${module}/${source}" IN_LIST hbao_checked_modules)
         set(check --check-reads)
-        set(hbao_checked_modules ${hbao_checked_modules} ${module} PARENT_SCOPE)
+        set(hbao_checked_modules ${hbao_checked_modules} "${module}/${source}" PARENT_SCOPE)
     endif()
     add_custom_command(
         OUTPUT ${base}.inc

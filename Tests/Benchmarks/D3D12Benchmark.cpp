@@ -19,11 +19,8 @@
 
 namespace {
 
-using hbao::testing::Check;
-using hbao::testing::Com;
 using hbao::testing::D3D12TestDevice;
 using hbao::testing::D3D12TestTexture;
-using hbao::testing::Iid;
 namespace d3d12 = hbao::d3d12;
 
 constexpr uint32_t kCallsInFlight = 4;
@@ -55,25 +52,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     try {
-        ID3D12Device* device = d.Device();
-        Com<ID3D12DescriptorHeap> views, rtvs;
-        D3D12_DESCRIPTOR_HEAP_DESC heap = {};
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-        heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
-        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), views.Out()),
-              "CreateDescriptorHeap");
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
-        heap.NumDescriptors = d3d12::RenderTargetViewCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
-        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), rtvs.Out()),
-              "CreateDescriptorHeap");
-        d3d12::ContextCreateInfo info;
-        info.device = device;
-        info.maxCallsInFlight = kCallsInFlight;
-        info.shaderVisibleCbvSrvUav = {views.Get(), 0,
-                                       d3d12::CbvSrvUavDescriptorCount(kCallsInFlight)};
-        info.renderTargetViews = {rtvs.Get(), 0, d3d12::RenderTargetViewCount(kCallsInFlight)};
+        const hbao::testing::D3D12LentHeaps heaps(d.Device(), kCallsInFlight);
+        d3d12::ContextCreateInfo info = heaps.Info();
         info.enableTimestamps = true;
         info.timestampQueue = d.Queue();
         info.blurPasses = blur == "fused" ? hbao::BlurPasses::Fused : hbao::BlurPasses::Two;

@@ -27,19 +27,8 @@ DXGI_FORMAT ToDxgi(OutputFormat f) {
 class D3D12Backend final : public BackendUnderTest {
 public:
     D3D12Backend() {
-        if (!device_.ok()) return;
-        ID3D12Device* d = device_.Device();
-        D3D12_DESCRIPTOR_HEAP_DESC heap = {};
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-        heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
-        Check(d->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), views_.Out()),
-              "CreateDescriptorHeap (lent CBV/SRV/UAV)");
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
-        heap.NumDescriptors = d3d12::RenderTargetViewCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
-        Check(d->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), rtvs_.Out()),
-              "CreateDescriptorHeap (lent RTV)");
+        if (device_.ok())
+            heaps_ = std::make_unique<D3D12LentHeaps>(device_.Device(), kCallsInFlight);
     }
     ~D3D12Backend() override {
         ReleaseFrame();
@@ -61,12 +50,7 @@ public:
 
     Result CreateContext(const ContextOptions& options) override {
         ReleaseContext();
-        d3d12::ContextCreateInfo info;
-        info.device = device_.Device();
-        info.shaderVisibleCbvSrvUav = {views_.Get(), 0,
-                                       d3d12::CbvSrvUavDescriptorCount(kCallsInFlight)};
-        info.renderTargetViews = {rtvs_.Get(), 0, d3d12::RenderTargetViewCount(kCallsInFlight)};
-        info.maxCallsInFlight = kCallsInFlight;
+        d3d12::ContextCreateInfo info = heaps_->Info();
         info.enableTimestamps = options.timestamps;
         info.timestampQueue = device_.Queue();
         info.blurPasses = options.blurPasses;
@@ -187,7 +171,7 @@ private:
     }
 
     D3D12TestDevice device_;
-    Com<ID3D12DescriptorHeap> views_, rtvs_;
+    std::unique_ptr<D3D12LentHeaps> heaps_;
     d3d12::Context* context_ = nullptr;
     D3D12TestTexture depth_, second_, normals_, out_;
 };

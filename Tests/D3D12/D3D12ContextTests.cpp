@@ -26,32 +26,6 @@ using scenes::Convention;
 
 constexpr uint32_t kWidth = 48, kHeight = 32, kCalls = 4;
 
-// The lent descriptor ranges of one context.
-struct LentHeaps {
-    Com<ID3D12DescriptorHeap> views, rtvs;
-    LentHeaps(ID3D12Device* device, uint32_t calls, uint32_t extraViews = 0) {
-        D3D12_DESCRIPTOR_HEAP_DESC heap = {};
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-        heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(calls) + extraViews;
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
-        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), views.Out()),
-              "CreateDescriptorHeap");
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
-        heap.NumDescriptors = d3d12::RenderTargetViewCount(calls);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
-        Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), rtvs.Out()),
-              "CreateDescriptorHeap");
-    }
-    d3d12::ContextCreateInfo Info(ID3D12Device* device, uint32_t calls) const {
-        d3d12::ContextCreateInfo info;
-        info.device = device;
-        info.maxCallsInFlight = calls;
-        info.shaderVisibleCbvSrvUav = {views.Get(), 0, d3d12::CbvSrvUavDescriptorCount(calls)};
-        info.renderTargetViews = {rtvs.Get(), 0, d3d12::RenderTargetViewCount(calls)};
-        return info;
-    }
-};
-
 // A frame of the courtyard: its depth (R32F, a shader resource) and an RGBA32F output that both
 // paths can write (a render target, cleared, with unordered access).
 struct Frame {
@@ -102,7 +76,7 @@ std::vector<float> RedChannel(const std::vector<float>& rgba) {
 TEST(D3D12Context, CreateContextChecksItsArguments) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     struct Bad {
         const char* name;
         std::function<void(d3d12::ContextCreateInfo&)> mutate;
@@ -139,7 +113,7 @@ TEST(D3D12Context, CreateContextChecksItsArguments) {
     };
     const unsigned long references = d.DeviceReferences();
     for (const Bad& c : cases) {
-        d3d12::ContextCreateInfo info = heaps.Info(d.Device(), kCalls);
+        d3d12::ContextCreateInfo info = heaps.Info();
         c.mutate(info);
         d3d12::Context* context = reinterpret_cast<d3d12::Context*>(1);
         const Result r = d3d12::CreateContext(info, &context);
@@ -157,7 +131,7 @@ TEST(D3D12Context, CreateContextChecksItsArguments) {
     Com<ID3D12DescriptorHeap> notVisible;
     Check(d.Device()->CreateDescriptorHeap(&cpuOnly, Iid<ID3D12DescriptorHeap>(), notVisible.Out()),
           "CreateDescriptorHeap");
-    d3d12::ContextCreateInfo info = heaps.Info(d.Device(), kCalls);
+    d3d12::ContextCreateInfo info = heaps.Info();
     info.shaderVisibleCbvSrvUav.heap = notVisible.Get();
     d3d12::Context* context = nullptr;
     const Result r = d3d12::CreateContext(info, &context);
@@ -174,12 +148,12 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
     // The context lends an RTV range, so that its calls work whichever way the runtime has the
     // output written (vkd3d 1.2 here loads it from a typed UAV; wine's vkd3d 1.14 draws every
     // output through the composite); a second one lends none, for the composite it must refuse.
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     d3d12::Context* context = nullptr;
-    Result r = d3d12::CreateContext(heaps.Info(d.Device(), kCalls), &context);
+    Result r = d3d12::CreateContext(heaps.Info(), &context);
     ASSERT_TRUE(r.Ok()) << r.detail;
-    LentHeaps ownHeaps(d.Device(), kCalls);  // two contexts never share a lent range
-    d3d12::ContextCreateInfo withoutRtvs = ownHeaps.Info(d.Device(), kCalls);
+    D3D12LentHeaps ownHeaps(d.Device(), kCalls);  // two contexts never share a lent range
+    d3d12::ContextCreateInfo withoutRtvs = ownHeaps.Info();
     withoutRtvs.renderTargetViews = {};
     d3d12::Context* contextWithoutRtvs = nullptr;
     r = d3d12::CreateContext(withoutRtvs, &contextWithoutRtvs);
@@ -299,9 +273,9 @@ TEST(D3D12Context, BadInputIsRefusedNamingTheFieldAndRecordsNothing) {
 TEST(D3D12Context, ApplicationViewsAndDeclaredStatesAreHonoured) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     d3d12::Context* context = nullptr;
-    Result r = d3d12::CreateContext(heaps.Info(d.Device(), kCalls), &context);
+    Result r = d3d12::CreateContext(heaps.Info(), &context);
     ASSERT_TRUE(r.Ok()) << r.detail;
 
     Frame own = MakeFrame(d);
@@ -384,9 +358,9 @@ TEST(D3D12Context, ApplicationViewsAndDeclaredStatesAreHonoured) {
 TEST(D3D12Context, CallsInFlightDoNotOverwriteEachOther) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     d3d12::Context* context = nullptr;
-    Result r = d3d12::CreateContext(heaps.Info(d.Device(), kCalls), &context);
+    Result r = d3d12::CreateContext(heaps.Info(), &context);
     ASSERT_TRUE(r.Ok()) << r.detail;
     const float radii[3] = {0.5f, 1.5f, 4.0f};
     std::vector<float> alone[3];
@@ -417,8 +391,8 @@ TEST(D3D12Context, CallsInFlightDoNotOverwriteEachOther) {
 TEST(D3D12Context, TimingsAreReadyOnlyOnceResolved) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
-    d3d12::ContextCreateInfo info = heaps.Info(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
+    d3d12::ContextCreateInfo info = heaps.Info();
     info.enableTimestamps = true;
     info.timestampQueue = d.Queue();
     d3d12::Context* context = nullptr;
@@ -447,9 +421,9 @@ TEST(D3D12Context, TimingsAreReadyOnlyOnceResolved) {
 TEST(D3D12Context, RepeatedFramesCreateNothingAndAllocateNothing) {
     D3D12TestDevice d(false);
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     d3d12::Context* context = nullptr;
-    Result r = d3d12::CreateContext(heaps.Info(d.Device(), kCalls), &context);
+    Result r = d3d12::CreateContext(heaps.Info(), &context);
     ASSERT_TRUE(r.Ok()) << r.detail;
     Frame f = MakeFrame(d);
     d3d12::OutputData blended = f.out;
@@ -483,9 +457,9 @@ TEST(D3D12Context, RepeatedFramesCreateNothingAndAllocateNothing) {
 TEST(D3D12Context, ReleaseLeavesNothingAlive) {
     D3D12TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    LentHeaps heaps(d.Device(), kCalls);
+    D3D12LentHeaps heaps(d.Device(), kCalls);
     const unsigned long references = d.DeviceReferences();
-    d3d12::ContextCreateInfo info = heaps.Info(d.Device(), kCalls);
+    d3d12::ContextCreateInfo info = heaps.Info();
     info.enableTimestamps = true;
     info.timestampQueue = d.Queue();
     d3d12::Context* context = nullptr;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <glm/gtc/packing.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,19 +25,6 @@ void Check(HRESULT hr, const char* what) {
 }
 
 namespace {
-
-float HalfToFloat(uint16_t h) {
-    const uint32_t sign = (h & 0x8000u) << 16, exponent = (h >> 10) & 0x1fu, mantissa = h & 0x3ffu;
-    if (exponent == 0) {
-        const float value = std::ldexp(static_cast<float>(mantissa), -24);
-        return sign ? -value : value;
-    }
-    uint32_t bits = sign | ((exponent + 112u) << 23) | (mantissa << 13);
-    if (exponent == 31) bits = sign | 0x7f800000u | (mantissa << 13);
-    float f;
-    std::memcpy(&f, &bits, 4);
-    return f;
-}
 
 #ifndef _WIN32
 // Sets an environment variable for the lifetime of the object, then puts the old value back.
@@ -376,7 +364,7 @@ std::vector<float> D3D12TestDevice::ReadResource(ID3D12Resource* resource, DXGI_
             } else if (bytesPerValue == 2) {
                 uint16_t h;
                 std::memcpy(&h, row + 2 * i, 2);
-                v = HalfToFloat(h);
+                v = glm::unpackHalf1x16(h);
             } else {
                 std::memcpy(&v, row + 4 * i, 4);
             }
@@ -587,6 +575,29 @@ std::vector<float> D3D12TestDevice::ReadSamples(D3D12TestTexture& t) {
     std::vector<float> values(words.size());
     std::memcpy(values.data(), words.data(), words.size() * 4);
     return values;
+}
+
+D3D12LentHeaps::D3D12LentHeaps(ID3D12Device* d, uint32_t n) : device(d), calls(n) {
+    D3D12_DESCRIPTOR_HEAP_DESC heap = {};
+    heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
+    heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(calls);
+    heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
+    Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), views.Out()),
+          "CreateDescriptorHeap (lent CBV/SRV/UAV)");
+    heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
+    heap.NumDescriptors = d3d12::RenderTargetViewCount(calls);
+    heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
+    Check(device->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), rtvs.Out()),
+          "CreateDescriptorHeap (lent RTV)");
+}
+
+d3d12::ContextCreateInfo D3D12LentHeaps::Info() const {
+    d3d12::ContextCreateInfo info;
+    info.device = device;
+    info.maxCallsInFlight = calls;
+    info.shaderVisibleCbvSrvUav = {views.Get(), 0, d3d12::CbvSrvUavDescriptorCount(calls)};
+    info.renderTargetViews = {rtvs.Get(), 0, d3d12::RenderTargetViewCount(calls)};
+    return info;
 }
 
 }  // namespace hbao::testing

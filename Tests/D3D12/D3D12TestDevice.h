@@ -14,6 +14,8 @@
 #include <vkd3d_utils.h>
 #endif
 
+#include <hbao/D3D12.h>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -178,6 +180,17 @@ private:
         Com<ID3D12PipelineState> pipeline;
     };
     std::vector<WritePipeline> writeSamples_;
+};
+
+// The descriptor ranges one context is lent, in heaps of their own sized for `calls` calls in
+// flight, and the create info that lends them on `device`.
+struct D3D12LentHeaps {
+    D3D12LentHeaps(ID3D12Device* device, uint32_t calls);
+    d3d12::ContextCreateInfo Info() const;
+
+    ID3D12Device* device;
+    uint32_t calls;
+    Com<ID3D12DescriptorHeap> views, rtvs;
 };
 
 }  // namespace hbao::testing

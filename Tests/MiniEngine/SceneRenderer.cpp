@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <glm/gtc/packing.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "Scene.frag.h"
@@ -413,20 +414,13 @@ void SceneRenderer::RecordNormalsReadback(VkCommandBuffer cb) {
 
 Image<Float4> SceneRenderer::ReadBackNormals() const {
     const uint32_t w = targets_.width, h = targets_.height;
-    const auto half = [](uint16_t bits) {
-        const int exponent = (bits >> 10) & 0x1f;
-        const double mantissa = bits & 0x3ff;
-        const double magnitude = exponent == 0    ? std::ldexp(mantissa, -24)
-                                 : exponent == 31 ? (mantissa != 0 ? NAN : INFINITY)
-                                                  : std::ldexp(1024.0 + mantissa, exponent - 25);
-        return static_cast<float>((bits & 0x8000) ? -magnitude : magnitude);
-    };
     Image<Float4> normals(w, h);
     const auto* bytes = static_cast<const uint8_t*>(normalsReadback_.mapped);
     for (size_t i = 0; i < normals.texels.size(); ++i) {
         uint16_t texel[4];
         std::memcpy(texel, bytes + 8 * i, 8);
-        normals.texels[i] = {half(texel[0]), half(texel[1]), half(texel[2]), half(texel[3])};
+        normals.texels[i] = {glm::unpackHalf1x16(texel[0]), glm::unpackHalf1x16(texel[1]),
+                             glm::unpackHalf1x16(texel[2]), glm::unpackHalf1x16(texel[3])};
     }
     return normals;
 }

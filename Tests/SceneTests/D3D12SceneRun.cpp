@@ -10,11 +10,8 @@
 
 namespace hbao::scenetests {
 
-using testing::Check;
-using testing::Com;
 using testing::D3D12TestDevice;
 using testing::D3D12TestTexture;
-using testing::Iid;
 
 namespace {
 constexpr uint32_t kCallsInFlight = 4;
@@ -22,7 +19,7 @@ constexpr uint32_t kCallsInFlight = 4;
 
 struct D3D12SceneRunner::State {
     D3D12TestDevice device;
-    Com<ID3D12DescriptorHeap> views, rtvs;
+    std::unique_ptr<testing::D3D12LentHeaps> heaps;
     d3d12::Context* context = nullptr;
     ~State() {
         if (context != nullptr) context->Release();
@@ -36,24 +33,8 @@ D3D12SceneRunner::D3D12SceneRunner() : state_(std::make_unique<State>()) {
         return;
     }
     try {
-        ID3D12Device* d = s.device.Device();
-        D3D12_DESCRIPTOR_HEAP_DESC heap = {};
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;
-        heap.NumDescriptors = d3d12::CbvSrvUavDescriptorCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_SHADER_VISIBLE;
-        Check(d->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), s.views.Out()),
-              "CreateDescriptorHeap");
-        heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_RTV;
-        heap.NumDescriptors = d3d12::RenderTargetViewCount(kCallsInFlight);
-        heap.Flags = D3D12_DESCRIPTOR_HEAP_FLAG_NONE;
-        Check(d->CreateDescriptorHeap(&heap, Iid<ID3D12DescriptorHeap>(), s.rtvs.Out()),
-              "CreateDescriptorHeap");
-        d3d12::ContextCreateInfo info;
-        info.device = d;
-        info.maxCallsInFlight = kCallsInFlight;
-        info.shaderVisibleCbvSrvUav = {s.views.Get(), 0,
-                                       d3d12::CbvSrvUavDescriptorCount(kCallsInFlight)};
-        info.renderTargetViews = {s.rtvs.Get(), 0, d3d12::RenderTargetViewCount(kCallsInFlight)};
+        s.heaps = std::make_unique<testing::D3D12LentHeaps>(s.device.Device(), kCallsInFlight);
+        d3d12::ContextCreateInfo info = s.heaps->Info();
         // The blur as the plugin's Vulkan context runs it on lavapipe (BlurPasses::Auto there).
         info.blurPasses = BlurPasses::Two;
         const Result r = d3d12::CreateContext(info, &s.context);

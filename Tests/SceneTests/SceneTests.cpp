@@ -144,6 +144,34 @@ std::string ScenePath(const std::string& scene) {
     return std::string(HBAO_SOURCE_DIR) + "/" + scene;
 }
 
+// The image a case is judged by: its main view, its debug view, or the AO view as grey.
+Image<Float4> CaseImage(const SceneCase& c, const mini::FrameImages& images) {
+    if (c.image == "composite") return images.composite;
+    if (c.image == "normals") return images.debugNormals;
+    Image<Float4> grey(c.width, c.height);
+    for (size_t i = 0; i < grey.texels.size(); ++i) {
+        const float a = static_cast<float>(images.ao.texels[i]);
+        grey.texels[i] = {a, a, a, 1.0f};
+    }
+    return grey;
+}
+
+// The largest difference of R, G and B over two images of one size, and where (the texel).
+double LargestRgbDifference(const Image<Float4>& a, const Image<Float4>& b, size_t* where) {
+    double largest = 0.0;
+    *where = 0;
+    for (size_t i = 0; i < a.texels.size(); ++i) {
+        const Float4 &x = a.texels[i], &y = b.texels[i];
+        const double d = std::max({double(std::abs(x.r - y.r)), double(std::abs(x.g - y.g)),
+                                   double(std::abs(x.b - y.b))});
+        if (d > largest) {
+            largest = d;
+            *where = i;
+        }
+    }
+    return largest;
+}
+
 // One engine for the whole run, with the validation layer on; scenes loaded once each.
 class Engine {
 public:
@@ -173,17 +201,7 @@ public:
     bool Render(const SceneCase& c, Image<Float4>* out, std::string* why) {
         CaseFrame frame;
         if (!RenderFrame(c, false, &frame, why)) return false;
-        if (c.image == "composite") {
-            *out = frame.result.images.composite;
-        } else if (c.image == "normals") {
-            *out = frame.result.images.debugNormals;
-        } else {
-            *out = Image<Float4>(c.width, c.height);
-            for (size_t i = 0; i < out->texels.size(); ++i) {
-                const float a = static_cast<float>(frame.result.images.ao.texels[i]);
-                out->texels[i] = {a, a, a, 1.0f};
-            }
-        }
+        *out = CaseImage(c, frame.result.images);
         return true;
     }
 
@@ -331,12 +349,8 @@ TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
         ASSERT_TRUE(vulkan.Render(c, &a, &why)) << c.name << " on Vulkan: " << why;
         ASSERT_TRUE(gl.Render(c, &b, &why)) << c.name << " on GL: " << why;
         ASSERT_EQ(a.texels.size(), b.texels.size()) << c.name;
-        double caseWorst = 0.0;
-        for (size_t i = 0; i < a.texels.size(); ++i) {
-            const Float4 &x = a.texels[i], &y = b.texels[i];
-            caseWorst = std::max({caseWorst, double(std::abs(x.r - y.r)),
-                                  double(std::abs(x.g - y.g)), double(std::abs(x.b - y.b))});
-        }
+        size_t where = 0;
+        const double caseWorst = LargestRgbDifference(a, b, &where);
         differing += caseWorst > 0.0;
         if (caseWorst > worst) {
             worst = caseWorst;
@@ -377,42 +391,25 @@ TEST(SceneBackends, D3D12AgreesWithVulkanWithinTwo255ths) {
         in.worldToView = frame.request.camera.WorldToViewForLibrary();
         in.parameters = frame.settings.parameters;
         in.renderMask = frame.settings.debugView;
-        const Image<Float4>* vulkanImage = &frame.result.images.debugNormals;
-        Image<Float4> vulkanAO(c.width, c.height);
-        for (size_t i = 0; i < vulkanAO.texels.size(); ++i) {
-            const float a = static_cast<float>(frame.result.images.ao.texels[i]);
-            vulkanAO.texels[i] = {a, a, a, 1.0f};
-        }
         if (c.image == "normals") {
             in.view = D3D12SceneInputs::View::DebugNormals;
             in.renderMask = RenderMask::DebugNormals;
         } else if (c.image == "composite") {
             in.view = D3D12SceneInputs::View::Composite;
-            vulkanImage = &frame.result.images.composite;
         }
         Image<Float4> d3d12Image;
         if (!d3d12.Render(in, &d3d12Image, &why)) {
             ADD_FAILURE() << c.name << " on D3D12: " << why;
             continue;
         }
-        ASSERT_EQ(d3d12Image.texels.size(), frame.result.images.ao.texels.size()) << c.name;
-        double caseWorst = 0.0;
+        // Both as the case is judged: the AO view's red channel as grey.
+        const Image<Float4> vulkanImage = CaseImage(c, frame.result.images);
+        if (in.view == D3D12SceneInputs::View::AO)
+            for (Float4& t : d3d12Image.texels)
+                t = {t.r, t.r, t.r, 1.0f};
+        ASSERT_EQ(d3d12Image.texels.size(), vulkanImage.texels.size()) << c.name;
         size_t worstTexel = 0;
-        for (size_t i = 0; i < d3d12Image.texels.size(); ++i) {
-            const Float4& x = d3d12Image.texels[i];
-            double difference = 0.0;
-            if (in.view == D3D12SceneInputs::View::AO) {
-                difference = std::abs(double(x.r) - frame.result.images.ao.texels[i]);
-            } else {
-                const Float4& y = vulkanImage->texels[i];
-                difference = std::max({double(std::abs(x.r - y.r)), double(std::abs(x.g - y.g)),
-                                       double(std::abs(x.b - y.b))});
-            }
-            if (difference > caseWorst) {
-                caseWorst = difference;
-                worstTexel = i;
-            }
-        }
+        const double caseWorst = LargestRgbDifference(d3d12Image, vulkanImage, &worstTexel);
         ++compared;
         if (caseWorst > worst) {
             worst = caseWorst;
@@ -420,16 +417,10 @@ TEST(SceneBackends, D3D12AgreesWithVulkanWithinTwo255ths) {
         }
         if (caseWorst > 2.0 / 255.0 + 1e-6) {
             // The two images and where they differ, beside the golden test's outputs.
-            const Image<Float4>& vulkanView =
-                in.view == D3D12SceneInputs::View::AO ? vulkanAO : *vulkanImage;
-            Image<Float4> d3d12View = d3d12Image;
-            if (in.view == D3D12SceneInputs::View::AO)
-                for (Float4& t : d3d12View.texels)
-                    t = {t.r, t.r, t.r, 1.0f};
             const auto d3d12Path = OutputPath(c.name + ".d3d12.png");
             const auto diffPath = OutputPath(c.name + ".d3d12-vs-vulkan.png");
-            WriteImage(d3d12Path, d3d12View);
-            WriteImage(diffPath, DifferenceHeatMap(d3d12View, vulkanView, Tolerance{2, 0.0}));
+            WriteImage(d3d12Path, d3d12Image);
+            WriteImage(diffPath, DifferenceHeatMap(d3d12Image, vulkanImage, Tolerance{2, 0.0}));
             ADD_FAILURE() << c.name << ": D3D12 and Vulkan differ by " << caseWorst * 255.0
                           << "/255 at (" << worstTexel % c.width << ", " << worstTexel / c.width
                           << ")\n  D3D12: " << d3d12Path.string()

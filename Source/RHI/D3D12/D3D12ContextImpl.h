@@ -18,6 +18,23 @@
 
 namespace hbao::d3d12 {
 
+// The application's resources a call reads or writes, once each (one resource may be given as
+// two inputs), with the state the passes need them in: moved there on entry and back on exit.
+struct ApplicationResources {
+    static constexpr uint32_t kMax = 4;
+    ID3D12Resource* resource[kMax] = {};
+    D3D12_RESOURCE_STATES declared[kMax] = {};
+    D3D12_RESOURCE_STATES used[kMax] = {};
+    uint32_t count = 0;
+    void Add(ID3D12Resource* r, D3D12_RESOURCE_STATES declaredState, D3D12_RESOURCE_STATES needed) {
+        for (uint32_t i = 0; i < count; ++i)
+            if (resource[i] == r) return;
+        resource[count] = r;
+        declared[count] = declaredState;
+        used[count++] = needed;
+    }
+};
+
 class ContextImpl final : public Context {
 public:
     Result Init(const ContextCreateInfo& info);
@@ -48,6 +65,7 @@ private:
         Targets* targets = nullptr;
         ID3D12PipelineState* pipelines[core::PassPlan::kMaxPasses] = {};
         ResourceFacts depth, secondDepth, normals, target;
+        ApplicationResources application;
         bool composite = false;             // the graphics composite writes the output
         DXGI_FORMAT outputUavFormat{};      // the compute passes' view of the output
         D3D12_CPU_DESCRIPTOR_HANDLE rtv{};  // the composite's

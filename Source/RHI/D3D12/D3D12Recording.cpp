@@ -33,23 +33,6 @@ D3D12_RESOURCE_BARRIER Transition(ID3D12Resource* resource, D3D12_RESOURCE_STATE
     return b;
 }
 
-// The application's resources a call reads or writes, once each (one resource may be given as
-// two inputs), with the state the passes need them in.
-struct ApplicationResources {
-    static constexpr uint32_t kMax = 4;
-    ID3D12Resource* resource[kMax] = {};
-    D3D12_RESOURCE_STATES declared[kMax] = {};
-    D3D12_RESOURCE_STATES used[kMax] = {};
-    uint32_t count = 0;
-    void Add(ID3D12Resource* r, D3D12_RESOURCE_STATES declaredState, D3D12_RESOURCE_STATES needed) {
-        for (uint32_t i = 0; i < count; ++i)
-            if (resource[i] == r) return;
-        resource[count] = r;
-        declared[count] = declaredState;
-        used[count++] = needed;
-    }
-};
-
 ApplicationResources ResourcesOf(const core::PassPlan& plan, const InputData& input,
                                  const OutputData& output, bool composite) {
     ApplicationResources a;
@@ -96,6 +79,7 @@ Result ContextImpl::RenderAO(ID3D12GraphicsCommandList* commandList, const Input
         r = PrepareComposite(output, &call);
         if (!r) return r;
     }
+    call.application = ResourcesOf(plan, input, output, call.composite);
     r = FindOrCreateTargets(core::BuildTargetLayout(plan), plan.tileCount, &call.targets);
     if (!r) return r;
     r = PreparePipelines(call);
@@ -257,7 +241,7 @@ void ContextImpl::RecordTimestamp(ID3D12GraphicsCommandList* list, uint64_t call
 void ContextImpl::RecordEntry(ID3D12GraphicsCommandList* list, const CallResources& call) {
     const core::PassPlan& plan = call.setup->plan;
     TargetSet& targets = call.targets->set;
-    const ApplicationResources app = ResourcesOf(plan, *call.input, *call.output, call.composite);
+    const ApplicationResources& app = call.application;
     D3D12_RESOURCE_BARRIER barriers[ApplicationResources::kMax + 2];
     UINT count = 0;
     for (uint32_t i = 0; i < app.count; ++i)
@@ -470,9 +454,8 @@ void ContextImpl::RecordPass(ID3D12GraphicsCommandList* list, const CallResource
 // finds them whichever order the command lists run in; the application's resources back in the
 // states it declared; the timestamps resolved.
 void ContextImpl::RecordExit(ID3D12GraphicsCommandList* list, const CallResources& call) {
-    const core::PassPlan& plan = call.setup->plan;
     TargetSet& targets = call.targets->set;
-    const ApplicationResources app = ResourcesOf(plan, *call.input, *call.output, call.composite);
+    const ApplicationResources& app = call.application;
     D3D12_RESOURCE_BARRIER
     barriers[core::TargetLayout::kMaxTargets + ApplicationResources::kMax + 2];
     UINT count = 0;
