@@ -90,9 +90,29 @@ std::string RunThisTestInItsOwnProcess(std::string* verdict) {
 #endif
 }
 
-BackendUnderTest& Backend(const std::string& name) {
+namespace {
+
+std::map<std::string, std::unique_ptr<BackendUnderTest>>& MadeBackends() {
     static std::map<std::string, std::unique_ptr<BackendUnderTest>> made;
-    std::unique_ptr<BackendUnderTest>& backend = made[name];
+    return made;
+}
+
+// Every backend made is released after the last test, while every library of the process is
+// still loaded. Left to the map's destructor at exit, the devices went in an order against the
+// static destructors of libraries loaded after the map was made (the Vulkan loader's layers,
+// which vkd3d calls into as a D3D12 device is destroyed), and a D3D12 conformance test that had
+// passed crashed its process at exit twice in some 250 CTest runs (no backtrace was caught).
+class ReleaseBackends final : public ::testing::Environment {
+public:
+    void TearDown() override { MadeBackends().clear(); }
+};
+[[maybe_unused]] ::testing::Environment* const kReleaseBackends =
+    ::testing::AddGlobalTestEnvironment(new ReleaseBackends);
+
+}  // namespace
+
+BackendUnderTest& Backend(const std::string& name) {
+    std::unique_ptr<BackendUnderTest>& backend = MadeBackends()[name];
     if (backend == nullptr) {
         for (const Entry& e : kBackends)
             if (name == e.name) backend = e.make();
