@@ -9,9 +9,29 @@ add_library(hbao_plugin STATIC ${HBAO_PLUGIN_SETTINGS_SOURCES} Source/HBAOPlugin
             Source/PluginResult.cpp Source/StartupStatus.cpp)
 target_include_directories(hbao_plugin PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Public>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_vulkan hbao_gl
+target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_gl
                       PRIVATE nlohmann_json::nlohmann_json
                               $<BUILD_INTERFACE:hbao_warnings>)
+# The backends the plugin renders with; an engine of another RHI is refused at start-up as
+# BackendNotBuilt. Vulkan is off by default on Windows, where nothing of this build can link a
+# Vulkan loader (Debian has no Windows one); an engine that turns it on links its own vulkan-1.
+# D3D12 is in where its backend is built (HBAO_BUILD_D3D12).
+set(hbao_plugin_vulkan_default ON)
+if(WIN32)
+    set(hbao_plugin_vulkan_default OFF)
+endif()
+option(HBAO_PLUGIN_VULKAN "The plugin renders on Vulkan engines (links hbao_vulkan)"
+       ${hbao_plugin_vulkan_default})
+if(HBAO_PLUGIN_VULKAN)
+    target_link_libraries(hbao_plugin PUBLIC hbao_vulkan)
+endif()
+set(hbao_plugin_d3d12 OFF)
+if(TARGET hbao_d3d12)
+    target_link_libraries(hbao_plugin PUBLIC hbao_d3d12)
+    set(hbao_plugin_d3d12 ON)
+endif()
+target_compile_definitions(hbao_plugin PRIVATE HBAO_PLUGIN_VULKAN=$<BOOL:${HBAO_PLUGIN_VULKAN}>
+                                               HBAO_PLUGIN_D3D12=$<BOOL:${hbao_plugin_d3d12}>)
 
 add_executable(hbao_cvar_table Tools/PrintConsoleVariableTable.cpp)
 target_link_libraries(hbao_cvar_table PRIVATE hbao_plugin hbao_warnings)

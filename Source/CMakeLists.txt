@@ -97,7 +97,7 @@ if(HBAO_BUILD_D3D12)
         target_link_libraries(hbao_d3d12 PUBLIC PkgConfig::VKD3D_UTILS)
     endif()
     target_link_libraries(hbao_d3d12 PUBLIC hbao_core
-                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> $<BUILD_INTERFACE:hbao_dxbc>
+                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> hbao_dxbc
                                   $<BUILD_INTERFACE:hbao_warnings>)
     # `D3D12_XXX_DESC desc{}` zero-fills the rest on purpose.
     target_compile_options(hbao_d3d12 PRIVATE -Wno-missing-field-initializers)

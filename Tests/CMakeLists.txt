@@ -3,13 +3,14 @@ include(GoogleTest)
 # The plugin's own tests, also built alone under ThreadSanitizer (the registry is shared between
 # the engine's threads and the render thread).
 add_executable(hbao_plugin_tests Unit/PluginDescriptorTests.cpp Unit/PluginRegistryTests.cpp
-               Unit/PluginSettingsTests.cpp)
+               Unit/PluginSettingsTests.cpp Unit/PluginStartupTests.cpp)
 target_link_libraries(hbao_plugin_tests PRIVATE hbao_plugin nlohmann_json::nlohmann_json
                       GTest::gtest GTest::gtest_main hbao_warnings)
 target_compile_definitions(hbao_plugin_tests PRIVATE
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
-    HBAO_README="${PROJECT_SOURCE_DIR}/README.md")
+    HBAO_README="${PROJECT_SOURCE_DIR}/README.md"
+    HBAO_TEST_PLUGIN_D3D12=$<TARGET_EXISTS:hbao_d3d12>)
 gtest_discover_tests(hbao_plugin_tests DISCOVERY_TIMEOUT 60)
 # plugin.json against its JSON schema, with a standard validator: Debian's python3-jsonschema,
 # so Debian's interpreter (another python3 earlier on PATH need not have the module).
@@ -129,10 +130,15 @@ if(HBAO_BUILD_D3D12)
                           hbao_test_scenes hbao_reference GTest::gtest GTest::gtest_main
                           hbao_warnings)
     # The context's own behaviour: arguments, bad input, views and states, calls in flight,
-    # steady state (with the allocation counter), timings and Release.
-    add_executable(hbao_d3d12_tests D3D12/D3D12ContextTests.cpp Vulkan/AllocationCounter.cpp)
+    # steady state (with the allocation counter), timings and Release; and the plugin on a D3D12
+    # engine.
+    add_executable(hbao_d3d12_tests D3D12/D3D12ContextTests.cpp D3D12/D3D12PluginTests.cpp
+                   Vulkan/AllocationCounter.cpp)
     target_link_libraries(hbao_d3d12_tests PRIVATE hbao_d3d12_test_device hbao_test_scenes
-                          GTest::gtest GTest::gtest_main hbao_warnings)
+                          hbao_plugin GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_definitions(hbao_d3d12_tests PRIVATE
+        HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+        HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
     target_compile_options(hbao_d3d12_tests PRIVATE -Wno-missing-field-initializers)
     # vkd3d's D3D12 objects are C structures behind COM vtables, with no C++ type information, so
     # UBSan's vptr check would flag every method call through the C++ declarations of d3d12.h.

@@ -25,6 +25,45 @@ const char* RhiName(Rhi rhi) {
     return "unknown";
 }
 
+namespace {
+
+// The platform plugin.json's modules must list, with the engine's RHI, for the plugin to start.
+#ifdef _WIN32
+constexpr const char* kPlatform = "Windows";
+#else
+constexpr const char* kPlatform = "Linux";
+#endif
+
+bool BackendBuilt(Rhi rhi) {
+    switch (rhi) {
+        case Rhi::Vulkan:
+            return HBAO_PLUGIN_VULKAN != 0;
+        case Rhi::OpenGL:
+            return true;
+        case Rhi::D3D12:
+            return HBAO_PLUGIN_D3D12 != 0;
+        case Rhi::D3D11:
+            return false;
+    }
+    return false;
+}
+
+const char* ViewTypeName(Rhi rhi) {
+    switch (rhi) {
+        case Rhi::Vulkan:
+            return "VulkanView";
+        case Rhi::OpenGL:
+            return "GLView";
+        case Rhi::D3D12:
+            return "D3D12View";
+        case Rhi::D3D11:
+            break;
+    }
+    return "unknown";
+}
+
+}  // namespace
+
 HBAOPlugin::~HBAOPlugin() {
     ShutDown();
 }
@@ -40,16 +79,18 @@ StartupResult HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& o
     const Rhi rhi = engine.GetRhi();
     const bool listed = std::any_of(
         descriptor_.modules.begin(), descriptor_.modules.end(), [rhi](const PluginModule& m) {
-            return std::find(m.rhis.begin(), m.rhis.end(), RhiName(rhi)) != m.rhis.end();
+            return std::find(m.rhis.begin(), m.rhis.end(), RhiName(rhi)) != m.rhis.end() &&
+                   std::find(m.platforms.begin(), m.platforms.end(), kPlatform) !=
+                       m.platforms.end();
         });
     if (!listed) {
         return refuse(StartupStatus::RhiNotListed, std::string("the engine renders with ") +
-                                                       RhiName(rhi) +
-                                                       ", which plugin.json does not list");
+                                                       RhiName(rhi) + " on " + kPlatform +
+                                                       ", which no module of plugin.json lists");
     }
-    if (rhi != Rhi::Vulkan && rhi != Rhi::OpenGL) {
+    if (!BackendBuilt(rhi)) {
         return refuse(StartupStatus::BackendNotBuilt,
-                      std::string("the ") + RhiName(rhi) + " backend is not built yet");
+                      std::string("the ") + RhiName(rhi) + " backend is not in this build");
     }
     if (rhi == Rhi::Vulkan && engine.GetVulkanDevice() == nullptr) {
         return refuse(StartupStatus::MissingEngineDevice, "the engine gave no Vulkan device");
@@ -58,6 +99,11 @@ StartupResult HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& o
         (engine.GetGLDevice() == nullptr || engine.GetGLDevice()->getProcAddress == nullptr)) {
         return refuse(StartupStatus::MissingEngineDevice,
                       "the engine gave no GL device (GetGLDevice()->getProcAddress)");
+    }
+    if (rhi == Rhi::D3D12 &&
+        (engine.GetD3D12Device() == nullptr || engine.GetD3D12Device()->device == nullptr)) {
+        return refuse(StartupStatus::MissingEngineDevice,
+                      "the engine gave no D3D12 device (GetD3D12Device()->device)");
     }
 
     // Defaults, then presets, then the user's file, then the command line: each source with its
@@ -89,16 +135,21 @@ StartupResult HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& o
 }
 
 void HBAOPlugin::ShutDown() {
-    if (vulkan_ != nullptr) {
-        vulkan_->Release();
-        vulkan_ = nullptr;
-    }
+#if HBAO_PLUGIN_VULKAN
+    if (vulkan_ != nullptr) vulkan_->Release();
+#endif
+    vulkan_ = nullptr;
     vulkanFailed_ = false;
     if (gl_ != nullptr) {
         gl_->Release();  // needs the engine's GL context current, as RenderView does
         gl_ = nullptr;
     }
     glFailed_ = false;
+#if HBAO_PLUGIN_D3D12
+    if (d3d12_ != nullptr) d3d12_->Release();
+#endif
+    d3d12_ = nullptr;
+    d3d12Failed_ = false;
     if (engine_ != nullptr) engine_->Log(LogLevel::Info, "HBAO+ shut down");
     engine_ = nullptr;
 }
@@ -118,7 +169,7 @@ const ViewSettings* HBAOPlugin::ViewToRender(const ViewSettings* override, bool 
         *refusal = Fail(Status::InvalidEnumValue,
                         "a %s view, but the engine renders with %s: call RenderView with a "
                         "%s view",
-                        RhiName(rhi), RhiName(rhi_), rhi_ == Rhi::OpenGL ? "GLView" : "VulkanView");
+                        RhiName(rhi), RhiName(rhi_), ViewTypeName(rhi_));
         return nullptr;
     }
     const ViewSettings& settings = override != nullptr ? *override : frame_;
@@ -151,25 +202,34 @@ Result HBAOPlugin::LogFailure(const Result& r) const {
     return r;
 }
 
+template <typename Create>
+Result HBAOPlugin::ContextOnFirstUse(bool made, bool* failed, Status failure, Create create) {
+    if (made) return Success();
+    if (*failed) return Fail(failure, "context creation failed");
+    const Result r = create();
+    *failed = !r;
+    return LogFailure(r);
+}
+
+uint32_t HBAOPlugin::CallsInFlight(uint32_t framesInFlight) const {
+    return PluginCallsInFlight(framesInFlight, options_.maxViewsPerFrame);
+}
+
 Result HBAOPlugin::RenderView(const GLView& view) {
     Result refusal;
     const ViewSettings* settings =
         ViewToRender(view.settings, view.input.depthTexture.name != 0, Rhi::OpenGL, &refusal);
     if (settings == nullptr) return refusal;
-    if (gl_ == nullptr) {
-        if (glFailed_) return Fail(Status::GLCallFailed, "context creation failed");
+    const Result made = ContextOnFirstUse(gl_ != nullptr, &glFailed_, Status::GLCallFailed, [&] {
         const GLDevice& d = *engine_->GetGLDevice();
         gl::ContextCreateInfo info;
         info.getProcAddress = d.getProcAddress;
         info.user = d.user;
-        info.maxCallsInFlight = std::max(1u, d.framesInFlight * options_.maxViewsPerFrame);
+        info.maxCallsInFlight = CallsInFlight(d.framesInFlight);
         info.enableTimestamps = d.enableTimestamps;
-        const Result r = gl::CreateContext(info, &gl_);
-        if (!r) {
-            glFailed_ = true;
-            return LogFailure(r);
-        }
-    }
+        return gl::CreateContext(info, &gl_);
+    });
+    if (!made) return made;
     gl::OutputData output = view.output;
     output.desc.renderMask = settings->debugView;
     return LogFailure(gl_->RenderAO(view.input, settings->parameters, output));
@@ -177,39 +237,71 @@ Result HBAOPlugin::RenderView(const GLView& view) {
 
 Result HBAOPlugin::RenderView(const VulkanView& view) {
     Result refusal;
-    const ViewSettings* found = ViewToRender(
+    const ViewSettings* settings = ViewToRender(
         view.settings, view.input.depthTexture.view != VK_NULL_HANDLE, Rhi::Vulkan, &refusal);
-    if (found == nullptr) return refusal;
-    const ViewSettings& settings = *found;
-    if (vulkan_ == nullptr) {
-        // Created on first use, then kept: size-dependent state lives inside the context.
-        if (vulkanFailed_) return Fail(Status::VulkanCallFailed, "context creation failed");
-        const VulkanDevice& d = *engine_->GetVulkanDevice();
-        vk::ContextCreateInfo info;
-        info.instance = d.instance;
-        info.physicalDevice = d.physicalDevice;
-        info.device = d.device;
-        info.queueFamilyIndex = d.queueFamilyIndex;
-        info.allocationCallbacks = d.allocationCallbacks;
-        info.pipelineCache = d.pipelineCache;
-        info.maxCallsInFlight = std::max(1u, d.framesInFlight * options_.maxViewsPerFrame);
-        info.enableTimestamps = d.enableTimestamps;
-        const Result r = vk::CreateContext(info, &vulkan_);
-        if (!r) {
-            vulkanFailed_ = true;
-            return LogFailure(r);
-        }
-    }
+    if (settings == nullptr) return refusal;
+#if HBAO_PLUGIN_VULKAN
+    const Result made =
+        ContextOnFirstUse(vulkan_ != nullptr, &vulkanFailed_, Status::VulkanCallFailed, [&] {
+            const VulkanDevice& d = *engine_->GetVulkanDevice();
+            vk::ContextCreateInfo info;
+            info.instance = d.instance;
+            info.physicalDevice = d.physicalDevice;
+            info.device = d.device;
+            info.queueFamilyIndex = d.queueFamilyIndex;
+            info.allocationCallbacks = d.allocationCallbacks;
+            info.pipelineCache = d.pipelineCache;
+            info.maxCallsInFlight = CallsInFlight(d.framesInFlight);
+            info.enableTimestamps = d.enableTimestamps;
+            return vk::CreateContext(info, &vulkan_);
+        });
+    if (!made) return made;
     vk::OutputData output = view.output;
-    output.desc.renderMask = settings.debugView;
+    output.desc.renderMask = settings->debugView;
     return LogFailure(
-        vulkan_->RenderAO(view.commandBuffer, view.input, settings.parameters, output));
+        vulkan_->RenderAO(view.commandBuffer, view.input, settings->parameters, output));
+#else
+    return Fail(Status::VulkanCallFailed, "the Vulkan backend is not in this build");
+#endif
+}
+
+Result HBAOPlugin::RenderView(const D3D12View& view) {
+    Result refusal;
+    const ViewSettings* settings = ViewToRender(
+        view.settings, view.input.depthTexture.resource != nullptr, Rhi::D3D12, &refusal);
+    if (settings == nullptr) return refusal;
+#if HBAO_PLUGIN_D3D12
+    const Result made =
+        ContextOnFirstUse(d3d12_ != nullptr, &d3d12Failed_, Status::D3DCallFailed, [&] {
+            const D3D12Device& d = *engine_->GetD3D12Device();
+            d3d12::ContextCreateInfo info;
+            info.device = d.device;
+            info.nodeMask = d.nodeMask;
+            info.shaderVisibleCbvSrvUav = d.shaderVisibleCbvSrvUav;
+            info.renderTargetViews = d.renderTargetViews;
+            info.maxCallsInFlight = CallsInFlight(d.framesInFlight);
+            info.enableTimestamps = d.enableTimestamps;
+            info.timestampQueue = d.commandQueue;
+            return d3d12::CreateContext(info, &d3d12_);
+        });
+    if (!made) return made;
+    d3d12::OutputData output = view.output;
+    output.desc.renderMask = settings->debugView;
+    return LogFailure(d3d12_->RenderAO(view.commandList, view.input, settings->parameters, output));
+#else
+    return Fail(Status::D3DCallFailed, "the D3D12 backend is not in this build");
+#endif
 }
 
 Result HBAOPlugin::GetTimings(PassTimings* timings) {
     if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
+#if HBAO_PLUGIN_VULKAN
     if (vulkan_ != nullptr) return vulkan_->GetTimings(timings);
+#endif
     if (gl_ != nullptr) return gl_->GetTimings(timings);
+#if HBAO_PLUGIN_D3D12
+    if (d3d12_ != nullptr) return d3d12_->GetTimings(timings);
+#endif
     *timings = PassTimings{};
     return Success();
 }

@@ -135,5 +135,8 @@ file(WRITE ${HBAO_DXBC_OUT}/DXBCVariants.inc.new
 configure_file(${HBAO_DXBC_OUT}/DXBCVariants.inc.new ${HBAO_DXBC_OUT}/DXBCVariants.inc COPYONLY)
 
 add_library(hbao_dxbc STATIC DXBCShaders.cpp ${HBAO_DXBC_INCLUDES})
-target_include_directories(hbao_dxbc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${HBAO_DXBC_OUT})
-target_link_libraries(hbao_dxbc PUBLIC hbao_shader_interface PRIVATE hbao_warnings)
+# Installed with hbao_d3d12, which links it; its header is the build's only.
+target_include_directories(hbao_dxbc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                     PRIVATE ${HBAO_DXBC_OUT})
+target_link_libraries(hbao_dxbc PUBLIC $<BUILD_INTERFACE:hbao_shader_interface>
+                      PRIVATE $<BUILD_INTERFACE:hbao_warnings>)

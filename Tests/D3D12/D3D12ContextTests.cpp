@@ -56,8 +56,7 @@ Frame MakeFrame(D3D12TestDevice& d, uint32_t width = kWidth, uint32_t height = k
 }
 
 D3D12TestDevice& Device() {
-    static D3D12TestDevice device;
-    return device;
+    return ProcessD3D12TestDevice();
 }
 
 void ExpectNoValidationMessages(D3D12TestDevice& d) {

@@ -577,6 +577,11 @@ std::vector<float> D3D12TestDevice::ReadSamples(D3D12TestTexture& t) {
     return values;
 }
 
+D3D12TestDevice& ProcessD3D12TestDevice() {
+    static D3D12TestDevice device;
+    return device;
+}
+
 D3D12LentHeaps::D3D12LentHeaps(ID3D12Device* d, uint32_t n) : device(d), calls(n) {
     D3D12_DESCRIPTOR_HEAP_DESC heap = {};
     heap.Type = D3D12_DESCRIPTOR_HEAP_TYPE_CBV_SRV_UAV;

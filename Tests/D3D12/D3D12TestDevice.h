@@ -182,6 +182,10 @@ private:
     std::vector<WritePipeline> writeSamples_;
 };
 
+// One device with validation for every test of a process that uses it (the validation layer can
+// be set up for one D3D12 device of a process only: validationLayerTakenByTheProcess).
+D3D12TestDevice& ProcessD3D12TestDevice();
+
 // The descriptor ranges one context is lent, in heaps of their own sized for `calls` calls in
 // flight, and the create info that lends them on `device`.
 struct D3D12LentHeaps {

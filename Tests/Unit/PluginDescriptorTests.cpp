@@ -31,8 +31,18 @@ TEST(PluginDescriptor, TheShippedDescriptorLoads) {
     EXPECT_EQ(d.name, "HBAOPlus");
     EXPECT_EQ(d.versionMajor, GetLibraryVersion().major);
     EXPECT_EQ(d.versionMinor, GetLibraryVersion().minor);
-    ASSERT_EQ(d.modules.size(), 1u);
-    EXPECT_EQ(d.modules[0].rhis.size(), 4u);
+    // Each platform and RHI it lists is one the plugin's tests run on: Linux Vulkan
+    // (PluginLifecycle.*), Linux OpenGL (GLPlugin.*), Linux D3D12 (D3D12Plugin.* on vkd3d), and
+    // Windows D3D12 (the same D3D12Plugin.* in WindowsD3D12.ContextTestsUnderWine).
+    std::set<std::string> listed;
+    for (const PluginModule& m : d.modules) {
+        EXPECT_EQ(m.name, "HBAOPlus");
+        for (const std::string& platform : m.platforms)
+            for (const std::string& rhi : m.rhis)
+                listed.insert(platform + " " + rhi);
+    }
+    EXPECT_EQ(listed, (std::set<std::string>{"Linux Vulkan", "Linux OpenGL", "Linux D3D12",
+                                             "Windows D3D12"}));
     EXPECT_EQ(d.consoleVariablePrefix, "r.HBAO.");
     EXPECT_FALSE(d.thirdParty.empty());
 }

@@ -270,7 +270,8 @@ TEST(PluginLifecycle, ARefusedFieldIsLoggedWithItsConsoleVariable) {
     EXPECT_TRUE(d->validationMessages().empty());
 }
 
-TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
+// Which RHI and platform start is Tests/Unit/PluginStartupTests.cpp's.
+TEST(PluginLifecycle, RefusesToStartWithABadDescriptor) {
     VulkanTestDevice d;
     ASSERT_TRUE(d.ok()) << d.error();
     TestEngine engine(d);
@@ -285,11 +286,6 @@ TEST(PluginLifecycle, RefusesToStartWithABadDescriptorOrAnUnbuiltRhi) {
               std::string::npos)
         << engine.log.back();
 
-    TestEngine d3d(d, plugin::Rhi::D3D12);
-    r = plugin.StartUp(d3d, Options());
-    EXPECT_EQ(r.status, plugin::StartupStatus::BackendNotBuilt);
-    EXPECT_NE(r.detail.find("D3D12 backend is not built yet"), std::string::npos);
-    EXPECT_FALSE(plugin.Started());
     EXPECT_FALSE(plugin.RenderView(plugin::VulkanView{}).Ok()) << "not started";
 }
 

@@ -67,10 +67,15 @@ if(TARGET hbao_d3d12)
     target_link_libraries(hbao_test_scenes PUBLIC hbao_reference glm::glm PRIVATE hbao_warnings)
     include(${hbao_tests}/D3D12/D3D12TestDevice.cmake)
 
+    # The plugin's D3D12 tests read plugin.json and Config/ of the source tree through wine's Z:
+    # drive, which maps / (a path from the root is on the current drive, Z: under wine).
     add_executable(hbao_d3d12_tests ${hbao_tests}/D3D12/D3D12ContextTests.cpp
-                   ${hbao_tests}/Vulkan/AllocationCounter.cpp)
+                   ${hbao_tests}/D3D12/D3D12PluginTests.cpp ${hbao_tests}/Vulkan/AllocationCounter.cpp)
     target_link_libraries(hbao_d3d12_tests PRIVATE hbao_d3d12_test_device hbao_test_scenes
-                          GTest::gtest GTest::gtest_main hbao_warnings)
+                          hbao_plugin GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_definitions(hbao_d3d12_tests PRIVATE
+        HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+        HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
     target_compile_options(hbao_d3d12_tests PRIVATE -Wno-missing-field-initializers)
     hbao_add_wine_d3d12_test(WindowsD3D12.ContextTestsUnderWine hbao_d3d12_tests)
 

@@ -3,6 +3,7 @@
 // per-view data comes with each RenderView call (HBAOPlugin.h).
 #pragma once
 
+#include <hbao/D3D12.h>
 #include <hbao/GL.h>
 #include <hbao/Vulkan.h>
 
@@ -41,6 +42,28 @@ struct GLDevice {
     bool enableTimestamps = false;
 };
 
+// The engine's D3D12 device and the descriptor ranges it lends the plugin's context for as long
+// as the plugin runs. They are sized for PluginCallsInFlight(framesInFlight, maxViewsPerFrame)
+// calls: d3d12::CbvSrvUavDescriptorCount and d3d12::RenderTargetViewCount of it (the RTV range may
+// be empty when every output comes with its own render target view).
+struct D3D12Device {
+    ID3D12Device* device = nullptr;
+    // The queue the engine's command lists run on: only read, for its timestamp frequency.
+    ID3D12CommandQueue* commandQueue = nullptr;
+    uint32_t nodeMask = 1;
+    d3d12::DescriptorHeapRange shaderVisibleCbvSrvUav;
+    d3d12::DescriptorHeapRange renderTargetViews;
+    uint32_t framesInFlight = 2;
+    bool enableTimestamps = false;  // needs commandQueue
+};
+
+// How many HBAO+ calls the plugin's context keeps apart (its ring of constants, descriptors and
+// timestamps): every view of every frame the GPU may still be running.
+inline uint32_t PluginCallsInFlight(uint32_t framesInFlight, uint32_t maxViewsPerFrame) {
+    const uint32_t calls = framesInFlight * maxViewsPerFrame;
+    return calls > 0 ? calls : 1;
+}
+
 class EngineAdapter {
 public:
     virtual ~EngineAdapter() = default;
@@ -48,6 +71,7 @@ public:
     // The device of the engine's RHI; only the one GetRhi() names is asked for.
     virtual const VulkanDevice* GetVulkanDevice() const { return nullptr; }
     virtual const GLDevice* GetGLDevice() const { return nullptr; }
+    virtual const D3D12Device* GetD3D12Device() const { return nullptr; }
     // Called once at start-up: the engine schedules the plugin's RenderView calls there.
     virtual void RegisterPostProcessPass(InjectionPoint point, const char* passName) = 0;
     virtual void Log(LogLevel level, const char* message) = 0;

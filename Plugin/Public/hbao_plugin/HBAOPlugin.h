@@ -42,6 +42,17 @@ struct GLView {
     const ViewSettings* settings = nullptr;  // as VulkanView::settings
 };
 
+// One view of one frame on D3D12: the command list to record into (DIRECT; the plugin submits
+// nothing) and the resources as the library's D3D12 API describes them, each in the state it
+// declares. The command list is left with the plugin's heap, root signature and pipeline bound:
+// the engine sets its own again. A view without a depth resource is skipped.
+struct D3D12View {
+    ID3D12GraphicsCommandList* commandList = nullptr;
+    d3d12::InputData input;
+    d3d12::OutputData output;
+    const ViewSettings* settings = nullptr;  // as VulkanView::settings
+};
+
 class HBAOPlugin {
 public:
     HBAOPlugin() = default;
@@ -52,6 +63,7 @@ public:
     // Refuses to start (and says why through the adapter's log) when the descriptor is broken
     // or incompatible, the engine's RHI is not one the descriptor lists or has no backend yet.
     StartupResult StartUp(EngineAdapter& engine, const StartupOptions& options);
+    // Releases the context of the engine's RHI: the GPU must have finished every view recorded.
     void ShutDown();
     bool Started() const { return engine_ != nullptr; }
 
@@ -63,9 +75,12 @@ public:
     Result RenderView(const VulkanView& view);
     // The same on OpenGL; every piece of GL state it touches is as it was afterwards.
     Result RenderView(const GLView& view);
+    // The same on D3D12.
+    Result RenderView(const D3D12View& view);
 
     const vk::Context* VulkanContext() const { return vulkan_; }
     const gl::Context* GLContext() const { return gl_; }
+    const d3d12::Context* D3D12Context() const { return d3d12_; }
     // The per-pass GPU times of the newest view whose results are ready, without waiting;
     // timings->valid is false when none is or the engine's device did not enable timestamps.
     Result GetTimings(PassTimings* timings);
@@ -81,10 +96,18 @@ private:
     bool vulkanFailed_ = false;
     gl::Context* gl_ = nullptr;
     bool glFailed_ = false;
-    // The checks and snapshot every RenderView starts with; null: skip the view (with *refusal
-    // Ok) or refuse it (with the reason).
+    d3d12::Context* d3d12_ = nullptr;
+    bool d3d12Failed_ = false;
     // Logs a failed call of the context (its status and detail) and returns it as it is.
     Result LogFailure(const Result& r) const;
+    // The context of the engine's RHI is made by `create` on the first view and kept (its
+    // size-dependent state lives inside it); a creation that failed is logged once and not tried
+    // again.
+    template <typename Create>
+    Result ContextOnFirstUse(bool made, bool* failed, Status failure, Create create);
+    uint32_t CallsInFlight(uint32_t framesInFlight) const;
+    // The checks and snapshot every RenderView starts with; null: skip the view (with *refusal
+    // Ok) or refuse it (with the reason).
     const ViewSettings* ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,
                                      Result* refusal) const;
 };
