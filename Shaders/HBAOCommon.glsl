@@ -46,11 +46,26 @@ HBAO_SPECIALISED_SWITCHES(HBAO_SWITCH)
 #define HBAO_SKY uintBitsToFloat(0x7f800000u)
 bool hbaoIsSky(float z) { return !(z < 1.0e30); }
 
-// The depth a slice stores. A finite depth that FP16 cannot hold (65520 and more round to
-// infinity under round-to-nearest, as the reference rounds) is written as +infinity, i.e. sky:
-// Vulkan lets a driver clamp an overflowing float-to-half conversion to 65504 instead, which would
-// put false geometry at 65504.
-float hbaoSliceDepth(float z) { return HBAO_FP16_DEPTH && !(z < 65520.0) ? HBAO_SKY : z; }
+// A finite z below 65520 rounded to the nearest FP16 value, ties to even, as the reference's
+// RoundToHalf: done here because a store to an R16F target rounds as the driver likes (lavapipe
+// and llvmpipe truncate toward zero), and a value FP16 holds exactly is stored as it is. Normal
+// halves keep 10 of FP32's 23 fraction bits, rounded on the bits (a carry into the exponent is the
+// right result); below 2^-14 the halves are subnormal, spaced 2^-24, and scaling by that power of
+// two is exact.
+float hbaoRoundToHalf(float z) {
+    uint bits = floatBitsToUint(z);
+    if ((bits & 0x7fffffffu) < 0x38800000u) return roundEven(z * 16777216.0) * (1.0 / 16777216.0);
+    return uintBitsToFloat((bits + 0x0fffu + ((bits >> 13u) & 1u)) & ~0x1fffu);
+}
+
+// The depth a slice stores. With FP16 storage it is rounded as the reference rounds, and a finite
+// depth that FP16 cannot hold (65520 and more round to infinity) is written as +infinity, i.e.
+// sky: Vulkan lets a driver clamp an overflowing float-to-half conversion to 65504 instead, which
+// would put false geometry at 65504.
+float hbaoSliceDepth(float z) {
+    if (!HBAO_FP16_DEPTH) return z;
+    return !(z < 65520.0) ? HBAO_SKY : hbaoRoundToHalf(z);
+}
 
 // The canonical view-space position of a viewport pixel (possibly off-screen) at view depth z.
 vec3 hbaoViewPosition(ivec2 pixel, float z) {

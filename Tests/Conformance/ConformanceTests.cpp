@@ -2,10 +2,10 @@
 // exposes its internal targets), through BackendUnderTest: Vulkan on lavapipe with the validation
 // layer, GL on llvmpipe with KHR_debug on its compute path, its fragment path forced and its
 // fragment path on a GL 3.2 context. Any validation or debug message fails the test. Tolerances
-// (Tests/Unit/ConformanceChecks.h): with FP32 depth storage |GPU - reference| <= 1/255 on at least
-// 99.9 % of values and <= 4/255 everywhere; with FP16 storage the output within 4/255 everywhere
-// and 1/255 on 99.5 % (the passes after LinearizeDepth only reported). Each case prints its
-// figures.
+// (Tests/Unit/ConformanceChecks.h): |GPU - reference| <= 1/255 on at least 99.9 % of values and
+// <= 4/255 everywhere, with FP32 and FP16 depth storage alike: the shaders round a slice depth to
+// FP16 as the reference does (ties to even), so no driver's store rounding is left to allow for.
+// Each case prints its figures.
 #include <gtest/gtest.h>
 #include <hbao/ParameterRanges.h>
 
@@ -243,6 +243,13 @@ std::vector<Case> MakeCases() {
         add("Fp16Storage", {c});
     }
     {
+        // Without the blur, which would hide a part of a depth rounding error.
+        CaseRun c = base("fp16-no-blur");
+        c.parameters.depthStorage = DepthStorage::FP16;
+        c.parameters.blur.enable = false;
+        add("Fp16StorageNoBlur", {c});
+    }
+    {
         CaseRun c = base("dual-layer");
         c.parameters.enableDualLayerAO = true;
         c.options.provideSecondLayer = true;
@@ -413,24 +420,11 @@ protected:
                 }
             }
         }
-        const Figures figures = Compare(gpuValues, cpuValues);
-        if (c.parameters.depthStorage == DepthStorage::FP32) {
-            ExpectConforms("output", figures);
-        } else {
-            ExpectConformsWithFp16Storage("output", figures);
-        }
+        ExpectConforms("output", Compare(gpuValues, cpuValues));
         backend_->ReleaseFrame();
     }
 
     void CompareAll(const ReferenceRun& ref, const CaseRun& c) {
-        // With FP16 storage the passes after LinearizeDepth are only reported.
-        const auto check = [&c](const char* what, const Figures& f) {
-            if (c.parameters.depthStorage == DepthStorage::FP32) {
-                ExpectConforms(what, f);
-            } else {
-                Report(what, f);
-            }
-        };
         BackendUnderTest& b = *backend_;
         const reference::Intermediates& p = ref.passes;
         CompareTiles(p.viewDepth[0]);
@@ -439,8 +433,7 @@ protected:
                 ExpectSameDepths("ViewDepth", b.ReadTarget(TargetId::ViewDepth, layer),
                                  p.viewDepth[layer].texels);
         }
-        if (const core::InternalTarget* t = b.FindTarget(TargetId::SliceDepth);
-            t && c.parameters.depthStorage == DepthStorage::FP32) {
+        if (const core::InternalTarget* t = b.FindTarget(TargetId::SliceDepth)) {
             for (uint32_t layer = 0; layer < t->layers; ++layer) {
                 if (layer % 16 != 0 && layer != t->layers - 1) continue;
                 const std::vector<float> gpu = b.ReadTarget(TargetId::SliceDepth, layer);
@@ -493,15 +486,15 @@ protected:
                     }
                 }
             }
-            check("CoarseAO", Compare(gpuAll, cpuAll));
+            ExpectConforms("CoarseAO", Compare(gpuAll, cpuAll));
         }
         if (b.FindTarget(TargetId::AO) != nullptr) {
             const std::vector<float> gpu = b.ReadTarget(TargetId::AO, 0);
-            check("Reinterleave", Compare({gpu.begin(), gpu.end()}, p.ao.texels));
+            ExpectConforms("Reinterleave", Compare({gpu.begin(), gpu.end()}, p.ao.texels));
         }
         if (b.FindTarget(TargetId::BlurredX) != nullptr) {
             const std::vector<float> gpu = b.ReadTarget(TargetId::BlurredX, 0);
-            check("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
+            ExpectConforms("BlurX", Compare({gpu.begin(), gpu.end()}, p.blurX.texels));
         }
     }
 

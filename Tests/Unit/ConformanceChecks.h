@@ -45,16 +45,6 @@ inline void ExpectConforms(const char* what, const Figures& f) {
     EXPECT_GE(f.withinOne, 0.999) << what;
 }
 
-// FP16 storage: the GPU rounds its float depths to half, the reference its double ones; where
-// the two straddle a rounding boundary a sample moves by half an FP16 step, which at grazing
-// angles moves that pixel's coarse AO by several /255. The tolerance above is for FP32
-// storage; here the blurred output is held to 4/255 everywhere and 1/255 on 99.5 % of values.
-inline void ExpectConformsWithFp16Storage(const char* what, const Figures& f) {
-    Report(what, f);
-    EXPECT_LE(f.worst, 4.0 / 255.0) << what;
-    EXPECT_GE(f.withinOne, 0.995) << what;
-}
-
 // View depths: relative agreement, and sky in exactly the same places.
 inline void ExpectSameDepths(const char* what, const std::vector<float>& gpu,
                              const std::vector<double>& cpu) {
