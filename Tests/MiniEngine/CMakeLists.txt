@@ -132,8 +132,6 @@ hbao_bad_input(RecursiveNodes "the node hierarchy has a cycle"
 hbao_bad_input(NoScene "the file has no scene to render" --scene ${bad}/TestNoRootNode/NoScene.gltf)
 hbao_bad_input(IncorrectVertexArrays "needs a multiple of 3 vertices, it has 35"
                --scene ${bad}/IncorrectVertexArrays/Cube.gltf)
-hbao_bad_input(BoxBadNormals "has a zero-length normal"
-               --scene ${bad}/BoxBadNormals-glTF-Binary/BoxBadNormals.glb)
 hbao_bad_input(RequiredDraco "requires the extension \"KHR_draco_mesh_compression\""
                --scene ${bad}/draco/2CylinderEngine.gltf)
 hbao_bad_input(TruncatedGlb "truncated glTF binary: the file ends inside the JSON chunk"
@@ -205,6 +203,16 @@ foreach(world huge tiny)
     set_tests_properties(MiniEngine.RendersACameraOfA${world}World PROPERTIES TIMEOUT 150
                          ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 endforeach()
+
+# A scene with zero-length normals renders, its normals rebuilt from the faces, and the main job
+# says so (the loader's repairs are warnings, GltfSceneRepairs.* checks the normals).
+add_test(NAME MiniEngine.RendersASceneWithRepairedNormalsAndSaysSo
+         COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); status=$?; echo \"$out\"; [ $status -eq 0 ] && echo \"$out\" | grep -q 'zero-length normal .*rebuilt from the faces around them'"
+                 $<TARGET_FILE:hbao_mini_engine> --validation --width 64 --height 36
+                 --scene ${bad}/BoxBadNormals-glTF-Binary/BoxBadNormals.glb
+                 --out ${HBAO_BAD_INPUT_DIR}/repaired-normals)
+set_tests_properties(MiniEngine.RendersASceneWithRepairedNormalsAndSaysSo PROPERTIES TIMEOUT 150
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
 # A scene with no geometry renders, and its AO is 1 everywhere (the scene tests' empty-scene case
 # checks the image); here the main job must succeed on it.

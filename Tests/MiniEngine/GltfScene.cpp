@@ -1458,6 +1458,12 @@ public:
                 stack.push_back({child, 0});
             }
         }
+        if (out_.Empty() && !leftOut_.empty()) {
+            std::string why;
+            for (const std::string& w : leftOut_)
+                why += (why.empty() ? "" : "; ") + w;
+            Fail("nothing renderable is left: every triangle primitive was left out (" + why + ")");
+        }
         ComputeBounds();
     }
 
@@ -1472,7 +1478,8 @@ private:
     std::vector<glm::dmat4> world_;
     std::vector<bool> dynamic_;
     std::set<std::pair<int, int>> skippedPrimitives_;
-    std::set<int> warnedNormals_;
+    std::vector<std::string> leftOut_;               // why triangle primitives were left out
+    std::set<int> warnedNormals_, repairedNormals_;  // NORMAL accessors warned about
 
     void Warn(const std::string& what) { warnings_.push_back(warningPrefix_ + what); }
 
@@ -1842,14 +1849,23 @@ private:
                 if (!finite && bad++ == 0) firstBad = i;
             }
             if (bad > 0) {
-                Fail(AccessorLabel(position->second, "POSITION", meshIndex, primIndex) +
-                     ": vertex " + Str(uint64_t{firstBad}) + " has a non-finite position " +
-                     Vec3Text(p[firstBad]) + "; " + Str(uint64_t{bad}) + " of its " +
-                     Str(uint64_t{vertexCount}) +
-                     (bad == 1 ? " positions is non-finite" : " positions are non-finite"));
+                // Nothing says where such a vertex is: its primitive is left out, and the scene is
+                // refused only if nothing else is left to render (Run).
+                const std::string why =
+                    AccessorLabel(position->second, "POSITION", meshIndex, primIndex) +
+                    ": vertex " + Str(uint64_t{firstBad}) + " has a non-finite position " +
+                    Vec3Text(p[firstBad]) + "; " + Str(uint64_t{bad}) + " of its " +
+                    Str(uint64_t{vertexCount}) +
+                    (bad == 1 ? " positions is non-finite" : " positions are non-finite");
+                if (skippedPrimitives_.insert({meshIndex, primIndex}).second) {
+                    Warn(why + "; " + where + " is left out");
+                    leftOut_.push_back(why);
+                }
+                return;
             }
         }
         std::vector<glm::dvec3> n;
+        bool repairNormals = false;
         if (normals) {
             n.resize(vertexCount);
             size_t zero = 0, nonFinite = 0, nonUnit = 0, firstBad = 0;
@@ -1872,11 +1888,14 @@ private:
             if (nonFinite > 0) counts += ", " + are(nonFinite) + " non-finite";
             if (nonUnit > 0) counts += ", " + are(nonUnit) + " not unit length";
             if (zero + nonFinite > 0) {
-                const bool finite = std::isfinite(n[firstBad].x) && std::isfinite(n[firstBad].y) &&
-                                    std::isfinite(n[firstBad].z);
-                Fail(label + ": vertex " + Str(uint64_t{firstBad}) + " has a " +
-                     (finite ? "zero-length" : "non-finite") + " normal " + Vec3Text(n[firstBad]) +
-                     ";" + counts);
+                repairNormals = true;
+                if (repairedNormals_.insert(normals->index).second) {
+                    Warn(label + ": vertex " + Str(uint64_t{firstBad}) + " has a " +
+                         (std::isfinite(glm::length(n[firstBad])) ? "zero-length" : "non-finite") +
+                         " normal " + Vec3Text(n[firstBad]) + ";" + counts +
+                         "; the zero-length and non-finite ones are rebuilt from the faces "
+                         "around them");
+                }
             }
             if (nonUnit > 0 && warnedNormals_.insert(normals->index).second) {
                 Warn(label + ": " + Str(uint64_t{nonUnit}) + " of its " +
@@ -1895,8 +1914,8 @@ private:
                  " takes it past the loader's limit of " + Str(uint64_t{kMaxSceneVertices}) +
                  " vertices and " + Str(uint64_t{kMaxSceneIndices}) + " indices");
         }
-        const auto corner = [&](size_t t, int k) -> uint32_t {
-            if (mirrored && k > 0) k = 3 - k;  // reverse the winding: (a, c, b)
+        // Corner k of triangle t in the file's winding.
+        const auto fileCorner = [&](size_t t, int k) -> uint32_t {
             if (mode == TINYGLTF_MODE_TRIANGLES) return order[3 * t + static_cast<size_t>(k)];
             if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
                 // p_t = {v_t, v_(t + 1 + t % 2), v_(t + 2 - t % 2)}
@@ -1907,6 +1926,32 @@ private:
             // TRIANGLE_FAN: p_t = {v_(t + 1), v_(t + 2), v_0}
             return k == 2 ? order[0] : order[t + 1 + static_cast<size_t>(k)];
         };
+        const auto corner = [&](size_t t, int k) -> uint32_t {
+            if (mirrored && k > 0) k = 3 - k;  // reverse the winding: (a, c, b)
+            return fileCorner(t, k);
+        };
+        if (repairNormals) {
+            // A zero-length or non-finite normal becomes the sum of the faces around its vertex,
+            // each weighted by its area (the cross product's length), in the file's space and
+            // winding, so that the world transform treats it as it treats the file's normals.
+            // A vertex with no face of any area around it (or faces that cancel) gets +Y, as a
+            // degenerate triangle's flat normal does.
+            std::vector<glm::dvec3> sum(vertexCount, glm::dvec3(0.0));
+            for (size_t t = 0; t < triangles; ++t) {
+                const uint32_t v[3] = {fileCorner(t, 0), fileCorner(t, 1), fileCorner(t, 2)};
+                const glm::dvec3 face = glm::cross(p[v[1]] - p[v[0]], p[v[2]] - p[v[0]]);
+                if (!std::isfinite(glm::length(face))) continue;
+                for (uint32_t c : v)
+                    sum[c] += face;
+            }
+            for (size_t i = 0; i < vertexCount; ++i) {
+                const double length = glm::length(n[i]);
+                if (std::isfinite(length) && length > 0.0) continue;
+                const double summed = glm::length(sum[i]);
+                n[i] = std::isfinite(summed) && summed > 0.0 ? sum[i] / summed
+                                                             : glm::dvec3(0.0, 1.0, 0.0);
+            }
+        }
         const auto toWorld = [&](const glm::dvec3& v) -> glm::vec3 {
             const glm::dvec3 w = glm::dvec3(world * glm::dvec4(v, 1.0));
             const glm::vec3 f(w);

@@ -1,8 +1,9 @@
 // A glTF 2.0 scene (.gltf or .glb, read with tinygltf) flattened for the mini-engine's renderer:
 // every triangle of the default scene in world space, one draw per primitive instance, and the
 // file's cameras with their world transforms. Loading checks everything the renderer relies on
-// (accessor bounds, index range, finite values, an acyclic node graph) and refuses a bad file
-// with a message naming the file and the element, so a broken scene never reaches the GPU.
+// (accessor bounds, index range, finite values, an acyclic node graph) and refuses a file it
+// cannot read or repair with a message naming the file and the element, so a broken scene never
+// reaches the GPU.
 //
 // What the loader does beyond the fields below:
 // - Only triangles are kept: TRIANGLES as they are, TRIANGLE_STRIP and TRIANGLE_FAN converted to
@@ -11,6 +12,12 @@
 //   transform mirrors (negative determinant) the loader reverses the winding, as the spec says.
 // - Where a primitive has no NORMAL, every triangle gets its own three vertices with the flat
 //   normal of the world-space triangle (+Y for a degenerate triangle, which is kept).
+// - Repairs, each listed as a warning naming the accessor and the counts (once per accessor): a
+//   zero-length or non-finite normal is rebuilt from the faces around its vertex, weighted by
+//   their areas, in the file's space (+Y where no face around it has any area); a normal not of
+//   unit length is renormalised; a primitive with a non-finite position is left out. A scene is
+//   refused for such data only when nothing renderable is left; a file with no geometry at all
+//   still loads, empty.
 // - Required extensions the loader does not implement (KHR_draco_mesh_compression,
 //   KHR_mesh_quantization, EXT_meshopt_compression, ...) are refused; material and texture
 //   extensions are ignored. Textures are never loaded (a warning per image).

@@ -19,6 +19,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/vec4.hpp>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <string>
@@ -894,18 +895,60 @@ TEST(GltfSceneBadFiles, SchemaFailuresSceneWrongType) {
 }
 
 TEST(GltfSceneBadFiles, BoxWithInfinites) {
-    // Every POSITION has an x of +-infinity (the normals are fine).
+    // Every POSITION has an x of +-infinity (the normals are fine): its one primitive is left
+    // out, and nothing is left to render.
     EXPECT_TRUE(Refused(AssimpModel("BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"),
-                        "accessor 2 (POSITION of mesh 0 primitive 0): vertex 0 has a non-finite "
-                        "position (-inf, -0.5, 0.5); 24 of its 24 positions are non-finite"));
+                        "nothing renderable is left: every triangle primitive was left out "
+                        "(accessor 2 (POSITION of mesh 0 primitive 0): vertex 0 has a non-finite "
+                        "position (-inf, -0.5, 0.5); 24 of its 24 positions are non-finite)"));
 }
 
-TEST(GltfSceneBadFiles, BoxBadNormals) {
-    // Its NORMAL accessor: four (0, 0, 0), four (0, -0.1, 0), sixteen unit normals.
-    EXPECT_TRUE(Refused(AssimpModel("BoxBadNormals-glTF-Binary/BoxBadNormals.glb"),
-                        "accessor 1 (NORMAL of mesh 0 primitive 0): vertex 0 has a zero-length "
-                        "normal (0, 0, 0); of its 24 normals, 4 are zero-length, 4 are not unit "
-                        "length"));
+// A primitive with a non-finite position is left out with a warning naming the accessor and the
+// count; the rest of the scene renders.
+TEST(GltfSceneRepairs, APrimitiveWithANonFinitePositionIsLeftOut) {
+    TestGltf g;
+    const float inf = std::numeric_limits<float>::infinity();
+    const int good = g.Mesh(g.Vec3(kTriangle));
+    const int bad = g.Mesh(g.Vec3({{0, 0, 0}, {inf, 0, 0}, {0, 1, 0}}));
+    g.Roots({g.Node({{"mesh", bad}}), g.Node({{"mesh", good}}), g.Node({{"mesh", bad}})});
+    const Loaded loaded = Load(g.Write(WorkDir() / "inf.gltf"));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ExpectWellFormed(loaded.scene);
+    EXPECT_EQ(loaded.scene.TriangleCount(), 1u);
+    ASSERT_EQ(loaded.scene.draws.size(), 1u);
+    EXPECT_EQ(loaded.scene.draws[0].mesh, good);
+    EXPECT_TRUE(HasWarning(loaded.result,
+                           "accessor 1 (POSITION of mesh 1 primitive 0): vertex 1 has a non-finite "
+                           "position (inf, 0, 0); 1 of its 3 positions is non-finite; mesh 1 "
+                           "primitive 0 is left out"));
+    EXPECT_EQ(loaded.result.warnings.size(), 1u) << "one warning however many nodes instance it";
+}
+
+// Repaired, not refused: its NORMAL accessor has four (0, 0, 0), four (0, -0.1, 0) and sixteen
+// unit normals; the zero ones are rebuilt from the faces around them and the short ones
+// renormalised, each with a warning naming the accessor and the counts.
+TEST(GltfSceneRepairs, BoxBadNormals) {
+    const Loaded loaded = Load(AssimpModel("BoxBadNormals-glTF-Binary/BoxBadNormals.glb"));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ExpectWellFormed(loaded.scene);
+    EXPECT_TRUE(HasWarning(loaded.result,
+                           "accessor 1 (NORMAL of mesh 0 primitive 0): vertex 0 has a zero-length "
+                           "normal (0, 0, 0); of its 24 normals, 4 are zero-length, 4 are not "
+                           "unit length; the zero-length and non-finite ones are rebuilt from the "
+                           "faces around them"));
+    EXPECT_TRUE(HasWarning(loaded.result, "accessor 1 (NORMAL of mesh 0 primitive 0): 4 of its 24",
+                           "not unit length; renormalised"));
+    // A box's faces have vertices of their own: every vertex's normal is its triangles' flat
+    // normal, the rebuilt ones too.
+    const GltfScene& s = loaded.scene;
+    ASSERT_EQ(s.TriangleCount(), 12u);
+    for (size_t t = 0; t < s.TriangleCount(); ++t) {
+        const glm::dvec3 a = Position(s, s.indices[3 * t]), b = Position(s, s.indices[3 * t + 1]),
+                         c = Position(s, s.indices[3 * t + 2]);
+        const glm::dvec3 flat = glm::normalize(glm::cross(b - a, c - a));
+        for (int k = 0; k < 3; ++k)
+            EXPECT_TRUE(Near(Normal(s, s.indices[3 * t + k]), flat)) << "triangle " << t;
+    }
 }
 
 TEST(GltfSceneBadFiles, RecursiveNodes) {
@@ -1171,15 +1214,59 @@ TEST(GltfSceneBadFiles, PrimitiveWithoutPosition) {
                         "mesh 0 primitive 0: it has no POSITION attribute"));
 }
 
-TEST(GltfSceneBadFiles, NonFiniteNormal) {
+TEST(GltfSceneRepairs, NonFiniteNormalIsRebuiltFromItsFace) {
     TestGltf g;
     const float nan = std::nanf("");
     const int positions = g.Vec3(kTriangle);
     const int mesh = g.Mesh(positions, g.Vec3({{0, 0, 1}, {nan, 0, 1}, {0, 0, 1}}));
     g.Roots({g.Node({{"mesh", mesh}})});
-    EXPECT_TRUE(Refused(g.Write(WorkDir() / "nan.gltf"),
-                        "accessor 1 (NORMAL of mesh 0 primitive 0): vertex 1 has a non-finite "
-                        "normal (nan, 0, 1)"));
+    const Loaded loaded = Load(g.Write(WorkDir() / "nan.gltf"));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ExpectWellFormed(loaded.scene);
+    EXPECT_TRUE(HasWarning(loaded.result,
+                           "accessor 1 (NORMAL of mesh 0 primitive 0): vertex 1 has a non-finite "
+                           "normal (nan, 0, 1); of its 3 normals, 1 is non-finite; the zero-length "
+                           "and non-finite ones are rebuilt from the faces around them"));
+    ASSERT_EQ(loaded.scene.vertices.size(), 3u);
+    for (size_t v = 0; v < 3; ++v)
+        EXPECT_TRUE(Near(Normal(loaded.scene, v), {0, 0, 1})) << "vertex " << v;
+}
+
+// A rebuilt normal is the area-weighted sum of the faces around the vertex, in the file's space:
+// the node's transform then turns it as it turns the file's own normals (here a mirror, whose
+// reversed winding keeps the front faces).
+TEST(GltfSceneRepairs, ARebuiltNormalWeighsTheFacesAroundItsVertexByArea) {
+    TestGltf g;
+    // Vertex 0 is shared by a unit triangle facing +Z and a twice-as-large one facing +X.
+    const int positions = g.Vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 2, 0}, {0, 0, 2}});
+    const int normals = g.Vec3({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}, {1, 0, 0}, {1, 0, 0}});
+    const int mesh = g.Mesh(positions, normals, g.Indices<uint16_t>({0, 1, 2, 0, 3, 4}));
+    g.Roots({g.Node({{"mesh", mesh}}), g.Node({{"mesh", mesh}, {"scale", {-1, 1, 1}}})});
+    const Loaded loaded = Load(g.Write(WorkDir() / "shared.gltf"));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ExpectWellFormed(loaded.scene);
+    const glm::dvec3 expected = glm::normalize(glm::dvec3(4, 0, 1));  // areas 2 and 0.5, doubled
+    EXPECT_TRUE(Near(Normal(loaded.scene, 0), expected));
+    EXPECT_TRUE(Near(Normal(loaded.scene, 5), {-expected.x, expected.y, expected.z}))
+        << "the mirrored instance's normal is mirrored";
+    EXPECT_EQ(std::count_if(loaded.result.warnings.begin(), loaded.result.warnings.end(),
+                            [](const std::string& w) { return w.find("rebuilt") != w.npos; }),
+              1)
+        << "one warning for the accessor, however many nodes instance it";
+}
+
+// A zero normal whose vertex has no face of any area around it gets +Y, as a degenerate
+// triangle's flat normal does.
+TEST(GltfSceneRepairs, ANormalWithOnlyDegenerateFacesAroundItGetsPlusY) {
+    TestGltf g;
+    const int positions = g.Vec3({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
+    const int mesh = g.Mesh(positions, g.Vec3({{0, 0, 0}, {0, 0, 1}, {0, 0, 1}}));
+    g.Roots({g.Node({{"mesh", mesh}})});
+    const Loaded loaded = Load(g.Write(WorkDir() / "degenerate.gltf"));
+    ASSERT_TRUE(loaded.result.ok) << loaded.result.message;
+    ExpectWellFormed(loaded.scene);
+    EXPECT_TRUE(Near(Normal(loaded.scene, 0), {0, 1, 0}));
+    EXPECT_TRUE(Near(Normal(loaded.scene, 1), {0, 0, 1})) << "a good normal stays";
 }
 
 TEST(GltfSceneBadFiles, SingularNodeTransform) {
