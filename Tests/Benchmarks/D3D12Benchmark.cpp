@@ -2,12 +2,15 @@
 // and in total (the D3D12 context's timestamps, GetCallTimings), median over many frames after
 // warm-up, for the same configurations over the same procedural scene and cameras (in the D3D
 // convention), on native D3D12 from libvkd3d-utils over whatever Vulkan driver the loader gives
-// (lavapipe here). Each frame is its own submission, waited for; "wall ms" is the CPU's elapsed
-// time per frame, submission and wait included: on a software rasterizer, the cost of a frame as
-// the application sees it. Not a test: figures only (a smoke run is registered as one).
+// (lavapipe here). As there, each configuration warms up for at least 0.3 s of wall time (after
+// the CPU ray cast a GPU sits at idle clocks), then its frames are recorded back to back into one
+// command list and submitted once, so the GPU stays busy and clocked up; "wall ms" is that
+// submission's elapsed CPU time, recording and wait included, per frame. Not a test: figures only
+// (a smoke run is registered as one).
 #include <hbao/D3D12.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -22,8 +25,6 @@ namespace {
 using hbao::testing::D3D12TestDevice;
 using hbao::testing::D3D12TestTexture;
 namespace d3d12 = hbao::d3d12;
-
-constexpr uint32_t kCallsInFlight = 4;
 
 struct Figures {
     double totalMs = 0.0, wallMs = 0.0;
@@ -43,6 +44,13 @@ int main(int argc, char** argv) {
     app.add_option("--blur-passes", blur,
                    "two (the plan Vulkan's Auto takes on a CPU device) or fused")
         ->check(CLI::IsMember({"two", "fused"}));
+    std::string inputState = "depth-read";
+    app.add_option("--input-state", inputState,
+                   "the depth inputs' declared state: depth-read (DEPTH_READ | "
+                   "NON_PIXEL_SHADER_RESOURCE, as after a depth pass, which the context moves to "
+                   "NON_PIXEL_SHADER_RESOURCE and back each call) or shader-resource "
+                   "(NON_PIXEL_SHADER_RESOURCE alone: no transition)")
+        ->check(CLI::IsMember({"depth-read", "shader-resource"}));
     CLI11_PARSE(app, argc, argv);
     if (sizes.empty()) sizes.push_back("640x360");
 
@@ -52,7 +60,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     try {
-        const hbao::testing::D3D12LentHeaps heaps(d.Device(), kCallsInFlight);
+        // Every frame of a configuration is in flight at once (one submission).
+        const hbao::testing::D3D12LentHeaps heaps(d.Device(), warmup + frames);
         d3d12::ContextCreateInfo info = heaps.Info();
         info.enableTimestamps = true;
         info.timestampQueue = d.Queue();
@@ -63,7 +72,8 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "error: CreateContext: %s\n", made.detail);
             return 1;
         }
-        std::printf("device: %s; blur: %s\n", D3D12TestDevice::Runtime(), blur.c_str());
+        std::printf("device: %s; blur: %s; input state: %s\n", D3D12TestDevice::Runtime(),
+                    blur.c_str(), inputState.c_str());
         std::vector<std::string> table;
         for (const std::string& size : sizes) {
             uint32_t w = 0, h = 0;
@@ -78,8 +88,10 @@ int main(int argc, char** argv) {
                 D3D12TestTexture second =
                     d.MakeTexture(DXGI_FORMAT_D32_FLOAT, w, h, 1, 1, D3D12_RESOURCE_FLAG_NONE);
                 d.Upload(second, scene.secondHardwareDepth.texels.data());
-                const auto readable = D3D12_RESOURCE_STATE_DEPTH_READ |
-                                      D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE;
+                const auto readable = inputState == "depth-read"
+                                          ? D3D12_RESOURCE_STATE_DEPTH_READ |
+                                                D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE
+                                          : D3D12_RESOURCE_STATE_NON_PIXEL_SHADER_RESOURCE;
                 d.Transition(depth, readable);
                 d.Transition(second, readable);
                 D3D12TestTexture output =
@@ -100,33 +112,40 @@ int main(int argc, char** argv) {
                     out.target.resource = output.resource.Get();
                     out.target.state = output.state;
                     out.target.info = {w, h, 1};
-                    std::vector<double> totals, walls;
+                    std::vector<double> totals;
                     std::vector<std::vector<double>> passMs;
                     std::vector<std::string> passNames;
-                    for (uint32_t frame = 0; frame < warmup + frames; ++frame) {
-                        const auto start = std::chrono::steady_clock::now();
-                        const hbao::Result r =
-                            context->RenderAO(d.List(), input, config.parameters, out);
+                    hbao::Result r;
+                    const auto warmStart = std::chrono::steady_clock::now();
+                    do {
+                        for (uint32_t frame = 0; frame < std::max(warmup, 1u) && r; ++frame)
+                            r = context->RenderAO(d.List(), input, config.parameters, out);
                         d.Submit();
-                        const double wall = std::chrono::duration<double, std::milli>(
-                                                std::chrono::steady_clock::now() - start)
-                                                .count();
-                        if (!r) {
-                            std::fprintf(stderr, "error: %s %s: %s\n", view.name, config.name,
-                                         r.detail);
-                            return 1;
-                        }
-                        if (frame < warmup) continue;
+                    } while (r && std::chrono::steady_clock::now() - warmStart <
+                                      std::chrono::milliseconds(300));
+                    const uint64_t firstCall = context->GetStatistics().renderCalls;
+                    const auto start = std::chrono::steady_clock::now();
+                    for (uint32_t frame = 0; frame < warmup + frames && r; ++frame)
+                        r = context->RenderAO(d.List(), input, config.parameters, out);
+                    d.Submit();
+                    const double wall = std::chrono::duration<double, std::milli>(
+                                            std::chrono::steady_clock::now() - start)
+                                            .count() /
+                                        double(warmup + frames);
+                    if (!r) {
+                        std::fprintf(stderr, "error: %s %s: %s\n", view.name, config.name,
+                                     r.detail);
+                        return 1;
+                    }
+                    for (uint32_t frame = warmup; frame < warmup + frames; ++frame) {
                         hbao::PassTimings t;
-                        const hbao::Result got =
-                            context->GetCallTimings(context->GetStatistics().renderCalls - 1, &t);
+                        const hbao::Result got = context->GetCallTimings(firstCall + frame, &t);
                         if (!got || !t.valid) {
                             std::fprintf(stderr, "error: no timings for %s %s\n", view.name,
                                          config.name);
                             return 1;
                         }
                         totals.push_back(t.totalMilliseconds);
-                        walls.push_back(wall);
                         passMs.resize(t.count);
                         passNames.resize(t.count);
                         for (uint32_t i = 0; i < t.count; ++i) {
@@ -138,7 +157,7 @@ int main(int argc, char** argv) {
                     int n =
                         std::snprintf(row, sizeof(row), "%-10s %-34s %9.4f %9.3f  ", size.c_str(),
                                       (std::string(view.name) + "/" + config.name).c_str(),
-                                      hbao::testing::Median(totals), hbao::testing::Median(walls));
+                                      hbao::testing::Median(totals), wall);
                     for (size_t i = 0; i < passNames.size() && n < 480; ++i)
                         n += std::snprintf(row + n, sizeof(row) - size_t(n), " %s %.4f",
                                            passNames[i].c_str(), hbao::testing::Median(passMs[i]));
