@@ -77,8 +77,9 @@ add_test(NAME MiniEngine.Large.Renders8192x8192 CONFIGURATIONS Large
 set_tests_properties(MiniEngine.Large.Renders8192x8192 PROPERTIES TIMEOUT 1200 RUN_SERIAL ON
                      ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 
-# The readback's allocation limit and the frame wait's growth (MiniEngineLimitsTests.cpp).
-add_executable(hbao_mini_engine_tests MiniEngineLimitsTests.cpp)
+# The readback's allocation limit and the frame wait's growth (MiniEngineLimitsTests.cpp); the
+# command line's camera (CommandLineCameraTests.cpp).
+add_executable(hbao_mini_engine_tests MiniEngineLimitsTests.cpp CommandLineCameraTests.cpp)
 target_link_libraries(hbao_mini_engine_tests PRIVATE hbao_mini_engine_core GTest::gtest
                       GTest::gtest_main hbao_warnings)
 gtest_discover_tests(hbao_mini_engine_tests DISCOVERY_TIMEOUT 60
@@ -140,6 +141,9 @@ hbao_bad_input(ZeroByteFile "the file is empty \\(0 bytes\\)" --scene ${HBAO_BAD
 hbao_bad_input(MissingPath "no-such-scene.gltf: no such file"
                --scene ${HBAO_BAD_INPUT_DIR}/no-such-scene.gltf)
 hbao_bad_input(UnknownCamera "--camera nowhere: the scene has no such camera" --camera nowhere)
+hbao_bad_input(EyeWithoutTarget "--eye needs --target" --eye 0,1,2)
+hbao_bad_input(EyeAtTarget "--eye 0,3,-8 --target 0,3,-8: the camera needs a target apart"
+               --eye 0,3,-8 --target 0,3,-8)
 hbao_bad_input(BadExecValue "--exec \"r.HBAO.Radius -1\"" --exec "r.HBAO.Radius -1")
 hbao_bad_input(UnknownExecVariable "r.HBAO.NoSuchThing" --exec "r.HBAO.NoSuchThing 1")
 hbao_bad_input(BadCvarOverride "r.HBAO.Bias" -cvar r.HBAO.Bias=2)
@@ -175,6 +179,13 @@ add_test(NAME MiniEngine.RendersABufferOutsideTheSceneFolderWhenAllowed
          COMMAND hbao_mini_engine --validation --width 64 --height 36
                  --scene ${HBAO_BAD_INPUT_DIR}/outside/courtyard.gltf
                  --allow-files-outside-scene-folder --out ${HBAO_BAD_INPUT_DIR}/outside-allowed)
+add_test(NAME MiniEngine.RendersACommandLineCamera
+         COMMAND sh -c "out=$(\"$0\" \"$@\" 2>&1); status=$?; echo \"$out\"; [ $status -eq 0 ] && echo \"$out\" | grep -q 'camera command line'"
+                 $<TARGET_FILE:hbao_mini_engine> --validation --width 64 --height 36
+                 --eye 1,3,-8 --target 0,1,4 --up 0,1,0 --fovy 50
+                 --out ${HBAO_BAD_INPUT_DIR}/command-line-camera)
+set_tests_properties(MiniEngine.RendersACommandLineCamera PROPERTIES TIMEOUT 150
+                     ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 set_tests_properties(MiniEngine.RendersABufferOutsideTheSceneFolderWhenAllowed PROPERTIES
                      TIMEOUT 150 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
 hbao_bad_input(UnknownRhi "--rhi" --rhi metal)

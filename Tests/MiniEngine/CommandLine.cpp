@@ -2,8 +2,12 @@
 
 #include <hbao_plugin/ConsoleCommands.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <stdexcept>
 
 namespace hbao::mini {
@@ -45,8 +49,36 @@ GltfLoadOptions MakeLoadOptions(const MainOptions& o) {
     return options;
 }
 
-void PrintCameras(const GltfScene& scene) {
-    if (scene.cameras.empty()) std::printf("the scene has no cameras: --camera auto frames it\n");
+namespace {
+
+std::string Vec3Text(const glm::dvec3& v) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "%.4g,%.4g,%.4g", v.x, v.y, v.z);
+    return text;
+}
+
+// "x,y,z": three finite numbers, or false naming the option.
+bool ParseVec3(const std::string& text, const char* option, glm::dvec3* v, std::string* error) {
+    double c[3];
+    size_t at = 0;
+    for (int i = 0; i < 3; ++i) {
+        const size_t end = i < 2 ? text.find(',', at) : text.size();
+        const std::string part = end == std::string::npos ? "" : text.substr(at, end - at);
+        char* stop = nullptr;
+        c[i] = part.empty() ? 0.0 : std::strtod(part.c_str(), &stop);
+        if (part.empty() || *stop != '\0' || !std::isfinite(c[i])) {
+            *error = std::string(option) + " " + text + ": expected three finite numbers, x,y,z";
+            return false;
+        }
+        at = end + 1;
+    }
+    *v = glm::dvec3(c[0], c[1], c[2]);
+    return true;
+}
+
+}  // namespace
+
+void PrintCameras(const GltfScene& scene, const MainOptions& options, double aspect) {
     for (size_t i = 0; i < scene.cameras.size(); ++i) {
         const GltfCamera& c = scene.cameras[i];
         std::printf("%2zu  %-16s %s", i, c.name.c_str(),
@@ -59,6 +91,78 @@ void PrintCameras(const GltfScene& scene) {
         else
             std::printf(" yfov %.1f deg, near %.3g, infinite far\n", c.yfov * 57.29578, c.znear);
     }
+    const ViewCamera automatic = AutoCamera(scene, aspect);
+    std::printf("auto  --camera auto: --eye %s --target %s --fovy 60%s\n",
+                Vec3Text(automatic.eye).c_str(),
+                Vec3Text((scene.boundsMin + scene.boundsMax) * 0.5).c_str(),
+                scene.cameras.empty() ? " (the default: the file has no cameras)" : "");
+    if (!options.eye.empty() || !options.target.empty()) {
+        ViewCamera own;
+        std::string error;
+        if (ChooseCommandLineCamera(scene, options, aspect, &own, &error))
+            std::printf("command line  %s\n", own.source.c_str());
+        else
+            std::printf("command line  not usable: %s\n", error.c_str());
+    }
+}
+
+bool ChooseCommandLineCamera(const GltfScene& scene, const MainOptions& o, double aspect,
+                             ViewCamera* camera, std::string* error) {
+    const bool own = !o.eye.empty() || !o.target.empty();
+    if (!own) {
+        if (!o.up.empty() || !o.fovy.empty()) {
+            *error = std::string(o.up.empty() ? "--fovy" : "--up") +
+                     " shapes the command line's camera: give --eye and --target too";
+            return false;
+        }
+        return ChooseCamera(scene, o.camera, aspect, camera, error);
+    }
+    if (o.eye.empty() || o.target.empty()) {
+        *error = std::string(o.eye.empty() ? "--target" : "--eye") + " needs " +
+                 (o.eye.empty() ? "--eye" : "--target") + ": the command line's camera is both";
+        return false;
+    }
+    if (!o.camera.empty()) {
+        *error =
+            "--camera " + o.camera + " and --eye/--target both choose the camera: give one of them";
+        return false;
+    }
+    glm::dvec3 eye, target, up(0.0, 1.0, 0.0);
+    if (!ParseVec3(o.eye, "--eye", &eye, error) || !ParseVec3(o.target, "--target", &target, error))
+        return false;
+    if (!o.up.empty() && !ParseVec3(o.up, "--up", &up, error)) return false;
+    double fovy = 60.0;
+    if (!o.fovy.empty()) {
+        char* stop = nullptr;
+        fovy = std::strtod(o.fovy.c_str(), &stop);
+        if (*stop != '\0' || !(fovy > 0.0 && fovy < 180.0)) {
+            *error = "--fovy " + o.fovy + ": expected degrees between 0 and 180 (exclusive)";
+            return false;
+        }
+    }
+    const glm::dvec3 forward = target - eye;
+    if (!(glm::length(forward) > 0.0) || !std::isfinite(glm::length(forward))) {
+        *error = "--eye " + o.eye + " --target " + o.target +
+                 ": the camera needs a target apart from its eye";
+        return false;
+    }
+    const glm::dvec3 side = glm::cross(glm::normalize(forward), up);
+    if (!(glm::length(up) > 0.0) || !(glm::length(side) > 1e-6 * glm::length(up))) {
+        *error = "--up " + Vec3Text(up) +
+                 ": the up direction must not be zero or along the view "
+                 "direction (--target minus --eye)";
+        return false;
+    }
+    double nearPlane = 0.0, farPlane = 0.0;
+    ClipPlanesAround(scene, eye, &nearPlane, &farPlane);
+    *camera = LookAtCamera(eye, target, glm::normalize(up), glm::radians(fovy), aspect, nearPlane,
+                           farPlane);
+    camera->name = "command line";
+    char degrees[32];
+    std::snprintf(degrees, sizeof(degrees), "%.4g", fovy);
+    camera->source = "--eye " + Vec3Text(eye) + " --target " + Vec3Text(target) + " --up " +
+                     Vec3Text(up) + " --fovy " + degrees;
+    return true;
 }
 
 bool ChooseCamera(const GltfScene& scene, const std::string& choice, double aspect,

@@ -17,6 +17,9 @@ struct MainOptions {
     std::string scene;                          // empty: the bundled courtyard
     bool allowFilesOutsideSceneFolder = false;  // GltfLoadOptions' field of the same name
     std::string camera;  // index, name or "auto"; empty: 0, or auto without cameras
+    // A camera of the command line's own: --eye and --target ("x,y,z", world units), with --up
+    // (default 0,1,0) and --fovy (vertical, degrees, default 60); empty: not given.
+    std::string eye, target, up, fovy;
     bool listCameras = false;
     uint32_t width = 640, height = 360, frames = 1;
     bool framesGiven = false;  // --frames on the command line (the windowed mode then stops)
@@ -51,7 +54,12 @@ GltfLoadOptions MakeLoadOptions(const MainOptions& options);
 // By index, by name or "auto"; false with a message listing the cameras when there is no such.
 bool ChooseCamera(const GltfScene& scene, const std::string& choice, double aspect,
                   ViewCamera* camera, std::string* error);
-void PrintCameras(const GltfScene& scene);
+// The camera the command line asks for: --eye and --target (with --up and --fovy) give one of its
+// own; otherwise --camera as ChooseCamera takes it. False with a message naming the option.
+bool ChooseCommandLineCamera(const GltfScene& scene, const MainOptions& options, double aspect,
+                             ViewCamera* camera, std::string* error);
+// --list-cameras: the file's cameras, the automatic one and the command line's, if given.
+void PrintCameras(const GltfScene& scene, const MainOptions& options, double aspect);
 
 EngineOptions MakeEngineOptions(const MainOptions& options, bool swapchain,
                                 std::vector<const char*> instanceExtensions);

@@ -58,11 +58,11 @@ int RunHeadless(const MainOptions& o) {
         return 2;
     }
     if (o.listCameras) {
-        PrintCameras(scene);
+        PrintCameras(scene, o, double(o.width) / o.height);
         return 0;
     }
     ViewCamera camera;
-    if (!ChooseCamera(scene, o.camera, double(o.width) / o.height, &camera, &error)) {
+    if (!ChooseCommandLineCamera(scene, o, double(o.width) / o.height, &camera, &error)) {
         std::fprintf(stderr, "error: %s\n", error.c_str());
         return 2;
     }

@@ -52,11 +52,26 @@ Matrix4 ViewCamera::WorldToViewForLibrary() const {
 
 ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, double yfov, double aspect,
                         double nearPlane, double farPlane) {
-    ViewCamera c;
-    c.name = "look-at";
     const glm::dvec3 forward = glm::normalize(target - eye);
     const glm::dvec3 up =
         std::abs(forward.y) > 0.999 ? glm::dvec3(0.0, 0.0, -1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    return LookAtCamera(eye, target, up, yfov, aspect, nearPlane, farPlane);
+}
+
+void ClipPlanesAround(const GltfScene& scene, const glm::dvec3& eye, double* nearPlane,
+                      double* farPlane) {
+    const glm::dvec3 centre = (scene.boundsMin + scene.boundsMax) * 0.5;
+    const double radius = std::max(glm::length(scene.boundsMax - scene.boundsMin) * 0.5, 1e-3);
+    const double distance = glm::length(eye - centre);
+    *nearPlane = std::max(distance - radius, radius * 1e-3) * 0.5;
+    *farPlane = distance + radius * 2.0;
+}
+
+ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                        double yfov, double aspect, double nearPlane, double farPlane) {
+    ViewCamera c;
+    c.name = "look-at";
+    const glm::dvec3 forward = glm::normalize(target - eye);
     c.view = glm::lookAtRH(eye, target, up);
     c.projection = ReversedPerspective(yfov, aspect, nearPlane, farPlane);
     c.eye = eye;

@@ -32,9 +32,16 @@ struct ViewCamera {
     Matrix4 WorldToViewForLibrary() const;
 };
 
-// Perspective look-at camera; farPlane 0 gives an infinite far plane.
+// Perspective look-at camera; farPlane 0 gives an infinite far plane. Without an up vector: +Y,
+// or -Z when looking straight up or down.
 ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, double yfovRadians,
                         double aspect, double nearPlane, double farPlane);
+ViewCamera LookAtCamera(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up,
+                        double yfovRadians, double aspect, double nearPlane, double farPlane);
+// The near and far planes of a camera at eye looking at the scene: the whole bounding sphere
+// between them (a near plane of a thousandth of the radius from inside it).
+void ClipPlanesAround(const GltfScene& scene, const glm::dvec3& eye, double* nearPlane,
+                      double* farPlane);
 // A camera of the file. The file's aspect ratio, when it has one, is ignored in favour of the
 // image's: the image size comes from the command line.
 ViewCamera FromGltf(const GltfCamera& camera, double aspect);

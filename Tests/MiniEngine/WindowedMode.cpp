@@ -254,7 +254,7 @@ int RunWindowed(const MainOptions& o) {
     }
     const double aspect = double(o.width) / o.height;
     ViewCamera start;
-    if (!ChooseCamera(scene, o.camera, aspect, &start, &error)) {
+    if (!ChooseCommandLineCamera(scene, o, aspect, &start, &error)) {
         std::fprintf(stderr, "error: %s\n", error.c_str());
         return 2;
     }

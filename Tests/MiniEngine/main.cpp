@@ -26,7 +26,15 @@ int main(int argc, char** argv) {
     app.add_option("--camera", o.camera,
                    "a camera of the file, by index or name, or 'auto' to frame the scene")
         ->default_str("0, or auto when the file has none");
-    app.add_flag("--list-cameras", o.listCameras, "list the scene's cameras and exit");
+    app.add_option("--eye", o.eye,
+                   "a camera of the command line's own: where it is, x,y,z in world units "
+                   "(with --target; instead of --camera)");
+    app.add_option("--target", o.target, "the point that camera looks at, x,y,z");
+    app.add_option("--up", o.up, "that camera's up direction, x,y,z")->default_str("0,1,0");
+    app.add_option("--fovy", o.fovy, "that camera's vertical field of view, degrees")
+        ->default_str("60");
+    app.add_flag("--list-cameras", o.listCameras,
+                 "list the scene's cameras, the automatic one and the command line's, and exit");
     app.add_option("--width", o.width, "image width")->check(CLI::Range(1u, 16384u));
     app.add_option("--height", o.height, "image height")->check(CLI::Range(1u, 16384u));
     app.add_option("--frames", o.frames, "frames to render (timings are their median)")
