@@ -91,10 +91,15 @@ void PrintCameras(const GltfScene& scene, const MainOptions& options, double asp
         else
             std::printf(" yfov %.1f deg, near %.3g, infinite far\n", c.yfov * 57.29578, c.znear);
     }
-    const ViewCamera automatic = AutoCamera(scene, aspect);
-    std::printf("auto  --camera auto: --eye %s --target %s --fovy 60%s\n",
+    glm::dvec3 up(0.0, 1.0, 0.0);
+    std::string ignored;
+    if (!options.up.empty() && options.eye.empty() &&
+        ParseVec3(options.up, "--up", &up, &ignored) && !(glm::length(up) > 0.0))
+        up = glm::dvec3(0.0, 1.0, 0.0);
+    const ViewCamera automatic = AutoCamera(scene, aspect, up);
+    std::printf("auto  --camera auto: --eye %s --target %s --up %s --fovy 60%s\n",
                 Vec3Text(automatic.eye).c_str(),
-                Vec3Text((scene.boundsMin + scene.boundsMax) * 0.5).c_str(),
+                Vec3Text((scene.boundsMin + scene.boundsMax) * 0.5).c_str(), Vec3Text(up).c_str(),
                 scene.cameras.empty() ? " (the default: the file has no cameras)" : "");
     if (!options.eye.empty() || !options.target.empty()) {
         ViewCamera own;
@@ -110,10 +115,29 @@ bool ChooseCommandLineCamera(const GltfScene& scene, const MainOptions& o, doubl
                              ViewCamera* camera, std::string* error) {
     const bool own = !o.eye.empty() || !o.target.empty();
     if (!own) {
-        if (!o.up.empty() || !o.fovy.empty()) {
-            *error = std::string(o.up.empty() ? "--fovy" : "--up") +
-                     " shapes the command line's camera: give --eye and --target too";
+        if (!o.fovy.empty()) {
+            *error = "--fovy shapes the command line's camera: give --eye and --target too";
             return false;
+        }
+        if (!o.up.empty()) {
+            const bool automatic =
+                o.camera == "auto" || (o.camera.empty() && scene.cameras.empty());
+            if (!automatic) {
+                *error =
+                    "--up turns the command line's camera (--eye, --target) or the automatic "
+                    "one (--camera auto), not --camera " +
+                    (o.camera.empty() ? std::string("0 (the file's first)") : o.camera);
+                return false;
+            }
+            glm::dvec3 up;
+            if (!ParseVec3(o.up, "--up", &up, error)) return false;
+            if (!(glm::length(up) > 0.0)) {
+                *error = "--up " + o.up + ": the up direction must not be zero";
+                return false;
+            }
+            *camera = AutoCamera(scene, aspect, up);
+            camera->source = "the automatic camera, --camera auto --up " + Vec3Text(up);
+            return true;
         }
         return ChooseCamera(scene, o.camera, aspect, camera, error);
     }

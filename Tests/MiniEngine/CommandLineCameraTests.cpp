@@ -2,11 +2,13 @@
 // planes around the scene, and every bad combination refused naming the option.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 #include <glm/vec4.hpp>
 #include <string>
+#include <vector>
 
 #include "CommandLine.h"
 
@@ -56,6 +58,61 @@ TEST(CommandLineCamera, LooksFromTheEyeAtTheTargetWithItsUpAndFieldOfView) {
     }
 }
 
+// The scene's vertices in normalised device coordinates of a camera.
+std::vector<glm::dvec3> VerticesInNdc(const GltfScene& scene, const ViewCamera& c) {
+    std::vector<glm::dvec3> out;
+    for (const GltfVertex& v : scene.vertices) {
+        const glm::dvec3 p(v.position[0], v.position[1], v.position[2]);
+        const glm::dvec4 clip = c.projection * glm::dvec4(InView(c, p), 1.0);
+        out.emplace_back(glm::dvec3(clip) / clip.w);
+    }
+    return out;
+}
+
+// The automatic camera frames the scene: every vertex inside 90 % of the frame and one on that
+// edge, from the front (+Z for glTF's Y up), upright for the up axis it is given.
+TEST(AutoCamera, FillsNinetyPercentOfTheFrameFromTheFrontUpright) {
+    const GltfScene scene = Courtyard();
+    for (const glm::dvec3& up : {glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)}) {
+        for (double aspect : {16.0 / 9.0, 0.5}) {
+            const ViewCamera c = AutoCamera(scene, aspect, up);
+            double widest = 0.0;
+            for (const glm::dvec3& ndc : VerticesInNdc(scene, c)) {
+                EXPECT_LE(std::abs(ndc.x), 0.9 + 1e-9);
+                EXPECT_LE(std::abs(ndc.y), 0.9 + 1e-9);
+                EXPECT_GE(ndc.z, 0.0);
+                EXPECT_LE(ndc.z, 1.0);
+                widest = std::max({widest, std::abs(ndc.x), std::abs(ndc.y)});
+            }
+            EXPECT_NEAR(widest, 0.9, 1e-6) << "a vertex touches 90 % of the frame";
+            const glm::dvec3 centre = (scene.boundsMin + scene.boundsMax) * 0.5;
+            EXPECT_NEAR(glm::dot(glm::normalize(c.eye - centre), up), 0.5, 1e-9) << "30 degrees up";
+            // Upright: the up axis points up the image (NDC y grows downwards here).
+            const glm::dvec4 a = c.projection * glm::dvec4(InView(c, centre), 1.0);
+            const glm::dvec4 b = c.projection * glm::dvec4(InView(c, centre + 0.1 * up), 1.0);
+            EXPECT_LT(b.y / b.w, a.y / a.w);
+            if (up.y == 1.0) {
+                EXPECT_GT(c.eye.z, centre.z) << "glTF's front faces +Z";
+            } else {
+                EXPECT_LT(c.eye.y, centre.y) << "a Z-up scene's front faces -Y";
+            }
+        }
+    }
+}
+
+TEST(CommandLineCamera, UpTurnsTheAutomaticCamera) {
+    const GltfScene scene = Courtyard();
+    MainOptions o;
+    o.camera = "auto";
+    o.up = "0,0,1";
+    ViewCamera c;
+    std::string error;
+    ASSERT_TRUE(ChooseCommandLineCamera(scene, o, 1.5, &c, &error)) << error;
+    EXPECT_EQ(c.source, "the automatic camera, --camera auto --up 0,0,1");
+    const ViewCamera expected = AutoCamera(scene, 1.5, {0, 0, 1});
+    EXPECT_EQ(c.view, expected.view);
+}
+
 TEST(CommandLineCamera, WithoutItTheCameraOptionChooses) {
     const GltfScene scene = Courtyard();
     MainOptions o;
@@ -74,7 +131,11 @@ TEST(CommandLineCamera, BadCombinationsAreRefusedNamingTheOption) {
     const Case cases[] = {
         {"0,1,2", "", "", "", "", "--eye needs --target: the command line's camera is both"},
         {"", "0,1,2", "", "", "", "--target needs --eye"},
-        {"", "", "0,0,1", "", "", "--up shapes the command line's camera: give --eye and --target"},
+        {"", "", "0,0,1", "", "",
+         "--up turns the command line's camera (--eye, --target) or the automatic one (--camera "
+         "auto), not --camera 0 (the file's first)"},
+        {"", "", "0,0,1", "", "figure", "not --camera figure"},
+        {"", "", "0,0,0", "", "auto", "--up 0,0,0: the up direction must not be zero"},
         {"", "", "", "30", "", "--fovy shapes the command line's camera"},
         {"0,3,-8", "0,1,4", "", "", "overview",
          "--camera overview and --eye/--target both choose the camera: give one of them"},

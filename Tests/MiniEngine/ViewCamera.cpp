@@ -125,17 +125,56 @@ Image<double> LinearViewDepths(const Image<double>& depth, const ViewCamera& cam
     return z;
 }
 
-ViewCamera AutoCamera(const GltfScene& scene, double aspect) {
+ViewCamera AutoCamera(const GltfScene& scene, double aspect, const glm::dvec3& upAxis) {
     const glm::dvec3 centre = (scene.boundsMin + scene.boundsMax) * 0.5;
-    const double radius = std::max(glm::length(scene.boundsMax - scene.boundsMin) * 0.5, 1e-3);
-    const double yfov = glm::radians(60.0);
-    // Far enough that the bounding sphere fits the narrower field of view.
-    const double halfFov = std::min(yfov, 2.0 * std::atan(std::tan(yfov * 0.5) * aspect)) * 0.5;
-    const double distance = radius / std::sin(halfFov);
-    const glm::dvec3 direction = glm::normalize(glm::dvec3(0.35, 0.45, 1.0));
-    ViewCamera c =
-        LookAtCamera(centre + direction * distance, centre, yfov, aspect,
-                     std::max(distance - radius, distance * 1e-3) * 0.5, distance + radius * 2.0);
+    const glm::dvec3 half = (scene.boundsMax - scene.boundsMin) * 0.5;
+    const double radius = std::max(glm::length(half), 1e-3);
+    const glm::dvec3 up = glm::normalize(upAxis);
+    // Two horizontal axes; the scene is seen across the narrower one, so its broad side faces
+    // the camera: a long wall from the front, not end-on.
+    glm::dvec3 across = glm::normalize(
+        glm::cross(up, std::abs(up.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+    glm::dvec3 along = glm::cross(across, up);
+    const auto extent = [&half](const glm::dvec3& axis) {
+        return std::abs(half.x * axis.x) + std::abs(half.y * axis.y) + std::abs(half.z * axis.z);
+    };
+    if (extent(across) > extent(along)) std::swap(across, along);
+    // From the front: glTF's assets face +Z; a Z-up scene's front is taken to face -Y, as in the
+    // Z-up modelling tools' front view. Where the axis seen across is neither, its larger
+    // component is made positive.
+    const glm::dvec3 front =
+        std::abs(up.z) > 0.9 ? glm::dvec3(0.0, -1.0, 0.0) : glm::dvec3(0.0, 0.0, 1.0);
+    const double facing = glm::dot(across, front);
+    const auto largest = [](const glm::dvec3& v) {
+        const glm::dvec3 a = glm::abs(v);
+        return a.x >= a.y && a.x >= a.z ? v.x : a.y >= a.z ? v.y : v.z;
+    };
+    if (facing < -1e-6 || (std::abs(facing) <= 1e-6 && largest(across) < 0.0)) across = -across;
+    // A three-quarter view: 30 degrees round from the broad side's normal, 30 degrees above.
+    const double azimuth = glm::radians(30.0), elevation = glm::radians(30.0);
+    const glm::dvec3 toEye = glm::normalize(
+        std::cos(elevation) * (std::cos(azimuth) * across + std::sin(azimuth) * along) +
+        std::sin(elevation) * up);
+    const glm::dvec3 forward = -toEye;
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, up));
+    const glm::dvec3 cameraUp = glm::cross(right, forward);
+    // Back from the centre until every vertex is inside 90 % of the frame: a vertex at (x, y)
+    // across the view and f along it, from the centre, is inside at distance D when
+    // D + f >= |x| / (tan(fovx/2) * 0.9) and D + f >= |y| / (tan(fovy/2) * 0.9).
+    const double yfov = glm::radians(60.0), fill = 0.9;
+    const double tanY = std::tan(yfov * 0.5) * fill, tanX = std::tan(yfov * 0.5) * aspect * fill;
+    double distance = 1e-3 * radius;  // the least, for an empty or point-like scene
+    for (const GltfVertex& v : scene.vertices) {
+        const glm::dvec3 p = glm::dvec3(v.position[0], v.position[1], v.position[2]) - centre;
+        const double needed =
+            std::max(std::abs(glm::dot(p, right)) / tanX, std::abs(glm::dot(p, cameraUp)) / tanY) -
+            glm::dot(p, forward);
+        distance = std::max(distance, needed);
+    }
+    const glm::dvec3 eye = centre + toEye * distance;
+    double nearPlane = 0.0, farPlane = 0.0;
+    ClipPlanesAround(scene, eye, &nearPlane, &farPlane);
+    ViewCamera c = LookAtCamera(eye, centre, up, yfov, aspect, nearPlane, farPlane);
     c.name = "automatic";
     return c;
 }

@@ -53,7 +53,12 @@ ViewCamera Jittered(const ViewCamera& camera, double dxPixels, double dyPixels, 
 // Linear view depths (positive, world units) from the camera's reversed-Z depth buffer; the
 // cleared far plane (0) gives +infinity.
 Image<double> LinearViewDepths(const Image<double>& depth, const ViewCamera& camera);
-// Frames the scene's bounds from the front, a little above, at a 60-degree field of view.
-ViewCamera AutoCamera(const GltfScene& scene, double aspect);
+// Frames the scene at a 60-degree field of view, from 30 degrees above the horizontal plane of
+// upAxis and 30 degrees round from the normal of its bounds' broader upright side, as close as
+// keeps every vertex inside 90 % of the frame (one vertex on that edge). glTF is +Y up; a scene
+// converted from a Z-up format without a root rotation lies on its back from +Y, and --up 0,0,1
+// frames it upright.
+ViewCamera AutoCamera(const GltfScene& scene, double aspect,
+                      const glm::dvec3& upAxis = glm::dvec3(0.0, 1.0, 0.0));
 
 }  // namespace hbao::mini
