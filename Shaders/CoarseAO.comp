@@ -12,7 +12,10 @@
 // cosine), HBAO_PROFILE_BUFFER_SAMPLES reads the samples from a buffer (below), and
 // HBAO_PROFILE_SHARED_DEPTH runs groups of 4x4 texels of all 16 slices, a 16x16
 // block of pixels whose view depths (with a one-pixel apron) it reads once into shared memory
-// for the normals.
+// for the normals. HBAO_PROFILE_WRITE_SLICE_NORMALS writes each texel's rebuilt normal, packed
+// octahedrally into two 16-bit snorms, to a buffer in slice order and nothing else; with
+// HBAO_PROFILE_SLICE_NORMALS the pass reads its normal from there (one coherent load, not five
+// scattered full-resolution depths): what a normal written once by an earlier pass would cost.
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 #define HBAO_GROUP_PIXELS 16
 #define HBAO_GROUP_APRON (HBAO_GROUP_PIXELS + 2)
@@ -41,6 +44,26 @@ float hbaoSliceDepthAt(vec3 uvw) {
 float hbaoSliceDepthAt(vec3 uvw) { return textureLod(sliceDepth, uvw, 0.0).r; }
 #endif
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
+#if defined(HBAO_PROFILE_SLICE_NORMALS) || defined(HBAO_PROFILE_WRITE_SLICE_NORMALS)
+layout(std430, set = 0, binding = HBAO_SLOT_COUNT + 1) buffer SliceNormals {
+    uint sliceNormalWords[];
+};
+uint hbaoSliceTexelIndex(ivec2 q, int slice) {
+    uvec2 size = uvec2(hbao.quarterSize);
+    return (uint(slice) * size.y + uint(q.y)) * size.x + uint(q.x);
+}
+vec2 hbaoSignNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
+uint hbaoPackNormal(vec3 n) {
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    return packSnorm2x16(n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy));
+}
+vec3 hbaoUnpackNormal(uint word) {
+    vec2 e = unpackSnorm2x16(word);
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy);
+    return normalize(n);
+}
+#endif
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 layout(local_size_x = 4, local_size_y = 4, local_size_z = HBAO_SLICE_COUNT) in;
 #elif defined(HBAO_PROFILE_GROUP_X) && !defined(HBAO_FRAGMENT)
@@ -108,6 +131,9 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             : hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
 #ifdef HBAO_PROFILE_CONSTANT_NORMAL
     normal = vec3(0.0, 0.0, -1.0);
+#endif
+#ifdef HBAO_PROFILE_SLICE_NORMALS
+    normal = hbaoUnpackNormal(sliceNormalWords[hbaoSliceTexelIndex(q, slice)]);
 #endif
     float radiusPixels = hbao.radiusToScreen / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
     float invRadius2 = hbao.invRadiusSquared;
@@ -191,6 +217,16 @@ void main() {
     int slice = hbaoFragmentSlice;
     ivec2 full = 4 * q + ivec2(slice & 3, slice >> 2);
     hbaoSliceAO = vec4(any(greaterThanEqual(full, hbaoFullSize())) ? 1.0 : hbaoCoarseAO(q, slice));
+}
+#elif defined(HBAO_PROFILE_WRITE_SLICE_NORMALS)
+void main() {
+    ivec3 id = ivec3(gl_GlobalInvocationID);
+    if (any(greaterThanEqual(id.xy, hbaoQuarterSize()))) return;
+    ivec2 full = 4 * id.xy + ivec2(id.z & 3, id.z >> 2);
+    if (any(greaterThanEqual(full, hbaoFullSize()))) return;
+    float z = texelFetch(sliceDepth, id, 0).r;
+    vec3 n = hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
+    sliceNormalWords[hbaoSliceTexelIndex(id.xy, id.z)] = hbaoIsSky(z) ? 0u : hbaoPackNormal(n);
 }
 #elif defined(HBAO_PROFILE_SHARED_DEPTH)
 void main() {

@@ -68,17 +68,17 @@ public:
         s.magFilter = s.minFilter = VK_FILTER_NEAREST;
         s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
         Check(vkCreateSampler(d.device(), &s, nullptr, &sampler_), "vkCreateSampler");
-        // Every slot of the core's table, and one more for the candidate that reads the slice
-        // depths as a buffer.
-        VkDescriptorSetLayoutBinding b[core::kSlotCount + 1]{};
+        // Every slot of the core's table, and two more: for the candidate that reads the slice
+        // depths as a buffer, and for the trials that write and read normals in slice order.
+        VkDescriptorSetLayoutBinding b[core::kSlotCount + 2]{};
         for (uint32_t i = 0; i < core::kSlotCount; ++i)
             b[i] = {i, hbao::vk::ToDescriptorType(core::Slot(i).access), 1,
                     VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-        b[core::kSlotCount] = {core::kSlotCount, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-                               VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        for (uint32_t i = core::kSlotCount; i < core::kSlotCount + 2; ++i)
+            b[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
         VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
         set.flags = VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR;
-        set.bindingCount = core::kSlotCount + 1;
+        set.bindingCount = core::kSlotCount + 2;
         set.pBindings = b;
         Check(vkCreateDescriptorSetLayout(d.device(), &set, nullptr, &setLayout_),
               "vkCreateDescriptorSetLayout");
@@ -374,6 +374,9 @@ struct Variant {
     Code code;
     std::function<void(core::SwitchValues&)> adjust;  // may be empty
     uint32_t groups[3] = {0, 0, 0};                   // 0: the plan's
+    // Whether it writes the pass's target, so that its max |diff| against the shipped pass means
+    // something (a trial that only fills a buffer for the next does not).
+    bool writesTarget = true;
 };
 
 struct Row {
@@ -617,6 +620,15 @@ int main(int argc, char** argv) {
              PROFILE_CODE(CoarseAO_shared_buffer),
              {},
              {(setup.quarterWidth + 3) / 4, (setup.quarterHeight + 3) / 4, 1}},
+            // Trials, not candidates: the packed normal differs from the rebuilt one by its
+            // rounding, so they are not held to the shipped output. The first fills the buffer
+            // the second reads.
+            {"trial: slice-order normals written alone",
+             PROFILE_CODE(CoarseAO_write_slice_normals),
+             {},
+             {0, 0, 0},
+             false},
+            {"trial: normal read from slice order", PROFILE_CODE(CoarseAO_slice_normals)},
         };
         variants[core::PassKind::BlurX] = {
             {"as shipped", PROFILE_CODE(BlurAO)},
@@ -682,6 +694,10 @@ int main(int argc, char** argv) {
                                  &b);
         });
         VkDescriptorBufferInfo sliceHalvesInfo{sliceHalves, 0, VK_WHOLE_SIZE};
+        // Four bytes a slice texel for the trials' normals.
+        VkBuffer sliceNormals =
+            prof.MakeBuffer(VkDeviceSize{setup.quarterWidth} * setup.quarterHeight * 16 * 4);
+        VkDescriptorBufferInfo sliceNormalsInfo{sliceNormals, 0, VK_WHOLE_SIZE};
         size_t fusedRow = SIZE_MAX;
         std::vector<float> fusedOutput;
 
@@ -738,6 +754,9 @@ int main(int argc, char** argv) {
                     wr.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
                     wr.pBufferInfo = &sliceHalvesInfo;
                     writes.push_back(wr);
+                    wr.dstBinding = core::kSlotCount + 1;
+                    wr.pBufferInfo = &sliceNormalsInfo;
+                    writes.push_back(wr);
                 }
                 const double ms = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
                     prof.Push(cb, p, writes);
@@ -745,6 +764,7 @@ int main(int argc, char** argv) {
                 });
                 rows.push_back({size, core::PassName(pass.kind), v.name, ms,
                                 leastBytes(pass.kind) / (ms * 1e-3) * 1e-9});
+                if (!v.writesTarget) continue;
                 std::vector<float> written = snapshot(pass.kind);
                 if (shipped.empty()) shipped = written;
                 rows.back().maxDifference = MaxDifference(written, shipped);
