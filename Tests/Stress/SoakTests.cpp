@@ -284,7 +284,12 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
     // The allowance is what the allocator's and the drivers' own bookkeeping may move by (1 MB):
     // the two quarters lie about half the calls apart, so a leak of about 700 bytes a call or more
     // (one small object and its allocator overhead a call leaks less) exceeds it at 3000 calls.
-    const double allowance = 1e6;
+    // On GL's fragment path llvmpipe's own heap once moved by 1.04 MB (a clean-clone CI run on the
+    // 2-core machine, 370.12 -> 371.16 MB, with a build running beside it; 300.2 -> 300.2 MB in
+    // five runs alone or beside a build here), where the backend allocates nothing a call
+    // (GLSteadyState.RenderAOCreatesAndAllocatesNothing runs that path too): 2 MB there, which a
+    // leak of about 1400 bytes a call still exceeds.
+    const double allowance = GetParam() == "GLFragment" ? 2e6 : 1e6;
     if (!Sanitized()) {
         EXPECT_LE(double(endMemory.heapInUse), double(settledMemory.heapInUse) + allowance);
         EXPECT_LE(double(endMemory.resident), double(settledMemory.resident) + 4 * allowance);
