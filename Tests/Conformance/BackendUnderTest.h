@@ -64,6 +64,10 @@ public:
     // the compute passes; false where the backend draws it through its graphics composite (a
     // D3D12 device without typed UAV loads of the format), which adds a pass to the plan.
     virtual bool ComputeWritesOutput(OutputFormat) const { return true; }
+    // How far the driver's own bookkeeping may move the process heap over the soak's thousands of
+    // calls, where the library allocates nothing a call (1 MB; the soak test says what a leak
+    // must exceed it by). A backend whose driver was measured to move more says so here.
+    virtual double DriverHeapAllowanceBytes() const { return 1e6; }
 
     // Replaces the context (if any) by a new one; ContextOf is null after a failure.
     virtual Result CreateContext(const ContextOptions& options) = 0;
@@ -126,14 +130,18 @@ std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* 
 // quotes that process's OK line, because the body cannot run in this process and would only
 // repeat what was checked. Under CTest the backend runs in the test's own process, or the test
 // fails; no test is skipped there.
-#define HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend)                                               \
-    do {                                                                                         \
-        ASSERT_EQ((backend).DeviceError(), "");                                                  \
-        std::string hbaoPassedThere;                                                             \
-        const std::string hbaoFailure = RunWhereTheBackendCan((backend), &hbaoPassedThere);      \
-        if (!hbaoFailure.empty()) FAIL() << hbaoFailure;                                         \
-        if (!hbaoPassedThere.empty())                                                            \
-            GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere; \
+#define HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend)                                                \
+    do {                                                                                          \
+        ASSERT_EQ((backend).DeviceError(), "");                                                   \
+        std::string hbaoPassedThere;                                                              \
+        const std::string hbaoFailure = RunWhereTheBackendCan((backend), &hbaoPassedThere);       \
+        if (!hbaoFailure.empty()) FAIL() << hbaoFailure;                                          \
+        /* Not an unchecked test: it ran, alone, in the new process, and passed there (checked */ \
+        /* by RunWhereTheBackendCan: exactly this test, its OK line); its body cannot run in */   \
+        /* this process, and a skip is gtest's only way for SetUp to end a test without it. */    \
+        /* Never taken under CTest, which runs one test a process. */                             \
+        if (!hbaoPassedThere.empty())                                                             \
+            GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere;  \
     } while (false)
 
 // Factories, each in its backend's test folder.

@@ -118,6 +118,11 @@ public:
                (Compute() ? "compute" : "fragment") + " path";
     }
     std::string DeviceError() const override { return device_->ok() ? "" : device_->error(); }
+    // llvmpipe's own heap moved by 1.04 MB once on the fragment path over the soak (a clean-clone
+    // CI run on the 2-core machine, 370.12 -> 371.16 MB, with a build running beside it; 300.2 ->
+    // 300.2 MB in five runs alone or beside a build), where the backend allocates nothing a call
+    // (GLSteadyState.RenderAOCreatesAndAllocatesNothing runs that path too).
+    double DriverHeapAllowanceBytes() const override { return Compute() ? 1e6 : 2e6; }
     std::string NotRunnableHere() const override {
         const std::string version =
             std::to_string(device_->majorVersion()) + "." + std::to_string(device_->minorVersion());

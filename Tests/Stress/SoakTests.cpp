@@ -281,15 +281,11 @@ TEST_P(Soak, ThousandsOfAlternatingCallsStayFlat) {
     EXPECT_EQ(end.imagesCreated, settled.imagesCreated);
     EXPECT_EQ(end.memoryAllocations, settled.memoryAllocations);
     EXPECT_EQ(backend.Context()->GetAllocatedGpuMemoryBytes(), settledBytes);
-    // The allowance is what the allocator's and the drivers' own bookkeeping may move by (1 MB):
-    // the two quarters lie about half the calls apart, so a leak of about 700 bytes a call or more
-    // (one small object and its allocator overhead a call leaks less) exceeds it at 3000 calls.
-    // On GL's fragment path llvmpipe's own heap once moved by 1.04 MB (a clean-clone CI run on the
-    // 2-core machine, 370.12 -> 371.16 MB, with a build running beside it; 300.2 -> 300.2 MB in
-    // five runs alone or beside a build here), where the backend allocates nothing a call
-    // (GLSteadyState.RenderAOCreatesAndAllocatesNothing runs that path too): 2 MB there, which a
-    // leak of about 1400 bytes a call still exceeds.
-    const double allowance = GetParam() == "GLFragment" ? 2e6 : 1e6;
+    // The allowance is what the allocator's and the driver's own bookkeeping may move by
+    // (BackendUnderTest::DriverHeapAllowanceBytes, 1 MB unless the backend measured more): the
+    // two quarters lie about half the calls apart, so at 3000 calls a leak of about 700 bytes a
+    // call (1400 where the allowance is 2 MB) or more exceeds it.
+    const double allowance = backend.DriverHeapAllowanceBytes();
     if (!Sanitized()) {
         EXPECT_LE(double(endMemory.heapInUse), double(settledMemory.heapInUse) + allowance);
         EXPECT_LE(double(endMemory.resident), double(settledMemory.resident) + 4 * allowance);
