@@ -107,6 +107,33 @@ bool hbaoTileUnoccluded(uint nearestKey) {
     return radiusPixels < 1.0;
 }
 
+// True when no sample of the pixel at view depth z (as its slice stores it) can fall within its
+// radius, so that CoarseAO gives it exactly 1: its projected radius is under one pixel (CoarseAO's
+// early-out), or the radius is no longer than the distance from the pixel's view position to the
+// nearest ray a sample can lie on. A sample is on another texel of the pixel's slice, at least one
+// slice texel (4 pixels) away on screen: m = 4 * min(pixel width, pixel height) in view units at
+// depth 1. The distance from z * (a, 1) to the ray through (a + d, 1) is at least
+// z * |d| / sqrt(1 + |a + d|^2) >= z * m / sqrt(1 + (|a| + m)^2), a bound that grows with |d|;
+// orthographic rays are parallel, and the distance is at least m. Source/Reference/CoarseAO.cpp
+// holds the same rule, and a test checks that the reference gives 1 wherever it holds.
+bool hbaoOutOfReach(ivec2 pixel, float z) {
+    float radiusPixels = hbao.radiusToScreen / (HBAO_ORTHOGRAPHIC ? 1.0 : z);
+    float scale = 1.0;
+    if (HBAO_BACKGROUND_AO) scale = max(1.0, hbao.backgroundRadiusPixels / radiusPixels);
+    if (HBAO_FOREGROUND_AO)
+        scale *= min(1.0, hbao.foregroundRadiusPixels / (radiusPixels * scale));
+    if (radiusPixels * scale < 1.0) return true;
+    vec2 texel = 4.0 * abs(hbao.uvToViewScale) * hbao.invFullSize;
+    float m = min(texel.x, texel.y);
+    float reach2 = m * m;
+    if (!HBAO_ORTHOGRAPHIC) {
+        vec2 a = (vec2(pixel) + 0.5) * hbao.invFullSize * hbao.uvToViewScale + hbao.uvToViewOffset;
+        float spread = length(a) + m;
+        reach2 *= z * z / (1.0 + spread * spread);
+    }
+    return hbao.radiusSquared * scale * scale <= HBAO_OUT_OF_REACH_MARGIN * reach2;
+}
+
 // Input normals: canonical view normal from the texel; a zero normal faces the camera.
 vec3 hbaoDecodeNormal(vec3 texel) {
     vec3 n = texel * hbao.normalDecodeScale + hbao.normalDecodeBias;

@@ -48,6 +48,16 @@ struct uvec2 {
 // The most full-resolution pixels a projected radius reaches (Source/Core/FrameSetup.h says why).
 #define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4
+// The coverage counters LinearizeDepth keeps after the tile ranges (words 2 * tileCount on of the
+// tile buffer): covered pixels, and covered pixels no sample can reach (hbaoOutOfReach). The
+// backends copy the HBAO_COVERAGE_WORDS words out at the end of a call for CoverageReport.
+#define HBAO_COVERAGE_COVERED 0
+#define HBAO_COVERAGE_OUT_OF_REACH 1
+#define HBAO_COVERAGE_WORDS 4
+// A pixel is out of reach when its effective radius squared is at most this share of the
+// squared distance to the nearest ray a sample can take: the margin keeps FP32 rounding from
+// claiming a pixel that a sample could just reach.
+#define HBAO_OUT_OF_REACH_MARGIN 0.999
 
 // One slice's jitter: its directions rotated by an angle, its steps started at an offset. The
 // rotated directions come from the core (Source/Core/Jitter.h), two to a row: (x, y) of direction

@@ -18,6 +18,8 @@ layout(HBAO_STORAGE(SLICE_DEPTH_OUT)) uniform writeonly image2DArray sliceDepth;
 layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
+// The group's covered pixels (low 16 bits) and those out of reach (high 16 bits): 256 at most.
+shared uint groupCoverage;
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
 // Profiling candidate (Tests/Benchmarks/PassProfile): the group's depths go through shared memory
 // so that each warp stores texels of two slices rather than one texel of eight.
@@ -68,6 +70,7 @@ void main() {
     if (gl_LocalInvocationIndex == 0u) {
         groupNearest = 0xffffffffu;
         groupFarthest = 0u;
+        groupCoverage = 0u;
     }
     barrier();
     bool slices = HBAO_RENDER_MASK == 0 && all(lessThan(p, 4 * hbaoQuarterSize()));
@@ -84,6 +87,11 @@ void main() {
                 atomicMin(groupNearest, hbaoDepthKey(z));
                 atomicMax(groupFarthest, hbaoDepthKey(z));
             }
+            // Coverage is judged on the depth CoarseAO reads: the slice's, which FP16 storage
+            // rounds (and turns into sky past 65504).
+            float stored = hbaoSliceDepth(z);
+            if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(stored))
+                atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);
         }
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
         groupDepth[gl_LocalInvocationIndex] = z;
@@ -124,6 +132,11 @@ void main() {
         uint tile = hbaoTileIndex(p);
         atomicMin(tileRange[tile], groupNearest);
         atomicMax(tileRange[hbao.tileCount + tile], groupFarthest);
+    }
+    if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupCoverage != 0u) {
+        uint counters = 2u * hbao.tileCount;
+        atomicAdd(tileRange[counters + HBAO_COVERAGE_COVERED], groupCoverage & 0xffffu);
+        atomicAdd(tileRange[counters + HBAO_COVERAGE_OUT_OF_REACH], groupCoverage >> 16u);
     }
 }
 #endif

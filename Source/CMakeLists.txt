@@ -2,6 +2,7 @@ configure_file(HBAOVersion.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/HBAOVersio
 
 # The API-agnostic core: validation, projection analysis, constants, jitter, the pass plan.
 add_library(hbao_core STATIC
+    Core/CoverageRing.cpp
     Core/FrameConstants.cpp
     Core/FrameSetup.cpp
     Core/Jitter.cpp

@@ -4,6 +4,7 @@
 #include <hbao_plugin/HBAOPlugin.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -211,6 +212,35 @@ Result HBAOPlugin::ContextOnFirstUse(bool made, bool* failed, Status failure, Cr
     return LogFailure(r);
 }
 
+void HBAOPlugin::ReportCoverage(ContextBase& context, const ViewSettings& settings,
+                                float metersToViewSpaceUnits) {
+    CoverageReport coverage;
+    if (!context.GetCoverage(&coverage) || !coverage.valid || coverage.call < coverageCallsSeen_)
+        return;
+    coverageCallsSeen_ = coverage.call + 1;
+    const double share = coverage.OutOfReachShare();
+    const bool mostlyOutOfReach = coverage.coveredPixels > 0 && share > 0.5;
+    if (mostlyOutOfReach == outOfReachWarned_) return;
+    outOfReachWarned_ = mostlyOutOfReach;
+    char line[640];
+    if (mostlyOutOfReach) {
+        std::snprintf(line, sizeof(line),
+                      "HBAO+: %.0f %% of the covered pixels are out of reach of every sample, so "
+                      "their AO is 1: r.HBAO.Radius %g (metres) times the engine's "
+                      "input.depth.metersToViewSpaceUnits %g is a radius that projects to under "
+                      "one slice texel (4 pixels) at their depth. Raise r.HBAO.Radius, or give "
+                      "metersToViewSpaceUnits the scene's view-space units per metre",
+                      100.0 * share, static_cast<double>(settings.parameters.radius),
+                      static_cast<double>(metersToViewSpaceUnits));
+        engine_->Log(LogLevel::Warning, line);
+    } else {
+        std::snprintf(line, sizeof(line),
+                      "HBAO+: the AO reaches most covered pixels again (%.0f %% out of reach)",
+                      100.0 * share);
+        engine_->Log(LogLevel::Info, line);
+    }
+}
+
 uint32_t HBAOPlugin::CallsInFlight(uint32_t framesInFlight) const {
     return PluginCallsInFlight(framesInFlight, options_.maxViewsPerFrame);
 }
@@ -232,7 +262,9 @@ Result HBAOPlugin::RenderView(const GLView& view) {
     if (!made) return made;
     gl::OutputData output = view.output;
     output.desc.renderMask = settings->debugView;
-    return LogFailure(gl_->RenderAO(view.input, settings->parameters, output));
+    const Result rendered = LogFailure(gl_->RenderAO(view.input, settings->parameters, output));
+    if (rendered) ReportCoverage(*gl_, *settings, view.input.depth.metersToViewSpaceUnits);
+    return rendered;
 }
 
 Result HBAOPlugin::RenderView(const VulkanView& view) {
@@ -258,8 +290,10 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
     if (!made) return made;
     vk::OutputData output = view.output;
     output.desc.renderMask = settings->debugView;
-    return LogFailure(
-        vulkan_->RenderAO(view.commandBuffer, view.input, settings->parameters, output));
+    const Result rendered =
+        LogFailure(vulkan_->RenderAO(view.commandBuffer, view.input, settings->parameters, output));
+    if (rendered) ReportCoverage(*vulkan_, *settings, view.input.depth.metersToViewSpaceUnits);
+    return rendered;
 #else
     return Fail(Status::VulkanCallFailed, "the Vulkan backend is not in this build");
 #endif
@@ -287,7 +321,10 @@ Result HBAOPlugin::RenderView(const D3D12View& view) {
     if (!made) return made;
     d3d12::OutputData output = view.output;
     output.desc.renderMask = settings->debugView;
-    return LogFailure(d3d12_->RenderAO(view.commandList, view.input, settings->parameters, output));
+    const Result rendered =
+        LogFailure(d3d12_->RenderAO(view.commandList, view.input, settings->parameters, output));
+    if (rendered) ReportCoverage(*d3d12_, *settings, view.input.depth.metersToViewSpaceUnits);
+    return rendered;
 #else
     return Fail(Status::D3DCallFailed, "the D3D12 backend is not in this build");
 #endif
@@ -303,6 +340,19 @@ Result HBAOPlugin::GetTimings(PassTimings* timings) {
     if (d3d12_ != nullptr) return d3d12_->GetTimings(timings);
 #endif
     *timings = PassTimings{};
+    return Success();
+}
+
+Result HBAOPlugin::GetCoverage(CoverageReport* coverage) {
+    if (coverage == nullptr) return Fail(Status::NullArgument, "coverage is null");
+#if HBAO_PLUGIN_VULKAN
+    if (vulkan_ != nullptr) return vulkan_->GetCoverage(coverage);
+#endif
+    if (gl_ != nullptr) return gl_->GetCoverage(coverage);
+#if HBAO_PLUGIN_D3D12
+    if (d3d12_ != nullptr) return d3d12_->GetCoverage(coverage);
+#endif
+    *coverage = CoverageReport{};
     return Success();
 }
 

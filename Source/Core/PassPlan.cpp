@@ -54,6 +54,10 @@ uint32_t TileGrid::Count() const {
     return static_cast<uint32_t>(std::min<uint64_t>(count, std::numeric_limits<uint32_t>::max()));
 }
 
+uint64_t TileBufferBytes(uint32_t tileCount) {
+    return (uint64_t{2} * tileCount + HBAO_COVERAGE_WORDS) * sizeof(uint32_t);
+}
+
 TileGrid TileGridFor(uint32_t width, uint32_t height) {
     return TileGrid{DivideRoundingUp(width, HBAO_TILE_SIZE),
                     DivideRoundingUp(height, HBAO_TILE_SIZE)};

@@ -62,6 +62,10 @@ struct TileGrid {
     uint32_t Count() const;
 };
 TileGrid TileGridFor(uint32_t width, uint32_t height);
+// The tile buffer of `tileCount` tiles: nearest keys in [0, tiles), farthest in [tiles, 2 tiles),
+// then the coverage counters (HBAOShared.h's HBAO_COVERAGE_*). Each call resets the nearest keys
+// to all ones and everything after them to zero.
+uint64_t TileBufferBytes(uint32_t tileCount);
 
 struct PlannedPass {
     PassKind kind;

@@ -49,18 +49,4 @@ private:
     std::vector<Slot> slots_;
 };
 
-// GetTimings for every context: the newest of the last `callsInFlight` calls (of `calls` made)
-// whose timings are ready, read with getCallTimings(call, timings).
-template <typename GetCallTimings>
-Result NewestTimings(uint64_t calls, uint32_t callsInFlight, PassTimings* timings,
-                     GetCallTimings&& getCallTimings) {
-    if (timings == nullptr) return Fail(Status::NullArgument, "timings is null");
-    *timings = PassTimings{};
-    for (uint64_t back = 0; back < callsInFlight && back < calls; ++back) {
-        Result r = getCallTimings(calls - 1 - back, timings);
-        if (!r || timings->valid) return r;
-    }
-    return Success();
-}
-
 }  // namespace hbao::core

@@ -115,6 +115,40 @@ SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<do
     return out;
 }
 
+bool OutOfReach(const core::FrameSetup& setup, int x, int y, double z) {
+    const core::FeatureSwitches& f = setup.plan.features;
+    const core::ProjectionInfo& p = setup.projection;
+    const double radiusPixels = core::RadiusPixelsAt(setup, z);
+    double scale = 1.0;
+    if (f.backgroundAO) scale = std::max(1.0, setup.backgroundRadiusPixels / radiusPixels);
+    if (f.foregroundAO)
+        scale *= std::min(1.0, setup.foregroundRadiusPixels / (radiusPixels * scale));
+    if (radiusPixels * scale < 1.0) return true;
+    const double m = 4.0 * std::min(std::abs(p.uvToViewScale[0]) / setup.width,
+                                    std::abs(p.uvToViewScale[1]) / setup.height);
+    double reach2 = m * m;
+    if (!p.orthographic) {
+        const glm::dvec3 a = ViewPosition(setup, x, y, 1.0);
+        const double spread = std::hypot(a.x, a.y) + m;
+        reach2 *= z * z / (1.0 + spread * spread);
+    }
+    return setup.radius * setup.radius * scale * scale <= HBAO_OUT_OF_REACH_MARGIN * reach2;
+}
+
+CoverageCounts CountCoverage(const core::FrameSetup& setup, const SliceImages<double>& sliceDepth) {
+    CoverageCounts counts;
+    for (uint32_t y = 0; y < setup.height; ++y) {
+        for (uint32_t x = 0; x < setup.width; ++x) {
+            ++counts.pixels;
+            const double z = sliceDepth.At((x % 4) + 4 * (y % 4), x / 4, y / 4);
+            if (IsSky(z)) continue;
+            ++counts.covered;
+            counts.outOfReach += OutOfReach(setup, static_cast<int>(x), static_cast<int>(y), z);
+        }
+    }
+    return counts;
+}
+
 Image<double> ReinterleaveAO(const core::FrameSetup& setup, const SliceImages<double>& sliceAO) {
     Image<double> out(setup.width, setup.height);
     for (uint32_t y = 0; y < setup.height; ++y)

@@ -23,6 +23,15 @@ Image<glm::dvec3> DecodeNormals(const core::FrameSetup& setup, const Image<Float
 SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<double>& sliceDepth,
                              const SliceImages<double>* secondLayer,
                              const Image<glm::dvec3>& normals);
+// Shaders/HBAOCommon.glsl's hbaoOutOfReach in double precision: no sample of the pixel at view
+// depth z (as its slice stores it) can fall within its radius, so CoarseAO gives it exactly 1.
+bool OutOfReach(const core::FrameSetup& setup, int x, int y, double z);
+// What LinearizeDepth counts for a CoverageReport, over the viewport's pixels from their slice
+// depths: the covered pixels (not sky) and those of them out of reach.
+struct CoverageCounts {
+    uint64_t pixels = 0, covered = 0, outOfReach = 0;
+};
+CoverageCounts CountCoverage(const core::FrameSetup& setup, const SliceImages<double>& sliceDepth);
 Image<double> ReinterleaveAO(const core::FrameSetup& setup, const SliceImages<double>& sliceAO);
 // axis 0 blurs along x, 1 along y; the power exponent is applied when applyPower.
 Image<double> Blur(const core::FrameSetup& setup, const Image<double>& ao,

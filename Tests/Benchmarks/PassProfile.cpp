@@ -474,7 +474,7 @@ int main(int argc, char** argv) {
         // Stand-ins for declared slots a pass does not use.
         Image standIn2D = prof.MakeImage(VK_FORMAT_R16_SFLOAT, 1, 1, 1, false, rw);
         Image standInArray = prof.MakeImage(VK_FORMAT_R16_SFLOAT, 1, 1, 1, true, rw);
-        const VkDeviceSize tileBytes = 2ull * std::max(plan.tileCount, 1u) * 4;
+        const VkDeviceSize tileBytes = core::TileBufferBytes(plan.tileCount);
         VkBuffer tiles = prof.MakeBuffer(tileBytes);
         VulkanTestDevice::HelperBuffer ubo = d.CreateHostBuffer(
             sizeof(hbao::shader::HBAOFrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
@@ -640,8 +640,9 @@ int main(int argc, char** argv) {
 
         // Fill every target once, in plan order, so each pass reads real data.
         d.Submit([&](VkCommandBuffer cb) {
-            vkCmdFillBuffer(cb, tiles, 0, tileBytes / 2, 0xffffffffu);
-            vkCmdFillBuffer(cb, tiles, tileBytes / 2, tileBytes / 2, 0u);
+            const VkDeviceSize nearest = VkDeviceSize{plan.tileCount} * 4;
+            if (nearest > 0) vkCmdFillBuffer(cb, tiles, 0, nearest, 0xffffffffu);
+            vkCmdFillBuffer(cb, tiles, nearest, VK_WHOLE_SIZE, 0u);
         });
         // The shipped variant of each pass, made once: it fills the targets and, after a pass's
         // variants, restores what the next pass reads.

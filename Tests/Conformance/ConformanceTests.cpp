@@ -21,6 +21,7 @@
 #include "../Unit/ConformanceChecks.h"
 #include "../Unit/ReferenceHarness.h"
 #include "BackendUnderTest.h"
+#include "Reference/Passes.h"
 #ifdef HBAO_DXBC_TABLE
 #include "Core/ShaderVariants.h"
 #include "DXBCShaders.h"
@@ -122,6 +123,13 @@ std::vector<Case> MakeCases() {
         c.parameters.radius = 1.0f;
         c.options.depthType = DepthType::ViewDepths;
         add("OrthographicViewDepths", {c});
+    }
+    {
+        // A radius that far pixels cannot reach: the coverage counts both kinds.
+        CaseRun c = Named("radius-partly-out-of-reach", Convention::GL);
+        c.parameters.radius = 0.3f;
+        c.parameters.blur.enable = false;
+        add("RadiusPartlyOutOfReach", {c});
     }
     {
         CaseRun c = Named("fp16-rgba8", Convention::InfiniteFar);
@@ -428,6 +436,7 @@ protected:
         BackendUnderTest& b = *backend_;
         const reference::Intermediates& p = ref.passes;
         CompareTiles(p.viewDepth[0]);
+        CompareCoverage(p);
         if (const core::InternalTarget* t = b.FindTarget(TargetId::ViewDepth)) {
             for (uint32_t layer = 0; layer < t->layers; ++layer)
                 ExpectSameDepths("ViewDepth", b.ReadTarget(TargetId::ViewDepth, layer),
@@ -536,6 +545,39 @@ protected:
         std::printf("    %-12s %u tiles, %zu all sky, %zu wrong\n", "Tiles", tileCount, skyTiles,
                     wrong);
         EXPECT_EQ(wrong, 0u);
+    }
+
+    // The coverage LinearizeDepth counted for the call (Render waited for it, so it is ready),
+    // against the reference's count over the same slice depths: the covered pixels exactly (sky
+    // is decided on the same stored depths, as the tile ranges are), those out of reach within
+    // 0.2 % of the covered pixels plus 2, where FP32 and double may fall on either side of the
+    // rule's margin. A backend counts where it keeps tile ranges.
+    void CompareCoverage(const reference::Intermediates& p) {
+        ContextBase& context = Context();
+        const uint64_t call = context.GetStatistics().renderCalls - 1;
+        CoverageReport report;
+        const Result r = context.GetCallCoverage(call, &report);
+        ASSERT_TRUE(r.Ok()) << r.detail;
+        std::vector<uint32_t> keys;
+        uint32_t tileCount = 0;
+        const bool counts = backend_->ReadTiles(&keys, &tileCount) && tileCount > 0;
+        ASSERT_EQ(report.valid, counts);
+        if (!counts) return;
+        const reference::CoverageCounts cpu = reference::CountCoverage(p.setup, p.sliceDepth[0]);
+        std::printf("    %-12s %llu pixels, %llu covered, %llu out of reach (reference %llu)\n",
+                    "Coverage", static_cast<unsigned long long>(report.pixels),
+                    static_cast<unsigned long long>(report.coveredPixels),
+                    static_cast<unsigned long long>(report.outOfReachPixels),
+                    static_cast<unsigned long long>(cpu.outOfReach));
+        EXPECT_EQ(report.call, call);
+        EXPECT_EQ(report.pixels, cpu.pixels);
+        EXPECT_EQ(report.coveredPixels, cpu.covered);
+        const double off = std::abs(double(report.outOfReachPixels) - double(cpu.outOfReach));
+        EXPECT_LE(off, 2.0 + 0.002 * double(cpu.covered));
+        // The newest ready call is this one.
+        CoverageReport newest;
+        ASSERT_TRUE(context.GetCoverage(&newest).Ok());
+        EXPECT_TRUE(newest.valid && newest.call == call);
     }
 
     ContextBase& Context() { return *backend_->Context(); }

@@ -161,7 +161,8 @@ protected:
             frame->targets.push_back(gpu_.MakeTexture(d3d12::ToDxgiFormat(t.format), t.width,
                                                       t.height, t.layers, 1, uav));
         }
-        const uint32_t tileWords = std::max(2 * plan.tileCount, 1u);
+        const uint32_t tileWords =
+            static_cast<uint32_t>(core::TileBufferBytes(plan.tileCount) / sizeof(uint32_t));
         frame->tiles = gpu_.MakeBuffer(D3D12_HEAP_TYPE_DEFAULT, 4ull * tileWords, true);
         std::vector<uint32_t> tileReset(tileWords, 0u);
         std::fill(tileReset.begin(), tileReset.begin() + plan.tileCount, 0xffffffffu);

@@ -88,10 +88,11 @@ protected:
 
 // Every piece of state RenderAO touches, set to something distinctive first, is the same after:
 // bindings (program, vertex array, textures of three targets and samplers on every unit the
-// passes use, image units, uniform and storage buffers indexed and generic, framebuffers) and
-// the fixed-function state the fragment path and the composite draw set (viewport, blend,
-// colour mask, depth, stencil, cull, scissor, polygon mode, the output's draw buffers). A
-// custom blend makes the compute path draw too.
+// passes use, image units, uniform and storage buffers indexed and generic, the copy-write
+// buffer, framebuffers) and the fixed-function state the fragment path and the composite draw
+// set (viewport, blend, colour mask, depth, stencil, cull, scissor, polygon mode, the output's
+// draw buffers). A custom blend makes the compute path draw too. GetCoverage restores what it
+// binds as well.
 TEST_F(GLContextTest, RestoresTheStateItTouches) {
     GLTestDevice& d = Device();
     const GLFunctions& gl = d.gl();
@@ -125,6 +126,7 @@ TEST_F(GLContextTest, RestoresTheStateItTouches) {
     gl.BindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffers[1]);
     gl.BindBuffer(GL_UNIFORM_BUFFER, buffers[1]);
     gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, buffers[0]);
+    gl.BindBuffer(GL_COPY_WRITE_BUFFER, buffers[1]);
     for (GLuint unit = 0; unit < 10; ++unit) {
         gl.ActiveTexture(GL_TEXTURE0 + unit);
         gl.BindTexture(GL_TEXTURE_2D, mine[unit % 2]);
@@ -154,7 +156,7 @@ TEST_F(GLContextTest, RestoresTheStateItTouches) {
     gl.PolygonMode(GL_FRONT_AND_BACK, GL_LINE);
 
     struct Snapshot {
-        GLint ints[24];
+        GLint ints[32];
         GLint textures[10], arrays[10], samplers[10];
         GLfloat blendColour[4];
         GLboolean mask[4], enabled[5];
@@ -168,6 +170,7 @@ TEST_F(GLContextTest, RestoresTheStateItTouches) {
                                   GL_READ_FRAMEBUFFER_BINDING,
                                   GL_UNIFORM_BUFFER_BINDING,
                                   GL_SHADER_STORAGE_BUFFER_BINDING,
+                                  GL_COPY_WRITE_BUFFER_BINDING,
                                   GL_VERTEX_ARRAY_BINDING,
                                   GL_BLEND_SRC_RGB,
                                   GL_BLEND_DST_RGB,
@@ -226,10 +229,16 @@ TEST_F(GLContextTest, RestoresTheStateItTouches) {
             << "RenderAO (blend mode " << static_cast<int>(mode) << ") left GL state changed";
         EXPECT_EQ(after.textures[1], static_cast<GLint>(mine[1]));
         EXPECT_EQ(after.samplers[3], static_cast<GLint>(sampler));
-        EXPECT_EQ(after.ints[7], GL_SRC_ALPHA);
-        EXPECT_EQ(after.ints[14], 3) << "viewport x";
+        EXPECT_EQ(after.ints[6], static_cast<GLint>(buffers[1])) << "copy-write buffer";
+        EXPECT_EQ(after.ints[8], GL_SRC_ALPHA);
+        EXPECT_EQ(after.ints[15], 3) << "viewport x";
         EXPECT_EQ(after.mask[0], GL_FALSE);
     }
+    // Reading the coverage back binds a buffer of its own for a moment.
+    CoverageReport coverage;
+    ASSERT_TRUE(context_->GetCoverage(&coverage).Ok());
+    EXPECT_EQ(coverage.valid, compute);
+    EXPECT_TRUE(before == snapshot()) << "GetCoverage left GL state changed";
     // The draw buffer being GL_NONE did not stop the output from being written.
     const std::vector<float> written = d.Download(out, GL_RGBA, c.width, c.height);
     float darkest = 1.0f;

@@ -27,8 +27,9 @@ struct FrameRequest {
 
 struct FrameResult {
     Result status;
-    PassTimings timings;  // of the frame's last view (the composite when there is one)
-    FrameImages images;   // when readBack
+    PassTimings timings;      // of the frame's last view (the composite when there is one)
+    CoverageReport coverage;  // likewise
+    FrameImages images;       // when readBack
 };
 
 struct PluginStartup {

@@ -128,6 +128,7 @@ FrameResult GLMiniEngine::RenderFrame(const FrameRequest& request) {
     }
     if (!result.status) return result;
     result.status = plugin_.GetTimings(&result.timings);
+    if (result.status) result.status = plugin_.GetCoverage(&result.coverage);
     if (request.readBack) result.images = renderer_->ReadBack();
     return result;
 }

@@ -136,13 +136,23 @@ int RunHeadless(const MainOptions& o) {
             std::printf("    %-18s %8.3f ms\n", name.c_str(), Median(passTimes[name]));
         std::printf("    %-18s %8.3f ms\n", "total", Median(totals));
     }
+    // Over the covered pixels: sky is 1 whatever the AO does, and would pull the mean to 1.
     double mean = 0.0, darkest = 1.0;
-    for (double a : frame.images.ao.texels) {
-        mean += a;
-        darkest = std::min(darkest, a);
+    size_t covered = 0;
+    for (size_t i = 0; i < frame.images.ao.texels.size(); ++i) {
+        if (!(frame.images.depth.texels[i] > 0.0)) continue;  // the cleared far plane: sky
+        mean += frame.images.ao.texels[i];
+        darkest = std::min(darkest, frame.images.ao.texels[i]);
+        ++covered;
     }
-    std::printf("  AO mean %.3f, darkest %.3f\n",
-                mean / double(std::max<size_t>(frame.images.ao.texels.size(), 1)), darkest);
+    std::printf("  AO mean over the %zu covered pixels %.3f, darkest %.3f\n", covered,
+                covered > 0 ? mean / double(covered) : 1.0, darkest);
+    if (frame.coverage.valid) {
+        std::printf(
+            "  sky %.1f %% of the frame; %.1f %% of the covered pixels out of reach of "
+            "the radius (AO 1)\n",
+            100.0 * frame.coverage.SkyShare(), 100.0 * frame.coverage.OutOfReachShare());
+    }
 
     const std::filesystem::path dir = std::filesystem::absolute(o.outDir);
     bool ok = WriteGrey((dir / "ao.png").string(), frame.images.ao);

@@ -84,6 +84,7 @@ FrameResult MiniEngine::RenderFrame(const FrameRequest& request) {
     device_->SubmitAndWait(cb, {request.width, request.height});
     if (!result.status) return result;
     result.status = plugin_.GetTimings(&result.timings);
+    if (result.status) result.status = plugin_.GetCoverage(&result.coverage);
     if (request.readBack) result.images = renderer_->ReadBack();
     if (request.readBackNormals) result.images.normals = renderer_->ReadBackNormals();
     return result;

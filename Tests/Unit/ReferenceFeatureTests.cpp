@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
 
 #include "Reference/Passes.h"
@@ -440,6 +441,72 @@ TEST(ReferenceFeatures, RadiusUnderOnePixelTakesNoSamples) {
     ASSERT_TRUE(run.result.Ok());
     for (double v : run.passes.ao.texels)
         ASSERT_EQ(v, 1.0);
+}
+
+// The coverage report's rule (reference::OutOfReach, the shaders' hbaoOutOfReach): a pixel it
+// calls out of reach gets exactly 1, in every kind of view and radius, and the rule is tight: at
+// twice a radius that leaves a pixel out of reach, the pixel often is occluded.
+TEST(ReferenceFeatures, PixelsOutOfReachGetExactlyOneAndTheRuleIsTight) {
+    struct View {
+        const char* name;
+        scenes::Camera camera;
+        bool backgroundAndForeground;
+    };
+    const View views[] = {
+        {"courtyard 60 degrees", CourtyardCamera(), false},
+        {"courtyard 120 degrees",
+         scenes::LookAt(Convention::GL, {-2, 3, -6}, {0, 1, 4}, 120, 1.5, 0.1, 100), false},
+        {"courtyard orthographic",
+         scenes::LookAt(Convention::Orthographic, {-6, 6, -6}, {0, 0, 3}, 0, 1.5, 0.1, 40, 14.0),
+         false},
+        {"courtyard background and foreground AO", CourtyardCamera(), true},
+    };
+    uint64_t outOfReach = 0, nearlyOutOfReach = 0, nearlyOutOfReachOccluded = 0;
+    for (const View& view : views) {
+        for (float radius : {0.02f, 0.05f, 0.1f, 0.2f, 0.4f, 0.8f}) {
+            Parameters p;
+            p.radius = radius;
+            p.blur.enable = false;
+            if (view.backgroundAndForeground) {
+                p.backgroundAO = BackgroundAO{true, 30.0f};
+                p.foregroundAO = ForegroundAO{true, 4.0f};
+            }
+            const auto run = RunReference(scenes::Courtyard(), view.camera, p, Small());
+            ASSERT_TRUE(run.result.Ok()) << run.result.detail;
+            const core::FrameSetup& setup = run.passes.setup;
+            core::FrameSetup half = setup;
+            half.radius *= 0.5;
+            half.radiusToScreen *= 0.5;
+            for (uint32_t y = 0; y < setup.height; ++y) {
+                for (uint32_t x = 0; x < setup.width; ++x) {
+                    const double z =
+                        run.passes.sliceDepth[0].At((x % 4) + 4 * (y % 4), x / 4, y / 4);
+                    if (reference::IsSky(z)) continue;
+                    const int xi = static_cast<int>(x), yi = static_cast<int>(y);
+                    if (reference::OutOfReach(setup, xi, yi, z)) {
+                        ++outOfReach;
+                        ASSERT_EQ(run.passes.ao.At(x, y), 1.0)
+                            << view.name << ", radius " << radius << ", pixel " << x << "," << y;
+                    } else if (reference::OutOfReach(half, xi, yi, z)) {
+                        ++nearlyOutOfReach;
+                        nearlyOutOfReachOccluded += run.passes.ao.At(x, y) < 1.0;
+                    }
+                }
+            }
+            const reference::CoverageCounts counts =
+                reference::CountCoverage(setup, run.passes.sliceDepth[0]);
+            EXPECT_EQ(counts.pixels, uint64_t{setup.width} * setup.height);
+        }
+    }
+    std::printf("  %llu pixels out of reach; of %llu within a factor 2 of it, %llu occluded\n",
+                static_cast<unsigned long long>(outOfReach),
+                static_cast<unsigned long long>(nearlyOutOfReach),
+                static_cast<unsigned long long>(nearlyOutOfReachOccluded));
+    EXPECT_GT(outOfReach, 10000u);
+    // Pixels whose radius is between the bound and twice it are occluded now and then (253 of
+    // 9460 here, most of them on open floor and walls, which nothing occludes at any radius):
+    // were the bound loose by a factor of two or more, none of them could be.
+    EXPECT_GT(nearlyOutOfReachOccluded, 100u);
 }
 
 // The clamp mode only matters for samples that fall off the image.

@@ -270,6 +270,66 @@ TEST(PluginLifecycle, ARefusedFieldIsLoggedWithItsConsoleVariable) {
     EXPECT_TRUE(d->validationMessages().empty());
 }
 
+// A radius that reaches no pixel of the scene gives AO 1 everywhere: the plugin says so once,
+// naming the console variable and the engine's metres-to-view-units factor, says when the AO
+// reaches the pixels again, and warns again only when it stops reaching them once more. Each
+// view reports the newest finished call (the frame before).
+TEST(PluginLifecycle, WarnsOnceWhenTheRadiusReachesNoPixelAndAgainOnlyAfterItDid) {
+    auto d = std::make_unique<VulkanTestDevice>();
+    ASSERT_TRUE(d->ok()) << d->error();
+    TestEngine engine(*d);
+    HBAOPlugin plugin;
+    plugin::StartupOptions options = Options();
+    const char* argv[] = {"engine", "-cvar", "r.HBAO.Radius=0.02"};
+    options.argc = 3;
+    options.argv = argv;
+    ASSERT_TRUE(plugin.StartUp(engine, options).Ok());
+    View a = MakeView(*d, 96, 64);
+    const auto frames = [&](int count) {
+        for (int i = 0; i < count; ++i) {
+            plugin.BeginFrame();
+            d->Submit(
+                [&](VkCommandBuffer cb) { ASSERT_TRUE(plugin.RenderView(a.Describe(cb)).Ok()); });
+        }
+    };
+    const auto count = [&](const char* text) {
+        int n = 0;
+        for (const std::string& line : engine.log)
+            n += line.find(text) != std::string::npos;
+        return n;
+    };
+    const std::string warning = std::to_string(static_cast<int>(plugin::LogLevel::Warning)) +
+                                " HBAO+: 100 % of the covered pixels are out of reach";
+    frames(3);
+    EXPECT_EQ(count(warning.c_str()), 1);
+    EXPECT_EQ(count("r.HBAO.Radius 0.02 (metres) times the engine's "
+                    "input.depth.metersToViewSpaceUnits 1 is"),
+              1);
+    CoverageReport coverage;
+    ASSERT_TRUE(plugin.GetCoverage(&coverage).Ok());
+    ASSERT_TRUE(coverage.valid);
+    EXPECT_EQ(coverage.pixels, 96u * 64u);
+    EXPECT_GT(coverage.coveredPixels, 0u);
+    EXPECT_EQ(coverage.outOfReachPixels, coverage.coveredPixels);
+
+    ASSERT_TRUE(plugin.Console().Set("r.HBAO.Radius", "2.5", plugin::SetBy::Console).ok);
+    frames(3);
+    EXPECT_EQ(count("HBAO+: the AO reaches most covered pixels again"), 1);
+    EXPECT_EQ(count(warning.c_str()), 1);
+    ASSERT_TRUE(plugin.GetCoverage(&coverage).Ok());
+    EXPECT_LT(coverage.OutOfReachShare(), 0.5);
+
+    ASSERT_TRUE(plugin.Console().Set("r.HBAO.Radius", "0.02", plugin::SetBy::Console).ok);
+    frames(3);
+    EXPECT_EQ(count(warning.c_str()), 2);
+
+    plugin.ShutDown();
+    d->Destroy(a.depth);
+    d->Destroy(a.out);
+    d->DestroyDevice();
+    EXPECT_TRUE(d->validationMessages().empty());
+}
+
 // Which RHI and platform start is Tests/Unit/PluginStartupTests.cpp's.
 TEST(PluginLifecycle, RefusesToStartWithABadDescriptor) {
     VulkanTestDevice d;

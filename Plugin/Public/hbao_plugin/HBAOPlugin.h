@@ -84,6 +84,9 @@ public:
     // The per-pass GPU times of the newest view whose results are ready, without waiting;
     // timings->valid is false when none is or the engine's device did not enable timestamps.
     Result GetTimings(PassTimings* timings);
+    // The coverage of the newest view whose counts are ready (CoverageReport): how much of it is
+    // sky and how much out of reach of the radius. coverage->valid is false when none is.
+    Result GetCoverage(CoverageReport* coverage);
 
 private:
     EngineAdapter* engine_ = nullptr;
@@ -106,6 +109,15 @@ private:
     template <typename Create>
     Result ContextOnFirstUse(bool made, bool* failed, Status failure, Create create);
     uint32_t CallsInFlight(uint32_t framesInFlight) const;
+    // After a view: the context's newest coverage report, if it is new. When most covered pixels
+    // are out of reach of every sample (their AO is 1), a warning names r.HBAO.Radius and the
+    // engine's metres-to-view-units factor; it is logged once, and again only after the AO has
+    // reached most pixels in between (an Info line says when it does). The state follows the
+    // newest report of any view.
+    void ReportCoverage(ContextBase& context, const ViewSettings& settings,
+                        float metersToViewSpaceUnits);
+    uint64_t coverageCallsSeen_ = 0;  // reports of calls before this one are old
+    bool outOfReachWarned_ = false;
     // The checks and snapshot every RenderView starts with; null: skip the view (with *refusal
     // Ok) or refuse it (with the reason).
     const ViewSettings* ViewToRender(const ViewSettings* override, bool hasDepth, Rhi rhi,

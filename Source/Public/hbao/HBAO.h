@@ -59,6 +59,33 @@ struct PassTimings {
     double totalMilliseconds = 0.0;
 };
 
+// What one RenderAO call's depths let the AO reach, counted by LinearizeDepth over the viewport
+// (the first layer, at the depths the slices store): the covered pixels (every pixel that is not
+// sky) and those of them whose radius no sample can reach, which therefore get AO exactly 1: the
+// radius projects to under one pixel, or it is shorter than the distance to the nearest ray a
+// sample can lie on (samples are at least one slice texel, 4 pixels, away on screen). A scene
+// whose covered pixels are mostly out of reach shows no AO: Radius is too small for the scene's
+// units (DepthDesc::metersToViewSpaceUnits) or its distance. Counted where the call runs CoarseAO
+// with the per-tile classification (not on GL's fragment path, not for the debug views).
+struct CoverageReport {
+    bool valid = false;
+    uint64_t call = 0;  // which RenderAO call (counted from 0) it belongs to
+    uint64_t pixels = 0;
+    uint64_t coveredPixels = 0;
+    uint64_t outOfReachPixels = 0;
+    // The share of the viewport that is sky, and of the covered pixels that are out of reach.
+    double SkyShare() const {
+        return pixels == 0
+                   ? 0.0
+                   : static_cast<double>(pixels - coveredPixels) / static_cast<double>(pixels);
+    }
+    double OutOfReachShare() const {
+        return coveredPixels == 0
+                   ? 0.0
+                   : static_cast<double>(outOfReachPixels) / static_cast<double>(coveredPixels);
+    }
+};
+
 // The views PreCreateTargets prepares for, beyond their parameters: what a view writes decides
 // which intermediate results need a target of their own.
 struct PreCreateDesc {
@@ -95,6 +122,12 @@ public:
     // The same for one call (counted from 0), if its timestamp slot has not been reused (one per
     // call in flight) and it is ready.
     virtual Result GetCallTimings(uint64_t call, PassTimings* timings) = 0;
+    // The coverage of the newest call whose counts are ready, without waiting; coverage->valid is
+    // false when none is (or the recent calls counted nothing: CoverageReport says where).
+    virtual Result GetCoverage(CoverageReport* coverage) = 0;
+    // The same for one call (counted from 0), if its slot has not been reused (one per call in
+    // flight) and its counts are ready.
+    virtual Result GetCallCoverage(uint64_t call, CoverageReport* coverage) = 0;
     virtual void Release() = 0;
 
 protected:

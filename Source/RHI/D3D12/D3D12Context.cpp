@@ -109,6 +109,8 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     if (!r) return r;
     r = CreateConstantRing();
     if (!r) return r;
+    r = CreateCoverageReadback();
+    if (!r) return r;
     if (info.enableTimestamps) {
         r = CreateTimestamps();
         if (!r) return r;
@@ -192,6 +194,17 @@ Result ContextImpl::CreateConstantRing() {
     return Success();
 }
 
+Result ContextImpl::CreateCoverageReadback() {
+    coverage_.Init(info_.maxCallsInFlight);
+    Result r = CreateBuffer(D3D12_HEAP_TYPE_READBACK, coverage_.Bytes(), false, "the coverage",
+                            &coverageReadback_);
+    if (!r) return r;
+    const HRESULT hr =
+        coverageReadback_->Map(0, nullptr, reinterpret_cast<void**>(&coverageMapped_));
+    if (FAILED(hr)) return HrFail("ID3D12Resource::Map (the coverage)", hr);
+    return Success();
+}
+
 Result ContextImpl::CreateTimestamps() {
     UINT64 frequency = 0;
     HRESULT hr = info_.timestampQueue->GetTimestampFrequency(&frequency);
@@ -237,13 +250,31 @@ Result ContextImpl::GetCallTimings(uint64_t call, PassTimings* timings) {
 }
 
 Result ContextImpl::GetTimings(PassTimings* timings) {
-    return core::NewestTimings(
-        statistics_.renderCalls, info_.maxCallsInFlight, timings,
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, timings, "timings",
         [this](uint64_t call, PassTimings* t) { return GetCallTimings(call, t); });
 }
 
+Result ContextImpl::GetCallCoverage(uint64_t call, CoverageReport* coverage) {
+    if (coverage == nullptr) return Fail(Status::NullArgument, "coverage is null");
+    *coverage = CoverageReport{};
+    uint32_t first = 0;
+    if (call >= statistics_.renderCalls || !coverage_.Find(call, &first)) return Success();
+    uint32_t words[core::CoverageRing::kWords];
+    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
+        words[i] = reinterpret_cast<volatile const uint32_t*>(coverageMapped_)[first + i];
+    coverage_.Convert(call, words, coverage);
+    return Success();
+}
+
+Result ContextImpl::GetCoverage(CoverageReport* coverage) {
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, coverage, "coverage",
+        [this](uint64_t call, CoverageReport* c) { return GetCallCoverage(call, c); });
+}
+
 uint64_t ContextImpl::GetAllocatedGpuMemoryBytes() const {
-    uint64_t bytes = constantsStride_ * info_.maxCallsInFlight;
+    uint64_t bytes = constantsStride_ * info_.maxCallsInFlight + coverage_.Bytes();
     targets_.ForEachSet([&bytes](const TargetSet& set) {
         bytes += 2 * set.tileBytes;
         for (const TargetTexture& texture : set.textures)
@@ -268,6 +299,12 @@ void ContextImpl::DestroyAll() {
         timestampReadback_->Unmap(0, &nothingWritten);
     }
     timestampsMapped_ = nullptr;
+    if (coverageMapped_ != nullptr) {
+        const D3D12_RANGE nothingWritten{0, 0};
+        coverageReadback_->Unmap(0, &nothingWritten);
+    }
+    coverageMapped_ = nullptr;
+    ReleaseComObject(coverageReadback_);
     ReleaseComObject(constants_);
     ReleaseComObject(timestampReadback_);
     ReleaseComObject(queries_);

@@ -8,7 +8,9 @@
 
 #include <vector>
 
+#include "Core/CoverageRing.h"
 #include "Core/FrameSetup.h"
+#include "Core/NewestReady.h"
 #include "Core/PassBindings.h"
 #include "Core/TargetCache.h"
 #include "Core/TimestampRing.h"
@@ -46,6 +48,8 @@ public:
     ContextStatistics GetStatistics() const override { return statistics_; }
     Result GetTimings(PassTimings* timings) override;
     Result GetCallTimings(uint64_t call, PassTimings* timings) override;
+    Result GetCoverage(CoverageReport* coverage) override;
+    Result GetCallCoverage(uint64_t call, CoverageReport* coverage) override;
     void Release() override;
 
     const TargetSet* lastTargets() const;
@@ -82,6 +86,7 @@ private:
                         const char* what, ID3D12Resource** buffer);
     Result CreateConstantRing();
     Result CreateTimestamps();
+    Result CreateCoverageReadback();
     void DestroyAll();
 
     // D3D12Targets.cpp
@@ -166,6 +171,12 @@ private:
     ID3D12Resource* timestampReadback_ = nullptr;
     uint64_t* timestampsMapped_ = nullptr;
     double timestampPeriodNs_ = 1.0;
+
+    // Coverage: the core's ring in a mapped readback buffer, its slots marked unwritten when their
+    // calls are recorded (core::CoverageRing).
+    core::CoverageRing coverage_;
+    ID3D12Resource* coverageReadback_ = nullptr;
+    uint32_t* coverageMapped_ = nullptr;
 };
 
 }  // namespace hbao::d3d12

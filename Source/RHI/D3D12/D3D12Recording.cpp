@@ -89,6 +89,12 @@ Result ContextImpl::RenderAO(ID3D12GraphicsCommandList* commandList, const Input
     const uint32_t ringSlot = static_cast<uint32_t>(call.call % info_.maxCallsInFlight);
     call.constants = constants_->GetGPUVirtualAddress() + ringSlot * constantsStride_;
     call.firstDescriptor = ringSlot * core::PassPlan::kMaxPasses * core::kSlotCount;
+    // This slot's previous call is finished (the calls-in-flight contract): its words can be
+    // marked unwritten for this one.
+    const uint32_t firstWord =
+        coverage_.Begin(call.call, uint64_t{setup.width} * setup.height, plan.tileCount > 0);
+    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
+        coverageMapped_[firstWord + i] = core::CoverageRing::kUnwritten;
     core::BuildFrameConstants(setup, output.desc,
                               reinterpret_cast<shader::HBAOFrameConstants*>(
                                   constantsMapped_ + ringSlot * constantsStride_));
@@ -471,10 +477,23 @@ void ContextImpl::RecordExit(ID3D12GraphicsCommandList* list, const CallResource
             barriers[count++] = Transition(app.resource[i], app.used[i], app.declared[i]);
     barriers[count++] = Transition(standInBuffer_, D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
                                    D3D12_RESOURCE_STATE_COMMON);
+    // A counting call's tile buffer goes to COMMON through COPY_SOURCE, its coverage counters
+    // copied into the call's slot on the way.
+    uint32_t firstWord = 0;
+    const bool counts = targets.tiles != nullptr && coverage_.Find(call.call, &firstWord);
     if (targets.tiles != nullptr)
-        barriers[count++] = Transition(targets.tiles, D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
-                                       D3D12_RESOURCE_STATE_COMMON);
+        barriers[count++] =
+            Transition(targets.tiles, D3D12_RESOURCE_STATE_UNORDERED_ACCESS,
+                       counts ? D3D12_RESOURCE_STATE_COPY_SOURCE : D3D12_RESOURCE_STATE_COMMON);
     list->ResourceBarrier(count, barriers);
+    if (counts) {
+        list->CopyBufferRegion(coverageReadback_, uint64_t{firstWord} * sizeof(uint32_t),
+                               targets.tiles, uint64_t{2} * targets.tileCount * sizeof(uint32_t),
+                               core::CoverageRing::kWords * sizeof(uint32_t));
+        const D3D12_RESOURCE_BARRIER toCommon = Transition(
+            targets.tiles, D3D12_RESOURCE_STATE_COPY_SOURCE, D3D12_RESOURCE_STATE_COMMON);
+        list->ResourceBarrier(1, &toCommon);
+    }
     if (queries_ != nullptr) {
         uint32_t first = 0, stamps = 0;
         if (timestamps_.Find(call.call, &first, &stamps)) {

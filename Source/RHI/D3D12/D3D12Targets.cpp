@@ -53,9 +53,9 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
                                     TargetSet* set) {
     set->tileCount = tileCount;
     if (tileCount > 0) {
-        // Nearest at the largest key, farthest at the smallest: copied over the tile buffer at the
-        // start of every call.
-        set->tileBytes = uint64_t{tileCount} * 2 * sizeof(uint32_t);
+        // Nearest at the largest key, farthest at the smallest, the coverage counters at zero:
+        // copied over the tile buffer at the start of every call.
+        set->tileBytes = core::TileBufferBytes(tileCount);
         Result r = CreateBuffer(D3D12_HEAP_TYPE_DEFAULT, set->tileBytes, true, "the tile ranges",
                                 &set->tiles);
         if (!r) return r;
@@ -67,7 +67,7 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
         const HRESULT hr = set->tileReset->Map(0, &nothingRead, reinterpret_cast<void**>(&words));
         if (FAILED(hr)) return HrFail("ID3D12Resource::Map (the tile reset)", hr);
         std::memset(words, 0xff, size_t{tileCount} * sizeof(uint32_t));
-        std::memset(words + tileCount, 0, size_t{tileCount} * sizeof(uint32_t));
+        std::memset(words + tileCount, 0, set->tileBytes - size_t{tileCount} * sizeof(uint32_t));
         set->tileReset->Unmap(0, nullptr);
     }
     set->textures.reserve(layout.count);
@@ -97,8 +97,7 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
                                     "D3D12_REQ_TEXTURE2D_ARRAY_AXIS_DIMENSION",
                                     ~0ull,
                                     "the device's memory"};
-    const Result fits =
-        core::CheckTargetLimits(layout, uint64_t{tileCount} * 2 * sizeof(uint32_t), limits);
+    const Result fits = core::CheckTargetLimits(layout, core::TileBufferBytes(tileCount), limits);
     if (!fits) return fits;
     return targets_.FindOrCreate(
         layout, tileCount, statistics_.renderCalls,

@@ -123,6 +123,16 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                        GL_DYNAMIC_DRAW);
         gl_.GenFramebuffers(1, &framebuffer_);
         gl_.GenVertexArrays(1, &vertexArray_);
+        if (compute_) {
+            // GL 4.3 has timer queries: the compute path counts coverage.
+            coverage_.Init(info.maxCallsInFlight);
+            gl_.GenBuffers(1, &coverageReadback_);
+            gl_.BindBuffer(GL_COPY_WRITE_BUFFER, coverageReadback_);
+            gl_.BufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(coverage_.Bytes()),
+                           nullptr, GL_STREAM_READ);
+            coverageQueries_.resize(info.maxCallsInFlight);
+            gl_.GenQueries(static_cast<GLsizei>(coverageQueries_.size()), coverageQueries_.data());
+        }
     }
     if (info.enableTimestamps) {
         if (gl_.QueryCounter == nullptr || gl_.GetQueryObjectui64v == nullptr ||
@@ -160,13 +170,39 @@ Result ContextImpl::GetCallTimings(uint64_t call, PassTimings* timings) {
 }
 
 Result ContextImpl::GetTimings(PassTimings* timings) {
-    return core::NewestTimings(
-        statistics_.renderCalls, info_.maxCallsInFlight, timings,
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, timings, "timings",
         [this](uint64_t call, PassTimings* t) { return GetCallTimings(call, t); });
 }
 
+Result ContextImpl::GetCallCoverage(uint64_t call, CoverageReport* coverage) {
+    if (coverage == nullptr) return Fail(Status::NullArgument, "coverage is null");
+    *coverage = CoverageReport{};
+    uint32_t first = 0;
+    if (!coverage_.Find(call, &first)) return Success();
+    GLint available = GL_FALSE;
+    gl_.GetQueryObjectiv(coverageQueries_[first / core::CoverageRing::kWords],
+                         GL_QUERY_RESULT_AVAILABLE, &available);
+    if (available != GL_TRUE) return CheckErrors("reading coverage availability");
+    uint32_t words[core::CoverageRing::kWords] = {};
+    GLint bound = 0;
+    gl_.GetIntegerv(GL_COPY_WRITE_BUFFER_BINDING, &bound);
+    gl_.BindBuffer(GL_COPY_WRITE_BUFFER, coverageReadback_);
+    gl_.GetBufferSubData(GL_COPY_WRITE_BUFFER, static_cast<GLintptr>(first * sizeof(uint32_t)),
+                         sizeof(words), words);
+    gl_.BindBuffer(GL_COPY_WRITE_BUFFER, static_cast<GLuint>(bound));
+    coverage_.Convert(call, words, coverage);
+    return CheckErrors("reading coverage");
+}
+
+Result ContextImpl::GetCoverage(CoverageReport* coverage) {
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, coverage, "coverage",
+        [this](uint64_t call, CoverageReport* c) { return GetCallCoverage(call, c); });
+}
+
 uint64_t ContextImpl::GetAllocatedGpuMemoryBytes() const {
-    uint64_t bytes = sizeof(shader::HBAOFrameConstants);
+    uint64_t bytes = sizeof(shader::HBAOFrameConstants) + coverage_.Bytes();
     targets_.ForEachSet([&bytes](const GLTargetSet& set) {
         bytes += set.tileBytes;
         for (const GLTarget& image : set.images)
@@ -188,6 +224,11 @@ void ContextImpl::DestroyAll() {
     if (!queries_.empty())
         gl_.DeleteQueries(static_cast<GLsizei>(queries_.size()), queries_.data());
     queries_.clear();
+    if (coverageReadback_ != 0) gl_.DeleteBuffers(1, &coverageReadback_);
+    if (!coverageQueries_.empty()) {
+        gl_.DeleteQueries(static_cast<GLsizei>(coverageQueries_.size()), coverageQueries_.data());
+    }
+    coverageQueries_.clear();
 }
 
 void ContextImpl::Release() {

@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "Core/CoverageRing.h"
 #include "Core/FrameSetup.h"
+#include "Core/NewestReady.h"
 #include "Core/PassBindings.h"
 #include "Core/ShaderVariants.h"
 #include "Core/TargetCache.h"
@@ -48,6 +50,8 @@ public:
     ContextStatistics GetStatistics() const override { return statistics_; }
     Result GetTimings(PassTimings* timings) override;
     Result GetCallTimings(uint64_t call, PassTimings* timings) override;
+    Result GetCoverage(CoverageReport* coverage) override;
+    Result GetCallCoverage(uint64_t call, CoverageReport* coverage) override;
     void Release() override;
 
     const GLTargetSet* lastTargets() const;
@@ -108,6 +112,7 @@ private:
     Result CheckTexturesAgainstInfo(const InputData& input, const OutputData& output,
                                     GLuint outputTexture);
     void RecordEntry(const CallResources& call);
+    void RecordCoverageCopy(const CallResources& call);
     void BindPass(const CallResources& call, const core::PlannedPass& pass);
     Result RecordPass(GLStateGuard& guard, const CallResources& call, uint32_t index);
     Result DrawPass(GLStateGuard& guard, const CallResources& call, const core::PlannedPass& pass,
@@ -141,6 +146,11 @@ private:
     // Timestamps: the queries of the core's ring.
     core::TimestampRing timestamps_;
     std::vector<GLuint> queries_;
+    // Coverage (the compute path): the slots of the core's ring in one buffer, and a timestamp
+    // query per slot issued after its copy, whose availability says the copy is done.
+    core::CoverageRing coverage_;
+    GLuint coverageReadback_ = 0;
+    std::vector<GLuint> coverageQueries_;
 };
 
 }  // namespace hbao::gl

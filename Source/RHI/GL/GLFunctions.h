@@ -93,11 +93,13 @@ namespace hbao::gl {
     X(PFNGLGETTEXTURELEVELPARAMETERIVPROC, GetTextureLevelParameteriv)
 
 // The compute path's, GL 4.3.
-#define HBAO_GL_COMPUTE_FUNCTIONS(X)               \
-    X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)   \
-    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)       \
-    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture) \
-    X(PFNGLCLEARBUFFERSUBDATAPROC, ClearBufferSubData)
+#define HBAO_GL_COMPUTE_FUNCTIONS(X)                   \
+    X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute)       \
+    X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)           \
+    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture)     \
+    X(PFNGLCLEARBUFFERSUBDATAPROC, ClearBufferSubData) \
+    X(PFNGLCOPYBUFFERSUBDATAPROC, CopyBufferSubData)   \
+    X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)
 
 struct GLFunctions {
 #define HBAO_GL_MEMBER(type, name) type name = nullptr;

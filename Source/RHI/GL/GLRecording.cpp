@@ -57,6 +57,7 @@ Result ContextImpl::RenderAO(const InputData& input, const Parameters& parameter
         r = RecordPass(guard, call, i);
         if (!r) return r;
     }
+    RecordCoverageCopy(call);
     return CheckErrors("RenderAO");
 }
 
@@ -246,8 +247,9 @@ void ContextImpl::RecordEntry(const CallResources& call) {
             gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, targets.tiles);
             gl_.ClearBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, 0, half, GL_RED_INTEGER,
                                    GL_UNSIGNED_INT, &nearest);
-            gl_.ClearBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, half, half, GL_RED_INTEGER,
-                                   GL_UNSIGNED_INT, &farthest);
+            gl_.ClearBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, half,
+                                   static_cast<GLsizeiptr>(targets.tileBytes) - half,
+                                   GL_RED_INTEGER, GL_UNSIGNED_INT, &farthest);
         }
         // The application's writes to the inputs become visible to the compute passes.
         gl_.MemoryBarrier(GL_ALL_BARRIER_BITS);
@@ -259,6 +261,24 @@ void ContextImpl::RecordEntry(const CallResources& call) {
         // read 0 ms). One flush per call, and only while timing.
         gl_.Flush();
     }
+}
+
+// Exit of a counting call: its coverage counters into its slot, then a timestamp query whose
+// availability tells GetCallCoverage that the copy is done. The slot is started here, once the
+// passes are recorded, so a call that failed on the way has none.
+void ContextImpl::RecordCoverageCopy(const CallResources& call) {
+    const GLTargetSet& targets = call.targets->set;
+    if (!compute_ || call.setup->plan.tileCount == 0 || targets.tiles == 0) return;
+    const uint32_t first =
+        coverage_.Begin(call.call, uint64_t{call.setup->width} * call.setup->height, true);
+    gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, targets.tiles);
+    gl_.BindBuffer(GL_COPY_WRITE_BUFFER, coverageReadback_);
+    gl_.CopyBufferSubData(GL_SHADER_STORAGE_BUFFER, GL_COPY_WRITE_BUFFER,
+                          static_cast<GLintptr>(2 * targets.tileCount * sizeof(uint32_t)),
+                          static_cast<GLintptr>(first * sizeof(uint32_t)),
+                          core::CoverageRing::kWords * sizeof(uint32_t));
+    gl_.QueryCounter(coverageQueries_[first / core::CoverageRing::kWords], GL_TIMESTAMP);
 }
 
 // The pass's slots from the core's table. The constant block is bound once a call; on the

@@ -42,6 +42,7 @@ GLStateGuard::GLStateGuard(const GLFunctions& gl, bool compute, GLuint outputFra
         storageBuffer_ =
             Save(GL_SHADER_STORAGE_BUFFER_BINDING, GL_SHADER_STORAGE_BUFFER_BINDING,
                  GL_SHADER_STORAGE_BUFFER_START, GL_SHADER_STORAGE_BUFFER_SIZE, kTilesBinding);
+        gl_.GetIntegerv(GL_COPY_WRITE_BUFFER_BINDING, &copyWriteBuffer_);
     }
 }
 
@@ -130,6 +131,7 @@ GLStateGuard::~GLStateGuard() {
     Restore(GL_UNIFORM_BUFFER, kConstantsBinding, uniformBuffer_);
     if (compute_) {
         Restore(GL_SHADER_STORAGE_BUFFER, kTilesBinding, storageBuffer_);
+        gl_.BindBuffer(GL_COPY_WRITE_BUFFER, static_cast<GLuint>(copyWriteBuffer_));
         for (GLuint unit = 0; unit < kImageUnitCount; ++unit) {
             const ImageUnit& u = images_[unit];
             gl_.BindImageTexture(unit, static_cast<GLuint>(u.name), u.level, u.layered, u.layer,

@@ -1,7 +1,8 @@
 // Saves every piece of GL state the context touches and puts it back on destruction, so the
 // engine's state is the same after RenderAO as before: the program, the active texture unit, the
 // texture and sampler bindings of the units the passes use, the uniform buffer binding and the
-// framebuffer bindings; on the compute path also the image units and the storage buffer binding.
+// framebuffer bindings; on the compute path also the image units, the storage buffer binding and
+// the copy-write buffer binding (the coverage counters' copy).
 // A call that draws (the fragment path, the composite) first calls SaveDrawState for the rest: the
 // vertex array, the viewport, the output framebuffer's draw buffers and the fixed-function state
 // of a full-screen draw (blend, colour mask, depth, stencil, cull, scissor, polygon mode, sRGB,
@@ -59,6 +60,7 @@ private:
           texture2DMultisample_[kTextureUnitCount] = {}, sampler_[kTextureUnitCount] = {};
     ImageUnit images_[kImageUnitCount];
     IndexedBuffer uniformBuffer_, storageBuffer_;
+    GLint copyWriteBuffer_ = 0;
     GLint viewport_[4] = {};
     GLboolean capabilities_[kCapabilityCount] = {};
     GLint blendSrcRgb_ = 0, blendDstRgb_ = 0, blendSrcAlpha_ = 0, blendDstAlpha_ = 0;

@@ -43,7 +43,7 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
     }
     if (tileCount > 0) {
         set->tileCount = tileCount;
-        set->tileBytes = uint64_t{2} * tileCount * sizeof(uint32_t);
+        set->tileBytes = core::TileBufferBytes(tileCount);
         gl_.GenBuffers(1, &set->tiles);
         gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, set->tiles);
         gl_.BufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(set->tileBytes), nullptr,
@@ -83,8 +83,7 @@ Result ContextImpl::FindOrCreateTargets(const core::TargetLayout& layout, uint32
                                     "GL_MAX_ARRAY_TEXTURE_LAYERS",
                                     0,
                                     ""};
-    const Result fits =
-        core::CheckTargetLimits(layout, uint64_t{tileCount} * 2 * sizeof(uint32_t), limits);
+    const Result fits = core::CheckTargetLimits(layout, core::TileBufferBytes(tileCount), limits);
     if (!fits) return fits;
     return targets_.FindOrCreate(
         layout, tileCount, statistics_.renderCalls,

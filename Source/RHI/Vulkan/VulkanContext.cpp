@@ -77,6 +77,8 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
     if (!r) return r;
     r = CreateConstantRing();
     if (!r) return r;
+    r = CreateCoverageReadback();
+    if (!r) return r;
     if (info.enableTimestamps) {
         r = CreateTimestamps();
         if (!r) return r;
@@ -88,13 +90,34 @@ Result ContextImpl::CreateConstantRing() {
     const VkDeviceSize align =
         std::max<VkDeviceSize>(properties_.limits.minUniformBufferOffsetAlignment, 16);
     constantsStride_ = (sizeof(shader::HBAOFrameConstants) + align - 1) / align * align;
+    void* mapped = nullptr;
+    Result r = CreateMappedBuffer(constantsStride_ * info_.maxCallsInFlight,
+                                  VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &constants_,
+                                  &constantsMemory_, &constantsBytes_, &mapped);
+    constantsMapped_ = static_cast<uint8_t*>(mapped);
+    return r;
+}
+
+// The coverage slots: host-coherent memory the end of a counting call copies its counts into.
+Result ContextImpl::CreateCoverageReadback() {
+    coverage_.Init(info_.maxCallsInFlight);
+    void* mapped = nullptr;
+    Result r = CreateMappedBuffer(coverage_.Bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                  &coverageReadback_, &coverageMemory_, &coverageBytes_, &mapped);
+    coverageMapped_ = static_cast<uint32_t*>(mapped);
+    return r;
+}
+
+Result ContextImpl::CreateMappedBuffer(VkDeviceSize bytes, VkBufferUsageFlags usage,
+                                       VkBuffer* buffer, VkDeviceMemory* memory,
+                                       VkDeviceSize* allocated, void** mapped) {
     VkBufferCreateInfo bufferInfo{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bufferInfo.size = constantsStride_ * info_.maxCallsInFlight;
-    bufferInfo.usage = VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT;
-    VkResult r = vkCreateBuffer(info_.device, &bufferInfo, info_.allocationCallbacks, &constants_);
+    bufferInfo.size = bytes;
+    bufferInfo.usage = usage;
+    VkResult r = vkCreateBuffer(info_.device, &bufferInfo, info_.allocationCallbacks, buffer);
     if (r != VK_SUCCESS) return VkFail("vkCreateBuffer", r);
     VkMemoryRequirements requirements;
-    vkGetBufferMemoryRequirements(info_.device, constants_, &requirements);
+    vkGetBufferMemoryRequirements(info_.device, *buffer, &requirements);
     VkMemoryAllocateInfo allocInfo{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     allocInfo.allocationSize = requirements.size;
     Result found =
@@ -102,16 +125,14 @@ Result ContextImpl::CreateConstantRing() {
                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT,
                        &allocInfo.memoryTypeIndex);
     if (!found) return found;
-    r = vkAllocateMemory(info_.device, &allocInfo, info_.allocationCallbacks, &constantsMemory_);
+    r = vkAllocateMemory(info_.device, &allocInfo, info_.allocationCallbacks, memory);
     if (r != VK_SUCCESS) return VkFail("vkAllocateMemory", r);
     ++statistics_.memoryAllocations;
-    constantsBytes_ = requirements.size;
-    r = vkBindBufferMemory(info_.device, constants_, constantsMemory_, 0);
+    *allocated = requirements.size;
+    r = vkBindBufferMemory(info_.device, *buffer, *memory, 0);
     if (r != VK_SUCCESS) return VkFail("vkBindBufferMemory", r);
-    void* mapped = nullptr;
-    r = vkMapMemory(info_.device, constantsMemory_, 0, VK_WHOLE_SIZE, 0, &mapped);
+    r = vkMapMemory(info_.device, *memory, 0, VK_WHOLE_SIZE, 0, mapped);
     if (r != VK_SUCCESS) return VkFail("vkMapMemory", r);
-    constantsMapped_ = static_cast<uint8_t*>(mapped);
     return Success();
 }
 
@@ -194,14 +215,33 @@ Result ContextImpl::GetCallTimings(uint64_t call, PassTimings* timings) {
 }
 
 Result ContextImpl::GetTimings(PassTimings* timings) {
-    return core::NewestTimings(
-        statistics_.renderCalls, info_.maxCallsInFlight, timings,
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, timings, "timings",
         [this](uint64_t call, PassTimings* t) { return GetCallTimings(call, t); });
 }
 
+Result ContextImpl::GetCallCoverage(uint64_t call, CoverageReport* coverage) {
+    if (coverage == nullptr) return Fail(Status::NullArgument, "coverage is null");
+    *coverage = CoverageReport{};
+    uint32_t first = 0;
+    if (call >= statistics_.renderCalls || !coverage_.Find(call, &first)) return Success();
+    uint32_t words[core::CoverageRing::kWords];
+    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
+        words[i] = reinterpret_cast<volatile const uint32_t*>(coverageMapped_)[first + i];
+    coverage_.Convert(call, words, coverage);
+    return Success();
+}
+
+Result ContextImpl::GetCoverage(CoverageReport* coverage) {
+    return core::NewestReady(
+        statistics_.renderCalls, info_.maxCallsInFlight, coverage, "coverage",
+        [this](uint64_t call, CoverageReport* c) { return GetCallCoverage(call, c); });
+}
+
 uint64_t ContextImpl::GetAllocatedGpuMemoryBytes() const {
-    uint64_t bytes = constantsBytes_ + standIn_.bytes;
+    uint64_t bytes = constantsBytes_ + coverageBytes_ + standIn_.bytes;
     targets_.ForEachSet([&bytes](const TargetSet& set) {
+        bytes += set.tileBytes;
         for (const TargetImage& image : set.images)
             bytes += image.bytes;
     });
@@ -228,6 +268,9 @@ void ContextImpl::DestroyAll() {
     if (constantsMapped_ != nullptr) vkUnmapMemory(device, constantsMemory_);
     vkDestroyBuffer(device, constants_, alloc);
     vkFreeMemory(device, constantsMemory_, alloc);
+    if (coverageMapped_ != nullptr) vkUnmapMemory(device, coverageMemory_);
+    vkDestroyBuffer(device, coverageReadback_, alloc);
+    vkFreeMemory(device, coverageMemory_, alloc);
     for (const CachedBlendPipeline& p : blendPipelines_)
         vkDestroyPipeline(device, p.pipeline, alloc);
     for (const CachedFramebuffer& f : framebuffers_)

@@ -8,7 +8,9 @@
 
 #include <vector>
 
+#include "Core/CoverageRing.h"
 #include "Core/FrameSetup.h"
+#include "Core/NewestReady.h"
 #include "Core/PassBindings.h"
 #include "Core/ShaderVariants.h"
 #include "Core/TargetCache.h"
@@ -29,6 +31,8 @@ public:
     ContextStatistics GetStatistics() const override { return statistics_; }
     Result GetTimings(PassTimings* timings) override;
     Result GetCallTimings(uint64_t call, PassTimings* timings) override;
+    Result GetCoverage(CoverageReport* coverage) override;
+    Result GetCallCoverage(uint64_t call, CoverageReport* coverage) override;
     void Release() override;
 
     const TargetSet* lastTargets() const;
@@ -57,7 +61,10 @@ private:
     Result FindMemoryType(uint32_t bits, VkMemoryPropertyFlags flags, uint32_t* index) const;
     Result CreateDeviceBuffer(VkDeviceSize bytes, VkBuffer* buffer, VkDeviceMemory* memory,
                               VkDeviceSize* allocated);
+    Result CreateMappedBuffer(VkDeviceSize bytes, VkBufferUsageFlags usage, VkBuffer* buffer,
+                              VkDeviceMemory* memory, VkDeviceSize* allocated, void** mapped);
     Result CreateConstantRing();
+    Result CreateCoverageReadback();
     Result CreateTimestamps();
     void DestroyAll();
 
@@ -90,6 +97,7 @@ private:
     void PushBindings(VkCommandBuffer commandBuffer, VkPipelineBindPoint bindPoint,
                       VkPipelineLayout layout, const CallResources& call,
                       const core::PlannedPass& pass);
+    void RecordCoverageCopy(VkCommandBuffer commandBuffer, const CallResources& call);
     void RecordTimestamp(VkCommandBuffer commandBuffer, VkPipelineStageFlagBits stage,
                          uint64_t call, core::PassKind kind);
 
@@ -174,6 +182,13 @@ private:
     std::vector<CachedRenderPass> renderPasses_;
     std::vector<CachedFramebuffer> framebuffers_;
     std::vector<CachedBlendPipeline> blendPipelines_;
+
+    // Coverage: the host-readable slots of the core's ring, persistently mapped.
+    core::CoverageRing coverage_;
+    VkBuffer coverageReadback_ = VK_NULL_HANDLE;
+    VkDeviceMemory coverageMemory_ = VK_NULL_HANDLE;
+    VkDeviceSize coverageBytes_ = 0;
+    uint32_t* coverageMapped_ = nullptr;
 
     // Timestamps: the queries of the core's ring.
     core::TimestampRing timestamps_;

@@ -47,6 +47,12 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
 
     call.call = statistics_.renderCalls++;
     call.constantsOffset = (call.call % info_.maxCallsInFlight) * constantsStride_;
+    // This slot's previous call is finished (the calls-in-flight contract): its words can be
+    // marked unwritten for this one.
+    const uint32_t firstWord =
+        coverage_.Begin(call.call, uint64_t{setup.width} * setup.height, plan.tileCount > 0);
+    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
+        coverageMapped_[firstWord + i] = core::CoverageRing::kUnwritten;
     core::BuildFrameConstants(
         setup, output.desc,
         reinterpret_cast<shader::HBAOFrameConstants*>(constantsMapped_ + call.constantsOffset));
@@ -57,6 +63,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     RecordEntry(commandBuffer, call);
     for (uint32_t i = 0; i < plan.count; ++i)
         RecordPass(commandBuffer, call, i);
+    RecordCoverageCopy(commandBuffer, call);
     return Success();
 }
 
@@ -226,7 +233,7 @@ void ContextImpl::RecordEntry(VkCommandBuffer commandBuffer, const CallResources
     if (targets.tiles != VK_NULL_HANDLE) {
         const VkDeviceSize half = VkDeviceSize{targets.tileCount} * sizeof(uint32_t);
         vkCmdFillBuffer(commandBuffer, targets.tiles, 0, half, 0xffffffffu);
-        vkCmdFillBuffer(commandBuffer, targets.tiles, half, half, 0u);
+        vkCmdFillBuffer(commandBuffer, targets.tiles, half, VK_WHOLE_SIZE, 0u);
     }
     VkMemoryBarrier entry{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     entry.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
@@ -246,6 +253,29 @@ void ContextImpl::RecordEntry(VkCommandBuffer commandBuffer, const CallResources
                              VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
                              nullptr);
     }
+}
+
+// Exit of a counting call: its coverage counters into its slot, which the host reads without a
+// fence (core::CoverageRing says how it tells a finished slot).
+void ContextImpl::RecordCoverageCopy(VkCommandBuffer commandBuffer, const CallResources& call) {
+    uint32_t first = 0;
+    if (!coverage_.Find(call.call, &first)) return;
+    const TargetSet& targets = call.targets->set;
+    VkMemoryBarrier counted{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    counted.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    counted.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+    vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                         VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 1, &counted, 0, nullptr, 0, nullptr);
+    VkBufferCopy region{};
+    region.srcOffset = VkDeviceSize{2} * targets.tileCount * sizeof(uint32_t);
+    region.dstOffset = VkDeviceSize{first} * sizeof(uint32_t);
+    region.size = core::CoverageRing::kWords * sizeof(uint32_t);
+    vkCmdCopyBuffer(commandBuffer, targets.tiles, coverageReadback_, 1, &region);
+    VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    toHost.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                         0, 1, &toHost, 0, nullptr, 0, nullptr);
 }
 
 void ContextImpl::RecordTimestamp(VkCommandBuffer commandBuffer, VkPipelineStageFlagBits stage,

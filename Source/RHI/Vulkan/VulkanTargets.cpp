@@ -65,7 +65,7 @@ Result ContextImpl::CreateTargetSet(const core::TargetLayout& layout, uint32_t t
                                     TargetSet* set) {
     set->tileCount = tileCount;
     if (tileCount > 0) {
-        Result r = CreateDeviceBuffer(VkDeviceSize{tileCount} * 2 * sizeof(uint32_t), &set->tiles,
+        Result r = CreateDeviceBuffer(core::TileBufferBytes(tileCount), &set->tiles,
                                       &set->tilesMemory, &set->tileBytes);
         if (!r) return r;
     }
