@@ -10,6 +10,7 @@ target_compile_definitions(hbao_plugin_tests PRIVATE
     HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
     HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json"
     HBAO_README="${PROJECT_SOURCE_DIR}/README.md"
+    HBAO_CALIBRATION_JSON="${PROJECT_SOURCE_DIR}/Tests/Accuracy/Results/lavapipe/calibration.json"
     HBAO_TEST_PLUGIN_D3D12=$<TARGET_EXISTS:hbao_d3d12>)
 gtest_discover_tests(hbao_plugin_tests DISCOVERY_TIMEOUT 60)
 # plugin.json against its JSON schema, with a standard validator: Debian's python3-jsonschema,

@@ -15,25 +15,20 @@
 #include <vector>
 
 #include "AccuracyTools.h"
+#include "AccuracyViews.h"
 #include "CommandLine.h"
 #include "ConvergedEstimator.h"
 #include "GroundTruth.h"
 #include "MiniImageCopy.h"
 #include "PngWriter.h"
-#include "ProceduralMeshes.h"
 
 namespace {
 
 using namespace hbao;
 using accuracy::CvarList;
 using accuracy::ErrorStats;
+using accuracy::View;
 using mini::Image;
-
-struct View {
-    std::string scene, camera;  // scene: "courtyard", "assimp:...", "procedural:..."
-    std::vector<double> radii;  // metres; "bounds:F" radii are F x the bounds' diagonal
-    bool radiiRelative = false;
-};
 
 struct Config {
     std::string name;
@@ -62,17 +57,6 @@ std::vector<Config> Configs() {
     // one is a fair baseline.
     configs.push_back({"classic-hbao-steps4", {}, true, StepCount::Four});
     return configs;
-}
-
-mini::GltfScene LoadViewScene(const std::string& scene) {
-    if (scene == "procedural:spheres-by-a-wall") return accuracy::SpheresByAWall();
-    if (scene == "procedural:box-field") return accuracy::BoxField();
-    std::string path = scene == "courtyard" ? mini::BundledScenePath() : scene;
-    if (path.rfind("assimp:", 0) == 0) path = "/usr/share/assimp/models/" + path.substr(7);
-    mini::GltfScene s;
-    std::string error;
-    if (!mini::LoadScene(path, &s, &error)) throw std::runtime_error(error);
-    return s;
 }
 
 // |a - b| as a heat map: black 0, then blue, magenta, red, yellow at `full` and beyond.
@@ -123,16 +107,7 @@ int main(int argc, char** argv) {
                     device.c_str(), width, height, frames, rays);
         accuracy::ClassicHBAO classic(engine);
 
-        std::vector<View> views = {
-            {"courtyard", "overview", {1.0, 2.0}},
-            {"courtyard", "figure", {0.5, 2.0}},
-            {"assimp:glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb",
-             "auto",
-             {0.02, 0.05},
-             true},
-            {"procedural:spheres-by-a-wall", "front", {0.5, 1.0}},
-            {"procedural:box-field", "above", {0.5, 1.0}},
-        };
+        std::vector<View> views = accuracy::TrainingViews();
         std::vector<Config> configs = Configs();
         if (quick) {
             for (View& v : views)
@@ -152,7 +127,7 @@ int main(int argc, char** argv) {
         groundtruth::Triangles triangles;
         for (const View& view : views) {
             if (view.scene != loaded) {
-                scene = LoadViewScene(view.scene);
+                scene = accuracy::LoadViewScene(view.scene);
                 triangles = groundtruth::FromGltf(scene);
                 engine.LoadScene(scene);
                 loaded = view.scene;
@@ -164,9 +139,7 @@ int main(int argc, char** argv) {
             const double diagonal = glm::length(scene.boundsMax - scene.boundsMin);
             for (double r : view.radii) {
                 const double radius = view.radiiRelative ? r * diagonal : r;
-                std::string tag = std::filesystem::path(view.scene).stem().string() + "-" +
-                                  view.camera + "-r" + std::to_string(radius).substr(0, 5);
-                std::replace(tag.begin(), tag.end(), ':', '-');
+                const std::string tag = accuracy::ViewTag(view, radius);
                 std::printf("%s: ground truth...\n", tag.c_str());
                 std::fflush(stdout);
                 groundtruth::TraceSettings trace;

@@ -15,6 +15,20 @@ gtest_discover_tests(hbao_accuracy_tests DISCOVERY_TIMEOUT 60
 # Run time against error (figures, not a test): plot_time_vs_error.py draws its JSON.
 add_library(hbao_procedural_meshes STATIC ProceduralMeshes.cpp)
 target_link_libraries(hbao_procedural_meshes PUBLIC hbao_gltf_scene PRIVATE hbao_warnings)
+add_library(hbao_accuracy_views STATIC AccuracyViews.cpp)
+target_include_directories(hbao_accuracy_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hbao_accuracy_views PUBLIC hbao_procedural_meshes hbao_mini_engine_core
+                      PRIVATE hbao_warnings)
 add_executable(hbao_accuracy_benchmark AccuracyBenchmark.cpp)
 target_link_libraries(hbao_accuracy_benchmark PRIVATE hbao_accuracy_tools hbao_ground_truth
-                      hbao_procedural_meshes CLI11::CLI11 hbao_warnings)
+                      hbao_accuracy_views CLI11::CLI11 hbao_warnings)
+
+# The quality presets fitted to the ground truth (figures, not a test: its quick run below is).
+add_executable(hbao_calibrate Calibrate.cpp)
+target_link_libraries(hbao_calibrate PRIVATE hbao_accuracy_tools hbao_ground_truth
+                      hbao_accuracy_views hbao_reference CLI11::CLI11 hbao_warnings)
+add_test(NAME AccuracyCalibration.QuickRunOnConvertedModelsFitsNoWorseThanTheOriginal
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/quick-calibration.sh $<TARGET_FILE:hbao_calibrate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/quick-calibration)
+set_tests_properties(AccuracyCalibration.QuickRunOnConvertedModelsFitsNoWorseThanTheOriginal
+                     PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")

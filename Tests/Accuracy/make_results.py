@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes Tests/Accuracy/RESULTS.md from the measured JSON files: the time-against-error
-benchmark (Results/<device>/accuracy.json), the skip benchmark and the Vulkan benchmark
+benchmark (Results/<device>/accuracy.json), the calibration (Results/<device>/calibration.json),
+the skip benchmark and the Vulkan benchmark
 (Tests/Benchmarks/Results/). Every figure in it comes from those files; each table names the
 device that produced it."""
 import glob
@@ -74,6 +75,82 @@ def accuracy_section(path, lines):
         lines.append("")
 
 
+def calibration_section(path, lines):
+    data = load(path)
+    lines.append("### %s, %dx%d, %d rays per pixel of ground truth, %d frames per row\n" %
+                 (data["device"], data["width"], data["height"], data["rays_per_pixel"],
+                  data["frames"]))
+    lines.append("| preset | StepCount | blur | depths | Bias | SmallScaleAO | LargeScaleAO | "
+                 "PowerExponent | fit's mean PSNR (original's) |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    for p in data["presets"]:
+        lines.append("| %s | %d | %d | %s | %.2f | %.3f | %.3f | %.3f | %.2f dB (%.2f dB) |" %
+                     (p["name"], p["step_count"], p["blur_radius"], p["depth_storage"], p["bias"],
+                      p["small_scale_ao"], p["large_scale_ao"], p["power_exponent"],
+                      p["model_mean_psnr"], p["model_mean_psnr_original"]))
+    lines.append("")
+    bounded = [p["name"] for p in data["presets"] if p["power_exponent"] >= 4.0 - 1e-9]
+    if bounded:
+        lines.append("PowerExponent ends at the top of its range (4) in %s: the fit would darken "
+                     "the occluded parts further (more contrast) if the range let it.\n" %
+                     ", ".join(bounded))
+    groups = defaultdict(list)
+    for r in data["rows"]:
+        groups[(r["set"], r["preset"], r["look"])].append(r)
+    order = [p["name"] for p in data["presets"]]
+    means = {}
+    for set_name, title in (("training", "Training views (the fit's own)"),
+                            ("held-out", "Held-out scenes (never seen by the fit)")):
+        views = sorted({(r["scene"], r["camera"], r["radius"]) for r in data["rows"]
+                        if r["set"] == set_name})
+        names = ", ".join("%s (%s) at %.3g" % (os.path.basename(s), cam, rad)
+                          for s, cam, rad in views)
+        lines.append("%s, %d views: %s. Means over the views; GPU time their median.\n" %
+                     (title, len(views), names))
+        lines.append("| preset | look | GPU ms | mean PSNR | RMSE | mean bias | mean AO |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for preset in order:
+            for look in ("original", "calibrated"):
+                rows = groups.get((set_name, preset, look), [])
+                if not rows:
+                    continue
+                ms = statistics.median(r["gpu_ms"] for r in rows)
+                psnr = statistics.mean(r["psnr"] for r in rows)
+                rmse = statistics.mean(r["rmse"] ** 2 for r in rows) ** 0.5
+                bias = statistics.mean(r["mean_bias"] for r in rows)
+                mean = statistics.mean(r["mean_ao"] for r in rows)
+                means[(set_name, preset, look)] = mean
+                name = "%s%s" % (preset, " (the defaults)" if (preset, look) ==
+                                 ("Medium", "original") else "")
+                lines.append("| %s | %s | %.3f | %.2f dB | %.4f | %+.4f | %.4f |" %
+                             (name, look, ms, psnr, rmse, bias, mean))
+        lines.append("")
+    if ("training", "High", "calibrated") in means:
+        high = means[("training", "High", "calibrated")]
+        spread = max(abs(means[("training", p, "calibrated")] - high)
+                     for p in order if ("training", p, "calibrated") in means)
+        lines.append("Mean AO of the calibrated presets on the training views: %s; the largest "
+                     "difference from High's is %.4f (the target: at most 0.005).\n" %
+                     (", ".join("%s %.4f" % (p, means[("training", p, "calibrated")])
+                                for p in order if ("training", p, "calibrated") in means),
+                      spread))
+    lines.append("Per held-out view, the defaults (Medium's cost with the original's look) "
+                 "against calibrated Medium:\n")
+    lines.append("| scene | radius | defaults PSNR | calibrated PSNR | defaults bias | "
+                 "calibrated bias |")
+    lines.append("|---|---|---|---|---|---|")
+    for r in data["rows"]:
+        if r["set"] != "held-out" or r["preset"] != "Medium" or r["look"] != "original":
+            continue
+        c = next(x for x in data["rows"] if x["set"] == "held-out" and x["preset"] == "Medium"
+                 and x["look"] == "calibrated" and x["scene"] == r["scene"]
+                 and x["radius"] == r["radius"])
+        lines.append("| %s | %.3g | %.2f dB | %.2f dB | %+.4f | %+.4f |" %
+                     (os.path.basename(r["scene"]), r["radius"], r["psnr"], c["psnr"],
+                      r["mean_bias"], c["mean_bias"]))
+    lines.append("")
+
+
 def skip_section(lines):
     for path in sorted(glob.glob(os.path.join(BENCH, "skip_benchmark_*.json"))):
         data = load(path)
@@ -119,6 +196,24 @@ def main():
              "the sampling error alone.", ""]
     for path in sorted(glob.glob(os.path.join(HERE, "Results", "*", "accuracy.json"))):
         accuracy_section(path, lines)
+    calibrations = sorted(glob.glob(os.path.join(HERE, "Results", "*", "calibration.json")))
+    if calibrations:
+        lines += ["## Calibrated quality presets", "",
+                  "`hbao_calibrate` (`Tests/Accuracy/Calibrate.cpp`, which says how) fits Bias, "
+                  "SmallScaleAO, LargeScaleAO and PowerExponent of each quality preset's "
+                  "StepCount and blur to the ray-traced ground truth on the five views of the "
+                  "time-against-error benchmark at two radii each (the highest mean PSNR, the "
+                  "presets held to High's mean AO), and `Config/HBAOQualityPresets.ini` holds "
+                  "the fitted values (a test checks it). Every preset then runs through the "
+                  "plugin with the original's look (Bias 0.1, SmallScaleAO 1, LargeScaleAO 1, "
+                  "PowerExponent 2: the defaults, and the `OriginalDefaults` preset) and with the fitted "
+                  "one, on the training views and on models of Debian's assimp-testmodels the "
+                  "fit never saw, converted from Collada and 3DS to glTF by "
+                  "`convert-held-out.sh` when it runs; radii 2 % and 5 % of each model's "
+                  "bounding-box diagonal, the automatic camera. Errors over covered pixels; "
+                  "mean bias is the mean of AO minus ground truth.", ""]
+        for path in calibrations:
+            calibration_section(path, lines)
     tests = sorted(glob.glob(os.path.join(HERE, "Results", "*", "accuracy_tests.txt")))
     if tests:
         lines += ["## Halo and temporal stability", "",

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -229,7 +230,8 @@ TEST(ConfigFile, QualityPresetsLoadAndValidate) {
     ConsoleRegistry registry;
     const LoadReport r = LoadQualityPresets(registry, kConfigDir + "/HBAOQualityPresets.ini");
     ASSERT_TRUE(r.Ok()) << (r.problems.empty() ? "" : r.problems.front());
-    EXPECT_EQ(registry.PresetNames(), (std::vector<std::string>{"High", "Low", "Medium", "Ultra"}));
+    EXPECT_EQ(registry.PresetNames(),
+              (std::vector<std::string>{"High", "Low", "Medium", "OriginalDefaults", "Ultra"}));
     int steps8 = 0;
     for (const std::string& preset : registry.PresetNames()) {
         ASSERT_TRUE(registry.Set("r.HBAO.Quality", preset, SetBy::Console).ok) << preset;
@@ -238,6 +240,66 @@ TEST(ConfigFile, QualityPresetsLoadAndValidate) {
         steps8 += s.parameters.stepCount == StepCount::Eight;
     }
     EXPECT_EQ(steps8, 2);
+}
+
+// The calibrated presets hold the values the calibration fitted (Tests/Accuracy/Calibrate.cpp,
+// its committed run), and the fit met its brightness target there: measured through the plugin,
+// every calibrated preset's mean AO over the training views is within 0.005 of High's.
+TEST(ConfigFile, QualityPresetsHoldTheCalibratedLook) {
+    std::ifstream in(HBAO_CALIBRATION_JSON);
+    ASSERT_TRUE(in.good()) << HBAO_CALIBRATION_JSON;
+    const nlohmann::json calibration = nlohmann::json::parse(in);
+    ASSERT_FALSE(calibration.at("quick").get<bool>()) << "a quick run is not a calibration";
+    ConsoleRegistry registry;
+    ASSERT_TRUE(LoadQualityPresets(registry, kConfigDir + "/HBAOQualityPresets.ini").Ok());
+    int checked = 0;
+    for (const nlohmann::json& preset : calibration.at("presets")) {
+        const std::string name = preset.at("name");
+        ASSERT_TRUE(registry.Set("r.HBAO.Quality", name, SetBy::Console).ok) << name;
+        const Parameters p = registry.Snapshot().parameters;
+        EXPECT_EQ(p.stepCount == StepCount::Eight ? 8 : 4, preset.at("step_count").get<int>())
+            << name;
+        EXPECT_EQ(p.blur.radius == BlurRadius::Two ? 2 : 4, preset.at("blur_radius").get<int>())
+            << name;
+        // The JSON prints 2 and 3 decimals, the ini the same digits.
+        EXPECT_NEAR(p.bias, preset.at("bias").get<double>(), 5e-4) << name;
+        EXPECT_NEAR(p.smallScaleAO, preset.at("small_scale_ao").get<double>(), 5e-4) << name;
+        EXPECT_NEAR(p.largeScaleAO, preset.at("large_scale_ao").get<double>(), 5e-4) << name;
+        EXPECT_NEAR(p.powerExponent, preset.at("power_exponent").get<double>(), 5e-4) << name;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
+    std::map<std::string, std::pair<double, int>> means;
+    for (const nlohmann::json& row : calibration.at("rows")) {
+        if (row.at("set") != "training" || row.at("look") != "calibrated") continue;
+        auto& [sum, count] = means[row.at("preset").get<std::string>()];
+        sum += row.at("mean_ao").get<double>();
+        ++count;
+    }
+    ASSERT_EQ(means.size(), 4u);
+    const double high = means["High"].first / means["High"].second;
+    for (const auto& [name, mean] : means)
+        EXPECT_NEAR(mean.first / mean.second, high, 0.005) << name;
+}
+
+// The original's defaults stay one preset away: cost and look as DefaultHBAO.ini has them.
+TEST(ConfigFile, OriginalDefaultsPresetIsTheDefaults) {
+    ConsoleRegistry registry;
+    ASSERT_TRUE(LoadQualityPresets(registry, kConfigDir + "/HBAOQualityPresets.ini").Ok());
+    ASSERT_TRUE(registry.Set("r.HBAO.Quality", "High", SetBy::Console).ok);
+    ASSERT_TRUE(registry.Set("r.HBAO.Quality", "OriginalDefaults", SetBy::Console).ok);
+    const Parameters preset = registry.Snapshot().parameters;
+    ConsoleRegistry defaults;
+    ASSERT_TRUE(LoadConfigFile(defaults, kConfigDir + "/DefaultHBAO.ini", "SystemSettings").Ok());
+    const Parameters d = defaults.Snapshot().parameters;
+    EXPECT_EQ(preset.stepCount, d.stepCount);
+    EXPECT_EQ(preset.blur.enable, d.blur.enable);
+    EXPECT_EQ(preset.blur.radius, d.blur.radius);
+    EXPECT_EQ(preset.depthStorage, d.depthStorage);
+    EXPECT_EQ(preset.bias, d.bias);
+    EXPECT_EQ(preset.smallScaleAO, d.smallScaleAO);
+    EXPECT_EQ(preset.largeScaleAO, d.largeScaleAO);
+    EXPECT_EQ(preset.powerExponent, d.powerExponent);
 }
 
 TEST(ConfigFile, EveryBadLineIsReportedWithItsLineAndSkipped) {
@@ -315,7 +377,8 @@ TEST(ConfigFile, TextLoadsAsTheFileDoes) {
     ConsoleRegistry registry;
     const LoadReport r = LoadQualityPresetsText(registry, presets, "HBAOQualityPresets.ini");
     ASSERT_TRUE(r.Ok()) << (r.problems.empty() ? "" : r.problems.front());
-    EXPECT_EQ(registry.PresetNames(), (std::vector<std::string>{"High", "Low", "Medium", "Ultra"}));
+    EXPECT_EQ(registry.PresetNames(),
+              (std::vector<std::string>{"High", "Low", "Medium", "OriginalDefaults", "Ultra"}));
 }
 
 // A file's names follow the console's rule, case-insensitive; an r.HBAO. key where it does not
