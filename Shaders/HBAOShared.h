@@ -49,11 +49,15 @@ struct uvec2 {
 #define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4
 // The coverage counters LinearizeDepth keeps after the tile ranges (words 2 * tileCount on of the
-// tile buffer): covered pixels, and covered pixels no sample can reach (hbaoOutOfReach). The
-// backends copy the HBAO_COVERAGE_WORDS words out at the end of a call for CoverageReport.
+// tile buffer), over the pixels of slice 0 (hbaoCountsCoverage): covered pixels, and covered pixels
+// no sample can reach (hbaoOutOfReach), in HBAO_COVERAGE_BANKS pairs that tiles add to in turn,
+// since every group adding to one pair serialised them (an H200 at 4K: LinearizeDepth 0.052 ->
+// 0.068 ms). The backends copy the HBAO_COVERAGE_WORDS words out at the end of a call for
+// CoverageReport, which sums the banks.
 #define HBAO_COVERAGE_COVERED 0
 #define HBAO_COVERAGE_OUT_OF_REACH 1
-#define HBAO_COVERAGE_WORDS 4
+#define HBAO_COVERAGE_BANKS 32
+#define HBAO_COVERAGE_WORDS (2 * HBAO_COVERAGE_BANKS)
 // A pixel is out of reach when its effective radius squared is at most this share of the
 // squared distance to the nearest ray a sample can take: the margin keeps FP32 rounding from
 // claiming a pixel that a sample could just reach.

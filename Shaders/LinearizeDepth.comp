@@ -18,7 +18,7 @@ layout(HBAO_STORAGE(SLICE_DEPTH_OUT)) uniform writeonly image2DArray sliceDepth;
 layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 
 shared uint groupNearest, groupFarthest;
-// The group's covered pixels (low 16 bits) and those out of reach (high 16 bits): 256 at most.
+// The group's counted covered pixels (low 16 bits) and those out of reach (high 16 bits).
 shared uint groupCoverage;
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
 // Profiling candidate (Tests/Benchmarks/PassProfile): the group's depths go through shared memory
@@ -89,9 +89,14 @@ void main() {
             }
             // Coverage is judged on the depth CoarseAO reads: the slice's, which FP16 storage
             // rounds (and turns into sky past 65504).
+#ifndef HBAO_PROFILE_NO_COVERAGE
+            // Coverage is counted on one pixel of each 4x4 block (slice 0's), which is plenty for
+            // a share and a sixteenth of the atomics: on lavapipe counting every pixel made this
+            // pass 28 % slower at 640x360.
             float stored = hbaoSliceDepth(z);
-            if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(stored))
+            if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
                 atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);
+#endif
         }
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
         groupDepth[gl_LocalInvocationIndex] = z;
@@ -134,7 +139,8 @@ void main() {
         atomicMax(tileRange[hbao.tileCount + tile], groupFarthest);
     }
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupCoverage != 0u) {
-        uint counters = 2u * hbao.tileCount;
+        uint bank = hbaoTileIndex(p) % uint(HBAO_COVERAGE_BANKS);
+        uint counters = 2u * hbao.tileCount + 2u * bank;
         atomicAdd(tileRange[counters + HBAO_COVERAGE_COVERED], groupCoverage & 0xffffu);
         atomicAdd(tileRange[counters + HBAO_COVERAGE_OUT_OF_REACH], groupCoverage >> 16u);
     }

@@ -203,6 +203,7 @@ target_compile_options(hbao_vulkan_benchmark PRIVATE -Wno-missing-field-initiali
 set(HBAO_PROFILE_VARIANTS
     "LinearizeDepth|Shaders/LinearizeDepth.comp"
     "LinearizeDepth_transposed|Shaders/LinearizeDepth.comp|HBAO_PROFILE_TRANSPOSED_SLICES"
+    "LinearizeDepth_no_coverage|Shaders/LinearizeDepth.comp|HBAO_PROFILE_NO_COVERAGE"
     "CoarseAO|Shaders/CoarseAO.comp"
     "CoarseAO_constant_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES"
     "CoarseAO_constant_normal|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_NORMAL"

@@ -2,9 +2,10 @@
 
 namespace hbao::core {
 
-uint32_t CoverageRing::Begin(uint64_t call, uint64_t pixels, bool counts) {
+uint32_t CoverageRing::Begin(uint64_t call, const FrameSetup& setup) {
     Slot& slot = slots_[call % slots_.size()];
-    slot = Slot{call, pixels, counts};
+    // LinearizeDepth counts the pixels of one slice (hbaoCountsCoverage): a quarter-size grid.
+    slot = Slot{call, uint64_t{setup.quarterWidth} * setup.quarterHeight, setup.plan.tileCount > 0};
     return FirstWord(call);
 }
 
@@ -20,9 +21,15 @@ void CoverageRing::Convert(uint64_t call, const uint32_t (&words)[kWords],
                            CoverageReport* report) const {
     *report = CoverageReport{};
     const Slot& slot = slots_[call % slots_.size()];
-    const uint32_t covered = words[HBAO_COVERAGE_COVERED];
-    const uint32_t outOfReach = words[HBAO_COVERAGE_OUT_OF_REACH];
-    if (slot.call != call || covered == kUnwritten || outOfReach == kUnwritten) return;
+    if (slot.call != call) return;
+    uint64_t covered = 0, outOfReach = 0;
+    for (uint32_t bank = 0; bank < HBAO_COVERAGE_BANKS; ++bank) {
+        const uint32_t c = words[2 * bank + HBAO_COVERAGE_COVERED];
+        const uint32_t o = words[2 * bank + HBAO_COVERAGE_OUT_OF_REACH];
+        if (c == kUnwritten || o == kUnwritten) return;
+        covered += c;
+        outOfReach += o;
+    }
     report->valid = true;
     report->call = call;
     report->pixels = slot.pixels;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "Core/FrameSetup.h"
 #include "HBAOShared.h"
 
 namespace hbao::core {
@@ -25,9 +26,9 @@ public:
     void Init(uint32_t callsInFlight) { slots_.assign(callsInFlight, Slot{}); }
     uint64_t Bytes() const { return uint64_t{kWords} * sizeof(uint32_t) * slots_.size(); }
 
-    // Starts `call`'s slot for a call over `pixels` pixels that counts (`counts`: its plan keeps
-    // tile ranges); the index of the slot's first word.
-    uint32_t Begin(uint64_t call, uint64_t pixels, bool counts);
+    // Starts `call`'s slot, a call of this setup (which counts where its plan keeps tile ranges);
+    // the index of the slot's first word.
+    uint32_t Begin(uint64_t call, const FrameSetup& setup);
     // Where `call`'s words are: false if its slot holds another call's, or it counted nothing.
     bool Find(uint64_t call, uint32_t* firstWord) const;
     // `call`'s report from its slot's words as read; not valid while any word is unwritten.

@@ -585,6 +585,7 @@ int main(int argc, char** argv) {
         };
         variants[core::PassKind::LinearizeDepth] = {
             {"as shipped", PROFILE_CODE(LinearizeDepth)},
+            {"coverage not counted", PROFILE_CODE(LinearizeDepth_no_coverage)},
             {"candidate: slices stored through shared memory",
              PROFILE_CODE(LinearizeDepth_transposed)}};
         variants[core::PassKind::CoarseAO] = {

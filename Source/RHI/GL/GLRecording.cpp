@@ -269,8 +269,7 @@ void ContextImpl::RecordEntry(const CallResources& call) {
 void ContextImpl::RecordCoverageCopy(const CallResources& call) {
     const GLTargetSet& targets = call.targets->set;
     if (!compute_ || call.setup->plan.tileCount == 0 || targets.tiles == 0) return;
-    const uint32_t first =
-        coverage_.Begin(call.call, uint64_t{call.setup->width} * call.setup->height, true);
+    const uint32_t first = coverage_.Begin(call.call, *call.setup);
     gl_.MemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     gl_.BindBuffer(GL_SHADER_STORAGE_BUFFER, targets.tiles);
     gl_.BindBuffer(GL_COPY_WRITE_BUFFER, coverageReadback_);

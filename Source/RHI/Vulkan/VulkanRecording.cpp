@@ -49,8 +49,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
     call.constantsOffset = (call.call % info_.maxCallsInFlight) * constantsStride_;
     // This slot's previous call is finished (the calls-in-flight contract): its words can be
     // marked unwritten for this one.
-    const uint32_t firstWord =
-        coverage_.Begin(call.call, uint64_t{setup.width} * setup.height, plan.tileCount > 0);
+    const uint32_t firstWord = coverage_.Begin(call.call, setup);
     for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
         coverageMapped_[firstWord + i] = core::CoverageRing::kUnwritten;
     core::BuildFrameConstants(
