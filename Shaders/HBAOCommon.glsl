@@ -107,8 +107,9 @@ bool hbaoTileUnoccluded(uint nearestKey) {
     return radiusPixels < 1.0;
 }
 
-// The pixels the coverage counters count: slice 0's, one of each 4x4 block.
-bool hbaoCountsCoverage(ivec2 pixel) { return ((pixel.x | pixel.y) & 3) == 0; }
+// The pixels the coverage counters count: every 16th row, whole, so that a GPU's warp (a row of
+// LinearizeDepth's 32x8 groups) or a CPU driver's SIMD vector counts all its pixels or none.
+bool hbaoCountsCoverage(ivec2 pixel) { return (pixel.y & 15) == 0; }
 
 // True when no sample of the pixel at view depth z (as its slice stores it) can fall within its
 // radius, so that CoarseAO gives it exactly 1: its projected radius is under one pixel (CoarseAO's

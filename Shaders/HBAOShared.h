@@ -49,7 +49,7 @@ struct uvec2 {
 #define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4
 // The coverage counters LinearizeDepth keeps after the tile ranges (words 2 * tileCount on of the
-// tile buffer), over the pixels of slice 0 (hbaoCountsCoverage): covered pixels, and covered pixels
+// tile buffer), over every 16th row (hbaoCountsCoverage): covered pixels, and covered pixels
 // no sample can reach (hbaoOutOfReach), in HBAO_COVERAGE_BANKS pairs that tiles add to in turn,
 // since every group adding to one pair serialised them (an H200 at 4K: LinearizeDepth 0.052 ->
 // 0.068 ms). The backends copy the HBAO_COVERAGE_WORDS words out at the end of a call for

@@ -90,9 +90,8 @@ void main() {
             // Coverage is judged on the depth CoarseAO reads: the slice's, which FP16 storage
             // rounds (and turns into sky past 65504).
 #ifndef HBAO_PROFILE_NO_COVERAGE
-            // Coverage is counted on one pixel of each 4x4 block (slice 0's), which is plenty for
-            // a share and a sixteenth of the atomics: on lavapipe counting every pixel made this
-            // pass 28 % slower at 640x360.
+            // Coverage is counted on every 16th row (hbaoCountsCoverage), which is plenty for a
+            // share: on lavapipe counting every pixel made this pass 28 % slower at 640x360.
             float stored = hbaoSliceDepth(z);
             if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
                 atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);

@@ -4,8 +4,9 @@ namespace hbao::core {
 
 uint32_t CoverageRing::Begin(uint64_t call, const FrameSetup& setup) {
     Slot& slot = slots_[call % slots_.size()];
-    // LinearizeDepth counts the pixels of one slice (hbaoCountsCoverage): a quarter-size grid.
-    slot = Slot{call, uint64_t{setup.quarterWidth} * setup.quarterHeight, setup.plan.tileCount > 0};
+    // LinearizeDepth counts every 16th row (hbaoCountsCoverage).
+    const uint64_t rows = (setup.height + 15) / 16;
+    slot = Slot{call, rows * setup.width, setup.plan.tileCount > 0};
     return FirstWord(call);
 }
 

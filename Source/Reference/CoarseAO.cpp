@@ -137,8 +137,8 @@ bool OutOfReach(const core::FrameSetup& setup, int x, int y, double z) {
 
 CoverageCounts CountCoverage(const core::FrameSetup& setup, const SliceImages<double>& sliceDepth) {
     CoverageCounts counts;
-    for (uint32_t y = 0; y < setup.height; y += 4) {
-        for (uint32_t x = 0; x < setup.width; x += 4) {
+    for (uint32_t y = 0; y < setup.height; y += 16) {
+        for (uint32_t x = 0; x < setup.width; ++x) {
             ++counts.pixels;
             const double z = sliceDepth.At((x % 4) + 4 * (y % 4), x / 4, y / 4);
             if (IsSky(z)) continue;

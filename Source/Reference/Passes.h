@@ -26,8 +26,8 @@ SliceImages<double> CoarseAO(const core::FrameSetup& setup, const SliceImages<do
 // Shaders/HBAOCommon.glsl's hbaoOutOfReach in double precision: no sample of the pixel at view
 // depth z (as its slice stores it) can fall within its radius, so CoarseAO gives it exactly 1.
 bool OutOfReach(const core::FrameSetup& setup, int x, int y, double z);
-// What LinearizeDepth counts for a CoverageReport, over the pixels of slice 0 (x and y multiples of
-// 4) from their slice depths: those pixels, the covered ones (not sky) and those out of reach.
+// What LinearizeDepth counts for a CoverageReport, over every 16th row (y a multiple of 16) from
+// the slice depths: those pixels, the covered ones (not sky) and those out of reach.
 struct CoverageCounts {
     uint64_t pixels = 0, covered = 0, outOfReach = 0;
 };

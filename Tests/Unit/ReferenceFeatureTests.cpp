@@ -495,7 +495,7 @@ TEST(ReferenceFeatures, PixelsOutOfReachGetExactlyOneAndTheRuleIsTight) {
             }
             const reference::CoverageCounts counts =
                 reference::CountCoverage(setup, run.passes.sliceDepth[0]);
-            EXPECT_EQ(counts.pixels, uint64_t{setup.quarterWidth} * setup.quarterHeight);
+            EXPECT_EQ(counts.pixels, uint64_t{setup.width} * ((setup.height + 15) / 16));
         }
     }
     std::printf("  %llu pixels out of reach; of %llu within a factor 2 of it, %llu occluded\n",

@@ -308,7 +308,7 @@ TEST(PluginLifecycle, WarnsOnceWhenTheRadiusReachesNoPixelAndAgainOnlyAfterItDid
     CoverageReport coverage;
     ASSERT_TRUE(plugin.GetCoverage(&coverage).Ok());
     ASSERT_TRUE(coverage.valid);
-    EXPECT_EQ(coverage.pixels, 24u * 16u) << "one pixel of each 4x4 block";
+    EXPECT_EQ(coverage.pixels, 96u * 4u) << "every 16th row";
     EXPECT_GT(coverage.coveredPixels, 0u);
     EXPECT_EQ(coverage.outOfReachPixels, coverage.coveredPixels);
 

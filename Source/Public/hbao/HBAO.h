@@ -59,9 +59,9 @@ struct PassTimings {
     double totalMilliseconds = 0.0;
 };
 
-// What one RenderAO call's depths let the AO reach, counted by LinearizeDepth on one pixel of each
-// 4x4 block of the viewport (those whose x and y are multiples of 4; the first layer, at the
-// depths the slices store): the counted pixels, the covered ones (not sky) and those of them
+// What one RenderAO call's depths let the AO reach, counted by LinearizeDepth on every 16th row of
+// the viewport (y a multiple of 16; the first layer, at the depths the slices store): the counted
+// pixels, the covered ones (not sky) and those of them
 // whose radius no sample can reach, which therefore get AO exactly 1: the
 // radius projects to under one pixel, or it is shorter than the distance to the nearest ray a
 // sample can lie on (samples are at least one slice texel, 4 pixels, away on screen). A scene
@@ -71,7 +71,7 @@ struct PassTimings {
 struct CoverageReport {
     bool valid = false;
     uint64_t call = 0;    // which RenderAO call (counted from 0) it belongs to
-    uint64_t pixels = 0;  // counted: ceil(width / 4) x ceil(height / 4)
+    uint64_t pixels = 0;  // counted: width x ceil(height / 16)
     uint64_t coveredPixels = 0;
     uint64_t outOfReachPixels = 0;
     // The share of the viewport that is sky, and of the covered pixels that are out of reach.
