@@ -38,4 +38,14 @@ void CoverageRing::Convert(uint64_t call, const uint32_t (&words)[kWords],
     report->outOfReachPixels = outOfReach;
 }
 
+void CoverageRing::ReadMapped(uint64_t call, const uint32_t* mapped, CoverageReport* report) const {
+    *report = CoverageReport{};
+    uint32_t first = 0;
+    if (!Find(call, &first)) return;
+    uint32_t words[kWords];
+    for (uint32_t i = 0; i < kWords; ++i)
+        words[i] = reinterpret_cast<const volatile uint32_t*>(mapped)[first + i];
+    Convert(call, words, report);
+}
+
 }  // namespace hbao::core

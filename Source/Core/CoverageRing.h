@@ -33,6 +33,9 @@ public:
     bool Find(uint64_t call, uint32_t* firstWord) const;
     // `call`'s report from its slot's words as read; not valid while any word is unwritten.
     void Convert(uint64_t call, const uint32_t (&words)[kWords], CoverageReport* report) const;
+    // `call`'s report where the slots are host memory the GPU copies into (`mapped`, the ring's
+    // first word; Vulkan, D3D12); not valid if its slot holds another call's or it is unwritten.
+    void ReadMapped(uint64_t call, const uint32_t* mapped, CoverageReport* report) const;
 
 private:
     struct Slot {

@@ -81,27 +81,19 @@ void WriteStats(FILE* f, const char* key, const ErrorStats& s) {
 
 int main(int argc, char** argv) {
     CLI::App app{"HBAO+ run time against error, against ground truth and the converged estimator"};
-    uint32_t width = 320, height = 180, frames = 5, rays = groundtruth::kDefaultRaysPerPixel;
-    std::string out = "accuracy", cache = groundtruth::DefaultCacheDirectory(), gpu;
+    accuracy::RunOptions run;
+    std::string out = "accuracy";
     bool quick = false;
-    app.add_option("--width", width)->check(CLI::Range(16u, 4096u));
-    app.add_option("--height", height)->check(CLI::Range(16u, 4096u));
-    app.add_option("--frames", frames, "GPU-timed frames per configuration (median)")
-        ->check(CLI::Range(1u, 1000u));
-    app.add_option("--rays", rays, "ground-truth rays per pixel");
+    accuracy::AddRunOptions(app, &run);
     app.add_option("--out", out, "folder for the JSON, images and heat maps");
-    app.add_option("--cache", cache, "ground-truth cache folder");
-    app.add_option("--gpu", gpu, "the Vulkan device whose name contains this");
     app.add_flag("--quick", quick, "one radius per view and four configurations (a smoke run)");
     CLI11_PARSE(app, argc, argv);
     std::filesystem::create_directories(out);
+    const uint32_t width = run.width, height = run.height, frames = run.frames, rays = run.rays;
 
     try {
-        mini::MainOptions options;
-        options.gpu = gpu;
-        mini::EngineOptions engineOptions = mini::MakeEngineOptions(options, false, {});
-        engineOptions.printInfo = false;
-        mini::MiniEngine engine(engineOptions);
+        const std::unique_ptr<mini::MiniEngine> started = accuracy::MakeEngine(run);
+        mini::MiniEngine& engine = *started;
         const std::string device = engine.Device().properties().deviceName;
         std::printf("device %s, %ux%u, %u frames per configuration, %u rays per pixel\n",
                     device.c_str(), width, height, frames, rays);
@@ -122,111 +114,77 @@ int main(int argc, char** argv) {
                      "  \"frames\": %u,\n  \"rays_per_pixel\": %u,\n  \"rows\": [\n",
                      device.c_str(), width, height, frames, rays);
         bool firstRow = true;
-        std::string loaded;
-        mini::GltfScene scene;
-        groundtruth::Triangles triangles;
-        for (const View& view : views) {
-            if (view.scene != loaded) {
-                scene = accuracy::LoadViewScene(view.scene);
-                triangles = groundtruth::FromGltf(scene);
-                engine.LoadScene(scene);
-                loaded = view.scene;
-            }
-            mini::ViewCamera camera;
-            std::string error;
-            if (!mini::ChooseCamera(scene, view.camera, double(width) / height, &camera, &error))
-                throw std::runtime_error(error);
-            const double diagonal = glm::length(scene.boundsMax - scene.boundsMin);
-            for (double r : view.radii) {
-                const double radius = view.radiiRelative ? r * diagonal : r;
-                const std::string tag = accuracy::ViewTag(view, radius);
-                std::printf("%s: ground truth...\n", tag.c_str());
-                std::fflush(stdout);
-                groundtruth::TraceSettings trace;
-                trace.radius = radius;
-                trace.raysPerPixel = rays;
-                trace.progress = groundtruth::StderrProgressBar(tag);
-                groundtruth::CachedTraceInfo info;
-                const groundtruth::GroundTruthImage truth = groundtruth::TraceWithCache(
-                    triangles, camera, width, height, trace, cache, &info);
-                Image<double> gt(width, height);
-                for (size_t i = 0; i < gt.texels.size(); ++i)
-                    gt.texels[i] = truth.ao.texels[i];
+        accuracy::ViewWalker walker(engine, run);
+        walker.Walk(views, [&](accuracy::PreparedView& v) {
+            const View& view = *v.view;
+            const double radius = v.radius;
+            const std::string& tag = v.tag;
+            const mini::ViewCamera& camera = v.camera;
+            const Image<double>& gt = v.truth;
+            const Image<uint8_t>& covered = v.covered;
+            const reference::Image<float>& depth = v.depth;
+            const CvarList common = {{"r.HBAO.Radius", std::to_string(radius)},
+                                     {"r.HBAO.Bias", "0"},
+                                     {"r.HBAO.PowerExponent", "1"}};
+            groundtruth::ConvergedInputs inputs;
+            inputs.depth.projection = camera.ForLibrary();
+            inputs.depthTexture = &depth;
+            groundtruth::ConvergedSettings settings;
+            settings.radius = static_cast<float>(radius);
+            const groundtruth::ConvergedResult converged =
+                groundtruth::RunConvergedEstimator(inputs, settings);
+            if (!converged.result)
+                throw std::runtime_error(std::string("converged: ") + converged.result.detail);
+            const Image<double> convergedAO = groundtruth::ToMiniImage(converged.ao);
+            const ErrorStats convergedVsTruth = accuracy::Compare(convergedAO, gt, &covered);
+            std::printf("  converged estimator vs ground truth: RMSE %.4f\n",
+                        convergedVsTruth.rmse);
+            mini::WriteGrey(out + "/" + tag + "-ground-truth.png", gt);
+            mini::WriteGrey(out + "/" + tag + "-converged.png", convergedAO);
 
-                // The depth buffer every estimator reads, and the mask of covered pixels.
-                const CvarList common = {{"r.HBAO.Radius", std::to_string(radius)},
-                                         {"r.HBAO.Bias", "0"},
-                                         {"r.HBAO.PowerExponent", "1"}};
-                accuracy::PluginFrame base =
-                    accuracy::RenderWithPlugin(engine, camera, width, height, common, 1, false);
-                Image<uint8_t> covered(width, height, 1, 0);
-                reference::Image<float> depth(width, height);  // the estimator's input type
-                for (size_t i = 0; i < covered.texels.size(); ++i) {
-                    covered.texels[i] = base.images.depth.texels[i] > 0.0;
-                    depth.texels[i] = static_cast<float>(base.images.depth.texels[i]);
+            for (const Config& config : configs) {
+                Image<double> ao;
+                double ms = 0.0;
+                if (config.classic) {
+                    Parameters p;
+                    p.radius = static_cast<float>(radius);
+                    p.bias = 0.0f;
+                    p.powerExponent = 1.0f;
+                    p.stepCount = config.classicSteps;
+                    ao = classic.Render(camera, width, height, p, frames, &ms);
+                } else {
+                    CvarList cvars = common;
+                    cvars.insert(cvars.end(), config.cvars.begin(), config.cvars.end());
+                    // Warm-up: after the CPU work above a GPU has clocked down.
+                    accuracy::RenderWithPlugin(engine, camera, width, height, cvars, frames, false);
+                    accuracy::PluginFrame frame = accuracy::RenderWithPlugin(
+                        engine, camera, width, height, cvars, frames, false);
+                    ao = std::move(frame.images.ao);
+                    ms = frame.medianTotalMs;
                 }
-                groundtruth::ConvergedInputs inputs;
-                inputs.depth.projection = camera.ForLibrary();
-                inputs.depthTexture = &depth;
-                groundtruth::ConvergedSettings settings;
-                settings.radius = static_cast<float>(radius);
-                const groundtruth::ConvergedResult converged =
-                    groundtruth::RunConvergedEstimator(inputs, settings);
-                if (!converged.result)
-                    throw std::runtime_error(std::string("converged: ") + converged.result.detail);
-                const Image<double> convergedAO = groundtruth::ToMiniImage(converged.ao);
-                const ErrorStats convergedVsTruth = accuracy::Compare(convergedAO, gt, &covered);
-                std::printf("  converged estimator vs ground truth: RMSE %.4f\n",
-                            convergedVsTruth.rmse);
-                mini::WriteGrey(out + "/" + tag + "-ground-truth.png", gt);
-                mini::WriteGrey(out + "/" + tag + "-converged.png", convergedAO);
-
-                for (const Config& config : configs) {
-                    Image<double> ao;
-                    double ms = 0.0;
-                    if (config.classic) {
-                        Parameters p;
-                        p.radius = static_cast<float>(radius);
-                        p.bias = 0.0f;
-                        p.powerExponent = 1.0f;
-                        p.stepCount = config.classicSteps;
-                        ao = classic.Render(camera, width, height, p, frames, &ms);
-                    } else {
-                        CvarList cvars = common;
-                        cvars.insert(cvars.end(), config.cvars.begin(), config.cvars.end());
-                        // Warm-up: after the CPU work above a GPU has clocked down.
-                        accuracy::RenderWithPlugin(engine, camera, width, height, cvars, frames,
-                                                   false);
-                        accuracy::PluginFrame frame = accuracy::RenderWithPlugin(
-                            engine, camera, width, height, cvars, frames, false);
-                        ao = std::move(frame.images.ao);
-                        ms = frame.medianTotalMs;
-                    }
-                    const ErrorStats vsTruth = accuracy::Compare(ao, gt, &covered);
-                    const ErrorStats vsConverged = accuracy::Compare(ao, convergedAO, &covered);
-                    std::printf("  %-26s %8.3f ms  vs truth RMSE %.4f  vs converged RMSE %.4f\n",
-                                config.name.c_str(), ms, vsTruth.rmse, vsConverged.rmse);
-                    if (config.name == "steps4-blur4-FP16" ||
-                        config.name == "classic-hbao-steps4") {
-                        mini::WriteGrey(out + "/" + tag + "-" + config.name + ".png", ao);
-                        mini::WriteRgb(out + "/" + tag + "-" + config.name + "-error.png",
-                                       ErrorHeatMap(ao, gt, 0.25));
-                    }
-                    std::fprintf(json,
-                                 "%s    {\"scene\": \"%s\", \"camera\": \"%s\", \"radius\": %.6g, "
-                                 "\"config\": \"%s\", \"gpu_ms\": %.6f, ",
-                                 firstRow ? "" : ",\n", view.scene.c_str(), view.camera.c_str(),
-                                 radius, config.name.c_str(), ms);
-                    WriteStats(json, "vs_ground_truth", vsTruth);
-                    std::fprintf(json, ", ");
-                    WriteStats(json, "vs_converged", vsConverged);
-                    std::fprintf(json, ", ");
-                    WriteStats(json, "converged_vs_ground_truth", convergedVsTruth);
-                    std::fprintf(json, "}");
-                    firstRow = false;
+                const ErrorStats vsTruth = accuracy::Compare(ao, gt, &covered);
+                const ErrorStats vsConverged = accuracy::Compare(ao, convergedAO, &covered);
+                std::printf("  %-26s %8.3f ms  vs truth RMSE %.4f  vs converged RMSE %.4f\n",
+                            config.name.c_str(), ms, vsTruth.rmse, vsConverged.rmse);
+                if (config.name == "steps4-blur4-FP16" || config.name == "classic-hbao-steps4") {
+                    mini::WriteGrey(out + "/" + tag + "-" + config.name + ".png", ao);
+                    mini::WriteRgb(out + "/" + tag + "-" + config.name + "-error.png",
+                                   ErrorHeatMap(ao, gt, 0.25));
                 }
+                std::fprintf(json,
+                             "%s    {\"scene\": \"%s\", \"camera\": \"%s\", \"radius\": %.6g, "
+                             "\"config\": \"%s\", \"gpu_ms\": %.6f, ",
+                             firstRow ? "" : ",\n", view.scene.c_str(), view.camera.c_str(), radius,
+                             config.name.c_str(), ms);
+                WriteStats(json, "vs_ground_truth", vsTruth);
+                std::fprintf(json, ", ");
+                WriteStats(json, "vs_converged", vsConverged);
+                std::fprintf(json, ", ");
+                WriteStats(json, "converged_vs_ground_truth", convergedVsTruth);
+                std::fprintf(json, "}");
+                firstRow = false;
             }
-        }
+        });
         std::fprintf(json, "\n  ]\n}\n");
         std::fclose(json);
         std::printf("wrote %s/accuracy.json\n", out.c_str());

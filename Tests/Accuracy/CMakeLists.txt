@@ -18,7 +18,7 @@ target_link_libraries(hbao_procedural_meshes PUBLIC hbao_gltf_scene PRIVATE hbao
 add_library(hbao_accuracy_views STATIC AccuracyViews.cpp)
 target_include_directories(hbao_accuracy_views PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbao_accuracy_views PUBLIC hbao_procedural_meshes hbao_mini_engine_core
-                      PRIVATE hbao_warnings)
+                      hbao_accuracy_tools hbao_ground_truth CLI11::CLI11 PRIVATE hbao_warnings)
 add_executable(hbao_accuracy_benchmark AccuracyBenchmark.cpp)
 target_link_libraries(hbao_accuracy_benchmark PRIVATE hbao_accuracy_tools hbao_ground_truth
                       hbao_accuracy_views CLI11::CLI11 hbao_warnings)

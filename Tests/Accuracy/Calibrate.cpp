@@ -70,14 +70,11 @@ struct Look {
     double bias = 0.1, smallScale = 1.0, largeScale = 1.0, power = 2.0;  // the original's
 };
 
-// One view at one radius: its ground truth and the fit's decompositions over its covered pixels.
+// One view at one radius (its ground truth and depth buffer), with the truth over its covered
+// pixels and the fit's decompositions there.
 struct ViewData {
     View view;
-    std::string tag;
-    double radius = 0.0;
-    mini::ViewCamera camera;
-    reference::Image<float> depth;  // the mini-engine's depth buffer, as the reference reads it
-    Image<uint8_t> covered;
+    accuracy::PreparedView prepared;
     std::vector<double> truth;  // covered pixels only
     // [preset][bias]: Ks and Kl over the covered pixels.
     std::vector<std::vector<std::array<std::vector<float>, 2>>> terms;
@@ -98,7 +95,8 @@ Parameters ProbeParameters(const Preset& preset, double radius, double bias, boo
 }
 
 // Ks or Kl of a view: the reference's final AO with one weight at kProbeWeight.
-std::vector<float> ProbeTerm(const ViewData& v, const Preset& preset, double bias, bool small) {
+std::vector<float> ProbeTerm(const accuracy::PreparedView& v, const Preset& preset, double bias,
+                             bool small) {
     reference::Inputs inputs;
     inputs.depth.type = DepthType::HardwareDepths;
     inputs.depth.projection = v.camera.ForLibrary();
@@ -231,30 +229,22 @@ CvarList CvarsOf(const Preset& preset, const Look& look, double radius) {
 
 int main(int argc, char** argv) {
     CLI::App app{"HBAO+ quality presets calibrated against the ray-traced ground truth"};
-    uint32_t width = 320, height = 180, frames = 5, rays = groundtruth::kDefaultRaysPerPixel;
-    std::string out = "calibration", cache = groundtruth::DefaultCacheDirectory(), gpu;
+    accuracy::RunOptions run;
+    std::string out = "calibration";
     std::vector<std::string> heldOut;
     bool quick = false;
-    app.add_option("--width", width)->check(CLI::Range(16u, 4096u));
-    app.add_option("--height", height)->check(CLI::Range(16u, 4096u));
-    app.add_option("--frames", frames, "GPU-timed frames per configuration (median)")
-        ->check(CLI::Range(1u, 1000u));
-    app.add_option("--rays", rays, "ground-truth rays per pixel");
+    accuracy::AddRunOptions(app, &run);
     app.add_option("--held-out", heldOut, "a scene the fit does not see (glTF), auto camera")
         ->check(CLI::ExistingFile);
     app.add_option("--out", out, "folder for calibration.json");
-    app.add_option("--cache", cache, "ground-truth cache folder");
-    app.add_option("--gpu", gpu, "the Vulkan device whose name contains this");
     app.add_flag("--quick", quick, "two training views, one radius, three biases (a smoke run)");
     CLI11_PARSE(app, argc, argv);
     std::filesystem::create_directories(out);
+    const uint32_t width = run.width, height = run.height, frames = run.frames, rays = run.rays;
 
     try {
-        mini::MainOptions options;
-        options.gpu = gpu;
-        mini::EngineOptions engineOptions = mini::MakeEngineOptions(options, false, {});
-        engineOptions.printInfo = false;
-        mini::MiniEngine engine(engineOptions);
+        const std::unique_ptr<mini::MiniEngine> started = accuracy::MakeEngine(run);
+        mini::MiniEngine& engine = *started;
         const std::string device = engine.Device().properties().deviceName;
         std::printf("device %s, %ux%u, %u rays per pixel\n", device.c_str(), width, height, rays);
 
@@ -272,69 +262,36 @@ int main(int argc, char** argv) {
                             quick ? std::vector<double>{0.05} : std::vector<double>{0.02, 0.05},
                             true});
 
-        // Each view at each radius, its scene loaded once: the ground truth, the depth buffer
-        // and (training views) the fit's terms.
-        std::string loaded;
-        mini::GltfScene scene;
-        groundtruth::Triangles triangles;
+        // Each view at each radius: the ground truth, the depth buffer and (training views) the
+        // fit's terms.
+        accuracy::ViewWalker walker(engine, run);
         const auto prepare = [&](const std::vector<View>& list, bool decompose) {
             std::vector<ViewData> result;
-            for (const View& view : list) {
-                if (view.scene != loaded) {
-                    scene = accuracy::LoadViewScene(view.scene);
-                    triangles = groundtruth::FromGltf(scene);
-                    engine.LoadScene(scene);
-                    loaded = view.scene;
-                }
-                mini::ViewCamera camera;
-                std::string error;
-                if (!mini::ChooseCamera(scene, view.camera, double(width) / height, &camera,
-                                        &error))
-                    throw std::runtime_error(error);
-                const double diagonal = glm::length(scene.boundsMax - scene.boundsMin);
-                for (double r : view.radii) {
-                    ViewData v;
-                    v.view = view;
-                    v.radius = view.radiiRelative ? r * diagonal : r;
-                    v.tag = accuracy::ViewTag(view, v.radius);
-                    v.camera = camera;
-                    std::printf("%s: ground truth...\n", v.tag.c_str());
-                    std::fflush(stdout);
-                    groundtruth::TraceSettings trace;
-                    trace.radius = v.radius;
-                    trace.raysPerPixel = rays;
-                    trace.progress = groundtruth::StderrProgressBar(v.tag);
-                    groundtruth::CachedTraceInfo info;
-                    const groundtruth::GroundTruthImage truth = groundtruth::TraceWithCache(
-                        triangles, camera, width, height, trace, cache, &info);
-                    const accuracy::PluginFrame base = accuracy::RenderWithPlugin(
-                        engine, camera, width, height,
-                        {{"r.HBAO.Radius", std::to_string(v.radius)}}, 1, false);
-                    v.covered = Image<uint8_t>(width, height, 1, 0);
-                    v.depth = reference::Image<float>(width, height);
-                    for (size_t i = 0; i < v.covered.texels.size(); ++i) {
-                        v.covered.texels[i] = base.images.depth.texels[i] > 0.0;
-                        v.depth.texels[i] = static_cast<float>(base.images.depth.texels[i]);
-                        if (v.covered.texels[i] != 0) v.truth.push_back(truth.ao.texels[i]);
-                    }
-                    if (decompose) {
-                        v.terms.resize(std::size(kPresets));
-                        for (size_t p = 0; p < std::size(kPresets); ++p) {
-                            if (kPresets[p].fitFrom != nullptr) continue;
-                            v.terms[p].resize(biases.size());
-                            // Two reference runs at a time: one a core.
-                            for (size_t b = 0; b < biases.size(); ++b) {
-                                std::thread small([&] {
-                                    v.terms[p][b][0] = ProbeTerm(v, kPresets[p], biases[b], true);
-                                });
-                                v.terms[p][b][1] = ProbeTerm(v, kPresets[p], biases[b], false);
-                                small.join();
-                            }
+            walker.Walk(list, [&](accuracy::PreparedView& prepared) {
+                ViewData v;
+                v.view = *prepared.view;
+                v.prepared = std::move(prepared);
+                v.prepared.view = nullptr;  // the list's, not this copy's
+                const accuracy::PreparedView& p = v.prepared;
+                for (size_t i = 0; i < p.covered.texels.size(); ++i)
+                    if (p.covered.texels[i] != 0) v.truth.push_back(p.truth.texels[i]);
+                if (decompose) {
+                    v.terms.resize(std::size(kPresets));
+                    for (size_t k = 0; k < std::size(kPresets); ++k) {
+                        if (kPresets[k].fitFrom != nullptr) continue;
+                        v.terms[k].resize(biases.size());
+                        // Two reference runs at a time: one a core.
+                        for (size_t b = 0; b < biases.size(); ++b) {
+                            std::thread small([&] {
+                                v.terms[k][b][0] = ProbeTerm(p, kPresets[k], biases[b], true);
+                            });
+                            v.terms[k][b][1] = ProbeTerm(p, kPresets[k], biases[b], false);
+                            small.join();
                         }
                     }
-                    result.push_back(std::move(v));
                 }
-            }
+                result.push_back(std::move(v));
+            });
             return result;
         };
         std::vector<ViewData> trainingData = prepare(training, true);
@@ -416,29 +373,23 @@ int main(int argc, char** argv) {
         for (const auto& [set, list] :
              {std::pair{"training", &trainingData}, std::pair{"held-out", &heldData}}) {
             for (ViewData& v : *list) {
-                if (v.view.scene != loaded) {
-                    scene = accuracy::LoadViewScene(v.view.scene);
-                    engine.LoadScene(scene);
-                    loaded = v.view.scene;
-                }
-                Image<double> gt(width, height, 1, 1.0);
-                size_t next = 0;
-                for (size_t i = 0; i < gt.texels.size(); ++i)
-                    if (v.covered.texels[i] != 0) gt.texels[i] = v.truth[next++];
+                walker.Load(v.view.scene);
+                const accuracy::PreparedView& pv = v.prepared;
                 for (size_t p = 0; p < std::size(kPresets); ++p) {
                     for (bool calibrated : {false, true}) {
                         const CvarList cvars =
-                            CvarsOf(kPresets[p], calibrated ? looks[p] : Look{}, v.radius);
+                            CvarsOf(kPresets[p], calibrated ? looks[p] : Look{}, pv.radius);
                         // Warm-up: after the CPU work above a GPU has clocked down.
-                        accuracy::RenderWithPlugin(engine, v.camera, width, height, cvars, 1,
+                        accuracy::RenderWithPlugin(engine, pv.camera, width, height, cvars, 1,
                                                    false);
                         const accuracy::PluginFrame frame = accuracy::RenderWithPlugin(
-                            engine, v.camera, width, height, cvars, frames, false);
+                            engine, pv.camera, width, height, cvars, frames, false);
+                        const Image<double>& gt = pv.truth;
                         const accuracy::ErrorStats e =
-                            accuracy::Compare(frame.images.ao, gt, &v.covered);
+                            accuracy::Compare(frame.images.ao, gt, &pv.covered);
                         double bias = 0.0, mean = 0.0;
                         for (size_t i = 0; i < gt.texels.size(); ++i) {
-                            if (v.covered.texels[i] == 0) continue;
+                            if (pv.covered.texels[i] == 0) continue;
                             bias += frame.images.ao.texels[i] - gt.texels[i];
                             mean += frame.images.ao.texels[i];
                         }
@@ -447,7 +398,7 @@ int main(int argc, char** argv) {
                         std::printf(
                             "  %-8s %-36s %-6s %-10s %7.3f ms  RMSE %.4f  PSNR %5.2f dB  "
                             "bias %+.4f  mean %.4f\n",
-                            set, v.tag.c_str(), kPresets[p].name,
+                            set, pv.tag.c_str(), kPresets[p].name,
                             calibrated ? "calibrated" : "original", frame.medianTotalMs, e.rmse,
                             e.psnr, bias, mean);
                         std::fprintf(json,
@@ -456,7 +407,7 @@ int main(int argc, char** argv) {
                                      "\"%s\", \"gpu_ms\": %.6f, \"rmse\": %.6f, \"psnr\": %.3f, "
                                      "\"mean_bias\": %.6f, \"mean_ao\": %.6f}",
                                      firstRow ? "" : ",\n", set, v.view.scene.c_str(),
-                                     v.view.camera.c_str(), v.radius, kPresets[p].name,
+                                     v.view.camera.c_str(), pv.radius, kPresets[p].name,
                                      calibrated ? "calibrated" : "original", frame.medianTotalMs,
                                      e.rmse, std::isfinite(e.psnr) ? e.psnr : 999.0, bias, mean);
                         firstRow = false;

@@ -258,12 +258,7 @@ Result ContextImpl::GetTimings(PassTimings* timings) {
 Result ContextImpl::GetCallCoverage(uint64_t call, CoverageReport* coverage) {
     if (coverage == nullptr) return Fail(Status::NullArgument, "coverage is null");
     *coverage = CoverageReport{};
-    uint32_t first = 0;
-    if (call >= statistics_.renderCalls || !coverage_.Find(call, &first)) return Success();
-    uint32_t words[core::CoverageRing::kWords];
-    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
-        words[i] = reinterpret_cast<volatile const uint32_t*>(coverageMapped_)[first + i];
-    coverage_.Convert(call, words, coverage);
+    if (call < statistics_.renderCalls) coverage_.ReadMapped(call, coverageMapped_, coverage);
     return Success();
 }
 
