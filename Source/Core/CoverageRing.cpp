@@ -1,12 +1,15 @@
 #include "Core/CoverageRing.h"
 
+#include <algorithm>
+
 namespace hbao::core {
 
-uint32_t CoverageRing::Begin(uint64_t call, const FrameSetup& setup) {
+uint32_t CoverageRing::Begin(uint64_t call, const FrameSetup& setup, uint32_t* mapped) {
     Slot& slot = slots_[call % slots_.size()];
     // LinearizeDepth counts every 16th row (hbaoCountsCoverage).
     const uint64_t rows = (setup.height + 15) / 16;
     slot = Slot{call, rows * setup.width, setup.plan.tileCount > 0};
+    if (mapped != nullptr) std::fill_n(mapped + FirstWord(call), kWords, kUnwritten);
     return FirstWord(call);
 }
 

@@ -27,8 +27,10 @@ public:
     uint64_t Bytes() const { return uint64_t{kWords} * sizeof(uint32_t) * slots_.size(); }
 
     // Starts `call`'s slot, a call of this setup (which counts where its plan keeps tile ranges);
-    // the index of the slot's first word.
-    uint32_t Begin(uint64_t call, const FrameSetup& setup);
+    // the index of the slot's first word. Where the slots are mapped host memory (`mapped`, the
+    // ring's first word; Vulkan, D3D12), the slot's words are marked unwritten: its previous call
+    // is finished (the calls-in-flight contract).
+    uint32_t Begin(uint64_t call, const FrameSetup& setup, uint32_t* mapped = nullptr);
     // Where `call`'s words are: false if its slot holds another call's, or it counted nothing.
     bool Find(uint64_t call, uint32_t* firstWord) const;
     // `call`'s report from its slot's words as read; not valid while any word is unwritten.

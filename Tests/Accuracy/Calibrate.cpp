@@ -343,9 +343,17 @@ int main(int argc, char** argv) {
                 return 2;
             }
         }
-        looks[3] = looks[high];
-        fitted[3] = fitted[high];
-        original[3] = original[high];
+        for (size_t p = 0; p < std::size(kPresets); ++p) {
+            if (kPresets[p].fitFrom == nullptr) continue;
+            const size_t from = std::find_if(std::begin(kPresets), std::end(kPresets),
+                                             [&](const Preset& q) {
+                                                 return std::string(q.name) == kPresets[p].fitFrom;
+                                             }) -
+                                std::begin(kPresets);
+            looks[p] = looks[from];
+            fitted[p] = fitted[from];
+            original[p] = original[from];
+        }
 
         // Every preset, original and fitted look, through the plugin: error and time.
         FILE* json = std::fopen((out + "/calibration.json").c_str(), "w");

@@ -139,9 +139,12 @@ std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* 
         /* Not an unchecked test: it ran, alone, in the new process, and passed there (checked */ \
         /* by RunWhereTheBackendCan: exactly this test, its OK line); its body cannot run in */   \
         /* this process, and a skip is gtest's only way for SetUp to end a test without it. */    \
-        /* Never taken under CTest, which runs one test a process. */                             \
-        if (!hbaoPassedThere.empty())                                                             \
+        /* Never taken under CTest, which runs one test a process: checked, so that a skip */    \
+        /* there fails the test instead of hiding it. */                                          \
+        if (!hbaoPassedThere.empty()) {                                                           \
+            ASSERT_FALSE(OneTestPerProcess()) << "a test was run elsewhere under CTest";          \
             GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere;  \
+        }                                                                                         \
     } while (false)
 
 // Factories, each in its backend's test folder.

@@ -89,11 +89,7 @@ Result ContextImpl::RenderAO(ID3D12GraphicsCommandList* commandList, const Input
     const uint32_t ringSlot = static_cast<uint32_t>(call.call % info_.maxCallsInFlight);
     call.constants = constants_->GetGPUVirtualAddress() + ringSlot * constantsStride_;
     call.firstDescriptor = ringSlot * core::PassPlan::kMaxPasses * core::kSlotCount;
-    // This slot's previous call is finished (the calls-in-flight contract): its words can be
-    // marked unwritten for this one.
-    const uint32_t firstWord = coverage_.Begin(call.call, setup);
-    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
-        coverageMapped_[firstWord + i] = core::CoverageRing::kUnwritten;
+    coverage_.Begin(call.call, setup, coverageMapped_);
     core::BuildFrameConstants(setup, output.desc,
                               reinterpret_cast<shader::HBAOFrameConstants*>(
                                   constantsMapped_ + ringSlot * constantsStride_));

@@ -47,11 +47,7 @@ Result ContextImpl::RenderAO(VkCommandBuffer commandBuffer, const InputData& inp
 
     call.call = statistics_.renderCalls++;
     call.constantsOffset = (call.call % info_.maxCallsInFlight) * constantsStride_;
-    // This slot's previous call is finished (the calls-in-flight contract): its words can be
-    // marked unwritten for this one.
-    const uint32_t firstWord = coverage_.Begin(call.call, setup);
-    for (uint32_t i = 0; i < core::CoverageRing::kWords; ++i)
-        coverageMapped_[firstWord + i] = core::CoverageRing::kUnwritten;
+    coverage_.Begin(call.call, setup, coverageMapped_);
     core::BuildFrameConstants(
         setup, output.desc,
         reinterpret_cast<shader::HBAOFrameConstants*>(constantsMapped_ + call.constantsOffset));
