@@ -13,13 +13,21 @@
 // defined by Source/RHI/GL): sampled slots are texture units of the same number, storage images
 // take their image unit, the constant block and the tile buffer binding 0 of their kinds;
 // switches are constants whose values the GL backend defines before this file
-// (HBAO_DUAL_LAYER_VALUE and so on).
+// (HBAO_DUAL_LAYER_VALUE and so on). D3D (HBAO_D3D, defined by Shaders/D3D for the SPIR-V that
+// spirv-cross turns into HLSL, which names each register by its binding): storage images take
+// their image unit and the tile buffer HBAO_D3D_TILES_UAV, so that their registers are u0-u7.
 #ifdef HBAO_GL
 #define HBAO_SAMPLED(slot) binding = HBAO_SLOT_##slot
 #define HBAO_STORAGE(slot) binding = HBAO_IMAGE_UNIT_##slot
 #define HBAO_TILE_BUFFER binding = 0
 #define HBAO_CONSTANT_BUFFER binding = 0
 #define HBAO_SWITCH(id, type, name, value) const type name = name##_VALUE;
+#elif defined(HBAO_D3D)
+#define HBAO_SAMPLED(slot) set = 0, binding = HBAO_SLOT_##slot
+#define HBAO_STORAGE(slot) set = 0, binding = HBAO_IMAGE_UNIT_##slot
+#define HBAO_TILE_BUFFER set = 0, binding = HBAO_D3D_TILES_UAV
+#define HBAO_CONSTANT_BUFFER set = 0, binding = HBAO_SLOT_CONSTANTS
+#define HBAO_SWITCH(id, type, name, value) layout(constant_id = id) const type name = value;
 #else
 #define HBAO_SAMPLED(slot) set = 0, binding = HBAO_SLOT_##slot
 #define HBAO_STORAGE(slot) set = 0, binding = HBAO_SLOT_##slot

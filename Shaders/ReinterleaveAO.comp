@@ -14,7 +14,7 @@ void main() {
 }
 #else
 layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
-layout(HBAO_STORAGE(AO_OUT)) uniform writeonly image2D ao;
+layout(HBAO_STORAGE(FINAL_AO_OUT)) uniform writeonly image2D ao;  // the AO target, for a composite
 
 void main() {
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);

@@ -81,6 +81,13 @@ target_link_libraries(hbao_gl PUBLIC hbao_core
 # DXBC of Shaders/D3D. On Linux it builds against vkd3d's D3D12 (libvkd3d-utils gives
 # D3D12SerializeRootSignature), which runs it over Vulkan for the tests; on Windows against d3d12.h.
 if(HBAO_BUILD_D3D12)
+    # What the two D3D backends share of DXGI (RHI/DXGI).
+    add_library(hbao_dxgi STATIC RHI/DXGI/DXGIFormats.cpp)
+    target_link_libraries(hbao_dxgi PRIVATE $<BUILD_INTERFACE:hbao_core_internal>
+                                            $<BUILD_INTERFACE:hbao_warnings>)
+    if(NOT WIN32)
+        target_link_libraries(hbao_dxgi PRIVATE PkgConfig::VKD3D_UTILS)
+    endif()
     add_library(hbao_d3d12 STATIC
         RHI/D3D12/D3D12Composite.cpp
         RHI/D3D12/D3D12Context.cpp
@@ -98,7 +105,7 @@ if(HBAO_BUILD_D3D12)
         target_link_libraries(hbao_d3d12 PUBLIC PkgConfig::VKD3D_UTILS)
     endif()
     target_link_libraries(hbao_d3d12 PUBLIC hbao_core
-                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> hbao_dxbc
+                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> hbao_dxbc hbao_dxgi
                                   $<BUILD_INTERFACE:hbao_warnings>)
     # `D3D12_XXX_DESC desc{}` zero-fills the rest on purpose.
     target_compile_options(hbao_d3d12 PRIVATE -Wno-missing-field-initializers)
@@ -107,4 +114,24 @@ if(HBAO_BUILD_D3D12)
     if(HBAO_SANITIZE)
         target_compile_options(hbao_d3d12 PRIVATE -fno-sanitize=vptr)
     endif()
+endif()
+
+# The D3D11 backend: the same pass plan as compute dispatches and the graphics composite, from the
+# same DXBC as D3D12, on the application's device context. Windows only (d3d11.h; the Linux suite
+# tests it under wine: Tests/Windows).
+if(HBAO_BUILD_D3D12 AND WIN32)
+    add_library(hbao_d3d11 STATIC
+        RHI/D3D11/D3D11Composite.cpp
+        RHI/D3D11/D3D11Context.cpp
+        RHI/D3D11/D3D11Conversions.cpp
+        RHI/D3D11/D3D11Pipelines.cpp
+        RHI/D3D11/D3D11Recording.cpp
+        RHI/D3D11/D3D11StateGuard.cpp
+        RHI/D3D11/D3D11Targets.cpp)
+    target_compile_definitions(hbao_d3d11 PUBLIC NOMINMAX WIDL_EXPLICIT_AGGREGATE_RETURNS)
+    target_link_libraries(hbao_d3d11 PUBLIC hbao_core d3d11 dxguid
+                          PRIVATE $<BUILD_INTERFACE:hbao_core_internal> hbao_dxbc hbao_dxgi
+                                  $<BUILD_INTERFACE:hbao_warnings>)
+    # `D3D11_XXX_DESC desc{}` zero-fills the rest on purpose.
+    target_compile_options(hbao_d3d11 PRIVATE -Wno-missing-field-initializers)
 endif()

@@ -30,7 +30,7 @@ set(HBAO_HLSL_COMPILER_STAMP ${HBAO_HLSL_COMPILER_DIR}/.complete)
 set(HBAO_DXBC_PROFILE cs_5_0)
 set(HBAO_SPIRV_CROSS_OPTIONS --hlsl --shader-model 50
     # The tile buffer as a UAV in every pass, read-only ones included, so that fixup_hlsl.py
-    # rewrites one declaration form and every pass binds it at u18.
+    # rewrites one declaration form and every pass binds it at u7 (HBAO_D3D_TILES_UAV).
     --hlsl-force-storage-buffer-as-uav
     # vkd3d-compiler 2.1 miscompiles CoarseAO (clamp to border with foreground or background AO)
     # through spirv-cross's uninitialised `||` temporary, silently; initialised, it is right.
@@ -56,11 +56,12 @@ function(hbao_dxbc_variant module source profile name)
     set(base ${HBAO_DXBC_OUT}/${name})
     # The glslang command of the Vulkan build (Shaders/CMakeLists.txt), to a .spv file, with
     # HBAO_EXPLICIT_ROUNDING: no compiler on the way to DXBC and back keeps `precise`
-    # (CoarseAO.comp says where that matters).
+    # (CoarseAO.comp says where that matters); and HBAO_D3D, the D3D registers' bindings
+    # (HBAOBindings.h), which spirv-cross writes as the registers.
     add_custom_command(
         OUTPUT ${base}.hlsl
         COMMAND ${HBAO_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${HBAO_SHADER_SOURCE}
-                ${defines} -DHBAO_EXPLICIT_ROUNDING -o ${base}.spv ${HBAO_SHADER_SOURCE}/${source}
+                ${defines} -DHBAO_EXPLICIT_ROUNDING -DHBAO_D3D -o ${base}.spv ${HBAO_SHADER_SOURCE}/${source}
         COMMAND ${HBAO_SPIRV_CROSS} ${HBAO_SPIRV_CROSS_OPTIONS} --output ${base}.raw.hlsl ${base}.spv
         COMMAND ${HBAO_DEBIAN_PYTHON3} ${HBAO_D3D_SCRIPTS}/fixup_hlsl.py ${base}.raw.hlsl
                 ${base}.hlsl

@@ -29,8 +29,6 @@ constexpr SlotInfo kSlots[kSlotCount] = {
      HBAO_IMAGE_UNIT_NORMALS_OUT},
     {HBAO_SLOT_SLICE_AO_OUT, "SliceAOOut", SlotAccess::StorageImage, SlotShape::Array2D,
      HBAO_IMAGE_UNIT_SLICE_AO_OUT},
-    {HBAO_SLOT_AO_OUT, "AOOut", SlotAccess::StorageImage, SlotShape::Image2D,
-     HBAO_IMAGE_UNIT_AO_OUT},
     {HBAO_SLOT_BLURRED_X_OUT, "BlurredXOut", SlotAccess::StorageImage, SlotShape::Image2D,
      HBAO_IMAGE_UNIT_BLURRED_X_OUT},
     {HBAO_SLOT_FINAL_AO_OUT, "FinalAOOut", SlotAccess::StorageImage, SlotShape::Image2D,
@@ -79,6 +77,20 @@ const SlotInfo& Slot(uint32_t slot) {
     return kSlots[slot < kSlotCount ? slot : 0];
 }
 
+uint32_t D3DRegister(const SlotInfo& slot) {
+    switch (slot.access) {
+        case SlotAccess::UniformBuffer:
+            return 0;
+        case SlotAccess::Sampled:
+            return slot.slot;
+        case SlotAccess::StorageImage:
+            return slot.glBinding;
+        case SlotAccess::StorageBuffer:
+            break;
+    }
+    return HBAO_D3D_TILES_UAV;
+}
+
 const char* ResourceName(Resource resource) {
     switch (resource) {
         case Resource::Constants:
@@ -119,7 +131,7 @@ PassBindingList DeclaredBindings(PassKind kind) {
                          Target(HBAO_SLOT_SLICE_AO_OUT, TargetId::SliceAO), Tiles()});
         case PassKind::ReinterleaveAO:
             return List({Constants(), Target(HBAO_SLOT_SLICE_AO, TargetId::SliceAO),
-                         Target(HBAO_SLOT_AO_OUT, TargetId::AO), Output()});
+                         Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::AO), Output()});
         case PassKind::BlurX:
             // One shader for both axes: BlurX reads the slices (reinterleaving as it reads) and
             // writes BlurredX; the other axis's resources are declared, not touched.

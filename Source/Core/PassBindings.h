@@ -38,6 +38,9 @@ struct SlotInfo {
 constexpr uint32_t kSlotCount = HBAO_SLOT_COUNT;
 // Every slot, indexed by slot number.
 const SlotInfo& Slot(uint32_t slot);
+// The slot's D3D register number (HBAOBindings.h): t and s for a sampled slot, b for the
+// constants, u for storage (0-7, the 8 UAV slots of D3D11 at feature level 11_0).
+uint32_t D3DRegister(const SlotInfo& slot);
 
 // What a slot holds in one pass.
 enum class Resource : uint32_t {

@@ -139,7 +139,7 @@ std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* 
         /* Not an unchecked test: it ran, alone, in the new process, and passed there (checked */ \
         /* by RunWhereTheBackendCan: exactly this test, its OK line); its body cannot run in */   \
         /* this process, and a skip is gtest's only way for SetUp to end a test without it. */    \
-        /* Never taken under CTest, which runs one test a process: checked, so that a skip */    \
+        /* Never taken under CTest, which runs one test a process: checked, so that a skip */     \
         /* there fails the test instead of hiding it. */                                          \
         if (!hbaoPassedThere.empty()) {                                                           \
             ASSERT_FALSE(OneTestPerProcess()) << "a test was run elsewhere under CTest";          \
@@ -152,5 +152,6 @@ std::unique_ptr<BackendUnderTest> MakeVulkanBackend();
 enum class GLPath { Compute, ForcedFragment, GL32 };
 std::unique_ptr<BackendUnderTest> MakeGLBackend(GLPath path);
 std::unique_ptr<BackendUnderTest> MakeD3D12Backend();
+std::unique_ptr<BackendUnderTest> MakeD3D11Backend();
 
 }  // namespace hbao::testing

@@ -23,8 +23,9 @@ struct Entry {
     std::unique_ptr<BackendUnderTest> (*make)();
 };
 
-// The Windows build (Tests/Windows, run under wine) has D3D12 alone: its Vulkan and GL backends
-// under test stand on Linux devices (lavapipe through the Vulkan loader, llvmpipe through EGL).
+// The Windows build (Tests/Windows, run under wine) has D3D12 and D3D11 alone: its Vulkan and GL
+// backends under test stand on Linux devices (lavapipe through the Vulkan loader, llvmpipe through
+// EGL).
 const Entry kBackends[] = {
 #ifndef _WIN32
     {"Vulkan", [] { return MakeVulkanBackend(); }},
@@ -34,6 +35,9 @@ const Entry kBackends[] = {
 #endif
 #ifdef HBAO_D3D12_BACKEND
     {"D3D12", [] { return MakeD3D12Backend(); }},
+#endif
+#ifdef HBAO_D3D11_BACKEND
+    {"D3D11", [] { return MakeD3D11Backend(); }},
 #endif
 };
 

@@ -743,7 +743,9 @@ TEST_P(OnBackend, TargetsLargerThanTheDeviceAllowsAreRefused) {
         const bool namesLimit =
             std::string(r.detail).find("maxImageDimension2D") != std::string::npos ||
             std::string(r.detail).find("GL_MAX_TEXTURE_SIZE") != std::string::npos ||
-            std::string(r.detail).find("D3D12_REQ_TEXTURE2D_U_OR_V_DIMENSION") != std::string::npos;
+            std::string(r.detail).find("D3D12_REQ_TEXTURE2D_U_OR_V_DIMENSION") !=
+                std::string::npos ||
+            std::string(r.detail).find("D3D11_REQ_TEXTURE2D_U_OR_V_DIMENSION") != std::string::npos;
         EXPECT_TRUE(namesLimit) << r.detail;
     }
     EXPECT_EQ(Context().GetStatistics().imagesCreated, before.imagesCreated)

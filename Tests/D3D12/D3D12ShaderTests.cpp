@@ -158,7 +158,7 @@ protected:
         frame->layout = core::BuildTargetLayout(plan);
         for (uint32_t i = 0; i < frame->layout.count; ++i) {
             const core::InternalTarget& t = frame->layout.targets[i];
-            frame->targets.push_back(gpu_.MakeTexture(d3d12::ToDxgiFormat(t.format), t.width,
+            frame->targets.push_back(gpu_.MakeTexture(dxgi::ToDxgiFormat(t.format), t.width,
                                                       t.height, t.layers, 1, uav));
         }
         const uint32_t tileWords =

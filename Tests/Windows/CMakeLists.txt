@@ -94,5 +94,40 @@ if(TARGET hbao_d3d12)
                              "--gtest_filter=*D3D12*:D3DShaders.*")
 endif()
 
+# The D3D11 tests: the context's own (D3D11ContextTests.cpp) and the conformance suite with the
+# D3D11 backend alone, on wine's own d3d11.dll (wined3d, over llvmpipe).
+if(TARGET hbao_d3d11)
+    add_library(hbao_d3d11_test_device STATIC ${hbao_tests}/D3D11/D3D11TestDevice.cpp
+                ${hbao_tests}/D3D11/D3D11BackendUnderTest.cpp ${hbao_d3d12_helpers}/D3D12TestShaders.inc)
+    target_include_directories(hbao_d3d11_test_device PUBLIC ${hbao_tests}/D3D11 ${hbao_d3d12_helpers}
+                               PRIVATE ${hbao_tests}/Conformance)
+    target_link_libraries(hbao_d3d11_test_device PUBLIC hbao_d3d11 dxgi
+                          PRIVATE hbao_core_internal hbao_reference hbao_warnings)
+    target_compile_options(hbao_d3d11_test_device PRIVATE -Wno-missing-field-initializers)
+
+    add_executable(hbao_d3d11_tests ${hbao_tests}/D3D11/D3D11ContextTests.cpp)
+    target_link_libraries(hbao_d3d11_tests PRIVATE hbao_d3d11_test_device hbao_test_scenes
+                          hbao_core_internal GTest::gtest GTest::gtest_main hbao_warnings)
+    target_compile_options(hbao_d3d11_tests PRIVATE -Wno-missing-field-initializers)
+
+    add_library(hbao_d3d11_backends_under_test STATIC ${hbao_tests}/Conformance/Backends.cpp)
+    target_include_directories(hbao_d3d11_backends_under_test PUBLIC ${hbao_tests}/Conformance)
+    target_link_libraries(hbao_d3d11_backends_under_test PUBLIC hbao_d3d11_test_device
+                          hbao_reference GTest::gtest PRIVATE hbao_warnings)
+    target_compile_definitions(hbao_d3d11_backends_under_test PRIVATE HBAO_D3D11_BACKEND)
+    add_executable(hbao_d3d11_conformance_tests ${hbao_tests}/Conformance/ConformanceTests.cpp)
+    target_link_libraries(hbao_d3d11_conformance_tests PRIVATE hbao_d3d11_backends_under_test
+                          hbao_test_scenes hbao_reference hbao_dxbc GTest::gtest GTest::gtest_main
+                          hbao_warnings)
+    target_compile_definitions(hbao_d3d11_conformance_tests PRIVATE HBAO_DXBC_TABLE)
+
+    add_test(NAME WindowsD3D11.ContextTestsUnderWine
+             COMMAND bash ${HBAO_RUN_UNDER_WINE} --display $<TARGET_FILE:hbao_d3d11_tests>)
+    add_test(NAME WindowsD3D11.ConformanceUnderWine
+             COMMAND bash ${HBAO_RUN_UNDER_WINE} --display
+                     $<TARGET_FILE:hbao_d3d11_conformance_tests> "--gtest_filter=*D3D11*")
+    list(APPEND hbao_wine_tests WindowsD3D11.ContextTestsUnderWine WindowsD3D11.ConformanceUnderWine)
+endif()
+
 set_tests_properties(${hbao_wine_tests} PROPERTIES ENVIRONMENT "WINEPREFIX=${HBAO_WINE_PREFIX}"
                      RESOURCE_LOCK hbao_wine_prefix SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -37,7 +37,7 @@ Result ContextImpl::PrepareComposite(const OutputData& output, CallResources* ca
     }
     const DXGI_FORMAT format = output.target.renderTargetViewFormat != 0
                                    ? static_cast<DXGI_FORMAT>(output.target.renderTargetViewFormat)
-                                   : RenderTargetFormat(desc.Format);
+                                   : dxgi::RenderTargetFormat(desc.Format);
     if (output.target.renderTargetView.ptr != 0) {
         call->rtv.ptr = output.target.renderTargetView.ptr;
     } else {

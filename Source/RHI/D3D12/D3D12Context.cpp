@@ -96,7 +96,7 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                                    options.TypedUAVLoadAdditionalFormats;
     for (int i = 0; i < 3; ++i) {
         D3D12_FEATURE_DATA_FORMAT_SUPPORT support{};
-        support.Format = OutputUavFormat(i);
+        support.Format = dxgi::OutputUavFormat(i);
         const HRESULT hr =
             device_->CheckFeatureSupport(D3D12_FEATURE_FORMAT_SUPPORT, &support, sizeof(support));
         typedUavLoads_[i] =

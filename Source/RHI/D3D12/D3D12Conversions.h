@@ -1,5 +1,5 @@
-// Conversions between the core's terms and D3D12's: statuses, formats, resource states, blend
-// state and the frame description.
+// Conversions between the core's terms and D3D12's: statuses, resource states, blend state and
+// the frame description (the DXGI formats: RHI/DXGI/DXGIFormats.h).
 #pragma once
 
 #include <hbao/D3D12.h>
@@ -7,6 +7,7 @@
 #include "Core/FrameDesc.h"
 #include "Core/TargetLayout.h"
 #include "RHI/D3D12/D3D12Api.h"
+#include "RHI/DXGI/DXGIFormats.h"
 
 namespace hbao::d3d12 {
 
@@ -19,21 +20,6 @@ void ReleaseComObject(T*& object) {
 
 // D3DCallFailed naming the call and the HRESULT.
 Result HrFail(const char* call, HRESULT result);
-
-// The compute passes' output formats, in the order of ContextImpl::typedUavLoads_: the UAV format
-// of a resource of `format` (a typeless one viewed as its UNORM or FLOAT format) and its GLSL
-// qualifier; -1 and null for a format the compute passes do not write.
-int OutputFormatIndex(DXGI_FORMAT format);
-DXGI_FORMAT OutputUavFormat(int index);
-const char* OutputQualifier(int index);
-
-// The view format an input's shader resource view gets when the application gives none: a depth
-// or typeless depth format read as its depth, a colour format as itself; UNKNOWN for a format the
-// shaders cannot read as float (integer or typeless colour formats).
-DXGI_FORMAT ReadableViewFormat(DXGI_FORMAT resourceFormat);
-// The render target view format of an output resource (a typeless one as UNORM or FLOAT).
-DXGI_FORMAT RenderTargetFormat(DXGI_FORMAT resourceFormat);
-DXGI_FORMAT ToDxgiFormat(core::TargetFormat format);
 
 // A value a resource can be in: COMMON, one write state alone, or any combination of read
 // states.

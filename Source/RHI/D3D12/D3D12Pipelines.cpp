@@ -46,8 +46,8 @@ Result ContextImpl::PreparePipelines(CallResources& call) {
     const core::PassPlan& plan = call.setup->plan;
     // The qualifier only matters to a pass that stores the output; the others' code is the same
     // for every format (the build checks that the switches it is looked up on are all it reads).
-    const int formatIndex = call.composite ? 0 : OutputFormatIndex(call.target.desc.Format);
-    const char* qualifier = OutputQualifier(formatIndex);
+    const int formatIndex = call.composite ? 0 : dxgi::OutputFormatIndex(call.target.desc.Format);
+    const char* qualifier = dxgi::OutputQualifier(formatIndex);
     const bool msaaInput = call.input->depthTexture.info.sampleCount > 1;
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];

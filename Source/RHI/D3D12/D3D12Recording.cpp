@@ -128,7 +128,7 @@ Result ContextImpl::CheckTexture(const Texture& texture, const char* field, Stat
                     "input.%s.resource has D3D12_RESOURCE_FLAG_DENY_SHADER_RESOURCE", field);
     }
     if (texture.shaderResourceView.ptr == 0) {
-        if (ReadableViewFormat(d.Format) == DXGI_FORMAT_UNKNOWN) {
+        if (dxgi::ReadableViewFormat(d.Format) == DXGI_FORMAT_UNKNOWN) {
             return Fail(Status::UnsupportedTextureFormat,
                         "input.%s.resource has DXGI_FORMAT %d, which the context cannot view as "
                         "float by itself: give input.%s.shaderResourceView",
@@ -151,8 +151,8 @@ Result ContextImpl::CheckTexture(const Texture& texture, const char* field, Stat
 }
 
 bool ContextImpl::ComputeWritesOutput(const ResourceFacts& output, DXGI_FORMAT* uavFormat) const {
-    const int index = OutputFormatIndex(output.desc.Format);
-    *uavFormat = OutputUavFormat(index);
+    const int index = dxgi::OutputFormatIndex(output.desc.Format);
+    *uavFormat = dxgi::OutputUavFormat(index);
     return index >= 0 && typedUavLoads_[index] && output.desc.SampleDesc.Count == 1 &&
            (output.desc.Flags & D3D12_RESOURCE_FLAG_ALLOW_UNORDERED_ACCESS) != 0;
 }
@@ -289,7 +289,7 @@ void ContextImpl::WriteInputView(const Texture& texture, const ResourceFacts& fa
         return;
     }
     D3D12_SHADER_RESOURCE_VIEW_DESC view{};
-    view.Format = ReadableViewFormat(facts.desc.Format);
+    view.Format = dxgi::ReadableViewFormat(facts.desc.Format);
     view.Shader4ComponentMapping = D3D12_DEFAULT_SHADER_4_COMPONENT_MAPPING;
     if (facts.desc.SampleDesc.Count > 1) {
         view.ViewDimension = D3D12_SRV_DIMENSION_TEXTURE2DMS;

@@ -30,10 +30,13 @@ Result CreateSlotRootSignature(ID3D12Device* device, uint32_t nodeMask,
     for (uint32_t slot = 0; slot < core::kSlotCount; ++slot) {
         const core::SlotInfo& info = core::Slot(slot);
         const D3D12_DESCRIPTOR_RANGE_TYPE type = RangeTypeOf(info.access);
-        if (rangeCount > 0 && ranges[rangeCount - 1].RangeType == type) {
-            ++ranges[rangeCount - 1].NumDescriptors;
+        const uint32_t shaderRegister = core::D3DRegister(info);
+        D3D12_DESCRIPTOR_RANGE* last = rangeCount > 0 ? &ranges[rangeCount - 1] : nullptr;
+        if (last != nullptr && last->RangeType == type &&
+            last->BaseShaderRegister + last->NumDescriptors == shaderRegister) {
+            ++last->NumDescriptors;
         } else {
-            ranges[rangeCount++] = {type, 1, slot, 0, slot};
+            ranges[rangeCount++] = {type, 1, shaderRegister, 0, slot};
         }
         if (info.access == core::SlotAccess::Sampled) {
             D3D12_STATIC_SAMPLER_DESC& s = samplers[samplerCount++];

@@ -14,7 +14,7 @@ using core::Success;
 
 Result ContextImpl::CreateTarget(const core::InternalTarget& desc, TargetTexture* texture) {
     texture->desc = desc;
-    texture->format = ToDxgiFormat(desc.format);
+    texture->format = dxgi::ToDxgiFormat(desc.format);
     D3D12_HEAP_PROPERTIES properties{};
     properties.Type = D3D12_HEAP_TYPE_DEFAULT;
     properties.CreationNodeMask = properties.VisibleNodeMask = info_.nodeMask;
