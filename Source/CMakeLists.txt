@@ -81,9 +81,9 @@ target_link_libraries(hbao_gl PUBLIC hbao_core
 # DXBC of Shaders/D3D. On Linux it builds against vkd3d's D3D12 (libvkd3d-utils gives
 # D3D12SerializeRootSignature), which runs it over Vulkan for the tests; on Windows against d3d12.h.
 if(HBAO_BUILD_D3D12)
-    # What the two D3D backends share of DXGI (RHI/DXGI).
-    add_library(hbao_dxgi STATIC RHI/DXGI/DXGIFormats.cpp)
-    target_link_libraries(hbao_dxgi PRIVATE $<BUILD_INTERFACE:hbao_core_internal>
+    # What the two D3D backends share (RHI/DXGI): the DXGI formats and the DXBC lookup.
+    add_library(hbao_dxgi STATIC RHI/DXGI/DXBCLookup.cpp RHI/DXGI/DXGIFormats.cpp)
+    target_link_libraries(hbao_dxgi PRIVATE $<BUILD_INTERFACE:hbao_core_internal> hbao_dxbc
                                             $<BUILD_INTERFACE:hbao_warnings>)
     if(NOT WIN32)
         target_link_libraries(hbao_dxgi PRIVATE PkgConfig::VKD3D_UTILS)
