@@ -15,7 +15,7 @@ target_link_libraries(hbao_plugin PUBLIC hbao_core hbao_gl
 # The backends the plugin renders with; an engine of another RHI is refused at start-up as
 # BackendNotBuilt. Vulkan is off by default on Windows, where nothing of this build can link a
 # Vulkan loader (Debian has no Windows one); an engine that turns it on links its own vulkan-1.
-# D3D12 is in where its backend is built (HBAO_BUILD_D3D12).
+# D3D12 is in where its backend is built (HBAO_BUILD_D3D12), D3D11 where its is (Windows).
 set(hbao_plugin_vulkan_default ON)
 if(WIN32)
     set(hbao_plugin_vulkan_default OFF)
@@ -30,7 +30,13 @@ if(TARGET hbao_d3d12)
     target_link_libraries(hbao_plugin PUBLIC hbao_d3d12)
     set(hbao_plugin_d3d12 ON)
 endif()
+set(hbao_plugin_d3d11 OFF)
+if(TARGET hbao_d3d11)
+    target_link_libraries(hbao_plugin PUBLIC hbao_d3d11)
+    set(hbao_plugin_d3d11 ON)
+endif()
 target_compile_definitions(hbao_plugin PRIVATE HBAO_PLUGIN_VULKAN=$<BOOL:${HBAO_PLUGIN_VULKAN}>
+                                               HBAO_PLUGIN_D3D11=$<BOOL:${hbao_plugin_d3d11}>
                                                HBAO_PLUGIN_D3D12=$<BOOL:${hbao_plugin_d3d12}>)
 
 add_executable(hbao_cvar_table Tools/PrintConsoleVariableTable.cpp)

@@ -44,7 +44,7 @@ bool BackendBuilt(Rhi rhi) {
         case Rhi::D3D12:
             return HBAO_PLUGIN_D3D12 != 0;
         case Rhi::D3D11:
-            return false;
+            return HBAO_PLUGIN_D3D11 != 0;
     }
     return false;
 }
@@ -58,7 +58,7 @@ const char* ViewTypeName(Rhi rhi) {
         case Rhi::D3D12:
             return "D3D12View";
         case Rhi::D3D11:
-            break;
+            return "D3D11View";
     }
     return "unknown";
 }
@@ -100,6 +100,11 @@ StartupResult HBAOPlugin::StartUp(EngineAdapter& engine, const StartupOptions& o
         (engine.GetGLDevice() == nullptr || engine.GetGLDevice()->getProcAddress == nullptr)) {
         return refuse(StartupStatus::MissingEngineDevice,
                       "the engine gave no GL device (GetGLDevice()->getProcAddress)");
+    }
+    if (rhi == Rhi::D3D11 &&
+        (engine.GetD3D11Device() == nullptr || engine.GetD3D11Device()->device == nullptr)) {
+        return refuse(StartupStatus::MissingEngineDevice,
+                      "the engine gave no D3D11 device (GetD3D11Device()->device)");
     }
     if (rhi == Rhi::D3D12 &&
         (engine.GetD3D12Device() == nullptr || engine.GetD3D12Device()->device == nullptr)) {
@@ -146,6 +151,11 @@ void HBAOPlugin::ShutDown() {
         gl_ = nullptr;
     }
     glFailed_ = false;
+#if HBAO_PLUGIN_D3D11
+    if (d3d11_ != nullptr) d3d11_->Release();
+#endif
+    d3d11_ = nullptr;
+    d3d11Failed_ = false;
 #if HBAO_PLUGIN_D3D12
     if (d3d12_ != nullptr) d3d12_->Release();
 #endif
@@ -299,6 +309,33 @@ Result HBAOPlugin::RenderView(const VulkanView& view) {
 #endif
 }
 
+Result HBAOPlugin::RenderView(const D3D11View& view) {
+    Result refusal;
+    const ViewSettings* settings = ViewToRender(
+        view.settings, view.input.depthTexture.shaderResourceView != nullptr, Rhi::D3D11, &refusal);
+    if (settings == nullptr) return refusal;
+#if HBAO_PLUGIN_D3D11
+    const Result made =
+        ContextOnFirstUse(d3d11_ != nullptr, &d3d11Failed_, Status::D3DCallFailed, [&] {
+            const D3D11Device& d = *engine_->GetD3D11Device();
+            d3d11::ContextCreateInfo info;
+            info.device = d.device;
+            info.maxCallsInFlight = CallsInFlight(d.framesInFlight);
+            info.enableTimestamps = d.enableTimestamps;
+            return d3d11::CreateContext(info, &d3d11_);
+        });
+    if (!made) return made;
+    d3d11::OutputData output = view.output;
+    output.desc.renderMask = settings->debugView;
+    const Result rendered =
+        LogFailure(d3d11_->RenderAO(view.deviceContext, view.input, settings->parameters, output));
+    if (rendered) ReportCoverage(*d3d11_, *settings, view.input.depth.metersToViewSpaceUnits);
+    return rendered;
+#else
+    return Fail(Status::D3DCallFailed, "the D3D11 backend is not in this build");
+#endif
+}
+
 Result HBAOPlugin::RenderView(const D3D12View& view) {
     Result refusal;
     const ViewSettings* settings = ViewToRender(
@@ -336,6 +373,9 @@ Result HBAOPlugin::GetTimings(PassTimings* timings) {
     if (vulkan_ != nullptr) return vulkan_->GetTimings(timings);
 #endif
     if (gl_ != nullptr) return gl_->GetTimings(timings);
+#if HBAO_PLUGIN_D3D11
+    if (d3d11_ != nullptr) return d3d11_->GetTimings(timings);
+#endif
 #if HBAO_PLUGIN_D3D12
     if (d3d12_ != nullptr) return d3d12_->GetTimings(timings);
 #endif
@@ -349,6 +389,9 @@ Result HBAOPlugin::GetCoverage(CoverageReport* coverage) {
     if (vulkan_ != nullptr) return vulkan_->GetCoverage(coverage);
 #endif
     if (gl_ != nullptr) return gl_->GetCoverage(coverage);
+#if HBAO_PLUGIN_D3D11
+    if (d3d11_ != nullptr) return d3d11_->GetCoverage(coverage);
+#endif
 #if HBAO_PLUGIN_D3D12
     if (d3d12_ != nullptr) return d3d12_->GetCoverage(coverage);
 #endif

@@ -27,8 +27,9 @@ if(HBAO_PLUGIN_SOURCE_DIR)
     add_library(plugin_from_sources STATIC ${plugin_sources})
     target_link_libraries(plugin_from_sources PUBLIC HBAOPlus::hbao_core HBAOPlus::hbao_vulkan
                           HBAOPlus::hbao_gl PRIVATE nlohmann_json::nlohmann_json)
+    # The consumer is a Linux build: no D3D11 backend.
     target_compile_definitions(plugin_from_sources PRIVATE HBAO_PLUGIN_VULKAN=1
-                               HBAO_PLUGIN_D3D12=${consumer_d3d12})
+                               HBAO_PLUGIN_D3D11=0 HBAO_PLUGIN_D3D12=${consumer_d3d12})
     if(consumer_d3d12)
         target_link_libraries(plugin_from_sources PUBLIC HBAOPlus::hbao_d3d12)
     endif()

@@ -32,8 +32,9 @@ TEST(PluginDescriptor, TheShippedDescriptorLoads) {
     EXPECT_EQ(d.versionMajor, GetLibraryVersion().major);
     EXPECT_EQ(d.versionMinor, GetLibraryVersion().minor);
     // Each platform and RHI it lists is one the plugin's tests run on: Linux Vulkan
-    // (PluginLifecycle.*), Linux OpenGL (GLPlugin.*), Linux D3D12 (D3D12Plugin.* on vkd3d), and
-    // Windows D3D12 (the same D3D12Plugin.* in WindowsD3D12.ContextTestsUnderWine).
+    // (PluginLifecycle.*), Linux OpenGL (GLPlugin.*), Linux D3D12 (D3D12Plugin.* on vkd3d),
+    // Windows D3D12 (the same D3D12Plugin.* in WindowsD3D12.ContextTestsUnderWine) and Windows
+    // D3D11 (D3D11Plugin.* in WindowsD3D11.ContextTestsUnderWine).
     std::set<std::string> listed;
     for (const PluginModule& m : d.modules) {
         EXPECT_EQ(m.name, "HBAOPlus");
@@ -42,7 +43,7 @@ TEST(PluginDescriptor, TheShippedDescriptorLoads) {
                 listed.insert(platform + " " + rhi);
     }
     EXPECT_EQ(listed, (std::set<std::string>{"Linux Vulkan", "Linux OpenGL", "Linux D3D12",
-                                             "Windows D3D12"}));
+                                             "Windows D3D11", "Windows D3D12"}));
     EXPECT_EQ(d.consoleVariablePrefix, "r.HBAO.");
     EXPECT_FALSE(d.thirdParty.empty());
 }

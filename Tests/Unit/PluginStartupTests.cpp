@@ -77,7 +77,7 @@ TEST(PluginStartup, TheShippedDescriptorStartsWhatThisBuildRenders) {
     EXPECT_NE(d3d12.detail.find("the D3D12 backend is not in this build"), std::string::npos)
         << d3d12.detail;
 #endif
-    // D3D11 has no backend yet, and plugin.json lists it nowhere.
+    // D3D11 is a Windows backend: plugin.json lists it for Windows only.
     std::vector<std::string> log;
     const StartupResult d3d11 = StartWith(Rhi::D3D11, HBAO_PLUGIN_DESCRIPTOR, &log);
     EXPECT_EQ(d3d11.status, StartupStatus::RhiNotListed);

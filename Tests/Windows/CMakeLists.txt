@@ -94,8 +94,9 @@ if(TARGET hbao_d3d12)
                              "--gtest_filter=*D3D12*:D3DShaders.*")
 endif()
 
-# The D3D11 tests: the context's own (D3D11ContextTests.cpp) and the conformance suite with the
-# D3D11 backend alone, on wine's own d3d11.dll (wined3d, over llvmpipe).
+# The D3D11 tests: the context's own and the plugin's on it (D3D11ContextTests.cpp,
+# D3D11PluginTests.cpp) and the conformance suite with the D3D11 backend alone, on wine's own
+# d3d11.dll (wined3d, over llvmpipe).
 if(TARGET hbao_d3d11)
     add_library(hbao_d3d11_test_device STATIC ${hbao_tests}/D3D11/D3D11TestDevice.cpp
                 ${hbao_tests}/D3D11/D3D11BackendUnderTest.cpp ${hbao_d3d12_helpers}/D3D12TestShaders.inc)
@@ -105,9 +106,14 @@ if(TARGET hbao_d3d11)
                           PRIVATE hbao_core_internal hbao_reference hbao_warnings)
     target_compile_options(hbao_d3d11_test_device PRIVATE -Wno-missing-field-initializers)
 
-    add_executable(hbao_d3d11_tests ${hbao_tests}/D3D11/D3D11ContextTests.cpp)
+    add_executable(hbao_d3d11_tests ${hbao_tests}/D3D11/D3D11ContextTests.cpp
+                   ${hbao_tests}/D3D11/D3D11PluginTests.cpp)
     target_link_libraries(hbao_d3d11_tests PRIVATE hbao_d3d11_test_device hbao_test_scenes
-                          hbao_core_internal GTest::gtest GTest::gtest_main hbao_warnings)
+                          hbao_plugin hbao_core_internal GTest::gtest GTest::gtest_main
+                          hbao_warnings)
+    target_compile_definitions(hbao_d3d11_tests PRIVATE
+        HBAO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/Config"
+        HBAO_PLUGIN_DESCRIPTOR="${PROJECT_SOURCE_DIR}/plugin.json")
     target_compile_options(hbao_d3d11_tests PRIVATE -Wno-missing-field-initializers)
 
     add_library(hbao_d3d11_backends_under_test STATIC ${hbao_tests}/Conformance/Backends.cpp)

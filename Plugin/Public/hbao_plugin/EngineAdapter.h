@@ -3,6 +3,7 @@
 // per-view data comes with each RenderView call (HBAOPlugin.h).
 #pragma once
 
+#include <hbao/D3D11.h>
 #include <hbao/D3D12.h>
 #include <hbao/GL.h>
 #include <hbao/Vulkan.h>
@@ -57,6 +58,14 @@ struct D3D12Device {
     bool enableTimestamps = false;  // needs commandQueue
 };
 
+// The engine's D3D11 device (feature level 11_0 or above). Each view names the device context
+// to run on (D3D11View); the plugin's context saves and restores the state it touches there.
+struct D3D11Device {
+    ID3D11Device* device = nullptr;
+    uint32_t framesInFlight = 2;  // with views per frame, sizes the timestamp and coverage rings
+    bool enableTimestamps = false;
+};
+
 // How many HBAO+ calls the plugin's context keeps apart (its ring of constants, descriptors and
 // timestamps): every view of every frame the GPU may still be running.
 inline uint32_t PluginCallsInFlight(uint32_t framesInFlight, uint32_t maxViewsPerFrame) {
@@ -71,6 +80,7 @@ public:
     // The device of the engine's RHI; only the one GetRhi() names is asked for.
     virtual const VulkanDevice* GetVulkanDevice() const { return nullptr; }
     virtual const GLDevice* GetGLDevice() const { return nullptr; }
+    virtual const D3D11Device* GetD3D11Device() const { return nullptr; }
     virtual const D3D12Device* GetD3D12Device() const { return nullptr; }
     // Called once at start-up: the engine schedules the plugin's RenderView calls there.
     virtual void RegisterPostProcessPass(InjectionPoint point, const char* passName) = 0;

@@ -53,6 +53,16 @@ struct D3D12View {
     const ViewSettings* settings = nullptr;  // as VulkanView::settings
 };
 
+// One view of one frame on D3D11: the device context to run on (immediate or deferred) and the
+// views as the library's D3D11 API describes them. Every piece of state the call touches on that
+// context is as it was afterwards. A view without a depth view is skipped.
+struct D3D11View {
+    ID3D11DeviceContext* deviceContext = nullptr;
+    d3d11::InputData input;
+    d3d11::OutputData output;
+    const ViewSettings* settings = nullptr;  // as VulkanView::settings
+};
+
 class HBAOPlugin {
 public:
     HBAOPlugin() = default;
@@ -75,11 +85,14 @@ public:
     Result RenderView(const VulkanView& view);
     // The same on OpenGL; every piece of GL state it touches is as it was afterwards.
     Result RenderView(const GLView& view);
+    // The same on D3D11.
+    Result RenderView(const D3D11View& view);
     // The same on D3D12.
     Result RenderView(const D3D12View& view);
 
     const vk::Context* VulkanContext() const { return vulkan_; }
     const gl::Context* GLContext() const { return gl_; }
+    const d3d11::Context* D3D11Context() const { return d3d11_; }
     const d3d12::Context* D3D12Context() const { return d3d12_; }
     // The per-pass GPU times of the newest view whose results are ready, without waiting;
     // timings->valid is false when none is or the engine's device did not enable timestamps.
@@ -99,6 +112,8 @@ private:
     bool vulkanFailed_ = false;
     gl::Context* gl_ = nullptr;
     bool glFailed_ = false;
+    d3d11::Context* d3d11_ = nullptr;
+    bool d3d11Failed_ = false;
     d3d12::Context* d3d12_ = nullptr;
     bool d3d12Failed_ = false;
     // Logs a failed call of the context (its status and detail) and returns it as it is.
