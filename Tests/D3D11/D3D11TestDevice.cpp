@@ -47,6 +47,25 @@ float HalfToFloat(uint16_t h) {
     return sign != 0 ? -value : value;
 }
 
+bool NativeD3D11Asked() {
+    const char* overrides = std::getenv("WINEDLLOVERRIDES");
+    return overrides != nullptr && std::strstr(overrides, "d3d11") != nullptr;
+}
+
+std::string ExecutableDirectory() {
+    char path[MAX_PATH] = {};
+    GetModuleFileNameA(nullptr, path, MAX_PATH);
+    std::string directory(path);
+    return directory.substr(0, directory.find_last_of("\\/") + 1);
+}
+
+std::string LoadedD3D11() {
+    char path[MAX_PATH] = {};
+    HMODULE module = GetModuleHandleA("d3d11.dll");
+    if (module == nullptr || GetModuleFileNameA(module, path, MAX_PATH) == 0) return "no d3d11.dll";
+    return path;
+}
+
 }  // namespace
 
 void CheckHr(HRESULT hr, const char* what) {
@@ -78,6 +97,13 @@ D3D11TestDevice::D3D11TestDevice() {
         error_ = message;
         return;
     }
+    // Where a native d3d11.dll was asked for (DXVK beside the executable, run-under-wine.sh
+    // --native d3d11), the one loaded must be that one, not wine's own.
+    if (NativeD3D11Asked() && LoadedD3D11().rfind(ExecutableDirectory(), 0) != 0) {
+        error_ = "a native d3d11.dll (DXVK) was asked for beside " + ExecutableDirectory() +
+                 ", but wine loaded " + LoadedD3D11();
+        return;
+    }
     try {
         CheckHr(device_->CreateVertexShader(kTestFullScreen, sizeof(kTestFullScreen), nullptr,
                                             fullScreen_.Out()),
@@ -94,13 +120,9 @@ D3D11TestDevice::D3D11TestDevice() {
 }
 
 std::string D3D11TestDevice::Describe() const {
-    std::string text = "D3D11 under wine";
-    if (std::getenv("WINEDLLOVERRIDES") != nullptr &&
-        std::strstr(std::getenv("WINEDLLOVERRIDES"), "d3d11") != nullptr) {
-        text += " (DXVK)";
-    } else {
-        text += " (wined3d)";
-    }
+    std::string text = "D3D11 under wine (";
+    text += NativeD3D11Asked() ? "DXVK, " : "wined3d, ";
+    text += LoadedD3D11() + ")";
     IDXGIDevice* dxgi = nullptr;
     if (device_.Get() != nullptr && SUCCEEDED(device_->QueryInterface(
                                         __uuidof(IDXGIDevice), reinterpret_cast<void**>(&dxgi)))) {

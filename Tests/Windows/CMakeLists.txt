@@ -133,6 +133,47 @@ if(TARGET hbao_d3d11)
              COMMAND bash ${HBAO_RUN_UNDER_WINE} --display
                      $<TARGET_FILE:hbao_d3d11_conformance_tests> "--gtest_filter=*D3D11*")
     list(APPEND hbao_wine_tests WindowsD3D11.ContextTestsUnderWine WindowsD3D11.ConformanceUnderWine)
+
+    # The same two programs on DXVK (D3D11 over Vulkan, on lavapipe): Debian 13's DLLs, fetched at
+    # configure time by ThirdParty/setup-dxvk.sh (about 2 MB once per build tree;
+    # HBAO_WINE_DXVK_TEST=OFF for a build without network); the executables are copied beside
+    # them, where wine finds them first (WINEDLLOVERRIDES d3d11,dxgi=n).
+    option(HBAO_WINE_DXVK_TEST "Fetch DXVK (Debian 13) and run the D3D11 tests on it under wine" ON)
+    set(HBAO_WINE_DXVK_DIR ${CMAKE_CURRENT_BINARY_DIR}/wine-dxvk)
+    set(hbao_dxvk_why "")
+    if(NOT HBAO_WINE_DXVK_TEST)
+        set(hbao_dxvk_why "HBAO_WINE_DXVK_TEST is off")
+    else()
+        execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/ThirdParty/setup-dxvk.sh
+                                ${HBAO_WINE_DXVK_DIR}
+                        RESULT_VARIABLE hbao_dxvk_result)
+        if(NOT hbao_dxvk_result EQUAL 0)
+            set(hbao_dxvk_why "ThirdParty/setup-dxvk.sh failed at configure time")
+            message(WARNING "HBAO+: ${hbao_dxvk_why} (its message is above): the D3D11 tests on "
+                            "DXVK are skipped; the Windows build goes on.")
+        endif()
+    endif()
+    foreach(target hbao_d3d11_tests hbao_d3d11_conformance_tests)
+        add_custom_command(TARGET ${target} POST_BUILD
+                           COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${target}>
+                                   ${HBAO_WINE_DXVK_DIR}/
+                           VERBATIM)
+    endforeach()
+    if(hbao_dxvk_why STREQUAL "")
+        add_test(NAME WindowsD3D11.ContextTestsUnderDXVK
+                 COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
+                         ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_tests.exe)
+        add_test(NAME WindowsD3D11.ConformanceUnderDXVK
+                 COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
+                         ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_conformance_tests.exe
+                         "--gtest_filter=*D3D11*")
+    else()
+        foreach(name WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK)
+            add_test(NAME ${name}
+                     COMMAND sh -c "echo 'skipped: no DXVK for wine: ${hbao_dxvk_why}'; exit 77")
+        endforeach()
+    endif()
+    list(APPEND hbao_wine_tests WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK)
 endif()
 
 set_tests_properties(${hbao_wine_tests} PROPERTIES ENVIRONMENT "WINEPREFIX=${HBAO_WINE_PREFIX}"
