@@ -127,6 +127,17 @@ if(TARGET hbao_d3d11)
                           hbao_warnings)
     target_compile_definitions(hbao_d3d11_conformance_tests PRIVATE HBAO_DXBC_TABLE)
 
+    # The D3D11 benchmark (figures, not a test; one small run on each driver checks it works).
+    add_executable(hbao_d3d11_benchmark ${hbao_tests}/Benchmarks/D3D11Benchmark.cpp)
+    target_include_directories(hbao_d3d11_benchmark PRIVATE ${hbao_tests}/Benchmarks)
+    target_link_libraries(hbao_d3d11_benchmark PRIVATE hbao_d3d11_test_device hbao_test_scenes
+                          hbao_warnings)
+    target_compile_options(hbao_d3d11_benchmark PRIVATE -Wno-missing-field-initializers)
+    add_test(NAME WindowsD3D11.BenchmarkRunsUnderWine
+             COMMAND bash ${HBAO_RUN_UNDER_WINE} --display $<TARGET_FILE:hbao_d3d11_benchmark>
+                     --size 64x36 --frames 3 --warmup 1)
+    list(APPEND hbao_wine_tests WindowsD3D11.BenchmarkRunsUnderWine)
+
     add_test(NAME WindowsD3D11.ContextTestsUnderWine
              COMMAND bash ${HBAO_RUN_UNDER_WINE} --display $<TARGET_FILE:hbao_d3d11_tests>)
     add_test(NAME WindowsD3D11.ConformanceUnderWine
@@ -153,7 +164,7 @@ if(TARGET hbao_d3d11)
                             "DXVK are skipped; the Windows build goes on.")
         endif()
     endif()
-    foreach(target hbao_d3d11_tests hbao_d3d11_conformance_tests)
+    foreach(target hbao_d3d11_tests hbao_d3d11_conformance_tests hbao_d3d11_benchmark)
         add_custom_command(TARGET ${target} POST_BUILD
                            COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${target}>
                                    ${HBAO_WINE_DXVK_DIR}/
