@@ -6,6 +6,7 @@ target_link_libraries(hbao_scene_tests PRIVATE hbao_mini_engine_core hbao_mini_g
 target_compile_definitions(hbao_scene_tests PRIVATE
     HBAO_SCENE_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     HBAO_SCENE_TESTS_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/output"
+    HBAO_SCENE_FRAMES_DIR="${CMAKE_CURRENT_BINARY_DIR}/vulkan-frames"
     HBAO_ASSIMP_MODELS="/usr/share/assimp/models"
     HBAO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # With the D3D12 backend built, every case also runs through the D3D12 context on the Vulkan

@@ -30,6 +30,7 @@
 #include "MiniEngine.h"
 #include "PngReader.h"
 #include "PngWriter.h"
+#include "SceneFrameFile.h"
 
 namespace hbao::scenetests {
 namespace {
@@ -361,6 +362,57 @@ TEST(SceneBackends, VulkanAndGLAgreeWithinTwo255ths) {
     }
     std::printf("  %zu cases: %zu differ at all, the largest difference %.2f/255 (%s)\n",
                 TheManifest().cases.size(), differing, worst * 255.0, worstCase.c_str());
+}
+
+// Every case with the AO enabled, as the Vulkan engine rendered it, written for the Windows
+// build's D3D11 scene test (Tests/Windows: WindowsD3D11.SceneFramesAgreeWithVulkan, under wine),
+// which cannot run Vulkan itself: the plugin's inputs, camera and parameters, and the image the
+// case is judged by. Each file is read back and must hold what was written.
+TEST(SceneExport, VulkanFramesForTheD3D11Comparison) {
+    Engine vulkan("vulkan");
+    const std::filesystem::path dir = HBAO_SCENE_FRAMES_DIR;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    size_t written = 0;
+    for (const SceneCase& c : TheManifest().cases) {
+        Engine::CaseFrame frame;
+        std::string why;
+        ASSERT_TRUE(vulkan.RenderFrame(c, true, &frame, &why)) << c.name << " on Vulkan: " << why;
+        if (!frame.settings.enable) continue;  // the plugin drew nothing: no view to compare
+        const mini::FrameImages& images = frame.result.images;
+        SceneFrameFile f;
+        f.width = c.width;
+        f.height = c.height;
+        f.projection = frame.request.camera.ForLibrary();
+        f.worldToView = frame.request.camera.WorldToViewForLibrary();
+        f.parameters = frame.settings.parameters;
+        f.renderMask = frame.settings.debugView;
+        f.givenNormals = frame.request.gbufferNormals ? 1u : 0u;
+        if (c.image == "normals") {
+            f.view = SceneFrameFile::View::DebugNormals;
+            f.renderMask = RenderMask::DebugNormals;
+        } else if (c.image == "composite") {
+            f.view = SceneFrameFile::View::Composite;
+        }
+        f.depth.assign(images.depth.texels.begin(), images.depth.texels.end());
+        f.secondDepth.assign(images.secondDepth.texels.begin(), images.secondDepth.texels.end());
+        const auto rgba = [](const Image<Float4>& image, std::vector<float>* out) {
+            for (const Float4& t : image.texels)
+                out->insert(out->end(), {t.r, t.g, t.b, t.a});
+        };
+        if (f.givenNormals != 0) rgba(images.normals, &f.normals);
+        rgba(images.lit, &f.lit);
+        rgba(CaseImage(c, images), &f.vulkan);
+        const std::string path = (dir / (c.name + ".frame")).string();
+        ASSERT_TRUE(WriteSceneFrame(path, f, &why)) << why;
+        SceneFrameFile back;
+        ASSERT_TRUE(ReadSceneFrame(path, &back, &why)) << why;
+        EXPECT_EQ(back.vulkan, f.vulkan) << path;
+        EXPECT_EQ(back.depth, f.depth) << path;
+        ++written;
+    }
+    EXPECT_GT(written, 0u);
+    std::printf("  %zu cases written to %s\n", written, dir.string().c_str());
 }
 
 #ifdef HBAO_D3D12_SCENES

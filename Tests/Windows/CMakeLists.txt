@@ -138,6 +138,19 @@ if(TARGET hbao_d3d11)
                      --size 64x36 --frames 3 --warmup 1)
     list(APPEND hbao_wine_tests WindowsD3D11.BenchmarkRunsUnderWine)
 
+    # The scene tests' cases on D3D11 against the Vulkan frames the release preset's scene tests
+    # wrote (SceneExport.*: run-all-tests.sh runs that preset first).
+    set(HBAO_VULKAN_SCENE_FRAMES ${PROJECT_SOURCE_DIR}/build/release/Tests/SceneTests/vulkan-frames
+        CACHE PATH "Where the release build's scene tests write the Vulkan frames")
+    add_executable(hbao_d3d11_scene_agreement ${hbao_tests}/D3D11/D3D11SceneAgreement.cpp)
+    target_include_directories(hbao_d3d11_scene_agreement PRIVATE ${hbao_tests}/SceneTests)
+    target_link_libraries(hbao_d3d11_scene_agreement PRIVATE hbao_d3d11_test_device hbao_warnings)
+    target_compile_options(hbao_d3d11_scene_agreement PRIVATE -Wno-missing-field-initializers)
+    add_test(NAME WindowsD3D11.SceneFramesAgreeWithVulkanWithinTwo255ths
+             COMMAND bash ${HBAO_RUN_UNDER_WINE} --display
+                     $<TARGET_FILE:hbao_d3d11_scene_agreement> ${HBAO_VULKAN_SCENE_FRAMES})
+    list(APPEND hbao_wine_tests WindowsD3D11.SceneFramesAgreeWithVulkanWithinTwo255ths)
+
     add_test(NAME WindowsD3D11.ContextTestsUnderWine
              COMMAND bash ${HBAO_RUN_UNDER_WINE} --display $<TARGET_FILE:hbao_d3d11_tests>)
     add_test(NAME WindowsD3D11.ConformanceUnderWine
@@ -164,7 +177,8 @@ if(TARGET hbao_d3d11)
                             "DXVK are skipped; the Windows build goes on.")
         endif()
     endif()
-    foreach(target hbao_d3d11_tests hbao_d3d11_conformance_tests hbao_d3d11_benchmark)
+    foreach(target hbao_d3d11_tests hbao_d3d11_conformance_tests hbao_d3d11_benchmark
+                   hbao_d3d11_scene_agreement)
         add_custom_command(TARGET ${target} POST_BUILD
                            COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:${target}>
                                    ${HBAO_WINE_DXVK_DIR}/
@@ -178,13 +192,19 @@ if(TARGET hbao_d3d11)
                  COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
                          ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_conformance_tests.exe
                          "--gtest_filter=*D3D11*")
+        add_test(NAME WindowsD3D11.SceneFramesAgreeWithVulkanUnderDXVK
+                 COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
+                         ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_scene_agreement.exe
+                         ${HBAO_VULKAN_SCENE_FRAMES})
     else()
-        foreach(name WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK)
+        foreach(name WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK
+                     WindowsD3D11.SceneFramesAgreeWithVulkanUnderDXVK)
             add_test(NAME ${name}
                      COMMAND sh -c "echo 'skipped: no DXVK for wine: ${hbao_dxvk_why}'; exit 77")
         endforeach()
     endif()
-    list(APPEND hbao_wine_tests WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK)
+    list(APPEND hbao_wine_tests WindowsD3D11.ContextTestsUnderDXVK WindowsD3D11.ConformanceUnderDXVK
+         WindowsD3D11.SceneFramesAgreeWithVulkanUnderDXVK)
 endif()
 
 set_tests_properties(${hbao_wine_tests} PROPERTIES ENVIRONMENT "WINEPREFIX=${HBAO_WINE_PREFIX}"
