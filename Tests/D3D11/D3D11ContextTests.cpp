@@ -438,6 +438,44 @@ TEST(D3D11Context, RepeatedFramesAndAResizeSequenceCreateNothingAfterTheFirstFra
     context->Release();
 }
 
+// Run on a deferred context and executed on the immediate one, a call gives what it gives run on
+// the immediate context directly, on both output paths; the deferred context's state is as it
+// was.
+TEST(D3D11Context, RunsOnADeferredContext) {
+    D3D11TestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    d3d11::Context* context = MakeContext(d);
+    ASSERT_NE(context, nullptr);
+    Frame f = MakeFrame(d);
+    Parameters parameters;
+    parameters.radius = 4.0f;
+    ComRef<ID3D11DeviceContext> deferred;
+    CheckHr(d.Device()->CreateDeferredContext(0, deferred.Out()), "CreateDeferredContext");
+    for (const bool composite : {false, true}) {
+        SCOPED_TRACE(composite ? "the composite writes the output" : "compute writes the output");
+        d3d11::OutputData out = f.out;
+        if (composite) out.desc.blendMode = BlendMode::Custom;
+        const float white[4] = {1, 1, 1, 1};
+        d.Clear(f.output, white);
+        Result r = context->RenderAO(d.Context(), f.input, parameters, out);
+        ASSERT_TRUE(r) << r.detail;
+        const std::vector<float> immediate = d.Read(f.output.texture.Get(), 0);
+
+        d.Clear(f.output, white);
+        deferred->IASetPrimitiveTopology(D3D11_PRIMITIVE_TOPOLOGY_LINESTRIP);
+        r = context->RenderAO(deferred.Get(), f.input, parameters, out);
+        ASSERT_TRUE(r) << r.detail;
+        D3D11_PRIMITIVE_TOPOLOGY topology{};
+        deferred->IAGetPrimitiveTopology(&topology);
+        EXPECT_EQ(topology, D3D11_PRIMITIVE_TOPOLOGY_LINESTRIP);
+        ComRef<ID3D11CommandList> list;
+        CheckHr(deferred->FinishCommandList(FALSE, list.Out()), "FinishCommandList");
+        d.Context()->ExecuteCommandList(list.Get(), TRUE);
+        EXPECT_EQ(d.Read(f.output.texture.Get(), 0), immediate);
+    }
+    context->Release();
+}
+
 TEST(D3D11Context, ReleaseLeavesNoObjectOfItsOwnAlive) {
     D3D11TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
