@@ -440,11 +440,12 @@ TEST(D3D11Context, RepeatedFramesAndAResizeSequenceCreateNothingAfterTheFirstFra
 
 // Run on a deferred context and executed on the immediate one, a call gives what it gives run on
 // the immediate context directly, on both output paths; the deferred context's state is as it
-// was.
+// was; such a call reports no timings and no coverage (which would read as valid before its list
+// ran).
 TEST(D3D11Context, RunsOnADeferredContext) {
     D3D11TestDevice& d = Device();
     ASSERT_TRUE(d.ok()) << d.error();
-    d3d11::Context* context = MakeContext(d);
+    d3d11::Context* context = MakeContext(d, /*timestamps=*/true);
     ASSERT_NE(context, nullptr);
     Frame f = MakeFrame(d);
     Parameters parameters;
@@ -472,6 +473,14 @@ TEST(D3D11Context, RunsOnADeferredContext) {
         CheckHr(deferred->FinishCommandList(FALSE, list.Out()), "FinishCommandList");
         d.Context()->ExecuteCommandList(list.Get(), TRUE);
         EXPECT_EQ(d.Read(f.output.texture.Get(), 0), immediate);
+        // Neither timed nor counted: the context cannot tell when the list ran.
+        const uint64_t call = context->GetStatistics().renderCalls - 1;
+        PassTimings timings;
+        ASSERT_TRUE(context->GetCallTimings(call, &timings));
+        EXPECT_FALSE(timings.valid);
+        CoverageReport coverage;
+        ASSERT_TRUE(context->GetCallCoverage(call, &coverage));
+        EXPECT_FALSE(coverage.valid);
     }
     context->Release();
 }

@@ -21,7 +21,9 @@ struct ContextCreateInfo {
     // without waiting.
     uint32_t maxCallsInFlight = 8;
     // Timestamps before the first pass and after each one (GetTimings), from
-    // D3D11_QUERY_TIMESTAMP queries inside a D3D11_QUERY_TIMESTAMP_DISJOINT one per call.
+    // D3D11_QUERY_TIMESTAMP queries inside a D3D11_QUERY_TIMESTAMP_DISJOINT one per call. Only
+    // calls on the immediate context are timed, and only they count the coverage report: the
+    // context cannot tell when a deferred context's command list has run.
     bool enableTimestamps = false;
     BlurPasses blurPasses = BlurPasses::Auto;
     CustomHeap heap;

@@ -70,14 +70,20 @@ Result ContextImpl::RenderAO(ID3D11DeviceContext* deviceContext, const InputData
     deviceContext->Unmap(constants_, 0);
 
     call.call = statistics_.renderCalls++;
-    coverage_.Begin(call.call, setup);
+    // Timestamps and the coverage counts are read back through the immediate context, which
+    // cannot tell whether a deferred context's command list has run yet: only calls on the
+    // immediate context take them (a deferred call's GetCallTimings and GetCallCoverage stay not
+    // valid).
+    const bool immediate = deviceContext->GetType() == D3D11_DEVICE_CONTEXT_IMMEDIATE;
+    if (immediate) coverage_.Begin(call.call, setup);
     targets_.CollectRetired(statistics_.renderCalls,
                             [this](TargetSet& set) { DestroyTargets(set); });
     targets_.MarkUsed(call.targets, call.call);
 
     const StateGuard guard(deviceContext);
     ID3D11Query* disjoint = nullptr;
-    if (timestamps_.Enabled()) {
+    const bool stamps = immediate && timestamps_.Enabled();
+    if (stamps) {
         disjoint = disjoint_[call.call % info_.maxCallsInFlight];
         deviceContext->Begin(disjoint);
         Timestamp(deviceContext, timestamps_.Begin(call.call));
@@ -86,11 +92,10 @@ Result ContextImpl::RenderAO(ID3D11DeviceContext* deviceContext, const InputData
     if (targets.tiles != nullptr) deviceContext->CopyResource(targets.tiles, targets.tileReset);
     for (uint32_t i = 0; i < plan.count; ++i) {
         RunPass(deviceContext, call, i);
-        if (timestamps_.Enabled())
-            Timestamp(deviceContext, timestamps_.AfterPass(call.call, plan.passes[i].kind));
+        if (stamps) Timestamp(deviceContext, timestamps_.AfterPass(call.call, plan.passes[i].kind));
     }
     uint32_t firstWord = 0;
-    if (targets.tiles != nullptr && coverage_.Find(call.call, &firstWord)) {
+    if (immediate && targets.tiles != nullptr && coverage_.Find(call.call, &firstWord)) {
         const UINT first = 2 * targets.tileCount * sizeof(uint32_t);
         const D3D11_BOX counters{first, 0, 0, first + core::CoverageRing::kWords * 4, 1, 1};
         deviceContext->CopySubresourceRegion(
