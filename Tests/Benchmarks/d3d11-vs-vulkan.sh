@@ -5,7 +5,7 @@
 # the Vulkan benchmark on lavapipe, at 640x360, in one run on one machine: Vulkan, wined3d, DXVK,
 # RUNS times in turn (default 2), 30 frames after 3 of warm-up each. Needs the release and windows
 # presets built (the windows configure fetches DXVK). Writes each program's output to
-# OUT_DIR/<driver>_run<N>.txt.
+# OUT_DIR/<driver>_run<N>.txt (and the Vulkan benchmark's JSON beside its text).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 [ $# -ge 1 ] || { echo "usage: d3d11-vs-vulkan.sh OUT_DIR [RUNS]" >&2; exit 2; }
@@ -21,7 +21,7 @@ export WINEPREFIX=$PWD/build/windows/Tests/Windows/wine-prefix
 args=(--size 640x360 --frames 30 --warmup 3)
 for run in $(seq "$runs"); do
     echo "run $run: Vulkan"
-    "$vulkan" "${args[@]}" >"$out/vulkan_run$run.txt"
+    "$vulkan" "${args[@]}" --json "$out/vulkan_run$run.json" >"$out/vulkan_run$run.txt"
     echo "run $run: D3D11 on wined3d"
     bash Tests/Windows/run-under-wine.sh --display --stdout "$out/wined3d_run$run.txt" "$d3d11" \
         "${args[@]}" 2>/dev/null
