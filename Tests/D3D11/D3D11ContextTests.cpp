@@ -112,6 +112,41 @@ TEST(D3D11Context, BadInputIsRefusedNamingTheField) {
     const Parameters parameters;
     // The output's own texture as the depth input.
     D3D11TestTexture wrongSize = d.MakeRenderTarget(DXGI_FORMAT_R32_FLOAT, 8, 8, 1, false);
+    // A texture of two mips, viewed at the second as a render target; and a texture array.
+    D3D11_TEXTURE2D_DESC mips{kWidth * 2,
+                              kHeight * 2,
+                              2,
+                              1,
+                              DXGI_FORMAT_R32G32B32A32_FLOAT,
+                              {1, 0},
+                              D3D11_USAGE_DEFAULT,
+                              D3D11_BIND_RENDER_TARGET,
+                              0,
+                              0};
+    ComRef<ID3D11Texture2D> mipped;
+    CheckHr(d.Device()->CreateTexture2D(&mips, nullptr, mipped.Out()), "CreateTexture2D (mips)");
+    D3D11_RENDER_TARGET_VIEW_DESC mipView{};
+    mipView.Format = DXGI_FORMAT_R32G32B32A32_FLOAT;
+    mipView.ViewDimension = D3D11_RTV_DIMENSION_TEXTURE2D;
+    mipView.Texture2D.MipSlice = 1;
+    ComRef<ID3D11RenderTargetView> secondMip;
+    CheckHr(d.Device()->CreateRenderTargetView(mipped.Get(), &mipView, secondMip.Out()),
+            "CreateRenderTargetView (second mip)");
+    D3D11_TEXTURE2D_DESC layers{kWidth,
+                                kHeight,
+                                1,
+                                2,
+                                DXGI_FORMAT_R32_FLOAT,
+                                {1, 0},
+                                D3D11_USAGE_DEFAULT,
+                                D3D11_BIND_SHADER_RESOURCE,
+                                0,
+                                0};
+    ComRef<ID3D11Texture2D> array;
+    CheckHr(d.Device()->CreateTexture2D(&layers, nullptr, array.Out()), "CreateTexture2D (array)");
+    ComRef<ID3D11ShaderResourceView> arrayView;
+    CheckHr(d.Device()->CreateShaderResourceView(array.Get(), nullptr, arrayView.Out()),
+            "CreateShaderResourceView (array)");
     struct Bad {
         const char* name;
         std::function<void(d3d11::InputData&, d3d11::OutputData&)> mutate;
@@ -137,6 +172,12 @@ TEST(D3D11Context, BadInputIsRefusedNamingTheField) {
          Status::OutputAliasesInput, "input.depthTexture.shaderResourceView"},
         {"normals enabled without a view", [](auto& i, auto&) { i.normals.enable = true; },
          Status::NullArgument, "input.normalTexture.shaderResourceView"},
+        {"output view of the second mip",
+         [&](auto&, auto& o) { o.target.renderTargetView = secondMip.Get(); },
+         Status::UnsupportedTextureFormat, "output.target.renderTargetView"},
+        {"depth view of an array",
+         [&](auto& i, auto&) { i.depthTexture.shaderResourceView = arrayView.Get(); },
+         Status::UnsupportedTextureFormat, "input.depthTexture.shaderResourceView"},
     };
     for (const Bad& c : cases) {
         d3d11::InputData input = f.input;

@@ -176,6 +176,21 @@ Result ContextImpl::CheckArguments(ID3D11DeviceContext* deviceContext, const Inp
         Result r = CheckView(view, inputs[i]->info, names[i], sizes[i], samples[i], facts[i]);
         if (!r) return r;
     }
+    // The compute passes write the texture's first mip through a view of their own: the render
+    // target view must name that.
+    D3D11_RENDER_TARGET_VIEW_DESC rtv{};
+    output.target.renderTargetView->GetDesc(&rtv);
+    const bool firstMip =
+        rtv.ViewDimension == D3D11_RTV_DIMENSION_TEXTURE2DMS ||
+        (rtv.ViewDimension == D3D11_RTV_DIMENSION_TEXTURE2D && rtv.Texture2D.MipSlice == 0);
+    if (!firstMip) {
+        return Fail(
+            Status::UnsupportedTextureFormat,
+            "output.target.renderTargetView has D3D11_RTV_DIMENSION %d (mip %u): a view "
+            "of a 2D texture's first mip is needed",
+            static_cast<int>(rtv.ViewDimension),
+            rtv.ViewDimension == D3D11_RTV_DIMENSION_TEXTURE2D ? rtv.Texture2D.MipSlice : 0u);
+    }
     Result r = CheckView(output.target.renderTargetView, output.target.info,
                          "output.target.renderTargetView", Status::InvalidOutputTextureResolution,
                          Status::InvalidOutputTextureSampleCount, &call->target);
