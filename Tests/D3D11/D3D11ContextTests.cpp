@@ -132,6 +132,8 @@ TEST(D3D11Context, BadInputIsRefusedNamingTheField) {
     ComRef<ID3D11RenderTargetView> secondMip;
     CheckHr(d.Device()->CreateRenderTargetView(mipped.Get(), &mipView, secondMip.Out()),
             "CreateRenderTargetView (second mip)");
+    const std::vector<uint32_t> words(size_t{kWidth} * kHeight, 7u);
+    D3D11TestTexture integers = d.MakeTexture(DXGI_FORMAT_R32_UINT, kWidth, kHeight, words.data());
     D3D11_TEXTURE2D_DESC layers{kWidth,
                                 kHeight,
                                 1,
@@ -175,6 +177,11 @@ TEST(D3D11Context, BadInputIsRefusedNamingTheField) {
         {"output view of the second mip",
          [&](auto&, auto& o) { o.target.renderTargetView = secondMip.Get(); },
          Status::UnsupportedTextureFormat, "output.target.renderTargetView"},
+        {"depth viewed as integers",
+         [&](auto& i, auto&) {
+             i.depthTexture.shaderResourceView = integers.shaderResourceView.Get();
+         },
+         Status::UnsupportedTextureFormat, "input.depthTexture.shaderResourceView"},
         {"depth view of an array",
          [&](auto& i, auto&) { i.depthTexture.shaderResourceView = arrayView.Get(); },
          Status::UnsupportedTextureFormat, "input.depthTexture.shaderResourceView"},
@@ -523,6 +530,57 @@ TEST(D3D11Context, RunsOnADeferredContext) {
         ASSERT_TRUE(context->GetCallCoverage(call, &coverage));
         EXPECT_FALSE(coverage.valid);
     }
+    context->Release();
+}
+
+// An sRGB render target view gets the AO encoded as sRGB, as the application's draws into it
+// would; a UNORM view of the same texture gets it as it is. (The compute passes, which write
+// through a UNORM UAV, take only the UNORM view; both wine drivers load no RGBA8 from typed UAVs,
+// so there both views go through the composite.)
+TEST(D3D11Context, AnSrgbOutputViewGetsTheAOEncoded) {
+    D3D11TestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    d3d11::Context* context = MakeContext(d);
+    ASSERT_NE(context, nullptr);
+    Frame f = MakeFrame(d);
+    D3D11_TEXTURE2D_DESC desc{kWidth,
+                              kHeight,
+                              1,
+                              1,
+                              DXGI_FORMAT_R8G8B8A8_TYPELESS,
+                              {1, 0},
+                              D3D11_USAGE_DEFAULT,
+                              D3D11_BIND_RENDER_TARGET | D3D11_BIND_UNORDERED_ACCESS,
+                              0,
+                              0};
+    ComRef<ID3D11Texture2D> texture;
+    CheckHr(d.Device()->CreateTexture2D(&desc, nullptr, texture.Out()), "CreateTexture2D");
+    Parameters parameters;
+    parameters.radius = 4.0f;
+    std::vector<float> red[2];
+    for (int srgb = 0; srgb < 2; ++srgb) {
+        D3D11_RENDER_TARGET_VIEW_DESC view{};
+        view.Format = srgb ? DXGI_FORMAT_R8G8B8A8_UNORM_SRGB : DXGI_FORMAT_R8G8B8A8_UNORM;
+        view.ViewDimension = D3D11_RTV_DIMENSION_TEXTURE2D;
+        ComRef<ID3D11RenderTargetView> rtv;
+        CheckHr(d.Device()->CreateRenderTargetView(texture.Get(), &view, rtv.Out()), "RTV");
+        const float black[4] = {0, 0, 0, 1};
+        d.Context()->ClearRenderTargetView(rtv.Get(), black);
+        d3d11::OutputData out = f.out;
+        out.target.renderTargetView = rtv.Get();
+        const Result r = context->RenderAO(d.Context(), f.input, parameters, out);
+        ASSERT_TRUE(r) << r.detail;
+        red[srgb] = RedChannel(d.Read(texture.Get(), 0));
+    }
+    const auto encode = [](double c) {
+        return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+    };
+    size_t grey = 0;
+    for (size_t i = 0; i < red[0].size(); ++i) {
+        EXPECT_NEAR(red[1][i], encode(red[0][i]), 1.5 / 255.0) << "texel " << i;
+        grey += red[0][i] > 0.1f && red[0][i] < 0.9f;
+    }
+    EXPECT_GT(grey, 10u) << "too few texels between black and white to tell the encodings apart";
     context->Release();
 }
 

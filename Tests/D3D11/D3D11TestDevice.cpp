@@ -19,6 +19,7 @@ FormatInfo InfoOf(DXGI_FORMAT format) {
     switch (format) {
         case DXGI_FORMAT_R32_FLOAT:
         case DXGI_FORMAT_R32_TYPELESS:
+        case DXGI_FORMAT_R32_UINT:  // its bits, as a float
             return {4, 1, false, false};
         case DXGI_FORMAT_R16_FLOAT:
             return {2, 1, true, false};
@@ -27,6 +28,7 @@ FormatInfo InfoOf(DXGI_FORMAT format) {
         case DXGI_FORMAT_R16G16B16A16_FLOAT:
             return {8, 4, true, false};
         case DXGI_FORMAT_R8G8B8A8_UNORM:
+        case DXGI_FORMAT_R8G8B8A8_TYPELESS:  // read as its bytes / 255
             return {4, 4, false, true};
         default:
             throw std::runtime_error("D3D11TestDevice: a format the tests do not use");

@@ -45,9 +45,9 @@ using InputData = InputDataOf<Texture>;
 // The output, as a render target view of a 2D texture. The compute passes write it (through an
 // unordered access view the context makes once per output texture and keeps) when the texture
 // has D3D11_BIND_UNORDERED_ACCESS, one sample, a format of R8G8B8A8_UNORM, R16G16B16A16_FLOAT or
-// R32G32B32A32_FLOAT (or their typeless formats) that the device loads from typed UAVs, and the
-// blend mode is not custom; otherwise a full-screen pixel pass draws it with the blend state, in
-// every sample. The output must not be bound for reading in any stage: D3D11 unbinds a resource
+// R32G32B32A32_FLOAT (or their typeless formats viewed as those, not sRGB) that the device loads
+// from typed UAVs, and the blend mode is not custom; otherwise a full-screen pixel pass draws it
+// with the blend state, in every sample. The output must not be bound for reading in any stage: D3D11 unbinds a resource
 // from its shader resource slots when it is bound for writing.
 struct OutputTarget {
     ID3D11RenderTargetView* renderTargetView = nullptr;

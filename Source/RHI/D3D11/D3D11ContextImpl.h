@@ -91,7 +91,7 @@ private:
                           const OutputData& output, CallResources* call) const;
     Result CheckView(ID3D11View* view, const TextureInfo& info, const char* field,
                      Status sizeStatus, Status samplesStatus, ViewFacts* facts) const;
-    bool ComputeWritesOutput(const ViewFacts& output) const;
+    bool ComputeWritesOutput(const ViewFacts& output, DXGI_FORMAT viewFormat) const;
     Result PrepareOutputView(CallResources* call);
     void RunPass(ID3D11DeviceContext* context, const CallResources& call, uint32_t index);
     void BindPass(ID3D11DeviceContext* context, const CallResources& call, uint32_t index);

@@ -129,10 +129,14 @@ Result ContextImpl::CheckView(ID3D11View* view, const TextureInfo& info, const c
     return Success();
 }
 
-bool ContextImpl::ComputeWritesOutput(const ViewFacts& output) const {
+bool ContextImpl::ComputeWritesOutput(const ViewFacts& output, DXGI_FORMAT viewFormat) const {
     const int index = dxgi::OutputFormatIndex(output.desc.Format);
+    // The compute passes write through a UAV of the UNORM or FLOAT format, so only where the
+    // render target view has that format too: an sRGB view would have the draw encode the
+    // colour, which a UAV store does not.
     return index >= 0 && typedUavLoads_[index] && output.desc.SampleDesc.Count == 1 &&
-           (output.desc.BindFlags & D3D11_BIND_UNORDERED_ACCESS) != 0;
+           (output.desc.BindFlags & D3D11_BIND_UNORDERED_ACCESS) != 0 &&
+           viewFormat == dxgi::OutputUavFormat(index);
 }
 
 Result ContextImpl::CheckArguments(ID3D11DeviceContext* deviceContext, const InputData& input,
@@ -173,6 +177,13 @@ Result ContextImpl::CheckArguments(ID3D11DeviceContext* deviceContext, const Inp
                         static_cast<int>(desc.ViewDimension),
                         multisampled ? "TEXTURE2DMS" : "TEXTURE2D");
         }
+        if (!dxgi::IsFloatReadableView(desc.Format)) {
+            return Fail(Status::UnsupportedTextureFormat,
+                        "%s has DXGI_FORMAT %d, which the shaders cannot read as float (a depth "
+                        "buffer is viewed as R32_FLOAT, R24_UNORM_X8_TYPELESS, R16_UNORM or "
+                        "R32_FLOAT_X8X24_TYPELESS)",
+                        names[i], static_cast<int>(desc.Format));
+        }
         Result r = CheckView(view, inputs[i]->info, names[i], sizes[i], samples[i], facts[i]);
         if (!r) return r;
     }
@@ -203,7 +214,7 @@ Result ContextImpl::CheckArguments(ID3D11DeviceContext* deviceContext, const Inp
                         names[i]);
         }
     }
-    call->composite = !ComputeWritesOutput(call->target);
+    call->composite = !ComputeWritesOutput(call->target, rtv.Format);
     return Success();
 }
 

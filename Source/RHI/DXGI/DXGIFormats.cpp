@@ -67,6 +67,19 @@ DXGI_FORMAT ReadableViewFormat(DXGI_FORMAT format) {
     }
 }
 
+bool IsFloatReadableView(DXGI_FORMAT format) {
+    switch (format) {
+        case DXGI_FORMAT_R24_UNORM_X8_TYPELESS:
+        case DXGI_FORMAT_R32_FLOAT_X8X24_TYPELESS:
+            return true;
+        case DXGI_FORMAT_UNKNOWN:
+            return false;
+        default:
+            // A colour format reads as itself exactly where ReadableViewFormat keeps it.
+            return ReadableViewFormat(format) == format;
+    }
+}
+
 DXGI_FORMAT RenderTargetFormat(DXGI_FORMAT format) {
     switch (format) {
         case DXGI_FORMAT_R8G8B8A8_TYPELESS:

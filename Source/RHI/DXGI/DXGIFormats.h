@@ -28,6 +28,9 @@ const char* OutputQualifier(int index);
 // or typeless depth format read as its depth, a colour format as itself; UNKNOWN for a format the
 // shaders cannot read as float (integer or typeless colour formats).
 DXGI_FORMAT ReadableViewFormat(DXGI_FORMAT resourceFormat);
+// Whether a shader resource view of this format reads as float: ReadableViewFormat's results
+// (the depth formats' views among them) and nothing else.
+bool IsFloatReadableView(DXGI_FORMAT viewFormat);
 // The render target view format of an output resource (a typeless one as UNORM or FLOAT).
 DXGI_FORMAT RenderTargetFormat(DXGI_FORMAT resourceFormat);
 DXGI_FORMAT ToDxgiFormat(core::TargetFormat format);
