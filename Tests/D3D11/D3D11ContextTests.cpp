@@ -242,10 +242,13 @@ struct Snapshot {
             keep(v);
         ID3D11RenderTargetView* rtvs[8] = {};
         ID3D11DepthStencilView* dsv = nullptr;
-        c->OMGetRenderTargets(8, rtvs, &dsv);
+        ID3D11UnorderedAccessView* pixelUavs[8] = {};
+        c->OMGetRenderTargetsAndUnorderedAccessViews(8, rtvs, &dsv, 0, 8, pixelUavs);
         for (ID3D11RenderTargetView* v : rtvs)
             keep(v);
         keep(dsv);
+        for (ID3D11UnorderedAccessView* v : pixelUavs)
+            keep(v);
         ID3D11BlendState* blend = nullptr;
         float factor[4] = {};
         UINT mask = 0;
@@ -324,9 +327,15 @@ TEST(D3D11Context, RestoresEveryPieceOfStateItTouches) {
     uv.ViewDimension = D3D11_UAV_DIMENSION_BUFFER;
     uv.Buffer.NumElements = 64;
     uv.Buffer.Flags = D3D11_BUFFER_UAV_FLAG_RAW;
-    ComRef<ID3D11UnorderedAccessView> uavs[8];
+    ComRef<ID3D11UnorderedAccessView> uavs[8], pixelUav[2];
     for (auto& u : uavs)
         CheckHr(device->CreateUnorderedAccessView(ub.Get(), &uv, u.Out()), "CreateUAV");
+    ComRef<ID3D11Buffer> pixelBuffer[2];
+    for (int i = 0; i < 2; ++i) {
+        CheckHr(device->CreateBuffer(&ud, nullptr, pixelBuffer[i].Out()), "CreateBuffer");
+        CheckHr(device->CreateUnorderedAccessView(pixelBuffer[i].Get(), &uv, pixelUav[i].Out()),
+                "CreateUAV");
+    }
     // A render target, and another texture for the shader resource slots (one texture bound both
     // ways would be unbound from the one by the other).
     D3D11TestTexture other = d.MakeRenderTarget(DXGI_FORMAT_R8G8B8A8_UNORM, 16, 16, 1, false);
@@ -382,8 +391,12 @@ TEST(D3D11Context, RestoresEveryPieceOfStateItTouches) {
         for (int i = 0; i < 8; ++i)
             bound[i] = uavs[i].Get();
         c->CSSetUnorderedAccessViews(0, 8, bound, nullptr);
+        // The render target in slot 0, pixel shader UAVs in slots 2 and 3 (the library's draw
+        // binds slot 0 only).
         ID3D11RenderTargetView* rtv = other.renderTargetView.Get();
-        c->OMSetRenderTargets(1, &rtv, dsv.Get());
+        ID3D11UnorderedAccessView* pixelUavs[2] = {pixelUav[0].Get(), pixelUav[1].Get()};
+        const UINT counts[2] = {~0u, ~0u};
+        c->OMSetRenderTargetsAndUnorderedAccessViews(1, &rtv, dsv.Get(), 2, 2, pixelUavs, counts);
         const float factor[4] = {0.1f, 0.2f, 0.3f, 0.4f};
         c->OMSetBlendState(blend.Get(), factor, 0x0000f00fu);
         c->OMSetDepthStencilState(depthState.Get(), 7);

@@ -47,8 +47,8 @@ using InputData = InputDataOf<Texture>;
 // has D3D11_BIND_UNORDERED_ACCESS, one sample, a format of R8G8B8A8_UNORM, R16G16B16A16_FLOAT or
 // R32G32B32A32_FLOAT (or their typeless formats viewed as those, not sRGB) that the device loads
 // from typed UAVs, and the blend mode is not custom; otherwise a full-screen pixel pass draws it
-// with the blend state, in every sample. The output must not be bound for reading in any stage: D3D11 unbinds a resource
-// from its shader resource slots when it is bound for writing.
+// with the blend state, in every sample. The output must not be bound for reading in any stage:
+// D3D11 unbinds a resource from its shader resource slots when it is bound for writing.
 struct OutputTarget {
     ID3D11RenderTargetView* renderTargetView = nullptr;
     TextureInfo info;
@@ -61,9 +61,10 @@ public:
     // Runs the passes on `deviceContext`. Every piece of state it sets is restored before it
     // returns: the compute and pixel stages' shaders, constant buffers, shader resources, samplers
     // and (compute) unordered access views; the vertex, hull, domain and geometry shaders; the
-    // render targets and depth-stencil view; viewports and scissor rectangles; the blend state,
-    // its factor and sample mask; the depth-stencil state and stencil reference; the rasterizer
-    // state; the input layout; the primitive topology; predication. A failure runs nothing.
+    // render targets, depth-stencil view and output-merger UAVs; viewports and scissor rectangles;
+    // the blend state, its factor and sample mask; the depth-stencil state and stencil reference;
+    // the rasterizer state; the input layout; the primitive topology; predication. A failure runs
+    // nothing.
     virtual Result RenderAO(ID3D11DeviceContext* deviceContext, const InputData& input,
                             const Parameters& parameters, const OutputData& output) = 0;
 

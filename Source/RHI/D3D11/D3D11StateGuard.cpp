@@ -32,7 +32,9 @@ StateGuard::StateGuard(ID3D11DeviceContext* context) : context_(context) {
     c->HSGetShader(&hullShader_, nullptr, nullptr);
     c->DSGetShader(&domainShader_, nullptr, nullptr);
     c->GSGetShader(&geometryShader_, nullptr, nullptr);
-    c->OMGetRenderTargets(D3D11_SIMULTANEOUS_RENDER_TARGET_COUNT, renderTargets_, &depthStencil_);
+    c->OMGetRenderTargetsAndUnorderedAccessViews(D3D11_SIMULTANEOUS_RENDER_TARGET_COUNT,
+                                                 renderTargets_, &depthStencil_, 0, kUavSlots,
+                                                 pixelUavs_);
     c->OMGetBlendState(&blend_, blendFactor_, &sampleMask_);
     c->OMGetDepthStencilState(&depthStencilState_, &stencilRef_);
     c->RSGetState(&rasterizer_);
@@ -43,11 +45,11 @@ StateGuard::StateGuard(ID3D11DeviceContext* context) : context_(context) {
     c->IAGetInputLayout(&inputLayout_);
     c->IAGetPrimitiveTopology(&topology_);
     c->GetPredication(&predicate_, &predicateValue_);
-    // The passes run unpredicated, and with no render target or depth-stencil view of the
-    // application's bound: D3D11 would unbind (read as zero) a depth buffer the compute passes
-    // read while it is still bound as a writable depth-stencil view.
+    // The passes run unpredicated, and with no render target, depth-stencil view or UAV of the
+    // application's bound to the output merger: D3D11 would unbind (read as zero) a depth buffer
+    // the compute passes read while it is still bound as a writable depth-stencil view.
     c->SetPredication(nullptr, FALSE);
-    c->OMSetRenderTargets(0, nullptr, nullptr);
+    c->OMSetRenderTargetsAndUnorderedAccessViews(0, nullptr, nullptr, 0, 0, nullptr, nullptr);
 }
 
 StateGuard::~StateGuard() {
@@ -60,7 +62,7 @@ void StateGuard::Restore() {
     // meets one of its resources still bound for writing (which D3D11 would refuse by unbinding).
     ID3D11UnorderedAccessView* noUavs[kUavSlots] = {};
     c->CSSetUnorderedAccessViews(0, kUavSlots, noUavs, nullptr);
-    c->OMSetRenderTargets(0, nullptr, nullptr);
+    c->OMSetRenderTargetsAndUnorderedAccessViews(0, nullptr, nullptr, 0, 0, nullptr, nullptr);
     c->CSSetShader(computeShader_, nullptr, 0);
     c->CSSetConstantBuffers(0, 1, &compute_.constants);
     c->CSSetShaderResources(0, kResourceSlots, compute_.views);
@@ -78,7 +80,20 @@ void StateGuard::Restore() {
     c->HSSetShader(hullShader_, nullptr, 0);
     c->DSSetShader(domainShader_, nullptr, 0);
     c->GSSetShader(geometryShader_, nullptr, 0);
-    c->OMSetRenderTargets(D3D11_SIMULTANEOUS_RENDER_TARGET_COUNT, renderTargets_, depthStencil_);
+    // The render targets up to the last one bound, then the UAVs from the first one bound after
+    // them (D3D11 places the UAV slots after the render targets').
+    UINT targets = 0, firstUav = kUavSlots;
+    for (UINT i = 0; i < D3D11_SIMULTANEOUS_RENDER_TARGET_COUNT; ++i)
+        if (renderTargets_[i] != nullptr) targets = i + 1;
+    for (UINT i = kUavSlots; i-- > targets;)
+        if (pixelUavs_[i] != nullptr) firstUav = i;
+    if (firstUav == kUavSlots) {
+        c->OMSetRenderTargets(targets, renderTargets_, depthStencil_);
+    } else {
+        c->OMSetRenderTargetsAndUnorderedAccessViews(targets, renderTargets_, depthStencil_,
+                                                     firstUav, kUavSlots - firstUav,
+                                                     pixelUavs_ + firstUav, keepCounters);
+    }
     c->OMSetBlendState(blend_, blendFactor_, sampleMask_);
     c->OMSetDepthStencilState(depthStencilState_, stencilRef_);
     c->RSSetState(rasterizer_);
@@ -103,6 +118,7 @@ void StateGuard::Restore() {
     Drop(geometryShader_);
     Drop(renderTargets_);
     Drop(depthStencil_);
+    Drop(pixelUavs_);
     Drop(blend_);
     Drop(depthStencilState_);
     Drop(rasterizer_);

@@ -39,6 +39,8 @@ private:
     ID3D11GeometryShader* geometryShader_ = nullptr;
     ID3D11RenderTargetView* renderTargets_[D3D11_SIMULTANEOUS_RENDER_TARGET_COUNT] = {};
     ID3D11DepthStencilView* depthStencil_ = nullptr;
+    // The output merger's UAVs (pixel shaders'), in the slots after the render targets.
+    ID3D11UnorderedAccessView* pixelUavs_[D3D11_PS_CS_UAV_REGISTER_COUNT] = {};
     ID3D11BlendState* blend_ = nullptr;
     FLOAT blendFactor_[4] = {};
     UINT sampleMask_ = 0;
