@@ -59,6 +59,25 @@ inline double Median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
+// One configuration's frames as a D3D benchmark prints them: each frame's timings collected, then
+// one row of the medians, in total and per pass.
+struct TimedFrames {
+    std::vector<double> totals;
+    std::vector<std::string> passNames;
+    std::vector<std::vector<double>> passMs;
+    void Add(const PassTimings& t) {
+        totals.push_back(t.totalMilliseconds);
+        passMs.resize(t.count);
+        passNames.resize(t.count);
+        for (uint32_t i = 0; i < t.count; ++i) {
+            passNames[i] = t.passes[i].pass;
+            passMs[i].push_back(t.passes[i].milliseconds);
+        }
+    }
+    // "size configuration total-ms wall-ms  pass ms ...", under the header the benchmarks print.
+    std::string Row(const std::string& size, const std::string& configuration, double wallMs) const;
+};
+
 // false (with the message on stderr) when `size` is not WxH.
 inline bool ParseBenchmarkSize(const std::string& size, uint32_t* w, uint32_t* h) {
     if (std::sscanf(size.c_str(), "%ux%u", w, h) != 2 || *w == 0 || *h == 0) {
@@ -66,6 +85,17 @@ inline bool ParseBenchmarkSize(const std::string& size, uint32_t* w, uint32_t* h
         return false;
     }
     return true;
+}
+
+inline std::string TimedFrames::Row(const std::string& size, const std::string& configuration,
+                                    double wallMs) const {
+    char row[512];
+    int n = std::snprintf(row, sizeof(row), "%-10s %-34s %9.4f %9.3f  ", size.c_str(),
+                          configuration.c_str(), Median(totals), wallMs);
+    for (size_t i = 0; i < passNames.size() && n < 480; ++i)
+        n += std::snprintf(row + n, sizeof(row) - size_t(n), " %s %.4f", passNames[i].c_str(),
+                           Median(passMs[i]));
+    return row;
 }
 
 // The view's camera and its ray-cast depth buffers; prints the sky fraction.

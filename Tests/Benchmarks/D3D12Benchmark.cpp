@@ -112,9 +112,6 @@ int main(int argc, char** argv) {
                     out.target.resource = output.resource.Get();
                     out.target.state = output.state;
                     out.target.info = {w, h, 1};
-                    std::vector<double> totals;
-                    std::vector<std::vector<double>> passMs;
-                    std::vector<std::string> passNames;
                     hbao::Result r;
                     const auto warmStart = std::chrono::steady_clock::now();
                     do {
@@ -137,6 +134,7 @@ int main(int argc, char** argv) {
                                      r.detail);
                         return 1;
                     }
+                    hbao::testing::TimedFrames timed;
                     for (uint32_t frame = warmup; frame < warmup + frames; ++frame) {
                         hbao::PassTimings t;
                         const hbao::Result got = context->GetCallTimings(firstCall + frame, &t);
@@ -145,23 +143,10 @@ int main(int argc, char** argv) {
                                          config.name);
                             return 1;
                         }
-                        totals.push_back(t.totalMilliseconds);
-                        passMs.resize(t.count);
-                        passNames.resize(t.count);
-                        for (uint32_t i = 0; i < t.count; ++i) {
-                            passNames[i] = t.passes[i].pass;
-                            passMs[i].push_back(t.passes[i].milliseconds);
-                        }
+                        timed.Add(t);
                     }
-                    char row[512];
-                    int n =
-                        std::snprintf(row, sizeof(row), "%-10s %-34s %9.4f %9.3f  ", size.c_str(),
-                                      (std::string(view.name) + "/" + config.name).c_str(),
-                                      hbao::testing::Median(totals), wall);
-                    for (size_t i = 0; i < passNames.size() && n < 480; ++i)
-                        n += std::snprintf(row + n, sizeof(row) - size_t(n), " %s %.4f",
-                                           passNames[i].c_str(), hbao::testing::Median(passMs[i]));
-                    table.push_back(row);
+                    table.push_back(
+                        timed.Row(size, std::string(view.name) + "/" + config.name, wall));
                 }
             }
         }
