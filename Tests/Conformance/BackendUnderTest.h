@@ -152,6 +152,8 @@ std::unique_ptr<BackendUnderTest> MakeVulkanBackend();
 enum class GLPath { Compute, ForcedFragment, GL32 };
 std::unique_ptr<BackendUnderTest> MakeGLBackend(GLPath path);
 std::unique_ptr<BackendUnderTest> MakeD3D12Backend();
-std::unique_ptr<BackendUnderTest> MakeD3D11Backend();
+// typedLoads: on a forwarding device that reports typed UAV loads of the output formats, so that
+// the compute passes write the output (Tests/D3D11/TypedUavLoadsDevice.h).
+std::unique_ptr<BackendUnderTest> MakeD3D11Backend(bool typedLoads);
 
 }  // namespace hbao::testing

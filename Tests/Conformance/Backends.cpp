@@ -37,7 +37,8 @@ const Entry kBackends[] = {
     {"D3D12", [] { return MakeD3D12Backend(); }},
 #endif
 #ifdef HBAO_D3D11_BACKEND
-    {"D3D11", [] { return MakeD3D11Backend(); }},
+    {"D3D11", [] { return MakeD3D11Backend(false); }},
+    {"D3D11TypedLoads", [] { return MakeD3D11Backend(true); }},
 #endif
 };
 

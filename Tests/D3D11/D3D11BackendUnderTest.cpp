@@ -6,6 +6,7 @@
 #include "../Conformance/BackendUnderTest.h"
 #include "D3D11TestDevice.h"
 #include "RHI/D3D11/D3D11Context.h"
+#include "TypedUavLoadsDevice.h"
 
 namespace hbao::testing {
 namespace {
@@ -22,26 +23,33 @@ DXGI_FORMAT ToDxgi(OutputFormat f) {
     return DXGI_FORMAT_UNKNOWN;
 }
 
+// typedLoads: the context is made on TypedUavLoadsDevice, so the compute passes write every
+// single-sampled output (the backend "D3D11TypedLoads", on wined3d).
 class D3D11Backend final : public BackendUnderTest {
 public:
+    explicit D3D11Backend(bool typedLoads) : typedLoads_(typedLoads) {}
     ~D3D11Backend() override {
         ReleaseFrame();
         ReleaseContext();
     }
-    std::string Name() const override { return "D3D11"; }
+    std::string Name() const override { return typedLoads_ ? "D3D11TypedLoads" : "D3D11"; }
     std::string Describe() const override { return device_.Describe(); }
     std::string DeviceError() const override { return device_.error(); }
     bool ComputeWritesOutput(OutputFormat f) const override {
-        return device_.TypedUavLoads(ToDxgi(f));
+        return typedLoads_ || device_.TypedUavLoads(ToDxgi(f));
     }
 
     Result CreateContext(const ContextOptions& options) override {
         ReleaseContext();
         d3d11::ContextCreateInfo info;
         info.device = device_.Device();
+        TypedUavLoadsDevice* loads = nullptr;
+        if (typedLoads_) info.device = loads = new TypedUavLoadsDevice(device_.Device());
         info.enableTimestamps = options.timestamps;
         info.blurPasses = options.blurPasses;
-        return d3d11::CreateContext(info, &context_);
+        const Result r = d3d11::CreateContext(info, &context_);
+        if (loads != nullptr) loads->Release();  // the context holds its own reference
+        return r;
     }
     void ReleaseContext() override {
         if (context_ != nullptr) context_->Release();
@@ -153,6 +161,7 @@ private:
         return set != nullptr ? set->Find(id) : nullptr;
     }
 
+    bool typedLoads_;
     D3D11TestDevice device_;
     d3d11::Context* context_ = nullptr;
     D3D11TestTexture depth_, second_, normals_, out_;
@@ -160,8 +169,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<BackendUnderTest> MakeD3D11Backend() {
-    return std::make_unique<D3D11Backend>();
+std::unique_ptr<BackendUnderTest> MakeD3D11Backend(bool typedLoads) {
+    return std::make_unique<D3D11Backend>(typedLoads);
 }
 
 }  // namespace hbao::testing

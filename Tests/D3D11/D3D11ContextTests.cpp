@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <hbao/D3D11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "D3D11TestDevice.h"
 #include "ProceduralScene.h"
+#include "TypedUavLoadsDevice.h"
 
 namespace hbao::testing {
 namespace {
@@ -595,6 +597,84 @@ TEST(D3D11Context, AnSrgbOutputViewGetsTheAOEncoded) {
     }
     EXPECT_GT(grey, 10u) << "too few texels between black and white to tell the encodings apart";
     context->Release();
+}
+
+// The pass names of a call's timings, waiting (a few seconds at most) until they are back.
+std::vector<std::string> PassNames(d3d11::Context* context) {
+    PassTimings timings;
+    for (int i = 0; i < 5000 && !timings.valid; ++i) {
+        if (!context->GetTimings(&timings)) break;
+        if (!timings.valid) Sleep(1);
+    }
+    std::vector<std::string> names;
+    for (uint32_t i = 0; i < timings.count; ++i)
+        names.push_back(timings.passes[i].pass);
+    return names;
+}
+
+// On a device that loads the output formats from typed UAVs, the compute passes write the output
+// through the context's UAV of it (no composite pass in the plan), and what they write is what
+// the composite draws on the same device without those loads (within 1/255): the AO in RGB, the
+// alpha kept. A
+// second output texture gets a UAV of its own; repeated calls make no object. Run on wined3d
+// only (WindowsD3D11.ContextTestsUnderWine), through TypedUavLoadsDevice, which says why.
+TEST(D3D11Context, ComputeWrittenOutputEqualsTheCompositesWhereTypedLoadsAreReported) {
+    D3D11TestDevice& d = Device();
+    ASSERT_TRUE(d.ok()) << d.error();
+    ASSERT_FALSE(d.TypedUavLoads(DXGI_FORMAT_R32G32B32A32_FLOAT))
+        << "the runtime now reports typed UAV loads itself: this test's forwarding device is not "
+           "needed any more";
+    auto* loads = new TypedUavLoadsDevice(d.Device());
+    d3d11::ContextCreateInfo info;
+    info.device = loads;
+    info.enableTimestamps = true;
+    d3d11::Context* compute = nullptr;
+    Result r = d3d11::CreateContext(info, &compute);
+    loads->Release();  // the context holds its own reference
+    ASSERT_TRUE(r) << r.detail;
+    d3d11::Context* composite = MakeContext(d, true);
+    ASSERT_NE(composite, nullptr);
+    Frame f = MakeFrame(d);
+    Parameters parameters;
+    parameters.radius = 4.0f;
+    const float clear[4] = {1, 1, 1, 0.25f};
+    d.Clear(f.output, clear);
+    ASSERT_TRUE(r = composite->RenderAO(d.Context(), f.input, parameters, f.out)) << r.detail;
+    const std::vector<float> drawn = d.Read(f.output.texture.Get(), 0);
+    const std::vector<std::string> drawnPasses = PassNames(composite);
+    EXPECT_NE(std::find(drawnPasses.begin(), drawnPasses.end(), "Composite"), drawnPasses.end());
+
+    D3D11TestTexture second =
+        d.MakeRenderTarget(DXGI_FORMAT_R32G32B32A32_FLOAT, kWidth, kHeight, 1, true);
+    for (D3D11TestTexture* target : {&f.output, &second, &f.output}) {
+        d.Clear(*target, clear);
+        d3d11::OutputData out = f.out;
+        out.target.renderTargetView = target->renderTargetView.Get();
+        ASSERT_TRUE(r = compute->RenderAO(d.Context(), f.input, parameters, out)) << r.detail;
+        const std::vector<std::string> passes = PassNames(compute);
+        ASSERT_FALSE(passes.empty());
+        EXPECT_EQ(std::find(passes.begin(), passes.end(), "Composite"), passes.end())
+            << "the composite ran where the compute passes could write the output";
+        const std::vector<float> written = d.Read(target->texture.Get(), 0);
+        ASSERT_EQ(written.size(), drawn.size());
+        double worst = 0.0;
+        for (size_t i = 0; i < written.size(); ++i)
+            worst = std::max(worst, double(std::abs(written[i] - drawn[i])));
+        // Not bit-equal: the composite draws the blurred AO from the FinalAO target (R16F)
+        // before the power exponent, where the compute pass writes its FP32 value; the output
+        // tolerance of the conformance suite (1/255) covers that rounding (measured: 0.25/255).
+        EXPECT_LE(worst, 1.0 / 255.0) << "the compute-written output differs from the composite's";
+    }
+    // Both textures have their views now: more calls create nothing.
+    const unsigned long references = d.DeviceReferences();
+    for (int i = 0; i < 4; ++i) {
+        d3d11::OutputData out = f.out;
+        out.target.renderTargetView = (i % 2 == 0 ? second : f.output).renderTargetView.Get();
+        ASSERT_TRUE(r = compute->RenderAO(d.Context(), f.input, parameters, out)) << r.detail;
+    }
+    EXPECT_EQ(d.DeviceReferences(), references);
+    compute->Release();
+    composite->Release();
 }
 
 TEST(D3D11Context, ReleaseLeavesNoObjectOfItsOwnAlive) {

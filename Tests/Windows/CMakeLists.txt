@@ -185,13 +185,17 @@ if(TARGET hbao_d3d11)
                            VERBATIM)
     endforeach()
     if(hbao_dxvk_why STREQUAL "")
+        # Not the forced typed-load test (TypedUavLoadsDevice.h): DXVK compiles a typed UAV load
+        # only where the Vulkan device reads storage images without a format, which it reports
+        # lavapipe does not.
         add_test(NAME WindowsD3D11.ContextTestsUnderDXVK
                  COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
-                         ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_tests.exe)
+                         ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_tests.exe
+                         "--gtest_filter=-*ComputeWrittenOutputEqualsTheComposites*")
         add_test(NAME WindowsD3D11.ConformanceUnderDXVK
                  COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
                          ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_conformance_tests.exe
-                         "--gtest_filter=*D3D11*")
+                         "--gtest_filter=*D3D11*:-*D3D11TypedLoads*")
         add_test(NAME WindowsD3D11.SceneFramesAgreeWithVulkanUnderDXVK
                  COMMAND bash ${HBAO_RUN_UNDER_WINE} --display --native d3d11 --native dxgi
                          ${HBAO_WINE_DXVK_DIR}/hbao_d3d11_scene_agreement.exe
