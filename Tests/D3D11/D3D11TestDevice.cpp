@@ -240,7 +240,7 @@ void D3D11TestDevice::Clear(D3D11TestTexture& t, const float colour[4]) {
     context_->ClearRenderTargetView(t.renderTargetView.Get(), colour);
 }
 
-void D3D11TestDevice::UploadSamples(D3D11TestTexture& t, const std::vector<float>& values) {
+ComRef<ID3D11Buffer> D3D11TestDevice::SizeConstants(const D3D11TestTexture& t) {
     const uint32_t size[4] = {t.width, t.height, t.samples, 0};
     D3D11_BUFFER_DESC cb{};
     cb.ByteWidth = sizeof(size);
@@ -249,6 +249,11 @@ void D3D11TestDevice::UploadSamples(D3D11TestTexture& t, const std::vector<float
     D3D11_SUBRESOURCE_DATA cbData{size, 0, 0};
     ComRef<ID3D11Buffer> constants;
     CheckHr(device_->CreateBuffer(&cb, &cbData, constants.Out()), "CreateBuffer (sample size)");
+    return constants;
+}
+
+void D3D11TestDevice::UploadSamples(D3D11TestTexture& t, const std::vector<float>& values) {
+    ComRef<ID3D11Buffer> constants = SizeConstants(t);
     D3D11_BUFFER_DESC sb{};
     sb.ByteWidth = static_cast<UINT>(values.size() * sizeof(float));
     sb.Usage = D3D11_USAGE_IMMUTABLE;
@@ -331,14 +336,7 @@ std::vector<float> D3D11TestDevice::Read(ID3D11Texture2D* texture, uint32_t laye
 
 std::vector<float> D3D11TestDevice::ReadSamples(D3D11TestTexture& t) {
     const size_t count = size_t{t.width} * t.height * t.samples;
-    const uint32_t size[4] = {t.width, t.height, t.samples, 0};
-    D3D11_BUFFER_DESC cb{};
-    cb.ByteWidth = sizeof(size);
-    cb.Usage = D3D11_USAGE_IMMUTABLE;
-    cb.BindFlags = D3D11_BIND_CONSTANT_BUFFER;
-    D3D11_SUBRESOURCE_DATA cbData{size, 0, 0};
-    ComRef<ID3D11Buffer> constants;
-    CheckHr(device_->CreateBuffer(&cb, &cbData, constants.Out()), "CreateBuffer (sample size)");
+    ComRef<ID3D11Buffer> constants = SizeConstants(t);
     D3D11_BUFFER_DESC rb{};
     rb.ByteWidth = static_cast<UINT>(count * 16);
     rb.Usage = D3D11_USAGE_DEFAULT;

@@ -88,6 +88,9 @@ public:
     std::vector<uint32_t> ReadBuffer(ID3D11Buffer* buffer);
 
 private:
+    // The helpers' constant buffer (D3D12TestShaders.hlsl's Size): t's width, height, samples.
+    ComRef<ID3D11Buffer> SizeConstants(const D3D11TestTexture& t);
+
     std::string error_;
     D3D_DRIVER_TYPE driver_ = D3D_DRIVER_TYPE_HARDWARE;
     ComRef<ID3D11Device> device_;
