@@ -48,3 +48,8 @@ if(HBAO_FUZZ)
     target_link_libraries(hbao_plugin_settings PUBLIC hbao_core
                           PRIVATE nlohmann_json::nlohmann_json hbao_warnings)
 endif()
+
+# Integrations with engines we did not write, each built where its engine is found.
+if(NOT WIN32 AND NOT HBAO_FUZZ)
+    add_subdirectory(Integrations/Ogre)
+endif()

@@ -75,6 +75,7 @@ add_subdirectory(SceneTests)
 add_subdirectory(GroundTruth)
 add_subdirectory(Stress)
 add_subdirectory(GL)
+add_subdirectory(Engines/Ogre)
 
 # Packaging: an engine's CMake finds the installed plugin with find_package. Not in sanitizer
 # builds: their libraries need the sanitizer runtime, which an engine's build does not link.

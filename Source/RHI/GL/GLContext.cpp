@@ -75,7 +75,12 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                                   renderer.find("SwiftShader") != std::string::npos;
     fusedBlur_ = compute_ && (info.blurPasses == BlurPasses::Fused ||
                               (info.blurPasses == BlurPasses::Auto && !softwareRenderer));
-    directStateAccess_ = gl_.GetTextureParameteriv != nullptr &&
+    // A texture's target is asked with GL_TEXTURE_TARGET, which Mesa refuses (GL_INVALID_ENUM)
+    // outside a core profile: a compatibility context (OGRE's GL3Plus makes one) binds instead.
+    GLint profileMask = 0;
+    gl_.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &profileMask);
+    const bool coreProfile = (profileMask & GL_CONTEXT_CORE_PROFILE_BIT) != 0;
+    directStateAccess_ = coreProfile && gl_.GetTextureParameteriv != nullptr &&
                          gl_.GetTextureLevelParameteriv != nullptr &&
                          (version >= 45 || HasExtension("GL_ARB_direct_state_access"));
     gl_.GetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTextureSize_);
