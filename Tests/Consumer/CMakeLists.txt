@@ -42,3 +42,13 @@ if(HBAO_PLUGIN_SOURCE_DIR)
                    ${HBAO_PLUGIN_SOURCE_DIR}/Tools/PrintConsoleVariableTable.cpp)
     target_link_libraries(cvar_table_on_plugin_sources PRIVATE plugin_from_sources)
 endif()
+
+# The optional OGRE component, where the package has it: found by name, linked, and its media
+# where the package says.
+if(HBAOPlus_OGRE)
+    find_package(HBAOPlus CONFIG REQUIRED COMPONENTS Ogre)
+    add_executable(consumer_ogre ogre_main.cpp)
+    target_link_libraries(consumer_ogre PRIVATE HBAOPlus::hbao_ogre)
+    target_compile_definitions(consumer_ogre PRIVATE
+                               HBAO_OGRE_MEDIA_DIR="${HBAOPlus_OGRE_MEDIA_DIR}")
+endif()
