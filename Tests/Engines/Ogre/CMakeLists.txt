@@ -39,5 +39,10 @@ add_test(NAME OgreSample.WritesTheCourtyardWithAndWithoutHBAO
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sample-run
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/SampleTest.cmake)
 set_tests_properties(OgreSample.WritesTheCourtyardWithAndWithoutHBAO PROPERTIES TIMEOUT 120)
+if(HBAO_SANITIZE)
+    target_sources(hbao_ogre_tests PRIVATE KeepModulesLoaded.cpp)
+    target_sources(hbao_ogre_sample PRIVATE KeepModulesLoaded.cpp)
+endif()
+
 add_executable(hbao_ogre_png_check OgreSampleCheck.cpp)
 target_link_libraries(hbao_ogre_png_check PRIVATE PkgConfig::STB hbao_warnings)
