@@ -14,7 +14,8 @@ int main() {
     text << file.rdbuf();
     const std::string wanted = std::string("compositor ") + hbao::ogre::kCompositorName;
     const std::string pass = std::string("render_custom ") + hbao::ogre::kCustomPassName;
-    if (text.str().find(wanted) == std::string::npos || text.str().find(pass) == std::string::npos) {
+    if (text.str().find(wanted) == std::string::npos ||
+        text.str().find(pass) == std::string::npos) {
         std::fprintf(stderr, "%s/HBAOPlus.compositor has no \"%s\" with \"%s\"\n",
                      HBAO_OGRE_MEDIA_DIR, wanted.c_str(), pass.c_str());
         return 1;

@@ -390,6 +390,21 @@ TEST_F(OgreIntegration, BadCompositorInputsAreRefusedWithTheReason) {
     Frame();
 }
 
+// An application that deletes OGRE's Root before the integration: OgreHBAO sees the Root gone,
+// touches nothing of OGRE's, and its destructor returns (OGRE's GL context, and every GL object
+// of the HBAO+ context in it, went with the Root).
+TEST_F(OgreIntegration, DestroyedAfterTheRootReturnsCleanly) {
+    ASSERT_TRUE(hbao_->AddToViewport(app_->viewport()));
+    Frame();
+    Gl<PFNGLDEBUGMESSAGECALLBACKPROC>("glDebugMessageCallback")(nullptr, nullptr);
+    for (const std::string& m : DebugMessages())
+        ADD_FAILURE() << m;
+    DebugMessages().clear();
+    app_.reset();
+    hbao_.reset();
+    SUCCEED();
+}
+
 // The GL objects alive now, by name, of every kind the HBAO+ context makes.
 std::set<std::pair<int, GLuint>> LiveGLObjects() {
     using IsFunction = GLboolean(APIENTRY*)(GLuint);

@@ -68,7 +68,13 @@ struct OgreHBAO::State : public plugin::EngineAdapter,
             level == plugin::LogLevel::Error     ? Ogre::LML_CRITICAL
             : level == plugin::LogLevel::Warning ? Ogre::LML_WARNING
                                                  : Ogre::LML_NORMAL;
-        Ogre::LogManager::getSingleton().logMessage(std::string("HBAO+: ") + message, ogreLevel);
+        // After the Root (and its log) went, the lines go to stderr.
+        Ogre::LogManager* logs = Ogre::LogManager::getSingletonPtr();
+        if (logs != nullptr) {
+            logs->logMessage(std::string("HBAO+: ") + message, ogreLevel);
+        } else {
+            std::fprintf(stderr, "HBAO+: %s\n", message);
+        }
     }
 
     // FrameListener: the console's snapshot of the frame, and the compositors in step with it.
@@ -152,11 +158,14 @@ struct OgreHBAO::State : public plugin::EngineAdapter,
         }
 
         gl::InputData input;
-        const uint32_t depthSamples = std::max(1u, depth->getFSAA());
-        input.depthTexture.target = depthSamples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+        // OGRE's GL render systems draw a multisampled render texture into a multisampled
+        // renderbuffer and resolve it into the texture, which stays single-sampled (not run
+        // here: the tests' window has no FSAA; a texture of another kind is refused by the
+        // context, naming its target).
+        input.depthTexture.target = GL_TEXTURE_2D;
         depth->getCustomAttribute("GLID", &input.depthTexture.name);
         input.depthTexture.info = {static_cast<uint32_t>(depth->getWidth()),
-                                   static_cast<uint32_t>(depth->getHeight()), depthSamples};
+                                   static_cast<uint32_t>(depth->getHeight()), 1};
         input.depth.type = DepthType::HardwareDepths;
         input.depth.projection =
             ProjectionOf(*camera, depthFlipped, rs.isReverseDepthBufferEnabled());
@@ -195,7 +204,9 @@ plugin::StartupResult OgreHBAO::StartUp(const OgreOptions& options) {
         plugin::StartupResult r;
         r.status = status;
         r.detail = why;
-        Ogre::LogManager::getSingleton().logMessage("HBAO+: " + why, Ogre::LML_CRITICAL);
+        if (Ogre::LogManager* logs = Ogre::LogManager::getSingletonPtr()) {
+            logs->logMessage("HBAO+: " + why, Ogre::LML_CRITICAL);
+        }
         return r;
     };
     if (s.plugin.Started()) {
