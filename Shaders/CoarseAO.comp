@@ -44,26 +44,6 @@ float hbaoSliceDepthAt(vec3 uvw) {
 float hbaoSliceDepthAt(vec3 uvw) { return textureLod(sliceDepth, uvw, 0.0).r; }
 #endif
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
-#if defined(HBAO_PROFILE_SLICE_NORMALS) || defined(HBAO_PROFILE_WRITE_SLICE_NORMALS)
-layout(std430, set = 0, binding = HBAO_SLOT_COUNT + 1) buffer SliceNormals {
-    uint sliceNormalWords[];
-};
-uint hbaoSliceTexelIndex(ivec2 q, int slice) {
-    uvec2 size = uvec2(hbao.quarterSize);
-    return (uint(slice) * size.y + uint(q.y)) * size.x + uint(q.x);
-}
-vec2 hbaoSignNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
-uint hbaoPackNormal(vec3 n) {
-    n /= abs(n.x) + abs(n.y) + abs(n.z);
-    return packSnorm2x16(n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy));
-}
-vec3 hbaoUnpackNormal(uint word) {
-    vec2 e = unpackSnorm2x16(word);
-    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy);
-    return normalize(n);
-}
-#endif
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 layout(local_size_x = 4, local_size_y = 4, local_size_z = HBAO_SLICE_COUNT) in;
 #elif defined(HBAO_PROFILE_GROUP_X) && !defined(HBAO_FRAGMENT)

@@ -10,9 +10,13 @@
 #include "HBAOCommon.glsl"
 
 // Where a neighbour's view depth comes from: the full-resolution target, unless the includer reads
-// its group's depths from shared memory (it then defines this before including).
+// its group's depths from shared memory (it then defines this before including, and with it
+// HBAO_NORMAL_SOURCE_TYPE, the type of the functions' viewDepth parameter, which it then ignores).
 #ifndef HBAO_NORMAL_DEPTH
 #define HBAO_NORMAL_DEPTH(viewDepth, p) texelFetch(viewDepth, ivec3(p, 0), 0).r
+#endif
+#ifndef HBAO_NORMAL_SOURCE_TYPE
+#define HBAO_NORMAL_SOURCE_TYPE sampler2DArray
 #endif
 
 // The difference of two view positions one pixel apart along an axis whose view-XY step (the
@@ -27,7 +31,7 @@ vec3 hbaoPixelDifference(vec2 xy, vec2 axisStep, float dz, float otherZ) {
 
 // The difference along one axis: the shorter of the two one-sided differences, or the only
 // usable one (a neighbour off the image or in the sky is not used). False when neither is.
-bool hbaoAxisDifference(sampler2DArray viewDepth, ivec2 p, ivec2 axis, vec2 xy, vec2 axisStep,
+bool hbaoAxisDifference(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, ivec2 axis, vec2 xy, vec2 axisStep,
                         float z, out vec3 difference) {
     // Both neighbours are fetched unconditionally, clamped to the image, then discarded if off it.
     ivec2 size = hbaoFullSize();
@@ -46,7 +50,7 @@ bool hbaoAxisDifference(sampler2DArray viewDepth, ivec2 p, ivec2 axis, vec2 xy, 
     return haveForward || haveBackward;
 }
 
-vec3 hbaoReconstructNormal(sampler2DArray viewDepth, ivec2 p, float z) {
+vec3 hbaoReconstructNormal(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, float z) {
     vec3 n = vec3(0.0, 0.0, -1.0);
     if (hbaoIsSky(z)) return n;
     vec2 step = hbao.invFullSize * hbao.uvToViewScale;
@@ -70,5 +74,29 @@ vec3 hbaoReconstructNormal(sampler2DArray viewDepth, ivec2 p, float z) {
     }
     return n;
 }
+
+// Profiling trials only (Tests/Benchmarks/PassProfile): each slice texel's normal, packed
+// octahedrally in two 16-bit snorms, in a buffer in slice order.
+#if defined(HBAO_PROFILE_SLICE_NORMALS) || defined(HBAO_PROFILE_WRITE_SLICE_NORMALS) || \
+    defined(HBAO_PROFILE_LINEARIZE_SLICE_NORMALS)
+layout(std430, set = 0, binding = HBAO_SLOT_COUNT + 1) buffer SliceNormals {
+    uint sliceNormalWords[];
+};
+uint hbaoSliceTexelIndex(ivec2 q, int slice) {
+    uvec2 size = uvec2(hbao.quarterSize);
+    return (uint(slice) * size.y + uint(q.y)) * size.x + uint(q.x);
+}
+vec2 hbaoSignNotZero(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
+uint hbaoPackNormal(vec3 n) {
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    return packSnorm2x16(n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy));
+}
+vec3 hbaoUnpackNormal(uint word) {
+    vec2 e = unpackSnorm2x16(word);
+    vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (n.z < 0.0) n.xy = (1.0 - abs(n.yx)) * hbaoSignNotZero(n.xy);
+    return normalize(n);
+}
+#endif
 
 #endif

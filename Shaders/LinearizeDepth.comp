@@ -20,6 +20,20 @@ layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 shared uint groupNearest, groupFarthest;
 // The group's counted covered pixels (low 16 bits) and those out of reach (high 16 bits).
 shared uint groupCoverage;
+#ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
+// Profiling trial (Tests/Benchmarks/PassProfile): the group's view depths and a one-pixel apron
+// in shared memory, linearized once each, from which every pixel's normal is rebuilt as CoarseAO
+// rebuilds it and stored, packed, in slice order: what writing the normal here would cost.
+const int HBAO_APRON_X = HBAO_LINEARIZE_GROUP_X + 2, HBAO_APRON_Y = HBAO_LINEARIZE_GROUP_Y + 2;
+shared float groupTile[HBAO_APRON_X * HBAO_APRON_Y];
+ivec2 hbaoGroupOrigin() {
+    return ivec2(gl_WorkGroupID.xy) * ivec2(HBAO_LINEARIZE_GROUP_X, HBAO_LINEARIZE_GROUP_Y) - 1;
+}
+#define HBAO_NORMAL_SOURCE_TYPE float
+#define HBAO_NORMAL_DEPTH(unused, p) \
+    groupTile[((p).y - hbaoGroupOrigin().y) * HBAO_APRON_X + ((p).x - hbaoGroupOrigin().x)]
+#include "HBAONormals.glsl"
+#endif
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
 // Profiling candidate (Tests/Benchmarks/PassProfile): the group's depths go through shared memory
 // so that each warp stores texels of two slices rather than one texel of eight.
@@ -72,17 +86,40 @@ void main() {
         groupFarthest = 0u;
         groupCoverage = 0u;
     }
+#ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
+    for (int i = int(gl_LocalInvocationIndex); i < HBAO_APRON_X * HBAO_APRON_Y;
+         i += HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y) {
+        ivec2 t = hbaoGroupOrigin() + ivec2(i % HBAO_APRON_X, i / HBAO_APRON_X);
+        // Off the image: never read as a neighbour (hbaoAxisDifference clamps first), but the
+        // clamped pixel's depth keeps the slices' clamp-to-edge fill below as it was.
+        ivec2 c = clamp(t, ivec2(0), hbaoFullSize() - 1);
+        groupTile[i] = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, c + hbaoViewportOrigin()).r);
+    }
+#endif
     barrier();
     bool slices = HBAO_RENDER_MASK == 0 && all(lessThan(p, 4 * hbaoQuarterSize()));
     if (inside || slices) {
         ivec2 clamped = min(p, hbaoFullSize() - 1);
         ivec2 source = clamped + hbaoViewportOrigin();
+#ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
+        // The tile holds the clamped pixel's depth at p, as the fetch below reads it.
+        float z = HBAO_NORMAL_DEPTH(0.0, p);
+#else
         float z = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r);
+#endif
         float second = HBAO_DUAL_LAYER ? hbaoLinearize(HBAO_FETCH_INPUT(inputSecondDepth, source).r)
                                        : 0.0;
         if (inside) {
             imageStore(viewDepth, ivec3(p, 0), vec4(z));
             if (HBAO_DUAL_LAYER) imageStore(viewDepth, ivec3(p, 1), vec4(second));
+#ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
+            {
+                int slice = (p.x & 3) + 4 * (p.y & 3);
+                float stored = hbaoSliceDepth(z);
+                sliceNormalWords[hbaoSliceTexelIndex(p >> 2, slice)] =
+                    hbaoIsSky(stored) ? 0u : hbaoPackNormal(hbaoReconstructNormal(0.0, p, z));
+            }
+#endif
             if (HBAO_RENDER_MASK == 0 && !hbaoIsSky(z)) {
                 atomicMin(groupNearest, hbaoDepthKey(z));
                 atomicMax(groupFarthest, hbaoDepthKey(z));

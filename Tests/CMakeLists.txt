@@ -217,6 +217,7 @@ set(HBAO_PROFILE_VARIANTS
     "CoarseAO_buffer_16x4|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES|HBAO_PROFILE_GROUP_X=16|HBAO_PROFILE_GROUP_Y=4"
     "CoarseAO_buffer_32x2|Shaders/CoarseAO.comp|HBAO_PROFILE_BUFFER_SAMPLES|HBAO_PROFILE_GROUP_X=32|HBAO_PROFILE_GROUP_Y=2"
     "CoarseAO_shared_buffer|Shaders/CoarseAO.comp|HBAO_PROFILE_SHARED_DEPTH|HBAO_PROFILE_BUFFER_SAMPLES"
+    "LinearizeDepth_slice_normals|Shaders/LinearizeDepth.comp|HBAO_PROFILE_LINEARIZE_SLICE_NORMALS"
     "CoarseAO_write_slice_normals|Shaders/CoarseAO.comp|HBAO_PROFILE_WRITE_SLICE_NORMALS"
     "CoarseAO_slice_normals|Shaders/CoarseAO.comp|HBAO_PROFILE_SLICE_NORMALS"
     "BlurAO|Shaders/BlurAO.comp"

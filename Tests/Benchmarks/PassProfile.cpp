@@ -179,6 +179,38 @@ public:
         return b;
     }
 
+    // A buffer's first `bytes`, through a host-visible copy made for the purpose.
+    std::vector<uint32_t> ReadBuffer(VkBuffer source, VkDeviceSize bytes) {
+        VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        info.size = bytes;
+        info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+        VkBuffer b = VK_NULL_HANDLE;
+        Check(vkCreateBuffer(d_.device(), &info, nullptr, &b), "vkCreateBuffer");
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(d_.device(), b, &req);
+        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        alloc.allocationSize = req.size;
+        alloc.memoryTypeIndex =
+            MemoryType(req.memoryTypeBits,
+                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        VkDeviceMemory m = VK_NULL_HANDLE;
+        Check(vkAllocateMemory(d_.device(), &alloc, nullptr, &m), "vkAllocateMemory");
+        Check(vkBindBufferMemory(d_.device(), b, m, 0), "vkBindBufferMemory");
+        d_.Submit([&](VkCommandBuffer cb) {
+            Barrier(cb);
+            VkBufferCopy region{0, 0, bytes};
+            vkCmdCopyBuffer(cb, source, b, 1, &region);
+        });
+        void* mapped = nullptr;
+        Check(vkMapMemory(d_.device(), m, 0, bytes, 0, &mapped), "vkMapMemory");
+        std::vector<uint32_t> words(bytes / 4);
+        std::memcpy(words.data(), mapped, words.size() * 4);
+        vkUnmapMemory(d_.device(), m);
+        vkDestroyBuffer(d_.device(), b, nullptr);
+        vkFreeMemory(d_.device(), m, nullptr);
+        return words;
+    }
+
     // A compute pipeline of `code` specialised on `switches`, with statistics captured when the
     // device offers them.
     VkPipeline MakePipeline(const std::string& name, Code code, const core::SwitchValues& sw,
@@ -378,6 +410,9 @@ struct Variant {
     // something (a trial that only fills a buffer for the next does not).
     bool writesTarget = true;
 };
+
+constexpr const char* kLinearizeNormalsTrial = "trial: also the slice-order normals";
+constexpr const char* kCoarseNormalsTrial = "trial: slice-order normals written alone";
 
 struct Row {
     std::string size, pass, variant;
@@ -587,7 +622,10 @@ int main(int argc, char** argv) {
             {"as shipped", PROFILE_CODE(LinearizeDepth)},
             {"coverage not counted", PROFILE_CODE(LinearizeDepth_no_coverage)},
             {"candidate: slices stored through shared memory",
-             PROFILE_CODE(LinearizeDepth_transposed)}};
+             PROFILE_CODE(LinearizeDepth_transposed)},
+            // A trial: it also writes the packed slice-order normals CoarseAO's trial reads
+            // (its targets must equal the shipped pass's; the normals are compared below).
+            {kLinearizeNormalsTrial, PROFILE_CODE(LinearizeDepth_slice_normals)}};
         variants[core::PassKind::CoarseAO] = {
             {"as shipped", PROFILE_CODE(CoarseAO)},
             {"half the samples (StepCount 2)", PROFILE_CODE(CoarseAO), steps(2)},
@@ -624,11 +662,7 @@ int main(int argc, char** argv) {
             // Trials, not candidates: the packed normal differs from the rebuilt one by its
             // rounding, so they are not held to the shipped output. The first fills the buffer
             // the second reads.
-            {"trial: slice-order normals written alone",
-             PROFILE_CODE(CoarseAO_write_slice_normals),
-             {},
-             {0, 0, 0},
-             false},
+            {kCoarseNormalsTrial, PROFILE_CODE(CoarseAO_write_slice_normals), {}, {0, 0, 0}, false},
             {"trial: normal read from slice order", PROFILE_CODE(CoarseAO_slice_normals)},
         };
         variants[core::PassKind::BlurX] = {
@@ -697,8 +731,10 @@ int main(int argc, char** argv) {
         });
         VkDescriptorBufferInfo sliceHalvesInfo{sliceHalves, 0, VK_WHOLE_SIZE};
         // Four bytes a slice texel for the trials' normals.
-        VkBuffer sliceNormals =
-            prof.MakeBuffer(VkDeviceSize{setup.quarterWidth} * setup.quarterHeight * 16 * 4);
+        const VkDeviceSize sliceNormalBytes =
+            VkDeviceSize{setup.quarterWidth} * setup.quarterHeight * 16 * 4;
+        VkBuffer sliceNormals = prof.MakeBuffer(sliceNormalBytes);
+        std::vector<uint32_t> linearizeNormals;
         VkDescriptorBufferInfo sliceNormalsInfo{sliceNormals, 0, VK_WHOLE_SIZE};
         size_t fusedRow = SIZE_MAX;
         std::vector<float> fusedOutput;
@@ -749,6 +785,14 @@ int main(int argc, char** argv) {
                 VkPipeline p = prof.MakePipeline(name, v.code, sw);
                 const uint32_t* g = v.groups[0] ? v.groups : pass.groups;
                 auto writes = writesFor(pass);
+                if (pass.kind == core::PassKind::LinearizeDepth) {
+                    VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+                    wr.dstBinding = core::kSlotCount + 1;
+                    wr.descriptorCount = 1;
+                    wr.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+                    wr.pBufferInfo = &sliceNormalsInfo;
+                    writes.push_back(wr);
+                }
                 if (pass.kind == core::PassKind::CoarseAO) {
                     VkWriteDescriptorSet wr{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
                     wr.dstBinding = core::kSlotCount;
@@ -766,6 +810,22 @@ int main(int argc, char** argv) {
                 });
                 rows.push_back({size, core::PassName(pass.kind), v.name, ms,
                                 leastBytes(pass.kind) / (ms * 1e-3) * 1e-9});
+                // The normals LinearizeDepth's trial stored, against those CoarseAO's trial
+                // rebuilds from the full-resolution target: the same function on the same depths.
+                if (v.name == kLinearizeNormalsTrial) {
+                    linearizeNormals = prof.ReadBuffer(sliceNormals, sliceNormalBytes);
+                }
+                if (v.name == kCoarseNormalsTrial && !linearizeNormals.empty()) {
+                    const std::vector<uint32_t> rebuilt =
+                        prof.ReadBuffer(sliceNormals, sliceNormalBytes);
+                    size_t differ = 0;
+                    for (size_t k = 0; k < rebuilt.size(); ++k)
+                        differ += rebuilt[k] != linearizeNormals[k];
+                    std::printf(
+                        "%s: LinearizeDepth's slice normals against CoarseAO's: %zu of %zu "
+                        "packed normals differ\n",
+                        size.c_str(), differ, rebuilt.size());
+                }
                 if (!v.writesTarget) continue;
                 std::vector<float> written = snapshot(pass.kind);
                 if (shipped.empty()) shipped = written;
