@@ -102,14 +102,16 @@ protected:
     }
     // A texture's level 0 as GL stores it: row 0 first (for OGRE's render textures, the top row
     // of the image; Tests/../OgreProjection.h says why).
-    std::vector<float> ReadDepth(GLuint texture) {
-        std::vector<float> texels(size_t(kWidth) * kHeight);
+    std::vector<float> ReadDepth(GLuint texture, unsigned width = kWidth,
+                                 unsigned height = kHeight) {
+        std::vector<float> texels(size_t(width) * height);
         Gl<PFNGLGETTEXTUREIMAGEPROC>("glGetTextureImage")(
             texture, 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(texels.size() * 4), texels.data());
         return texels;
     }
-    std::vector<uint8_t> ReadRgba8(GLuint texture) {
-        std::vector<uint8_t> texels(size_t(kWidth) * kHeight * 4);
+    std::vector<uint8_t> ReadRgba8(GLuint texture, unsigned width = kWidth,
+                                   unsigned height = kHeight) {
+        std::vector<uint8_t> texels(size_t(width) * height * 4);
         Gl<PFNGLGETTEXTUREIMAGEPROC>("glGetTextureImage")(texture, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                                                           GLsizei(texels.size()), texels.data());
         return texels;
@@ -183,38 +185,49 @@ TEST_F(OgreIntegration, ProjectionUnprojectsOgresDepthOntoOgresGeometry) {
 }
 
 // The AO OGRE's pass wrote, against the CPU reference run on the depth OGRE rendered, with the
-// same projection and the console's parameters: the conformance suite's tolerances.
+// same projection and the console's parameters: the conformance suite's tolerances. Once for the
+// whole window, once for a viewport of part of it (the compositor's textures are the viewport's
+// size, and the camera's aspect ratio follows it).
 TEST_F(OgreIntegration, AOEqualsTheCpuReferenceOnOgresDepth) {
     ASSERT_TRUE(hbao_->AddToViewport(app_->viewport()));
-    Frame();
-    const std::vector<float> depth = ReadDepth(TextureName("scene", 1));
-    const std::vector<uint8_t> ao = ReadRgba8(TextureName("ao", 0));
+    for (bool part : {false, true}) {
+        SCOPED_TRACE(part ? "viewport of part of the window" : "whole window");
+        if (part) app_->viewport().setDimensions(0.1f, 0.2f, 0.6f, 0.5f);
+        Frame();
+        const Ogre::TexturePtr& depthTexture = Instance()->getTextureInstance("scene", 1);
+        const unsigned w = unsigned(depthTexture->getWidth()),
+                       h = unsigned(depthTexture->getHeight());
+        EXPECT_EQ(w, unsigned(app_->viewport().getActualWidth()));
+        EXPECT_EQ(h, unsigned(app_->viewport().getActualHeight()));
+        const std::vector<float> depth = ReadDepth(TextureName("scene", 1), w, h);
+        const std::vector<uint8_t> ao = ReadRgba8(TextureName("ao", 0), w, h);
 
-    reference::Image<float> depthImage(kWidth, kHeight);
-    depthImage.texels = depth;
-    reference::Inputs inputs;
-    inputs.depth.type = DepthType::HardwareDepths;
-    inputs.depth.projection = ProjectionOf(app_->camera(), true, false);
-    inputs.depthTexture = &depthImage;
-    reference::Image<reference::Float4> target(kWidth, kHeight);
-    reference::Output output;
-    output.desc.blendMode = BlendMode::OverwriteRGB;
-    output.target = &target;
-    reference::Intermediates intermediates;
-    const Parameters parameters = hbao_->Plugin().Console().Snapshot().parameters;
-    const Result r = reference::Render(inputs, parameters, output, &intermediates);
-    ASSERT_TRUE(r) << r.detail;
+        reference::Image<float> depthImage(w, h);
+        depthImage.texels = depth;
+        reference::Inputs inputs;
+        inputs.depth.type = DepthType::HardwareDepths;
+        inputs.depth.projection = ProjectionOf(app_->camera(), true, false);
+        inputs.depthTexture = &depthImage;
+        reference::Image<reference::Float4> target(w, h);
+        reference::Output output;
+        output.desc.blendMode = BlendMode::OverwriteRGB;
+        output.target = &target;
+        reference::Intermediates intermediates;
+        const Parameters parameters = hbao_->Plugin().Console().Snapshot().parameters;
+        const Result r = reference::Render(inputs, parameters, output, &intermediates);
+        ASSERT_TRUE(r) << r.detail;
 
-    std::vector<double> gpu, cpu;
-    double darkest = 1.0;
-    for (size_t i = 0; i < depth.size(); ++i) {
-        gpu.push_back(ao[4 * i] / 255.0);
-        cpu.push_back(target.texels[i].r);
-        darkest = std::min(darkest, cpu.back());
+        std::vector<double> gpu, cpu;
+        double darkest = 1.0;
+        for (size_t i = 0; i < depth.size(); ++i) {
+            gpu.push_back(ao[4 * i] / 255.0);
+            cpu.push_back(target.texels[i].r);
+            darkest = std::min(darkest, cpu.back());
+        }
+        // The view has AO to compare: the colonnade's slots are dark.
+        EXPECT_LT(darkest, 0.5);
+        hbao::testing::ExpectConforms("AO", hbao::testing::Compare(gpu, cpu));
     }
-    // The view has AO to compare: the colonnade's slots are dark.
-    EXPECT_LT(darkest, 0.5);
-    hbao::testing::ExpectConforms("AO", hbao::testing::Compare(gpu, cpu));
 }
 
 // With the AO 1 everywhere (both AO weights 0), the frame OGRE shows through the HBAOPlus
