@@ -3,6 +3,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "HBAOCommon.glsl"
+#ifdef HBAO_PROFILE_HALF_PAIRED_TERMS
+#extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
+#endif
 #include "HBAOInputs.glsl"
 
 // Profiling variants, compiled only by Tests/Benchmarks/PassProfile (the library never defines
@@ -143,6 +146,42 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     vec2 shiftedCentre = vec2(q) + HBAO_ROUNDING_SHIFT;
     vec2 texelToUV = hbao.invQuarterSize, uvAtTexel0 = 0.5 * hbao.invQuarterSize;
     float layer = float(slice);
+#ifdef HBAO_PROFILE_HALF_PAIRED_TERMS
+    // Profiling trial: both directions of a pair at once, their sample terms in f16vec2 (two
+    // samples an instruction where the GPU packs half2), the positions and fetches as shipped;
+    // the default frame's features only (one layer, clamp to edge). Not held to the shipped
+    // output: the terms round to FP16.
+    f16vec3 halfNormal = f16vec3(normal);
+    float16_t halfBias = float16_t(hbao.bias), halfInvRadius2 = float16_t(invRadius2);
+    for (int d = 0; d < HBAO_DIRECTION_COUNT; d += 2) {
+        vec4 pair = jitter.directionPairs[d >> 1];
+        float ray = 1.0 + jitter.startOffset * stepSize;
+        for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
+            vec2 sqA = hbaoSampleTexel(ray, pair.xy, shiftedCentre);
+            vec2 sqB = hbaoSampleTexel(ray, pair.zw, shiftedCentre);
+            float szA = hbaoSliceDepthAt(vec3(sqA * texelToUV + uvAtTexel0, layer));
+            float szB = hbaoSliceDepthAt(vec3(sqB * texelToUV + uvAtTexel0, layer));
+            vec3 vA = hbaoSamplePosition(sqA * texelToView + sliceToView, szA) - centre;
+            vec3 vB = hbaoSamplePosition(sqB * texelToView + sliceToView, szB) - centre;
+            // Beyond the radius the falloff is 0 anyway; clamping keeps the squares finite.
+            vA = clamp(vA, -128.0, 128.0);
+            vB = clamp(vB, -128.0, 128.0);
+            f16vec2 vx = f16vec2(vA.x, vB.x), vy = f16vec2(vA.y, vB.y), vz = f16vec2(vA.z, vB.z);
+            f16vec2 length2 = vx * vx + vy * vy + vz * vz;
+            f16vec2 cosine = (halfNormal.x * vx + halfNormal.y * vy + halfNormal.z * vz) *
+                             inversesqrt(max(length2, float16_t(1.0e-4)));
+            f16vec2 term = clamp(cosine - halfBias, float16_t(0.0), float16_t(1.0)) *
+                           clamp(float16_t(1.0) - length2 * halfInvRadius2, float16_t(0.0),
+                                 float16_t(1.0));
+            vec2 terms = vec2(hbaoIsSky(szA) ? 0.0 : float(term.x), hbaoIsSky(szB) ? 0.0 : float(term.y));
+            if (step == 0) {
+                smallScale += terms.x + terms.y;
+            } else {
+                largeScale += terms.x + terms.y;
+            }
+        }
+    }
+#else
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
         vec4 pair = jitter.directionPairs[d >> 1];
         vec2 direction = (d & 1) == 0 ? pair.xy : pair.zw;
@@ -184,6 +223,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             }
         }
     }
+#endif
     float ao = (smallScale * hbao.smallScaleWeight + largeScale * hbao.largeScaleWeight) * hbao.sampleWeight;
     if (HBAO_DEPTH_THRESHOLD) ao *= clamp((1.0 - z / hbao.thresholdMaxViewDepth) * hbao.thresholdSharpness, 0.0, 1.0);
     return clamp(1.0 - 2.0 * ao, 0.0, 1.0);

@@ -220,6 +220,7 @@ set(HBAO_PROFILE_VARIANTS
     "LinearizeDepth_slice_normals|Shaders/LinearizeDepth.comp|HBAO_PROFILE_LINEARIZE_SLICE_NORMALS"
     "CoarseAO_write_slice_normals|Shaders/CoarseAO.comp|HBAO_PROFILE_WRITE_SLICE_NORMALS"
     "CoarseAO_slice_normals|Shaders/CoarseAO.comp|HBAO_PROFILE_SLICE_NORMALS"
+    "CoarseAO_half_paired_terms|Shaders/CoarseAO.comp|HBAO_PROFILE_HALF_PAIRED_TERMS"
     "BlurAO|Shaders/BlurAO.comp"
     "BlurAO_constant_depth|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_DEPTH"
     "BlurAO_constant_ao|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_AO"

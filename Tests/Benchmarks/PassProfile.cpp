@@ -665,6 +665,13 @@ int main(int argc, char** argv) {
             {kCoarseNormalsTrial, PROFILE_CODE(CoarseAO_write_slice_normals), {}, {0, 0, 0}, false},
             {"trial: normal read from slice order", PROFILE_CODE(CoarseAO_slice_normals)},
         };
+        // FP16 arithmetic where the device has it: not held to the shipped output (its terms
+        // round to FP16), its max |diff| printed all the same.
+        if (d.float16()) {
+            variants[core::PassKind::CoarseAO].push_back(
+                {"trial: sample terms of two directions in f16vec2",
+                 PROFILE_CODE(CoarseAO_half_paired_terms)});
+        }
         variants[core::PassKind::BlurX] = {
             {"as shipped", PROFILE_CODE(BlurAO)},
             {"tap depths not fetched", PROFILE_CODE(BlurAO_constant_depth)},

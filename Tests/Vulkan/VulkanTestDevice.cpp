@@ -149,11 +149,15 @@ VulkanTestDevice::VulkanTestDevice(bool validation) {
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
     const char* deviceExtensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME,
-                                      VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME};
+                                      VK_KHR_PIPELINE_EXECUTABLE_PROPERTIES_EXTENSION_NAME,
+                                      VK_KHR_SHADER_FLOAT16_INT8_EXTENSION_NAME};
+    uint32_t enabledExtensions = 1;
     // Benchmarks (no validation) ask for the driver's pipeline statistics where it offers them;
     // the tests' devices stay exactly as they were.
     VkPhysicalDevicePipelineExecutablePropertiesFeaturesKHR executableFeatures{
         VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PIPELINE_EXECUTABLE_PROPERTIES_FEATURES_KHR};
+    VkPhysicalDeviceShaderFloat16Int8FeaturesKHR float16Features{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SHADER_FLOAT16_INT8_FEATURES_KHR};
     if (!validation) {
         uint32_t extensionCount = 0;
         vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, nullptr);
@@ -161,6 +165,7 @@ VulkanTestDevice::VulkanTestDevice(bool validation) {
         vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extensionCount, offered.data());
         for (const VkExtensionProperties& e : offered) {
             pipelineStatistics_ |= std::strcmp(e.extensionName, deviceExtensions[1]) == 0;
+            float16_ |= std::strcmp(e.extensionName, deviceExtensions[2]) == 0;
         }
         if (pipelineStatistics_) {
             VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -168,12 +173,25 @@ VulkanTestDevice::VulkanTestDevice(bool validation) {
             vkGetPhysicalDeviceFeatures2(physical_, &query);
             pipelineStatistics_ = executableFeatures.pipelineExecutableInfo == VK_TRUE;
         }
+        // FP16 arithmetic, for the pass profile's trials that use it (chained after the
+        // statistics' features, so only where those are offered too).
+        if (pipelineStatistics_ && float16_) {
+            VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+            query.pNext = &float16Features;
+            vkGetPhysicalDeviceFeatures2(physical_, &query);
+            float16_ = float16Features.shaderFloat16 == VK_TRUE;
+            float16Features.shaderInt8 = VK_FALSE;
+        } else {
+            float16_ = false;
+        }
+        if (pipelineStatistics_) enabledExtensions = float16_ ? 3 : 2;
+        if (float16_) executableFeatures.pNext = &float16Features;
     }
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     deviceInfo.pNext = pipelineStatistics_ ? &executableFeatures : nullptr;
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
-    deviceInfo.enabledExtensionCount = pipelineStatistics_ ? 2 : 1;
+    deviceInfo.enabledExtensionCount = enabledExtensions;
     deviceInfo.ppEnabledExtensionNames = deviceExtensions;
     deviceInfo.pEnabledFeatures = &features;
     r = vkCreateDevice(physical_, &deviceInfo, nullptr, &device_);

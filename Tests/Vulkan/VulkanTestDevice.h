@@ -44,6 +44,8 @@ public:
     // pipelines made with VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR report the driver's
     // statistics.
     bool pipelineStatistics() const { return pipelineStatistics_; }
+    // shaderFloat16 is enabled (benchmark devices only, where the driver offers it).
+    bool float16() const { return float16_; }
 
     // A sampled (input) or storage (output) image; data is row-major texels of the format.
     TestImage CreateImage(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
@@ -100,6 +102,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     uint32_t queueFamily_ = 0;
     bool pipelineStatistics_ = false;
+    bool float16_ = false;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
 };
