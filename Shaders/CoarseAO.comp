@@ -5,6 +5,7 @@
 #include "HBAOCommon.glsl"
 #ifdef HBAO_PROFILE_HALF_PAIRED_TERMS
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
+#extension GL_EXT_control_flow_attributes : require
 #endif
 #include "HBAOInputs.glsl"
 
@@ -153,10 +154,11 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     // output: the terms round to FP16.
     f16vec3 halfNormal = f16vec3(normal);
     float16_t halfBias = float16_t(hbao.bias), halfInvRadius2 = float16_t(invRadius2);
-    for (int d = 0; d < HBAO_DIRECTION_COUNT; d += 2) {
+    // Unrolled, as the driver unrolls the shipped loop (without the attribute it kept this one).
+    [[unroll]] for (int d = 0; d < HBAO_DIRECTION_COUNT; d += 2) {
         vec4 pair = jitter.directionPairs[d >> 1];
         float ray = 1.0 + jitter.startOffset * stepSize;
-        for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
+        [[unroll]] for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
             vec2 sqA = hbaoSampleTexel(ray, pair.xy, shiftedCentre);
             vec2 sqB = hbaoSampleTexel(ray, pair.zw, shiftedCentre);
             float szA = hbaoSliceDepthAt(vec3(sqA * texelToUV + uvAtTexel0, layer));
