@@ -161,41 +161,22 @@ public:
     }
 
     VkBuffer MakeBuffer(VkDeviceSize bytes) {
-        VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-        info.size = bytes;
-        info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
-                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
-        VkBuffer b = VK_NULL_HANDLE;
-        Check(vkCreateBuffer(d_.device(), &info, nullptr, &b), "vkCreateBuffer");
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(d_.device(), b, &req);
-        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        alloc.allocationSize = req.size;
-        alloc.memoryTypeIndex = MemoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VkDeviceMemory m = VK_NULL_HANDLE;
-        Check(vkAllocateMemory(d_.device(), &alloc, nullptr, &m), "vkAllocateMemory");
-        Check(vkBindBufferMemory(d_.device(), b, m, 0), "vkBindBufferMemory");
+        VkBuffer b =
+            AllocateBuffer(bytes,
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                           VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, &m);
         buffers_.push_back({b, m});
         return b;
     }
 
     // A buffer's first `bytes`, through a host-visible copy made for the purpose.
     std::vector<uint32_t> ReadBuffer(VkBuffer source, VkDeviceSize bytes) {
-        VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-        info.size = bytes;
-        info.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-        VkBuffer b = VK_NULL_HANDLE;
-        Check(vkCreateBuffer(d_.device(), &info, nullptr, &b), "vkCreateBuffer");
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(d_.device(), b, &req);
-        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        alloc.allocationSize = req.size;
-        alloc.memoryTypeIndex =
-            MemoryType(req.memoryTypeBits,
-                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
         VkDeviceMemory m = VK_NULL_HANDLE;
-        Check(vkAllocateMemory(d_.device(), &alloc, nullptr, &m), "vkAllocateMemory");
-        Check(vkBindBufferMemory(d_.device(), b, m, 0), "vkBindBufferMemory");
+        VkBuffer b = AllocateBuffer(
+            bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+            VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, &m);
         d_.Submit([&](VkCommandBuffer cb) {
             Barrier(cb);
             VkBufferCopy region{0, 0, bytes};
@@ -383,6 +364,23 @@ public:
 
 private:
     static constexpr uint32_t kMaxRuns = 512;
+    VkBuffer AllocateBuffer(VkDeviceSize bytes, VkBufferUsageFlags usage,
+                            VkMemoryPropertyFlags memoryFlags, VkDeviceMemory* memory) {
+        VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        info.size = bytes;
+        info.usage = usage;
+        VkBuffer b = VK_NULL_HANDLE;
+        Check(vkCreateBuffer(d_.device(), &info, nullptr, &b), "vkCreateBuffer");
+        VkMemoryRequirements req;
+        vkGetBufferMemoryRequirements(d_.device(), b, &req);
+        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        alloc.allocationSize = req.size;
+        alloc.memoryTypeIndex = MemoryType(req.memoryTypeBits, memoryFlags);
+        Check(vkAllocateMemory(d_.device(), &alloc, nullptr, memory), "vkAllocateMemory");
+        Check(vkBindBufferMemory(d_.device(), b, *memory, 0), "vkBindBufferMemory");
+        return b;
+    }
+
     VulkanTestDevice& d_;
     std::chrono::milliseconds spin_{1500};
     double period_ = 1.0;
