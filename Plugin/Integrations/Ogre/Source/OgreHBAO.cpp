@@ -272,7 +272,9 @@ plugin::CommandResult OgreHBAO::ExecuteConsoleLine(std::string_view line) {
 void OgreHBAO::ShutDown() {
     State& s = *state_;
     if (Ogre::Root::getSingletonPtr() != &s.root) {
-        // The Root went first: OGRE's GL context, and every GL object in it, went with it.
+        // The Root went first: OGRE's GL context, and every GL object in it, went with it. The
+        // context's Release still calls GL (with no context current, which libglvnd ignores) and
+        // frees its own memory; nothing of OGRE's is touched.
         s.viewports.clear();
         s.passRegistered = s.listening = false;
         s.plugin.ShutDown();
