@@ -81,6 +81,8 @@ public:
 
     // Takes the console variables' snapshot every view of this frame renders with.
     void BeginFrame();
+    // That snapshot (the one StartUp took, before the first BeginFrame).
+    const ViewSettings& FrameSettings() const { return frame_; }
     // Records HBAO+ for one view. Skips (Ok) when r.HBAO.Enable is off or the view has no depth.
     Result RenderView(const VulkanView& view);
     // The same on OpenGL; every piece of GL state it touches is as it was afterwards.

@@ -27,6 +27,8 @@ void* GetGLProcAddress(const char* name, void*) {
 
 constexpr const char* kGL3PlusName = "OpenGL 3+ Rendering Subsystem";
 
+// The integration's refusals as the library's Result (the plugin's own builder, PluginResult.h,
+// is not installed, and the integration builds as an engine would).
 Result Failure(Status status, const std::string& detail) {
     Result r;
     r.status = status;
@@ -80,7 +82,7 @@ struct OgreHBAO::State : public plugin::EngineAdapter,
     // FrameListener: the console's snapshot of the frame, and the compositors in step with it.
     bool frameStarted(const Ogre::FrameEvent&) override {
         plugin.BeginFrame();
-        const bool enable = plugin.Console().Snapshot().enable;
+        const bool enable = plugin.FrameSettings().enable;
         for (auto& [viewport, instance] : viewports) {
             if (instance->getEnabled() != enable) instance->setEnabled(enable);
         }
