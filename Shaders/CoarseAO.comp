@@ -87,11 +87,16 @@ vec2 hbaoSampleTexel(float ray, vec2 direction, vec2 shiftedCentre) {
 }
 #endif
 
+// The reference returns 0 where the sample's distance is 0. Here the squared distance is kept
+// from under the smallest normal float instead, which gives 0 there too (the dot product is then
+// 0 as well, and the bias is not negative) and changes no other term: a sample is a whole slice
+// texel from its centre, on another view ray, so its squared distance is 0 or far above that
+// bound. Without the early return the driver's CoarseAO needs 48 registers rather than 64 (an
+// NVIDIA H200, Tests/Benchmarks/Results/pass_profile.md).
 float hbaoSampleTerm(vec3 centre, vec3 normal, vec3 samplePosition, float invRadius2) {
     vec3 v = samplePosition - centre;
     float length2 = dot(v, v);
-    if (!(length2 > 0.0)) return 0.0;
-    float cosine = dot(normal, v) * inversesqrt(length2);
+    float cosine = dot(normal, v) * inversesqrt(max(length2, 1.17549435e-38));
     return clamp(cosine - hbao.bias, 0.0, 1.0) * clamp(1.0 - length2 * invRadius2, 0.0, 1.0);
 }
 
@@ -107,12 +112,24 @@ float hbaoCoarseAO(ivec2 q, int slice) {
     if (hbaoIsSky(z)) return 1.0;
 
     vec3 centre = hbaoViewPosition(full, z);
-    // Rebuilt here from the full-resolution depths rather than read from a normal target: four
-    // more fetches instead of a full-resolution pass writing and reading 8 bytes a pixel.
-    vec3 normal =
-        HBAO_INPUT_NORMALS
-            ? hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb)
-            : hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
+    // Rebuilt here from the full-resolution depths rather than read from a normal target: two
+    // gathers instead of a full-resolution pass writing and reading 8 bytes a pixel. Five
+    // fetches before GLSL 4.00 and in the D3D build: there the second gather's neighbour above
+    // came back wrong in the orthographic view-depth variant (the D3D12 conformance case
+    // OrthographicViewDepths read CoarseAO 11.5/255 from the reference, through vkd3d-compiler
+    // 2.1's DXBC run by vkd3d on lavapipe; the same gathers pass every Vulkan and GL case, and
+    // the fetches every D3D one).
+    vec3 normal;
+    if (HBAO_INPUT_NORMALS) {
+        normal = hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb);
+    } else {
+#if __VERSION__ >= 400 && !defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_D3D)
+        float fullZ;  // the normal's own centre depth: the FP32 one, not the slice's
+        normal = hbaoReconstructNormalGathered(viewDepth, full, fullZ);
+#else
+        normal = hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
+#endif
+    }
 #ifdef HBAO_PROFILE_CONSTANT_NORMAL
     normal = vec3(0.0, 0.0, -1.0);
 #endif

@@ -29,16 +29,14 @@ vec3 hbaoPixelDifference(vec2 xy, vec2 axisStep, float dz, float otherZ) {
     return vec3(d, dz);
 }
 
-// The difference along one axis: the shorter of the two one-sided differences, or the only
-// usable one (a neighbour off the image or in the sky is not used). False when neither is.
-bool hbaoAxisDifference(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, ivec2 axis, vec2 xy, vec2 axisStep,
-                        float z, out vec3 difference) {
-    // Both neighbours are fetched unconditionally, clamped to the image, then discarded if off it.
-    ivec2 size = hbaoFullSize();
-    bool haveForward = all(lessThan(p + axis, size));
+// The difference along one axis from the depths of the neighbours after and before p on it (each
+// the clamped pixel's where that neighbour is off the image): the shorter of the two one-sided
+// differences, or the only usable one (a neighbour off the image or in the sky is not used).
+// False when neither is.
+bool hbaoAxisDifferenceOf(float zf, float zb, ivec2 p, ivec2 axis, vec2 xy, vec2 axisStep, float z,
+                          out vec3 difference) {
+    bool haveForward = all(lessThan(p + axis, hbaoFullSize()));
     bool haveBackward = all(greaterThanEqual(p - axis, ivec2(0)));
-    float zf = HBAO_NORMAL_DEPTH(viewDepth, min(p + axis, size - 1));
-    float zb = HBAO_NORMAL_DEPTH(viewDepth, max(p - axis, ivec2(0)));
     haveForward = haveForward && !hbaoIsSky(zf);
     haveBackward = haveBackward && !hbaoIsSky(zb);
     // Forward: P(p + e) - P(p), taken at p's xy; backward: P(p) - P(p - e) = at p's xy as well,
@@ -50,14 +48,16 @@ bool hbaoAxisDifference(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, ivec2 axis, 
     return haveForward || haveBackward;
 }
 
-vec3 hbaoReconstructNormal(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, float z) {
+// The normal of pixel p at view depth z from its four neighbours' depths (right, left, below,
+// above; each the clamped pixel's where the neighbour is off the image).
+vec3 hbaoNormalFromNeighbours(ivec2 p, float z, float right, float left, float below, float above) {
     vec3 n = vec3(0.0, 0.0, -1.0);
     if (hbaoIsSky(z)) return n;
     vec2 step = hbao.invFullSize * hbao.uvToViewScale;
     vec2 xy = (vec2(p) + 0.5) * step + hbao.uvToViewOffset;
     vec3 ddx, ddy;
-    if (hbaoAxisDifference(viewDepth, p, ivec2(1, 0), xy, vec2(step.x, 0.0), z, ddx) &&
-        hbaoAxisDifference(viewDepth, p, ivec2(0, 1), xy, vec2(0.0, step.y), z, ddy)) {
+    if (hbaoAxisDifferenceOf(right, left, p, ivec2(1, 0), xy, vec2(step.x, 0.0), z, ddx) &&
+        hbaoAxisDifferenceOf(below, above, p, ivec2(0, 1), xy, vec2(0.0, step.y), z, ddy)) {
         vec3 c = cross(ddx, ddy);
         float length2 = dot(c, c);
         if (length2 > 0.0) {
@@ -74,6 +74,32 @@ vec3 hbaoReconstructNormal(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, float z) 
     }
     return n;
 }
+
+// The neighbours are fetched unconditionally, clamped to the image, then discarded if off it.
+vec3 hbaoReconstructNormal(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, float z) {
+    ivec2 last = hbaoFullSize() - 1;
+    return hbaoNormalFromNeighbours(p, z,
+                                    HBAO_NORMAL_DEPTH(viewDepth, min(p + ivec2(1, 0), last)),
+                                    HBAO_NORMAL_DEPTH(viewDepth, max(p - ivec2(1, 0), ivec2(0))),
+                                    HBAO_NORMAL_DEPTH(viewDepth, min(p + ivec2(0, 1), last)),
+                                    HBAO_NORMAL_DEPTH(viewDepth, max(p - ivec2(0, 1), ivec2(0))));
+}
+
+#if __VERSION__ >= 400
+// The same normal from two gathers of the full-resolution depths, whose sampler clamps to the
+// edge as the fetches above clamp: the 2x2 texels whose shared corner is p's bottom-right corner
+// hold p (w), its right (z) and below (x) neighbours; those around its top-left corner its left
+// (x) and above (z) neighbours and p again (y), whose depth it returns in `z`. Two texture
+// instructions instead of five fetches. A corner lies half a texel from every texel centre, so
+// the texels a gather picks there do not depend on the sampler's sub-texel precision.
+vec3 hbaoReconstructNormalGathered(sampler2DArray viewDepth, ivec2 p, out float z) {
+    vec2 texel = 1.0 / vec2(hbaoFullSize());
+    vec4 after = textureGather(viewDepth, vec3((vec2(p) + 1.0) * texel, 0.0));
+    vec4 before = textureGather(viewDepth, vec3(vec2(p) * texel, 0.0));
+    z = before.y;
+    return hbaoNormalFromNeighbours(p, z, after.z, before.x, after.x, before.z);
+}
+#endif
 
 // Profiling trials only (Tests/Benchmarks/PassProfile): each slice texel's normal, packed
 // octahedrally in two 16-bit snorms, in a buffer in slice order.

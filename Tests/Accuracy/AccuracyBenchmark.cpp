@@ -8,6 +8,7 @@
 // test.
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -142,6 +143,18 @@ int main(int argc, char** argv) {
             mini::WriteGrey(out + "/" + tag + "-ground-truth.png", gt);
             mini::WriteGrey(out + "/" + tag + "-converged.png", convergedAO);
 
+            // The ground truth and the converged estimator above are seconds of CPU work, over
+            // which a GPU clocks down (an H100's SM clock sits at 345 MHz and takes up to a second
+            // of load to reach 1980 MHz: Tests/Benchmarks/Results/pass_profile.md). Keep it busy
+            // for 1.5 s first, or the first configuration timed reads up to 5x slow.
+            {
+                CvarList warm = common;
+                warm.insert(warm.end(), configs.front().cvars.begin(), configs.front().cvars.end());
+                const auto start = std::chrono::steady_clock::now();
+                do {
+                    accuracy::RenderWithPlugin(engine, camera, width, height, warm, frames, false);
+                } while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1500));
+            }
             for (const Config& config : configs) {
                 Image<double> ao;
                 double ms = 0.0;
@@ -155,7 +168,7 @@ int main(int argc, char** argv) {
                 } else {
                     CvarList cvars = common;
                     cvars.insert(cvars.end(), config.cvars.begin(), config.cvars.end());
-                    // Warm-up: after the CPU work above a GPU has clocked down.
+                    // Untimed first: this configuration's pipelines are made in its first frame.
                     accuracy::RenderWithPlugin(engine, camera, width, height, cvars, frames, false);
                     accuracy::PluginFrame frame = accuracy::RenderWithPlugin(
                         engine, camera, width, height, cvars, frames, false);

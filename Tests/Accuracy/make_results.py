@@ -12,6 +12,8 @@ import subprocess
 import sys
 from collections import defaultdict
 
+from plot_time_vs_error import frontiers, summarise
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 BENCH = os.path.join(REPO, "Tests", "Benchmarks", "Results")
@@ -20,6 +22,32 @@ BENCH = os.path.join(REPO, "Tests", "Benchmarks", "Results")
 def load(path):
     with open(path) as f:
         return json.load(f)
+
+
+def frontier_section(data, lines):
+    """At every time budget of the table, the lowest error against ground truth HBAO+ and classic
+    HBAO reach within it (plot_time_vs_error.frontiers), and whether HBAO+'s is the lower."""
+    rows = frontiers(summarise(data["rows"]))
+    lines.append("The two frontiers: at each time budget (each configuration's median time), the "
+                 "lowest RMSE against ground truth of any configuration within it. HBAO+ is to "
+                 "be the lower at every budget; where classic HBAO has no configuration that "
+                 "fast, HBAO+ is the only one.\n")
+    lines.append("| budget, ms | HBAO+ best RMSE | classic HBAO best RMSE | HBAO+ lower |")
+    lines.append("|---|---|---|---|")
+    lower = 0
+    for budget, hbao, classic in rows:
+        if hbao is None:
+            verdict = "no: no HBAO+ configuration this fast"
+        elif classic is None:
+            verdict = "yes (classic: none this fast)"
+        else:
+            verdict = "yes" if hbao < classic else "no"
+        lower += verdict.startswith("yes")
+        lines.append("| %.4f | %s | %s | %s |" % (
+            budget, "-" if hbao is None else "%.4f" % hbao,
+            "-" if classic is None else "%.4f" % classic, verdict))
+    lines.append("")
+    lines.append("HBAO+ is the lower at %d of %d budgets.\n" % (lower, len(rows)))
 
 
 def accuracy_section(path, lines):
@@ -50,6 +78,7 @@ def accuracy_section(path, lines):
             statistics.mean(g["mean_abs"] for g in gt), max(g["max_abs"] for g in gt),
             statistics.mean(r["vs_converged"]["rmse"] for r in rs)))
     lines.append("")
+    frontier_section(data, lines)
     lines.append("Per view, the default configuration (StepCount 4, blur 4, FP16) and the "
                  "converged estimator against ground truth:\n")
     lines.append("| scene | camera | radius | HBAO+ RMSE | converged RMSE | classic RMSE |")
