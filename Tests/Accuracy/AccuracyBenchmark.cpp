@@ -153,7 +153,8 @@ int main(int argc, char** argv) {
                 const auto start = std::chrono::steady_clock::now();
                 do {
                     accuracy::RenderWithPlugin(engine, camera, width, height, warm, frames, false);
-                } while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(1500));
+                } while (std::chrono::steady_clock::now() - start <
+                         std::chrono::milliseconds(1500));
             }
             for (const Config& config : configs) {
                 Image<double> ao;
