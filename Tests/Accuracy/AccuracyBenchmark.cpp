@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
             // The ground truth and the converged estimator above are seconds of CPU work, over
             // which a GPU clocks down (an H100's SM clock sits at 345 MHz and takes up to a second
             // of load to reach 1980 MHz: Tests/Benchmarks/Results/pass_profile.md). Keep it busy
-            // for 1.5 s first, or the first configuration timed reads up to 5x slow.
+            // for 1.5 s first, or the first configurations timed read slow.
             {
                 CvarList warm = common;
                 warm.insert(warm.end(), configs.front().cvars.begin(), configs.front().cvars.end());
