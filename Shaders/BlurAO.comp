@@ -55,6 +55,35 @@ float hbaoAOAt(ivec2 t) {
 // mean of taps that are all 1 can come out a step above 1: it is held to 1.
 float hbaoWeightedMean(float total, float weights) { return min(total / weights, 1.0); }
 
+// The compute passes give a sky tap no weight by arithmetic instead of a test a tap: a sky depth
+// is +infinity, so with a sharpness above 0 the tap's delta is infinite and its weight
+// exp2(-infinity) = 0 adds exactly nothing (its AO is a finite 1). A sharpness of 0 is raised to
+// the smallest normal float for that: every finite depth difference times it squares to under
+// half an ulp of the distance term (or flushes to 0), so finite taps weigh what they weigh at 0.
+// On an H100 the test a tap cost 10 % of the fused pass (pass_profile.md, ninth round). The
+// fragment path, for GL 3.x drivers that need not keep infinities, tests each tap.
+#ifdef HBAO_FRAGMENT
+#define HBAO_TEST_SKY_TAPS true
+#else
+#define HBAO_TEST_SKY_TAPS false
+#endif
+float hbaoSharpnessAt(float z0) {
+    float sharpness = hbao.blurSharpness;
+    if (HBAO_SHARPNESS_PROFILE) {
+        float t = clamp((z0 - hbao.profileForegroundDepth) * hbao.profileInvSpan, 0.0, 1.0);
+        sharpness = mix(hbao.blurForegroundSharpness, hbao.blurSharpness, t);
+    }
+    return max(sharpness, 1.17549435e-38);
+}
+
+float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
+#ifdef HBAO_PROFILE_CHEAP_BLUR_WEIGHT
+    return 1.0 / float(r * r + 1) + 1.0e-6 * (z - z0);  // a constant per tap, one fma: no exp2
+#endif
+    float delta = (z - slope * float(r) - z0) * sharpness;
+    return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
+}
+
 // The blurred AO of viewport pixel p, before the power exponent.
 float hbaoBlurredAO(ivec2 p) {
     ivec2 size = hbaoFullSize();
@@ -62,11 +91,7 @@ float hbaoBlurredAO(ivec2 p) {
     float z0 = texelFetch(viewDepth, ivec3(p, 0), 0).r;
     float result = 1.0;
     if (!hbaoIsSky(z0) && !hbaoBlurSkippable(p, axis)) {
-        float sharpness = hbao.blurSharpness;
-        if (HBAO_SHARPNESS_PROFILE) {
-            float t = clamp((z0 - hbao.profileForegroundDepth) * hbao.profileInvSpan, 0.0, 1.0);
-            sharpness = mix(hbao.blurForegroundSharpness, hbao.blurSharpness, t);
-        }
+        float sharpness = hbaoSharpnessAt(z0);
         float total = hbaoAOAt(p), weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
 #ifdef HBAO_PROFILE_CONSTANT_BLUR_DEPTH
@@ -82,9 +107,8 @@ float hbaoBlurredAO(ivec2 p) {
 #else
                 float z = texelFetch(viewDepth, ivec3(t, 0), 0).r;
 #endif
-                if (hbaoIsSky(z)) continue;
-                float delta = (z - slope * float(r) - z0) * sharpness;
-                float w = exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
+                if (HBAO_TEST_SKY_TAPS && hbaoIsSky(z)) continue;
+                float w = hbaoTapWeight(z, z0, slope, r, sharpness);
                 total += w * hbaoAOAt(t);
                 weights += w;
             }
@@ -109,20 +133,6 @@ float hbaoBlurredAO(ivec2 p) {
 shared float fusedDepth[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
 shared float fusedAO[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
 shared float fusedX[HBAO_FUSED_TILE * HBAO_GROUP_SIZE];
-
-float hbaoSharpnessAt(float z0) {
-    if (!HBAO_SHARPNESS_PROFILE) return hbao.blurSharpness;
-    float t = clamp((z0 - hbao.profileForegroundDepth) * hbao.profileInvSpan, 0.0, 1.0);
-    return mix(hbao.blurForegroundSharpness, hbao.blurSharpness, t);
-}
-
-float hbaoTapWeight(float z, float z0, float slope, int r, float sharpness) {
-#ifdef HBAO_PROFILE_CHEAP_BLUR_WEIGHT
-    return 1.0 / float(r * r + 1) + 1.0e-6 * (z - z0);  // a constant per tap, one fma: no exp2
-#endif
-    float delta = (z - slope * float(r) - z0) * sharpness;
-    return exp2(-float(r * r) * hbao.blurFalloff - delta * delta);
-}
 
 // The fused pass's skip, decided once for the whole group: its pixels widened by the blur
 // radius on every side reach every AO value its results depend on (the y taps read x-blurred
@@ -184,7 +194,6 @@ void hbaoFusedBlur() {
                 float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
                 for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
                     float z = fusedDepth[c + side * r];
-                    if (hbaoIsSky(z)) continue;
                     float w = hbaoTapWeight(z, z0, slope, r, sharpness);
                     total += w * fusedAO[c + side * r];
                     weights += w;
@@ -206,7 +215,6 @@ void hbaoFusedBlur() {
             float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
             for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
                 float z = fusedDepth[(y + side * r) * tile + x + apron];
-                if (hbaoIsSky(z)) continue;
                 float w = hbaoTapWeight(z, z0, slope, r, sharpness);
                 total += w * fusedX[(y + side * r) * group + x];
                 weights += w;

@@ -88,6 +88,13 @@ std::vector<Case> MakeCases() {
         add("EightStepsBlurTwoSharpnessProfile", {c});
     }
     {
+        // Sharpness 0: a plain Gaussian across depth edges, where sky taps still weigh nothing
+        // (the fused pass weighs them by arithmetic, with the sharpness raised above 0 for it).
+        CaseRun c = Named("blur-sharpness-zero", Convention::Vulkan);
+        c.parameters.blur.sharpness = 0.0f;
+        add("BlurSharpnessZero", {c});
+    }
+    {
         CaseRun c = Named("noblur-multiply", Convention::GL);
         c.parameters.blur.enable = false;
         c.parameters.powerExponent = 3.0f;
