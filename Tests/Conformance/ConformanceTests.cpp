@@ -89,7 +89,7 @@ std::vector<Case> MakeCases() {
     }
     {
         // Sharpness 0: a plain Gaussian across depth edges, where sky taps still weigh nothing
-        // (the fused pass weighs them by arithmetic, with the sharpness raised above 0 for it).
+        // (the compute passes weigh them by arithmetic, with the sharpness raised above 0 for it).
         CaseRun c = Named("blur-sharpness-zero", Convention::Vulkan);
         c.parameters.blur.sharpness = 0.0f;
         add("BlurSharpnessZero", {c});
