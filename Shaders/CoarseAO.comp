@@ -124,8 +124,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
         normal = hbaoDecodeNormal(HBAO_FETCH_INPUT(inputNormals, full + hbaoViewportOrigin()).rgb);
     } else {
 #if __VERSION__ >= 400 && !defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_D3D)
-        float fullZ;  // the normal's own centre depth: the FP32 one, not the slice's
-        normal = hbaoReconstructNormalGathered(viewDepth, full, fullZ);
+        normal = hbaoReconstructNormalGathered(viewDepth, full);
 #else
         normal = hbaoReconstructNormal(viewDepth, full, HBAO_NORMAL_DEPTH(viewDepth, full));
 #endif

@@ -89,15 +89,14 @@ vec3 hbaoReconstructNormal(HBAO_NORMAL_SOURCE_TYPE viewDepth, ivec2 p, float z) 
 // The same normal from two gathers of the full-resolution depths, whose sampler clamps to the
 // edge as the fetches above clamp: the 2x2 texels whose shared corner is p's bottom-right corner
 // hold p (w), its right (z) and below (x) neighbours; those around its top-left corner its left
-// (x) and above (z) neighbours and p again (y), whose depth it returns in `z`. Two texture
-// instructions instead of five fetches. A corner lies half a texel from every texel centre, so
-// the texels a gather picks there do not depend on the sampler's sub-texel precision.
-vec3 hbaoReconstructNormalGathered(sampler2DArray viewDepth, ivec2 p, out float z) {
+// (x) and above (z) neighbours and p again (y), the FP32 centre depth the normal is made at. Two
+// texture instructions instead of five fetches. A corner lies half a texel from every texel
+// centre, so the texels a gather picks there do not depend on the sampler's sub-texel precision.
+vec3 hbaoReconstructNormalGathered(sampler2DArray viewDepth, ivec2 p) {
     vec2 texel = 1.0 / vec2(hbaoFullSize());
     vec4 after = textureGather(viewDepth, vec3((vec2(p) + 1.0) * texel, 0.0));
     vec4 before = textureGather(viewDepth, vec3(vec2(p) * texel, 0.0));
-    z = before.y;
-    return hbaoNormalFromNeighbours(p, z, after.z, before.x, after.x, before.z);
+    return hbaoNormalFromNeighbours(p, before.y, after.z, before.x, after.x, before.z);
 }
 #endif
 
