@@ -32,3 +32,10 @@ add_test(NAME AccuracyCalibration.QuickRunOnConvertedModelsFitsNoWorseThanTheOri
                  ${CMAKE_CURRENT_BINARY_DIR}/quick-calibration)
 set_tests_properties(AccuracyCalibration.QuickRunOnConvertedModelsFitsNoWorseThanTheOriginal
                      PROPERTIES TIMEOUT 600 ENVIRONMENT "${HBAO_VULKAN_TEST_ENV}")
+
+# The frontiers RESULTS.md and its plots draw (the lowest error within each time budget, and the
+# budgets where HBAO+ is the lower), on made-up rows with known answers. Debian's python3 with
+# python3-matplotlib, which plot_time_vs_error.py imports.
+add_test(NAME AccuracyResults.FrontiersTakeTheLowestErrorWithinEachBudget
+         COMMAND ${HBAO_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/test_frontiers.py)
+set_tests_properties(AccuracyResults.FrontiersTakeTheLowestErrorWithinEachBudget PROPERTIES TIMEOUT 60)
