@@ -122,6 +122,9 @@ std::string RunThisTestInItsOwnProcess(std::string* verdict);
 // and *passedThere empty where the backend can run here.
 std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* passedThere);
 
+// "Suite.Test" of the test running now, as gtest's OK line names it.
+std::string CurrentTestName();
+
 // The start of a backend suite's SetUp (the conformance and stress suites): the backend came up,
 // and the test runs where the backend can. Where this process cannot hold the backend and the run
 // is not CTest's one test a process, the test runs alone in a new process of this program, and
@@ -143,6 +146,9 @@ std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* 
         /* there fails the test instead of hiding it. */                                          \
         if (!hbaoPassedThere.empty()) {                                                           \
             ASSERT_FALSE(OneTestPerProcess()) << "a test was run elsewhere under CTest";          \
+            /* The line quoted is this test's own pass in that process, nothing else. */          \
+            ASSERT_EQ(hbaoPassedThere.rfind("[       OK ] " + CurrentTestName() + " (", 0), 0u)   \
+                << hbaoPassedThere;                                                               \
             GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere;  \
         }                                                                                         \
     } while (false)

@@ -58,15 +58,20 @@ bool OneTestPerProcess() {
     return std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr;
 }
 
+std::string CurrentTestName() {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    if (test == nullptr) return {};
+    return std::string(test->test_suite_name()) + "." + test->name();
+}
+
 std::string RunThisTestInItsOwnProcess(std::string* verdict) {
     verdict->clear();
 #ifdef _WIN32
     // Only a GL backend needs a process of its own, and the Windows build has none.
     return "running a test in a process of its own is implemented on Linux only";
 #else
-    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    if (test == nullptr) return "no test is running";
-    const std::string name = std::string(test->test_suite_name()) + "." + test->name();
+    const std::string name = CurrentTestName();
+    if (name.empty()) return "no test is running";
     char self[4096];
     const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
     if (length <= 0) return "cannot read /proc/self/exe";
