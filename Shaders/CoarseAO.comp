@@ -105,6 +105,22 @@ vec3 hbaoSamplePosition(vec2 viewXY, float z) {
     return vec3(HBAO_ORTHOGRAPHIC ? viewXY : viewXY * z, z);
 }
 
+// The term of a sample at slice depth z, which may be sky (+infinity): 0 there, as the reference
+// gives it. The compute passes hold a sky depth at 1e30 instead of testing for it, one operation
+// a sample where the test and its select were two (on an NVIDIA H200 CoarseAO took 2.6 % less at
+// 4K, Tests/Benchmarks/Results/pass_profile.md, tenth round). At 1e30 the squared distance
+// overflows to +infinity, so the falloff is 0 (invRadius2 is held at or above the smallest normal
+// float for that, or infinity x 0 would be NaN), and the cosine factor is finite (a finite dot
+// product times the reciprocal square root of infinity, 0): the term is exactly 0. A real slice
+// depth is under 1e30 (hbaoIsSky), so min() leaves it as it is. The fragment path, for GL 3.x
+// drivers that need not keep infinities, tests the depth.
+float hbaoSkySampleTerm(vec3 centre, vec3 normal, vec2 viewXY, float z, float invRadius2) {
+#ifdef HBAO_FRAGMENT
+    if (hbaoIsSky(z)) return 0.0;
+#endif
+    return hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, min(z, 1.0e30)), invRadius2);
+}
+
 float hbaoCoarseAO(ivec2 q, int slice) {
     ivec2 ij = ivec2(slice & 3, slice >> 2);
     ivec2 full = 4 * q + ij;
@@ -148,6 +164,12 @@ float hbaoCoarseAO(ivec2 q, int slice) {
         invRadius2 /= s * s;
     }
     if (radiusPixels < 1.0) return 1.0;  // nothing resolvable: no samples
+    // A radius beyond about 1e19 (or one widened that far) has an inverse square that flushes to 0,
+    // where every finite falloff is 1 all the same. Held at the smallest normal float instead, so
+    // that a sky sample's infinite squared distance gives a falloff of 0 (hbaoSkySampleTerm) and
+    // not infinity x 0, NaN, whose clamp GLSL leaves undefined; a finite one's, under 2e30, still
+    // rounds to 1.
+    invRadius2 = max(invRadius2, 1.17549435e-38);
     radiusPixels = min(radiusPixels, HBAO_MAX_RADIUS_PIXELS);
 
     HBAOSliceJitter jitter = hbao.sliceJitter[slice];
@@ -223,15 +245,11 @@ float hbaoCoarseAO(ivec2 q, int slice) {
 #ifdef HBAO_PROFILE_CHEAP_SAMPLE
                 term = hbaoIsSky(sz) ? 0.0 : sz * 1.0e-6;
 #else
-                if (!hbaoIsSky(sz))
-                    term = hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, sz), invRadius2);
+                term = hbaoSkySampleTerm(centre, normal, viewXY, sz, invRadius2);
 #endif
                 if (HBAO_DUAL_LAYER) {
                     float sz2 = textureLod(sliceDepth, uvw + vec3(0.0, 0.0, 16.0), 0.0).r;
-                    if (!hbaoIsSky(sz2)) {
-                        term = max(term, hbaoSampleTerm(centre, normal,
-                                                        hbaoSamplePosition(viewXY, sz2), invRadius2));
-                    }
+                    term = max(term, hbaoSkySampleTerm(centre, normal, viewXY, sz2, invRadius2));
                 }
             }
             if (step == 0) {

@@ -139,6 +139,18 @@ std::vector<Case> MakeCases() {
         add("RadiusPartlyOutOfReach", {c});
     }
     {
+        // A radius whose inverse square is 0 in FP32: every falloff is 1 at any finite distance,
+        // so only the sky handling keeps sky samples out. The compute CoarseAO holds a sky depth
+        // at 1e30 rather than testing it: held at 6e4 instead, this case fails (the others pass,
+        // their falloff reaching 0 well before). Its falloff of a sky sample, infinity x 0 here
+        // without the shader's floor under invRadius2, is NaN, which lavapipe's and llvmpipe's
+        // clamp happen to turn to 0: that floor is for drivers whose clamp of NaN (undefined in
+        // GLSL) does otherwise, and this case does not see it.
+        CaseRun c = Named("radius-beyond-float-square", Convention::GL);
+        c.parameters.radius = 1.0e30f;
+        add("RadiusWhoseInverseSquareFlushesToZero", {c});
+    }
+    {
         CaseRun c = Named("fp16-rgba8", Convention::InfiniteFar);
         c.parameters = Parameters{};
         c.parameters.radius = 2.5f;
