@@ -8,6 +8,9 @@
 #extension GL_EXT_control_flow_attributes : require
 #endif
 #include "HBAOInputs.glsl"
+#ifndef HBAO_FRAGMENT
+#include "HBAOOutput.glsl"  // where nothing reads the slices, the pass writes the output itself
+#endif
 
 // Profiling variants, compiled only by Tests/Benchmarks/PassProfile (the library never defines
 // them): HBAO_PROFILE_CONSTANT_SAMPLES makes each sample's depth from its offset instead of
@@ -320,8 +323,15 @@ void main() {
 #else
     bool skip = hbaoTileUnoccluded(tileRange[gl_WorkGroupID.y * hbao.tileGrid.x + gl_WorkGroupID.x]);
 #endif
-    float ao = skip || any(greaterThanEqual(full, hbaoFullSize())) ? 1.0
-                                                                  : hbaoCoarseAO(id.xy, id.z);
-    imageStore(sliceAO, id, vec4(ao));
+    bool inside = all(lessThan(full, hbaoFullSize()));
+    float ao = skip || !inside ? 1.0 : hbaoCoarseAO(id.xy, id.z);
+    if (HBAO_WRITE_OUTPUT) {
+        // Nothing blurs and no composite follows: each texel's AO goes straight to its pixel, with
+        // the power exponent and the blend mode, as ReinterleaveAO would write it (without its
+        // rounding to the R16F slices). Texels past the image edge have no pixel.
+        if (inside) hbaoWriteOutput(full, vec3(pow(ao, hbao.powerExponent)), false);
+    } else {
+        imageStore(sliceAO, id, vec4(ao));
+    }
 }
 #endif

@@ -35,7 +35,7 @@
 #define HBAO_SHADER_MODULES(X)  \
     X(LinearizeDepth, 1, 0)     \
     X(ReconstructNormals, 0, 0) \
-    X(CoarseAO, 1, 0)           \
+    X(CoarseAO, 1, 1)           \
     X(ReinterleaveAO, 0, 1)     \
     X(BlurAO, 0, 1)             \
     X(DebugNormals, 1, 1)

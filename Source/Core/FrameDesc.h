@@ -26,6 +26,10 @@ struct FrameDesc {
     bool classifiesTiles = true;
     // Whether the blur runs as one fused pass (BlurPasses, as the backend resolved Auto).
     bool fusedBlur = false;
+    // Whether the passes are compute dispatches (GL's fragment path draws them instead). Only a
+    // compute CoarseAO can store each slice texel's AO at its full-resolution pixel, which saves
+    // ReinterleaveAO when nothing blurs.
+    bool computePasses = true;
 };
 
 }  // namespace hbao::core

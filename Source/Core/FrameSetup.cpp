@@ -94,6 +94,7 @@ Result PrepareFrame(const FrameDesc& frame, const Parameters& parameters, FrameS
     features.computeWritesOutput = frame.computeWritesOutput;
     features.classifiesTiles = frame.classifiesTiles;
     features.fusedBlur = frame.fusedBlur;
+    features.computePasses = frame.computePasses;
     s.plan = BuildPassPlan(features, s.width, s.height);
 
     *setup = s;
@@ -122,6 +123,7 @@ Result PreparePreCreateFrame(const Parameters& parameters, const PreCreateDesc& 
     frame.computeWritesOutput = backend.computeWritesOutput;
     frame.classifiesTiles = backend.classifiesTiles;
     frame.fusedBlur = backend.fusedBlur;
+    frame.computePasses = backend.computePasses;
     frame.depthTexture = TextureInfo{viewportWidth, viewportHeight, 1};
     frame.outputTexture = frame.depthTexture;
     frame.hasSecondDepth = parameters.enableDualLayerAO;

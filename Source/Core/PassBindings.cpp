@@ -124,11 +124,12 @@ PassBindingList DeclaredBindings(PassKind kind) {
             return List({Constants(), Target(HBAO_SLOT_VIEW_DEPTH, TargetId::ViewDepth),
                          Target(HBAO_SLOT_NORMALS_OUT, TargetId::Normals)});
         case PassKind::CoarseAO:
-            // The view depths: CoarseAO rebuilds each normal from them.
+            // The view depths: CoarseAO rebuilds each normal from them. It writes the slices' AO,
+            // or the output where nothing reads the slices (no blur, no composite).
             return List({Constants(), Input(HBAO_SLOT_INPUT_NORMALS, Resource::InputNormals),
                          Target(HBAO_SLOT_VIEW_DEPTH, TargetId::ViewDepth),
                          Target(HBAO_SLOT_SLICE_DEPTH, TargetId::SliceDepth),
-                         Target(HBAO_SLOT_SLICE_AO_OUT, TargetId::SliceAO), Tiles()});
+                         Target(HBAO_SLOT_SLICE_AO_OUT, TargetId::SliceAO), Output(), Tiles()});
         case PassKind::ReinterleaveAO:
             return List({Constants(), Target(HBAO_SLOT_SLICE_AO, TargetId::SliceAO),
                          Target(HBAO_SLOT_FINAL_AO_OUT, TargetId::AO), Output()});

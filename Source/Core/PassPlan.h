@@ -16,8 +16,11 @@ enum class PassKind : uint32_t {
     // rebuilds (or decodes given) normals inline: no pass, no normal target (the original
     // allocated one even when normals were given).
     ReconstructNormals,
-    CoarseAO,        // per slice: 8 directions x StepCount steps
-    ReinterleaveAO,  // slices -> full res AO, when nothing blurs (BlurX reads the slices itself)
+    CoarseAO,  // per slice: 8 directions x StepCount steps
+    // Slices -> full res AO, when nothing blurs and the graphics composite or the fragment path
+    // needs it (BlurX reads the slices itself; a compute CoarseAO that writes the output stores
+    // each texel at its pixel).
+    ReinterleaveAO,
     BlurX,
     BlurY,
     BlurXY,        // both axes in one pass over a shared-memory tile (FeatureSwitches::fusedBlur)
@@ -47,6 +50,7 @@ struct FeatureSwitches {
     bool computeWritesOutput = true;               // likewise
     bool classifiesTiles = true;                   // likewise: GL's fragment path has no atomics
     bool fusedBlur = false;                        // likewise: BlurXY instead of BlurX + BlurY
+    bool computePasses = true;                     // likewise: GL's fragment path draws them
 };
 
 // n / d rounded up, for any n: (n + d - 1) / d wraps round for n near UINT32_MAX, and a viewport

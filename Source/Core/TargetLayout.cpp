@@ -90,8 +90,10 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     if (plan.Contains(PassKind::ReconstructNormals)) {
         add(TargetId::Normals, TargetFormat::RGBA16F, w, h, 1);
     }
-    if (plan.Contains(PassKind::CoarseAO)) add(TargetId::SliceAO, TargetFormat::R16F, qw, qh, 16);
     const bool blur = plan.Contains(PassKind::BlurX) || plan.Contains(PassKind::BlurXY);
+    // Without a pass that reads the slices' AO, CoarseAO writes the output itself.
+    if (plan.Contains(PassKind::CoarseAO) && (blur || plan.Contains(PassKind::ReinterleaveAO)))
+        add(TargetId::SliceAO, TargetFormat::R16F, qw, qh, 16);
     if (plan.Contains(PassKind::ReinterleaveAO) && composite) {
         add(TargetId::AO, TargetFormat::R16F, w, h, 1);
     }

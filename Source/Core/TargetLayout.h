@@ -22,7 +22,7 @@ enum class TargetId : uint32_t {
     ViewDepth,   // LinearizeDepth -> everything after; one layer per depth layer
     SliceDepth,  // LinearizeDepth -> CoarseAO; 16 slices per depth layer
     Normals,     // ReconstructNormals -> CoarseAO, DebugNormals
-    SliceAO,     // CoarseAO -> ReinterleaveAO
+    SliceAO,     // CoarseAO -> ReinterleaveAO or the blur (none when CoarseAO writes the output)
     AO,          // ReinterleaveAO -> BlurX or Composite
     BlurredX,    // BlurX -> BlurY
     FinalAO,     // BlurY -> Composite

@@ -438,14 +438,14 @@ TEST_F(D3D12Shaders, FusedBlurMatchesTheReference) {
         c, {core::PassKind::LinearizeDepth, core::PassKind::CoarseAO, core::PassKind::BlurXY});
 }
 
-// No blur: ReinterleaveAO writes the output, multiplied into it (a typed UAV load of RGBA32F).
+// No blur: CoarseAO writes the output, multiplied into it (a typed UAV load of RGBA32F), each
+// slice texel at its pixel; no ReinterleaveAO.
 TEST_F(D3D12Shaders, NoBlurMultiplyMatchesTheReference) {
     CaseSpec c = Case("no-blur-multiply");
     c.parameters.blur.enable = false;
     c.parameters.powerExponent = 3.0f;
     c.options.output.blendMode = BlendMode::MultiplyRGB;
-    RunAndCompare(c, {core::PassKind::LinearizeDepth, core::PassKind::CoarseAO,
-                      core::PassKind::ReinterleaveAO});
+    RunAndCompare(c, {core::PassKind::LinearizeDepth, core::PassKind::CoarseAO});
 }
 
 // Clamp to border with foreground and background AO: the combination vkd3d-compiler 2.1
@@ -506,9 +506,9 @@ TEST(D3D12ShaderTable, EntriesAreDxbcAndUnbuiltCombinationsAreNotFound) {
         EXPECT_EQ(declaredSize, shaders[i].size) << shaders[i].variant;
     }
     core::SwitchValues values = core::DefaultSwitchValues();
-    EXPECT_NE(dxbc::FindDxbc("CoarseAO", values.values), nullptr);
+    EXPECT_NE(dxbc::FindDxbc("CoarseAO_rgba8", values.values), nullptr);
     values[core::SwitchId::HBAO_STEP_COUNT] = 12;  // a step count no set builds
-    EXPECT_EQ(dxbc::FindDxbc("CoarseAO", values.values), nullptr);
+    EXPECT_EQ(dxbc::FindDxbc("CoarseAO_rgba8", values.values), nullptr);
     EXPECT_EQ(dxbc::FindDxbc("BlurAO_rgba8_msout", core::DefaultSwitchValues().values), nullptr);
 }
 

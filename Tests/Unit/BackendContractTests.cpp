@@ -190,7 +190,10 @@ TEST(SwitchList, VariantNamesFollowTheModuleList) {
     core::ShaderVariantName(core::ShaderFor(PassKind::BlurX), "rgba8", true, false, name);
     EXPECT_STREQ(name, "BlurAO_rgba8") << "BlurAO reads no application input";
     core::ShaderVariantName(core::ShaderFor(PassKind::CoarseAO), "rgba8", true, true, name);
-    EXPECT_STREQ(name, "CoarseAO_msin") << "CoarseAO stores no output";
+    EXPECT_STREQ(name, "CoarseAO_rgba8_msin_msout") << "CoarseAO stores the output without a blur";
+    core::ShaderVariantName(core::ShaderFor(PassKind::ReconstructNormals), "rgba8", true, true,
+                            name);
+    EXPECT_STREQ(name, "ReconstructNormals") << "no application input, no output";
 }
 
 // A stand-in for a backend's native objects: which sets exist.

@@ -14,6 +14,7 @@ namespace hbao {
 namespace {
 
 using core::PassKind;
+using core::TargetId;
 
 std::vector<PassKind> Kinds(const core::PassPlan& plan) {
     std::vector<PassKind> kinds;
@@ -109,13 +110,44 @@ TEST(PassPlan, HugeViewportsSaturateRatherThanWrap) {
         << "55112666 x 30288336 tiles";
 }
 
+// Without a blur a compute CoarseAO writes the output itself: no ReinterleaveAO and no slice AO
+// target. ReinterleaveAO stays where something else needs full-resolution AO: the graphics
+// composite (it then writes the AO target the composite reads) and the fragment path, whose
+// CoarseAO draws each slice into its own layer.
 TEST(PassPlan, NoBlurPassesWhenBlurIsOff) {
     core::FeatureSwitches f = Defaults();
     f.blurRadius = 0;
     const auto plan = core::BuildPassPlan(f, 64, 64);
     EXPECT_FALSE(plan.Contains(PassKind::BlurX));
     EXPECT_FALSE(plan.Contains(PassKind::BlurY));
-    EXPECT_TRUE(plan.Find(PassKind::ReinterleaveAO)->writesOutput);
+    EXPECT_FALSE(plan.Contains(PassKind::BlurXY));
+    EXPECT_FALSE(plan.Contains(PassKind::ReinterleaveAO));
+    ASSERT_EQ(plan.count, 2u);
+    EXPECT_EQ(plan.passes[1].kind, PassKind::CoarseAO);
+    EXPECT_TRUE(plan.passes[1].writesOutput);
+    const core::TargetLayout layout = core::BuildTargetLayout(plan);
+    EXPECT_EQ(layout.Find(TargetId::SliceAO), nullptr);
+    EXPECT_EQ(layout.Find(TargetId::AO), nullptr);
+
+    core::FeatureSwitches custom = f;
+    custom.blendMode = BlendMode::Custom;
+    const auto composited = core::BuildPassPlan(custom, 64, 64);
+    ASSERT_NE(composited.Find(PassKind::ReinterleaveAO), nullptr);
+    EXPECT_FALSE(composited.Find(PassKind::CoarseAO)->writesOutput);
+    EXPECT_FALSE(composited.Find(PassKind::ReinterleaveAO)->writesOutput);
+    EXPECT_TRUE(composited.Find(PassKind::Composite)->writesOutput);
+    const core::TargetLayout compositedLayout = core::BuildTargetLayout(composited);
+    EXPECT_NE(compositedLayout.Find(TargetId::SliceAO), nullptr);
+    EXPECT_NE(compositedLayout.Find(TargetId::AO), nullptr);
+
+    core::FeatureSwitches fragment = f;
+    fragment.computePasses = false;
+    fragment.classifiesTiles = false;
+    const auto drawn = core::BuildPassPlan(fragment, 64, 64);
+    ASSERT_NE(drawn.Find(PassKind::ReinterleaveAO), nullptr);
+    EXPECT_FALSE(drawn.Find(PassKind::CoarseAO)->writesOutput);
+    EXPECT_TRUE(drawn.Find(PassKind::ReinterleaveAO)->writesOutput);
+    EXPECT_NE(core::BuildTargetLayout(drawn).Find(TargetId::SliceAO), nullptr);
 }
 
 // Given normals are decoded inline by the passes that read them: no normal pass, no target.

@@ -101,6 +101,7 @@ core::FrameDesc ContextImpl::Capabilities(bool computeWritesOutput) const {
     frame.computeWritesMultisampledOutput = true;
     frame.classifiesTiles = compute_;
     frame.fusedBlur = fusedBlur_;
+    frame.computePasses = compute_;
     return frame;
 }
 
