@@ -120,8 +120,10 @@ vec3 hbaoSamplePosition(vec2 viewXY, float z) {
 float hbaoSkySampleTerm(vec3 centre, vec3 normal, vec2 viewXY, float z, float invRadius2) {
 #ifdef HBAO_FRAGMENT
     if (hbaoIsSky(z)) return 0.0;
-#endif
+    return hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, z), invRadius2);
+#else
     return hbaoSampleTerm(centre, normal, hbaoSamplePosition(viewXY, min(z, 1.0e30)), invRadius2);
+#endif
 }
 
 float hbaoCoarseAO(ivec2 q, int slice) {
