@@ -139,16 +139,19 @@ std::string CurrentTestName();
         std::string hbaoPassedThere;                                                              \
         const std::string hbaoFailure = RunWhereTheBackendCan((backend), &hbaoPassedThere);       \
         if (!hbaoFailure.empty()) FAIL() << hbaoFailure;                                          \
-        /* Not an unchecked test: it ran, alone, in the new process, and passed there (checked */ \
-        /* by RunWhereTheBackendCan: exactly this test, its OK line); its body cannot run in */   \
-        /* this process, and a skip is gtest's only way for SetUp to end a test without it. */    \
-        /* Never taken under CTest, which runs one test a process: checked, so that a skip */     \
-        /* there fails the test instead of hiding it. */                                          \
         if (!hbaoPassedThere.empty()) {                                                           \
+            /* Never reached under CTest (one test a process), which CI runs: there a backend */  \
+            /* that cannot run fails the test above. Asserted, so a skip cannot hide it. */       \
             ASSERT_FALSE(OneTestPerProcess()) << "a test was run elsewhere under CTest";          \
             /* The line quoted is this test's own pass in that process, nothing else. */          \
             ASSERT_EQ(hbaoPassedThere.rfind("[       OK ] " + CurrentTestName() + " (", 0), 0u)   \
                 << hbaoPassedThere;                                                               \
+            /* Not an unchecked test: in a whole-program run outside CTest, this test's body */   \
+            /* ran, alone, in a new process of this program and passed there (its exit status, */ \
+            /* "[  PASSED  ] 1 test." and this OK line, checked by RunThisTestInItsOwnProcess */  \
+            /* and above). Its body cannot run in this process (a GL version is process-wide), */ \
+            /* and a skip is gtest's only way for SetUp to end a test without running it: the */  \
+            /* skip reports that pass, quoting its OK line; any failure there failed it above. */ \
             GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere;  \
         }                                                                                         \
     } while (false)
