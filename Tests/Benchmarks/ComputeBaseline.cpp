@@ -57,6 +57,7 @@ ComputeBaseline::ComputeBaseline(VkDevice device, VkPhysicalDevice physicalDevic
     VkPhysicalDeviceProperties props;
     vkGetPhysicalDeviceProperties(physicalDevice, &props);
     period_ = props.limits.timestampPeriod;
+    flushAfterStartStamp_ = props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
 }
 
 ComputeBaseline::~ComputeBaseline() {
@@ -96,10 +97,14 @@ void ComputeBaseline::Record(VkCommandBuffer cb, VkBuffer constants, VkDeviceSiz
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i);
         // lavapipe takes a timestamp at its next flush (a barrier) but runs a dispatch at once:
         // without this, after a render pass the start stamp came after the dispatch (classic
-        // HBAO read 0.01 ms in the accuracy benchmark). On a GPU it waits for nothing.
-        vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
-                             nullptr);
+        // HBAO read 0.01 ms in the accuracy benchmark). A GPU waits for nothing there, but the
+        // barrier still adds to the measured time, so only a CPU device gets it, as in the
+        // library's own timestamps (Source/RHI/Vulkan/VulkanRecording.cpp).
+        if (flushAfterStartStamp_) {
+            vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
+                                 nullptr);
+        }
         vkCmdDispatch(cb, (width + groupX_ - 1) / groupX_, (height + groupY_ - 1) / groupY_, 1);
         vkCmdWriteTimestamp(cb, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, 2 * i + 1);
         VkMemoryBarrier m{VK_STRUCTURE_TYPE_MEMORY_BARRIER};

@@ -37,6 +37,7 @@ private:
     VkQueryPool queries_{};
     PFN_vkCmdPushDescriptorSetKHR push_{};
     double period_ = 1.0;
+    bool flushAfterStartStamp_ = false;  // a CPU device: see Record
     uint32_t recorded_ = 0;
     uint32_t groupX_, groupY_;
 };

@@ -242,11 +242,15 @@ void ContextImpl::RecordEntry(VkCommandBuffer commandBuffer, const CallResources
         vkCmdWriteTimestamp(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, queries_, first);
         // lavapipe takes a timestamp at its next flush, and runs a dispatch at once: after a
         // render pass in the same command buffer the start stamp came after the first pass
-        // (LinearizeDepth read 0.02 ms in the mini-engine). A barrier is a flush there; on a GPU
-        // it waits for nothing, the entry barrier having drained the queue.
-        vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
-                             VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
-                             nullptr);
+        // (LinearizeDepth read 0.02 ms in the mini-engine). A barrier is a flush there. A GPU
+        // needs none (the entry barrier has drained the queue), and there it is not free: it
+        // added 1.2 microseconds to every frame's measured LinearizeDepth on an NVIDIA H200
+        // (Tests/Benchmarks/Results/pass_profile.md, eleventh round).
+        if (properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+            vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
+                                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
+                                 nullptr);
+        }
     }
 }
 
