@@ -66,13 +66,15 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     major, minor);
     }
     compute_ = version >= 43 && !info.forceFragmentPath;
-    // Software rasterisers run a group's invocations on one CPU thread, where barriers are slow.
+    // Software rasterisers run a group's invocations on one CPU thread, where barriers are slow,
+    // and llvmpipe takes a queued timestamp only at its next flush (RecordEntry).
     const GLubyte* rendererName = gl_.GetString(GL_RENDERER);
     const std::string renderer =
         rendererName != nullptr ? reinterpret_cast<const char*>(rendererName) : std::string();
     const bool softwareRenderer = renderer.find("llvmpipe") != std::string::npos ||
                                   renderer.find("softpipe") != std::string::npos ||
                                   renderer.find("SwiftShader") != std::string::npos;
+    flushAfterStartStamp_ = softwareRenderer;
     fusedBlur_ = compute_ && (info.blurPasses == BlurPasses::Fused ||
                               (info.blurPasses == BlurPasses::Auto && !softwareRenderer));
     // A texture's target is asked with GL_TEXTURE_TARGET, which Mesa refuses (GL_INVALID_ENUM)

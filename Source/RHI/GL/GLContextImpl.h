@@ -128,10 +128,10 @@ private:
     GLFunctions gl_{};
     bool functionsLoaded_ = false;
     bool compute_ = true;
-    bool directStateAccess_ = false;
-    bool fusedBlur_ = false;  // BlurPasses as resolved for this context and path  // GL 4.5: a
-                              // texture's target and size without binding it
-    std::string glslHeader_;  // #version and extensions of this context's path
+    bool directStateAccess_ = false;     // GL 4.5: a texture's target and size without binding it
+    bool fusedBlur_ = false;             // BlurPasses as resolved for this context and path
+    bool flushAfterStartStamp_ = false;  // a software renderer: see RecordEntry
+    std::string glslHeader_;             // #version and extensions of this context's path
     GLint maxImageSamples_ = 0;
     GLint maxTextureSize_ = 0;
     GLint maxArrayTextureLayers_ = 0;

@@ -258,8 +258,10 @@ void ContextImpl::RecordEntry(const CallResources& call) {
         gl_.QueryCounter(queries_[timestamps_.Begin(call.call)], GL_TIMESTAMP);
         // Mesa's llvmpipe takes a queued timestamp only when it next flushes its batch, and runs a
         // dispatch at once: without this the first pass's time fell in no interval (LinearizeDepth
-        // read 0 ms). One flush per call, and only while timing.
-        gl_.Flush();
+        // read 0 ms). One flush per call, only while timing and only on a software renderer: on
+        // an NVIDIA H200 the flush put 4.2 microseconds into every frame's measured LinearizeDepth
+        // (Tests/Benchmarks/Results/pass_profile.md, eleventh round).
+        if (flushAfterStartStamp_) gl_.Flush();
     }
 }
 
