@@ -55,9 +55,9 @@ public:
     virtual std::string Describe() const = 0;
     // Empty when the device came up; otherwise why not (the test fails).
     virtual std::string DeviceError() const = 0;
-    // Empty when the backend can run in this process; otherwise why it cannot (the test is
-    // skipped with this reason), e.g. a GL 3.2 context needs Mesa's version override set before
-    // the process creates its first GL context.
+    // Empty when the backend can run in this process; otherwise why it cannot (the test fails
+    // with this reason), e.g. a GL 3.2 context needs Mesa's version override set before the
+    // process creates its first GL context.
     virtual std::string NotRunnableHere() const { return {}; }
 
     // Whether a single-sampled output of this format that allows unordered access is written by
@@ -103,57 +103,14 @@ const std::vector<std::string>& BackendNames();
 // The backend of that name, created on first use and kept until the process ends.
 BackendUnderTest& Backend(const std::string& name);
 
-// A process holds one GL version (Mesa's version override is process-wide), so GL 3.2 and the
-// other GL paths cannot share one: a run of the whole program in one process skips whichever came
-// second (BackendUnderTest::NotRunnableHere). CTest runs one test a process and says so
-// (HBAO_ONE_TEST_PER_PROCESS, set by the registrations): there a backend that cannot run is not
-// what its name claims (a driver that ignores the override, say), and the test fails.
-bool OneTestPerProcess();
-
-// Runs the current test again, alone, in a new process of this program, which holds no GL
-// context yet, so a backend that cannot run in this process is still tested. Empty when that
-// process ran exactly this one test and passed it (its "[  PASSED  ] 1 test." and this test's
-// "[       OK ]" line, which *verdict then holds); otherwise why not, with the process's output.
-std::string RunThisTestInItsOwnProcess(std::string* verdict);
-
-// For a test's SetUp, where `backend` cannot run in this process: under CTest (one test a
-// process) why the test fails; elsewhere it runs the test in a process of its own and returns why
-// that failed, or sets *passedThere to that process's "[       OK ]" line when it passed. Empty
-// and *passedThere empty where the backend can run here.
-std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* passedThere);
-
-// "Suite.Test" of the test running now, as gtest's OK line names it.
-std::string CurrentTestName();
-
-// The start of a backend suite's SetUp (the conformance and stress suites): the backend came up,
-// and the test runs where the backend can. Where this process cannot hold the backend and the run
-// is not CTest's one test a process, the test runs alone in a new process of this program, and
-// its result there is its result here: a failure there fails it here with that process's output;
-// a pass there (checked above: exactly this test ran and passed) is reported here as a skip that
-// quotes that process's OK line, because the body cannot run in this process and would only
-// repeat what was checked. Under CTest the backend runs in the test's own process, or the test
-// fails; no test is skipped there.
-#define HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend)                                                \
-    do {                                                                                          \
-        ASSERT_EQ((backend).DeviceError(), "");                                                   \
-        std::string hbaoPassedThere;                                                              \
-        const std::string hbaoFailure = RunWhereTheBackendCan((backend), &hbaoPassedThere);       \
-        if (!hbaoFailure.empty()) FAIL() << hbaoFailure;                                          \
-        if (!hbaoPassedThere.empty()) {                                                           \
-            /* Never reached under CTest (one test a process), which CI runs: there a backend */  \
-            /* that cannot run fails the test above. Asserted, so a skip cannot hide it. */       \
-            ASSERT_FALSE(OneTestPerProcess()) << "a test was run elsewhere under CTest";          \
-            /* The line quoted is this test's own pass in that process, nothing else. */          \
-            ASSERT_EQ(hbaoPassedThere.rfind("[       OK ] " + CurrentTestName() + " (", 0), 0u)   \
-                << hbaoPassedThere;                                                               \
-            /* Not an unchecked test: in a whole-program run outside CTest, this test's body */   \
-            /* ran, alone, in a new process of this program and passed there (its exit status, */ \
-            /* "[  PASSED  ] 1 test." and this OK line, checked by RunThisTestInItsOwnProcess */  \
-            /* and above). Its body cannot run in this process (a GL version is process-wide), */ \
-            /* and a skip is gtest's only way for SetUp to end a test without running it: the */  \
-            /* skip reports that pass, quoting its OK line; any failure there failed it above. */ \
-            GTEST_SKIP() << "run in a process of its own, which passed it: " << hbaoPassedThere;  \
-        }                                                                                         \
+// The start of a backend suite's SetUp (the conformance and stress suites): the backend came up
+// and can run in this process. The suites' main (OneBackendAProcess.cpp) runs each backend's tests
+// in a process of their own, and CTest one test a process, so a backend that cannot run here is
+// not what its name claims (a driver that ignores Mesa's GL version override, say): the test fails.
+#define HBAO_SET_UP_BACKEND(backend)                                    \
+    do {                                                                \
+        ASSERT_EQ((backend).DeviceError(), "");                         \
+        ASSERT_EQ((backend).NotRunnableHere(), "") << (backend).Name(); \
     } while (false)
 
 // Factories, each in its backend's test folder.

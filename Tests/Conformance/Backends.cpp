@@ -2,13 +2,6 @@
 // here.
 #include <gtest/gtest.h>
 
-#ifndef _WIN32
-#include <sys/wait.h>
-#include <unistd.h>
-#endif
-
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -54,52 +47,6 @@ const std::vector<std::string>& BackendNames() {
     return names;
 }
 
-bool OneTestPerProcess() {
-    return std::getenv("HBAO_ONE_TEST_PER_PROCESS") != nullptr;
-}
-
-std::string CurrentTestName() {
-    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-    if (test == nullptr) return {};
-    return std::string(test->test_suite_name()) + "." + test->name();
-}
-
-std::string RunThisTestInItsOwnProcess(std::string* verdict) {
-    verdict->clear();
-#ifdef _WIN32
-    // Only a GL backend needs a process of its own, and the Windows build has none.
-    return "running a test in a process of its own is implemented on Linux only";
-#else
-    const std::string name = CurrentTestName();
-    if (name.empty()) return "no test is running";
-    char self[4096];
-    const ssize_t length = readlink("/proc/self/exe", self, sizeof(self) - 1);
-    if (length <= 0) return "cannot read /proc/self/exe";
-    const std::string program(self, static_cast<size_t>(length));
-    // Single-quoted for the shell: test names and the build path hold no quote.
-    if (program.find('\'') != std::string::npos || name.find('\'') != std::string::npos)
-        return "the program path or test name holds a quote: " + program + " " + name;
-    const std::string command =
-        "HBAO_ONE_TEST_PER_PROCESS=1 '" + program + "' --gtest_filter='" + name + "' 2>&1";
-    FILE* child = popen(command.c_str(), "r");
-    if (child == nullptr) return "cannot start " + command;
-    std::string output;
-    char buffer[4096];
-    for (size_t n; (n = std::fread(buffer, 1, sizeof(buffer), child)) > 0;)
-        output.append(buffer, n);
-    const int status = pclose(child);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        return command + " failed (status " + std::to_string(status) + "):\n" + output;
-    // A filter that matched nothing also exits 0: the process must have run one test, this one,
-    // and passed it (a skip prints no OK line and passes no test).
-    const size_t ok = output.find("[       OK ] " + name + " (");
-    if (output.find("[  PASSED  ] 1 test.") == std::string::npos || ok == std::string::npos)
-        return command + " did not run exactly this test and pass it:\n" + output;
-    *verdict = output.substr(ok, output.find('\n', ok) - ok);
-    return {};
-#endif
-}
-
 namespace {
 
 std::map<std::string, std::unique_ptr<BackendUnderTest>>& MadeBackends() {
@@ -129,17 +76,6 @@ BackendUnderTest& Backend(const std::string& name) {
         if (backend == nullptr) throw std::invalid_argument("no backend named " + name);
     }
     return *backend;
-}
-
-std::string RunWhereTheBackendCan(const BackendUnderTest& backend, std::string* passedThere) {
-    passedThere->clear();
-    const std::string notHere = backend.NotRunnableHere();
-    if (notHere.empty()) return {};
-    if (OneTestPerProcess())
-        return backend.Name() + " cannot run in a process of its own: " + notHere;
-    const std::string failed = RunThisTestInItsOwnProcess(passedThere);
-    if (!failed.empty()) return notHere + "\n" + failed;
-    return {};
 }
 
 }  // namespace hbao::testing

@@ -403,7 +403,7 @@ protected:
     virtual std::string BackendName() const = 0;
     void SetUp() override {
         backend_ = &Backend(BackendName());
-        HBAO_SET_UP_WHERE_THE_BACKEND_CAN(*backend_);
+        HBAO_SET_UP_BACKEND(*backend_);
         backend_->TakeMessages();
         const Result r = backend_->CreateContext({});
         ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;

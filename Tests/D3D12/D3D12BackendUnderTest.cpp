@@ -39,8 +39,9 @@ public:
     std::string DeviceError() const override {
         return device_.ok() || device_.validationLayerTakenByTheProcess() ? "" : device_.error();
     }
-    // In a run of the whole program, the Vulkan backends' tests load the validation layer first;
-    // the D3D12 tests then run in processes of their own (CTest runs one test a process anyway).
+    // Where the Vulkan backends' tests loaded the validation layer first, vkd3d cannot load its
+    // own: the suites' main runs each backend's tests in a process of their own for that
+    // (OneBackendAProcess.cpp), and CTest runs one test a process anyway.
     std::string NotRunnableHere() const override {
         return device_.validationLayerTakenByTheProcess() ? device_.error() : "";
     }

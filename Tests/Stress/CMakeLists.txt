@@ -5,7 +5,7 @@
 # every case and its worst error at the end.
 add_executable(hbao_stress_tests NumericalStressTests.cpp)
 target_link_libraries(hbao_stress_tests PRIVATE hbao_backends_under_test hbao_test_scenes
-                      hbao_reference GTest::gtest GTest::gtest_main hbao_warnings)
+                      hbao_reference GTest::gtest hbao_backend_suite_main hbao_warnings)
 if(HBAO_SANITIZE)
     # 4096x4096 is skipped under the sanitizers unless HBAO_STRESS_LARGE=1 (~110 s and ~11 GB
     # there); 8192x8192 always (it runs only with HBAO_STRESS_LARGE=1 in other builds).
@@ -34,7 +34,7 @@ gtest_discover_tests(hbao_stress_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${hbao_
 # memory gained after warm-up, every frame equal to its own earlier round (SoakTests.cpp).
 add_executable(hbao_soak_tests SoakTests.cpp)
 target_link_libraries(hbao_soak_tests PRIVATE hbao_backends_under_test hbao_test_scenes
-                      GTest::gtest GTest::gtest_main hbao_warnings)
+                      GTest::gtest hbao_backend_suite_main hbao_warnings)
 if(HBAO_SANITIZE)
     target_compile_definitions(hbao_soak_tests PRIVATE HBAO_SOAK_SANITIZED=1)
 endif()

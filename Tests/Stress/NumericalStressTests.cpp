@@ -541,7 +541,7 @@ protected:
     void SetUp() override {
         Current() = nullptr;
         BackendUnderTest& backend = Backend(BackendName());
-        HBAO_SET_UP_WHERE_THE_BACKEND_CAN(backend);
+        HBAO_SET_UP_BACKEND(backend);
         if (backend.Context() == nullptr) {
             const Result r = backend.CreateContext({});
             ASSERT_TRUE(r.Ok()) << StatusName(r.status) << ": " << r.detail;
