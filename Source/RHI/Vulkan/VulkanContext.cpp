@@ -48,7 +48,6 @@ Result ContextImpl::Init(const ContextCreateInfo& info) {
                     info.queueFamilyIndex, familyCount, familyCount == 1 ? "y" : "ies");
     }
     vkGetPhysicalDeviceProperties(info.physicalDevice, &properties_);
-    flushAfterStartStamp_ = properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     vkGetPhysicalDeviceMemoryProperties(info.physicalDevice, &memory_);
     if (VK_API_VERSION_MINOR(properties_.apiVersion) < 1 &&
         VK_API_VERSION_MAJOR(properties_.apiVersion) == 1) {

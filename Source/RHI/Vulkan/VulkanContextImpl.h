@@ -113,7 +113,6 @@ private:
     VkPhysicalDeviceMemoryProperties memory_{};
     PFN_vkCmdPushDescriptorSetKHR pushDescriptorSet_ = nullptr;
     bool storageImageMultisample_ = false;
-    bool flushAfterStartStamp_ = false;  // a CPU device: see RecordEntry
     ContextStatistics statistics_{};
     // The memory an image of a texture's declared format, size and samples needs (a probe image
     // made once per description and destroyed), for CheckTexturesAgainstInfo; replaced in turn.

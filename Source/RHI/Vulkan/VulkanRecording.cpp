@@ -246,7 +246,7 @@ void ContextImpl::RecordEntry(VkCommandBuffer commandBuffer, const CallResources
         // needs none (the entry barrier has drained the queue), and there it is not free: it
         // added 1.2 microseconds to every frame's measured LinearizeDepth on an NVIDIA H200
         // (Tests/Benchmarks/Results/pass_profile.md, eleventh round).
-        if (flushAfterStartStamp_) {
+        if (properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
             vkCmdPipelineBarrier(commandBuffer, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT,
                                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 0, nullptr, 0,
                                  nullptr);
