@@ -29,8 +29,11 @@ vec4 hbaoBlend(vec4 destination, vec3 colour, bool debugView) {
 }
 
 #ifndef HBAO_FRAGMENT
-// pixel is viewport-relative.
+// pixel is viewport-relative. Multiplying by an AO of exactly 1 leaves the destination as it is,
+// so in that mode such a pixel (every pixel of the sky and of other unoccluded regions) is neither
+// read nor written.
 void hbaoWriteOutput(ivec2 pixel, vec3 colour, bool debugView) {
+    if (!debugView && HBAO_BLEND_MODE == 1 && all(equal(colour, vec3(1.0)))) return;
     ivec2 p = pixel + hbaoViewportOrigin();
 #ifdef HBAO_OUTPUT_MS
     for (int s = 0; s < HBAO_OUTPUT_SAMPLES; ++s)

@@ -25,11 +25,13 @@ inline constexpr BenchmarkView kBenchmarkViews[] = {{"courtyard", {-2, 3, -6}, {
                                                     {"75%sky", {0, 1, -6}, {0, 6.0, 4}}};
 
 // The configurations timed on a view: the default (StepCount 4, blur 4, FP16, one layer, radius
-// 2) everywhere, and on the courtyard each of its settings changed in turn.
+// 2, overwrite blend) everywhere, on the courtyard each of its settings changed in turn, and the
+// multiply blend on the courtyard and the 75 %-sky view (where it writes no unoccluded pixel).
 struct BenchmarkConfig {
     const char* name;
     Parameters parameters;
     bool dualLayer;  // the view's second depth layer is bound
+    BlendMode blendMode = BlendMode::OverwriteRGB;
 };
 inline std::vector<BenchmarkConfig> BenchmarkConfigs(const BenchmarkView& v) {
     Parameters base;
@@ -49,6 +51,8 @@ inline std::vector<BenchmarkConfig> BenchmarkConfigs(const BenchmarkView& v) {
         p.enableDualLayerAO = true;
         configs.push_back({"steps4-blur4-fp16-dual", p, true});
     }
+    if (std::string(v.name) == "courtyard" || std::string(v.name) == "75%sky")
+        configs.push_back({"steps4-blur4-fp16-multiply", base, false, BlendMode::MultiplyRGB});
     return configs;
 }
 

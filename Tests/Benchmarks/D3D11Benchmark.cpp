@@ -101,6 +101,7 @@ int main(int argc, char** argv) {
                     if (config.dualLayer)
                         input.secondDepthTexture = {second.shaderResourceView.Get(), {w, h, 1}};
                     d3d11::OutputData out;
+                    out.desc.blendMode = config.blendMode;
                     out.target.renderTargetView = output.renderTargetView.Get();
                     out.target.info = {w, h, 1};
                     hbao::Result r;

@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
                         input.secondDepthTexture = {
                             second.resource.Get(), {}, second.state, {w, h, 1}};
                     d3d12::OutputData out;
+                    out.desc.blendMode = config.blendMode;
                     out.target.resource = output.resource.Get();
                     out.target.state = output.state;
                     out.target.info = {w, h, 1};

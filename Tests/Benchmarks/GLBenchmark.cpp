@@ -328,6 +328,7 @@ int main(int argc, char** argv) {
                 input.secondDepthTexture = c.dualLayer
                                                ? hbao::gl::Texture{GL_TEXTURE_2D, second, {w, h, 1}}
                                                : hbao::gl::Texture{};
+                output.desc.blendMode = c.blendMode;
                 const std::string name = std::string(v.name) + "/" + c.name;
                 hbao::Result r;
                 // Warm up each path for at least 0.3 s of wall time (programs compiled, targets

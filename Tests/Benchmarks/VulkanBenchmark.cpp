@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
                                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                                                     {w, h, 1}}
                                 : hbao::vk::Texture{};
+                output.desc.blendMode = c.blendMode;
                 // Warm up for at least 0.3 s of wall time: after the CPU ray cast the GPU has
                 // been idle and its clocks take a while to come back up.
                 const auto warmStart = std::chrono::steady_clock::now();
