@@ -50,6 +50,24 @@ float hbaoSliceDepthAt(vec3 uvw) {
 #else
 float hbaoSliceDepthAt(vec3 uvw) { return textureLod(sliceDepth, uvw, 0.0).r; }
 #endif
+#ifdef HBAO_PROFILE_DOUBLE_FETCH
+// Profiling ablations: each sample fetched twice (the second a quarter texel over, the same texel
+// under nearest filtering, so the value is the same), and its twin with the second fetch's
+// arithmetic but no fetch: what the texture path's throughput costs the pass.
+float hbaoDoubledSliceDepthAt(vec3 uvw) {
+    float a = hbaoSliceDepthAt(uvw);
+    vec3 other = uvw + vec3(0.25 * hbao.invQuarterSize.x, 0.0, 0.0);
+#ifdef HBAO_PROFILE_DOUBLE_FETCH_TWIN
+    float b = min(a, other.x + 1.0e30);
+#else
+    float b = hbaoSliceDepthAt(other);
+#endif
+    return 0.5 * (a + b);
+}
+#define HBAO_SAMPLE_DEPTH_AT hbaoDoubledSliceDepthAt
+#else
+#define HBAO_SAMPLE_DEPTH_AT hbaoSliceDepthAt
+#endif
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;  // full-resolution FP32
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 layout(local_size_x = 4, local_size_y = 4, local_size_z = HBAO_SLICE_COUNT) in;
@@ -242,20 +260,26 @@ float hbaoCoarseAO(ivec2 q, int slice) {
             if (!offImage) {
                 vec3 uvw = vec3(sq * texelToUV + uvAtTexel0, layer);
                 vec2 viewXY = sq * texelToView + sliceToView;
+                // With two layers one fetch gives both depths (the second in the second channel).
+                float sz, sz2 = 0.0;
+                if (HBAO_DUAL_LAYER) {
+                    vec2 both = textureLod(sliceDepth, uvw, 0.0).rg;
+                    sz = both.x;
+                    sz2 = both.y;
+                } else {
 #ifdef HBAO_PROFILE_CONSTANT_SAMPLES
-                float sz = z + 1.0e-3 * (uvw.x - uvw.y);
+                    sz = z + 1.0e-3 * (uvw.x - uvw.y);
 #else
-                float sz = hbaoSliceDepthAt(uvw);
+                    sz = HBAO_SAMPLE_DEPTH_AT(uvw);
 #endif
+                }
 #ifdef HBAO_PROFILE_CHEAP_SAMPLE
                 term = hbaoIsSky(sz) ? 0.0 : sz * 1.0e-6;
 #else
                 term = hbaoSkySampleTerm(centre, normal, viewXY, sz, invRadius2);
 #endif
-                if (HBAO_DUAL_LAYER) {
-                    float sz2 = textureLod(sliceDepth, uvw + vec3(0.0, 0.0, 16.0), 0.0).r;
+                if (HBAO_DUAL_LAYER)
                     term = max(term, hbaoSkySampleTerm(centre, normal, viewXY, sz2, invRadius2));
-                }
             }
             if (step == 0) {
                 smallScale += term;

@@ -23,7 +23,7 @@
 #define HBAO_SLOT_INPUT_SECOND_DEPTH 2
 #define HBAO_SLOT_INPUT_NORMALS 3
 #define HBAO_SLOT_VIEW_DEPTH 4   // array: one layer per depth layer, full resolution, FP32
-#define HBAO_SLOT_SLICE_DEPTH 5  // array: 16 quarter-resolution slices per depth layer
+#define HBAO_SLOT_SLICE_DEPTH 5  // array: 16 quarter-resolution slices, a channel per depth layer
 #define HBAO_SLOT_NORMALS 6      // 2D: reconstructed view-space normals (debug views)
 #define HBAO_SLOT_SLICE_AO 7     // array: 16 quarter-resolution slices of AO
 #define HBAO_SLOT_BLURRED_X 8    // 2D: the AO blurred along x

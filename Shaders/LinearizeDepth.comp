@@ -1,6 +1,7 @@
-// LinearizeDepth: hardware or view depths -> canonical view depths (FP32), both layers, and the
-// 16 quarter-resolution slices (slice i + 4j holds pixel (4x + i, 4y + j); the format of that
-// target, R16F or R32F, is the depth storage). Sky, far-plane, NaN and infinite depths become
+// LinearizeDepth: hardware or view depths -> canonical view depths (FP32, the first layer's: the
+// normals and the blur read no other) and the 16 quarter-resolution slices (slice i + 4j holds
+// pixel (4x + i, 4y + j); the format of that target, R16F or R32F, is the depth storage, with the
+// second layer's depth as a second channel). Sky, far-plane, NaN and infinite depths become
 // +infinity. It runs over the slices' extent; threads past the image edge only fill the slice
 // texels there, with the nearest image pixel, so clamp-to-edge samples read the edge depth.
 #version 450
@@ -59,13 +60,17 @@ float hbaoLinearize(float d) {
     return hbaoIsSky(z) ? HBAO_SKY : z;
 }
 
+// A slice texel: the first layer's stored depth, and with two layers the second's beside it.
+vec4 hbaoSliceTexel(float first, float second) {
+    if (!HBAO_DUAL_LAYER) return vec4(hbaoSliceDepth(first));
+    return vec4(hbaoSliceDepth(first), hbaoSliceDepth(second), 0.0, 0.0);
+}
+
 #ifdef HBAO_FRAGMENT
-// Two kinds of draw: hbaoFragmentSlice < 0 writes the full-resolution view depths (layer 0 and,
-// with dual layer, 1 as a second colour attachment); slice k writes slice k of the 16 (and k + 16
-// for the second layer), a quarter-resolution draw whose texel q holds pixel 4q + (k & 3, k >> 2),
-// clamped to the image as the compute pass does.
-layout(location = 0) out vec4 hbaoFirstLayer;
-layout(location = 1) out vec4 hbaoSecondLayer;
+// Two kinds of draw: hbaoFragmentSlice < 0 writes the full-resolution view depths; slice k writes
+// slice k of the 16 (both layers' depths, as the compute pass does), a quarter-resolution draw
+// whose texel q holds pixel 4q + (k & 3, k >> 2), clamped to the image as the compute pass does.
+layout(location = 0) out vec4 hbaoLinearized;
 void main() {
     ivec2 p = ivec2(gl_FragCoord.xy);
     int k = hbaoFragmentSlice;
@@ -74,8 +79,7 @@ void main() {
     float z = hbaoLinearize(HBAO_FETCH_INPUT(inputDepth, source).r);
     float second = HBAO_DUAL_LAYER ? hbaoLinearize(HBAO_FETCH_INPUT(inputSecondDepth, source).r)
                                    : 0.0;
-    hbaoFirstLayer = vec4(k < 0 ? z : hbaoSliceDepth(z));
-    hbaoSecondLayer = vec4(k < 0 ? second : hbaoSliceDepth(second));
+    hbaoLinearized = k < 0 ? vec4(z) : hbaoSliceTexel(z, second);
 }
 #else
 void main() {
@@ -111,7 +115,6 @@ void main() {
                                        : 0.0;
         if (inside) {
             imageStore(viewDepth, ivec3(p, 0), vec4(z));
-            if (HBAO_DUAL_LAYER) imageStore(viewDepth, ivec3(p, 1), vec4(second));
 #ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
             {
                 int slice = (p.x & 3) + 4 * (p.y & 3);
@@ -140,9 +143,7 @@ void main() {
 #else
         if (slices) {
             int slice = (p.x & 3) + 4 * (p.y & 3);
-            imageStore(sliceDepth, ivec3(p >> 2, slice), vec4(hbaoSliceDepth(z)));
-            if (HBAO_DUAL_LAYER)
-                imageStore(sliceDepth, ivec3(p >> 2, slice + 16), vec4(hbaoSliceDepth(second)));
+            imageStore(sliceDepth, ivec3(p >> 2, slice), hbaoSliceTexel(z, second));
         }
 #endif
     }
@@ -161,9 +162,7 @@ void main() {
         if (HBAO_RENDER_MASK == 0 && all(lessThan(pixel, 4 * hbaoQuarterSize()))) {
             int i = local.y * HBAO_LINEARIZE_GROUP_X + local.x;
             ivec2 q = pixel >> 2;
-            imageStore(sliceDepth, ivec3(q, slice), vec4(hbaoSliceDepth(groupDepth[i])));
-            if (HBAO_DUAL_LAYER)
-                imageStore(sliceDepth, ivec3(q, slice + 16), vec4(hbaoSliceDepth(groupSecond[i])));
+            imageStore(sliceDepth, ivec3(q, slice), hbaoSliceTexel(groupDepth[i], groupSecond[i]));
         }
     }
 #endif

@@ -29,9 +29,25 @@ uint32_t BytesPerTexel(TargetFormat format) {
         case TargetFormat::R16F:
             return 2;
         case TargetFormat::R32F:
+        case TargetFormat::RG16F:
             return 4;
+        case TargetFormat::RG32F:
         case TargetFormat::RGBA16F:
             return 8;
+    }
+    return 0;
+}
+
+uint32_t ChannelCount(TargetFormat format) {
+    switch (format) {
+        case TargetFormat::R16F:
+        case TargetFormat::R32F:
+            return 1;
+        case TargetFormat::RG16F:
+        case TargetFormat::RG32F:
+            return 2;
+        case TargetFormat::RGBA16F:
+            return 4;
     }
     return 0;
 }
@@ -71,7 +87,6 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     const FeatureSwitches& f = plan.features;
     const uint32_t w = plan.width, h = plan.height;
     const uint32_t qw = DivideRoundingUp(w, 4), qh = DivideRoundingUp(h, 4);
-    const uint32_t depthLayers = f.dualLayer ? 2 : 1;
     auto add = [&layout](TargetId id, TargetFormat format, uint32_t tw, uint32_t th,
                          uint32_t layers) {
         layout.targets[layout.count++] = InternalTarget{id, format, tw, th, layers};
@@ -81,11 +96,17 @@ TargetLayout BuildTargetLayout(const PassPlan& plan) {
     // Who writes the output decides which intermediate results need a target of their own.
     const bool composite = plan.Contains(PassKind::Composite);
     if (plan.Contains(PassKind::LinearizeDepth)) {
-        add(TargetId::ViewDepth, TargetFormat::R32F, w, h, depthLayers);
+        // The first depth layer's only: the normals and the blur read no other, and CoarseAO
+        // reads the second layer's depths from the slices.
+        add(TargetId::ViewDepth, TargetFormat::R32F, w, h, 1);
     }
     if (plan.Contains(PassKind::CoarseAO)) {
-        add(TargetId::SliceDepth, f.fp16Depth ? TargetFormat::R16F : TargetFormat::R32F, qw, qh,
-            16 * depthLayers);
+        // The second depth layer's slices are the second channel of the first's: one fetch gives
+        // a sample both depths (CoarseAO is bound by its texture fetches as much as by its
+        // arithmetic: Tests/Benchmarks/Results/pass_profile.md, twelfth round).
+        const TargetFormat one = f.fp16Depth ? TargetFormat::R16F : TargetFormat::R32F;
+        const TargetFormat two = f.fp16Depth ? TargetFormat::RG16F : TargetFormat::RG32F;
+        add(TargetId::SliceDepth, f.dualLayer ? two : one, qw, qh, 16);
     }
     if (plan.Contains(PassKind::ReconstructNormals)) {
         add(TargetId::Normals, TargetFormat::RGBA16F, w, h, 1);

@@ -14,13 +14,16 @@ namespace hbao::core {
 enum class TargetFormat : uint32_t {
     R16F,
     R32F,
+    RG16F,
+    RG32F,
     RGBA16F,
 };
 uint32_t BytesPerTexel(TargetFormat format);
+uint32_t ChannelCount(TargetFormat format);
 
 enum class TargetId : uint32_t {
-    ViewDepth,   // LinearizeDepth -> everything after; one layer per depth layer
-    SliceDepth,  // LinearizeDepth -> CoarseAO; 16 slices per depth layer
+    ViewDepth,   // LinearizeDepth -> everything after; the first depth layer's
+    SliceDepth,  // LinearizeDepth -> CoarseAO; 16 slices, a channel per depth layer
     Normals,     // ReconstructNormals -> CoarseAO, DebugNormals
     SliceAO,     // CoarseAO -> ReinterleaveAO or the blur (none when CoarseAO writes the output)
     AO,          // ReinterleaveAO -> BlurX or Composite

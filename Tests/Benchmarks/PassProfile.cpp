@@ -632,6 +632,10 @@ int main(int argc, char** argv) {
             {"normal not rebuilt", PROFILE_CODE(CoarseAO_constant_normal)},
             {"sample arithmetic reduced", PROFILE_CODE(CoarseAO_cheap_sample)},
             {"no fetch, no arithmetic", PROFILE_CODE(CoarseAO_constant_cheap)},
+            // The texture path's share: every sample fetched twice (the same texel), against the
+            // same extra arithmetic without the second fetch.
+            {"each sample fetched twice", PROFILE_CODE(CoarseAO_double_fetch)},
+            {"twice's arithmetic, one fetch", PROFILE_CODE(CoarseAO_double_fetch_twin)},
             {"candidate: shared depth tile",
              PROFILE_CODE(CoarseAO_shared_depth),
              {},

@@ -462,14 +462,18 @@ protected:
                                  p.viewDepth[layer].texels);
         }
         if (const core::InternalTarget* t = b.FindTarget(TargetId::SliceDepth)) {
-            for (uint32_t layer = 0; layer < t->layers; ++layer) {
-                if (layer % 16 != 0 && layer != t->layers - 1) continue;
-                const std::vector<float> gpu = b.ReadTarget(TargetId::SliceDepth, layer);
+            // The first and the last slice; depth layer d is channel d.
+            const uint32_t channels = core::ChannelCount(t->format);
+            ASSERT_EQ(t->layers, 16u);
+            ASSERT_LE(channels, 2u);
+            for (uint32_t slice : {0u, 15u}) {
+                const std::vector<float> gpu = b.ReadTarget(TargetId::SliceDepth, slice);
                 std::vector<double> cpu(gpu.size());
-                const auto& slices = p.sliceDepth[layer / 16];
                 for (uint32_t y = 0; y < t->height; ++y)
                     for (uint32_t x = 0; x < t->width; ++x)
-                        cpu[size_t{y} * t->width + x] = slices.At(layer % 16, x, y);
+                        for (uint32_t layer = 0; layer < channels; ++layer)
+                            cpu[(size_t{y} * t->width + x) * channels + layer] =
+                                p.sliceDepth[layer].At(slice, x, y);
                 ExpectSameDepths("SliceDepth", gpu, cpu);
             }
         }

@@ -25,6 +25,10 @@ FormatInfo InfoOf(DXGI_FORMAT format) {
             return {2, 1, true, false};
         case DXGI_FORMAT_R32G32B32A32_FLOAT:
             return {16, 4, false, false};
+        case DXGI_FORMAT_R16G16_FLOAT:
+            return {4, 2, true, false};
+        case DXGI_FORMAT_R32G32_FLOAT:
+            return {8, 2, false, false};
         case DXGI_FORMAT_R16G16B16A16_FLOAT:
             return {8, 4, true, false};
         case DXGI_FORMAT_R8G8B8A8_UNORM:

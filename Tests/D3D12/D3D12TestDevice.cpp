@@ -78,6 +78,10 @@ FormatInfo FormatInfoOf(DXGI_FORMAT format) {
             return {format, 2, 1};
         case DXGI_FORMAT_R32G32B32A32_FLOAT:
             return {format, 16, 4};
+        case DXGI_FORMAT_R16G16_FLOAT:
+            return {format, 4, 2};
+        case DXGI_FORMAT_R32G32_FLOAT:
+            return {format, 8, 2};
         case DXGI_FORMAT_R16G16B16A16_FLOAT:
             return {format, 8, 4};
         case DXGI_FORMAT_R8G8B8A8_UNORM:

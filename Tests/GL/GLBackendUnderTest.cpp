@@ -237,8 +237,7 @@ public:
         if (t == nullptr) return {};
         const GLFunctions& gl = device_->gl();
         Barrier();
-        const bool rgba = t->desc.format == core::TargetFormat::RGBA16F;
-        const size_t channels = rgba ? 4 : 1;
+        const size_t channels = core::ChannelCount(t->desc.format);
         const size_t layerSize = size_t{t->desc.width} * t->desc.height * channels;
         const GLenum target = IsLayered(t->desc) ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D;
         std::vector<float> all(layerSize * (IsLayered(t->desc) ? t->desc.layers : 1));
@@ -247,7 +246,11 @@ public:
             target == GL_TEXTURE_2D_ARRAY ? GL_TEXTURE_BINDING_2D_ARRAY : GL_TEXTURE_BINDING_2D,
             &previous);
         gl.BindTexture(target, t->texture);
-        gl.GetTexImage(target, 0, rgba ? GL_RGBA : GL_RED, GL_FLOAT, all.data());
+        gl.GetTexImage(target, 0,
+                       channels == 4   ? GL_RGBA
+                       : channels == 2 ? GL_RG
+                                       : GL_RED,
+                       GL_FLOAT, all.data());
         gl.BindTexture(target, static_cast<GLuint>(previous));
         return {all.begin() + static_cast<ptrdiff_t>(layerSize * layer),
                 all.begin() + static_cast<ptrdiff_t>(layerSize * (layer + 1))};

@@ -53,7 +53,9 @@ TEST(TargetLayout, DualLayerAndFP32DoubleWhatTheyTouch) {
     const uint64_t base = Layout(f).Find(TargetId::SliceDepth)->Bytes();
     f.dualLayer = true;
     EXPECT_EQ(Layout(f).Find(TargetId::SliceDepth)->Bytes(), 2 * base);
-    EXPECT_EQ(Layout(f).Find(TargetId::ViewDepth)->layers, 2u);
+    EXPECT_EQ(Layout(f).Find(TargetId::SliceDepth)->layers, 16u) << "the second layer is a channel";
+    EXPECT_EQ(Layout(f).Find(TargetId::SliceDepth)->format, core::TargetFormat::RG16F);
+    EXPECT_EQ(Layout(f).Find(TargetId::ViewDepth)->layers, 1u) << "nothing reads a second";
     f.fp16Depth = false;
     EXPECT_EQ(Layout(f).Find(TargetId::SliceDepth)->Bytes(), 4 * base);
 }

@@ -28,6 +28,10 @@ VkFormat ToVulkan(core::TargetFormat f) {
             return VK_FORMAT_R16_SFLOAT;
         case core::TargetFormat::R32F:
             return VK_FORMAT_R32_SFLOAT;
+        case core::TargetFormat::RG16F:
+            return VK_FORMAT_R16G16_SFLOAT;
+        case core::TargetFormat::RG32F:
+            return VK_FORMAT_R32G32_SFLOAT;
         default:
             return VK_FORMAT_R16G16B16A16_SFLOAT;
     }

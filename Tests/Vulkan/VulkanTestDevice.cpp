@@ -35,6 +35,10 @@ FormatInfo Describe(VkFormat format) {
         case VK_FORMAT_R32_SFLOAT:
         case VK_FORMAT_D32_SFLOAT:
             return {4, 1, FormatInfo::Float32};
+        case VK_FORMAT_R16G16_SFLOAT:
+            return {4, 2, FormatInfo::Float16};
+        case VK_FORMAT_R32G32_SFLOAT:
+            return {8, 2, FormatInfo::Float32};
         case VK_FORMAT_R16G16B16A16_SFLOAT:
             return {8, 4, FormatInfo::Float16};
         case VK_FORMAT_R32G32B32A32_SFLOAT:

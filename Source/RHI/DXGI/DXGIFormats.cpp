@@ -103,6 +103,10 @@ DXGI_FORMAT ToDxgiFormat(core::TargetFormat format) {
             return DXGI_FORMAT_R16_FLOAT;
         case core::TargetFormat::R32F:
             return DXGI_FORMAT_R32_FLOAT;
+        case core::TargetFormat::RG16F:
+            return DXGI_FORMAT_R16G16_FLOAT;
+        case core::TargetFormat::RG32F:
+            return DXGI_FORMAT_R32G32_FLOAT;
         case core::TargetFormat::RGBA16F:
             return DXGI_FORMAT_R16G16B16A16_FLOAT;
     }

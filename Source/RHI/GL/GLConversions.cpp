@@ -21,6 +21,10 @@ TexelFormat ToTexelFormat(core::TargetFormat format) {
             return {GL_R16F, GL_RED, GL_HALF_FLOAT};
         case core::TargetFormat::R32F:
             return {GL_R32F, GL_RED, GL_FLOAT};
+        case core::TargetFormat::RG16F:
+            return {GL_RG16F, GL_RG, GL_HALF_FLOAT};
+        case core::TargetFormat::RG32F:
+            return {GL_RG32F, GL_RG, GL_FLOAT};
         case core::TargetFormat::RGBA16F:
             return {GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT};
     }

@@ -392,19 +392,18 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
     applicationOutput.y = static_cast<GLint>(setup.viewportY);
     applicationOutput.width = width;
     applicationOutput.height = height;
-    const bool dual = setup.plan.features.dualLayer;
     const bool debugView = setup.plan.features.renderMask != RenderMask::AmbientOcclusion;
     Result r = Success();
     const auto slice = [&](GLint k) {
         if (program.sliceLocation >= 0) gl_.Uniform1i(program.sliceLocation, k);
     };
-    // A per-slice pass: one quarter-resolution draw into layer k of `first` (and k + 16
-    // of `second`, the second depth layer's slices) for each of the 16 slices.
-    const auto drawSlices = [&](const GLTarget* first, const GLTarget* second) {
+    // A per-slice pass: one quarter-resolution draw into layer k of `slices` for each of the 16
+    // (the second depth layer's slice depths are the second channel of the first's).
+    const auto drawSlices = [&](const GLTarget* slices) {
         Result drawn = Success();
         for (GLint k = 0; drawn && k < 16; ++k) {
             slice(k);
-            drawn = Draw(guard, internal(first, k, second, k + 16, quarterWidth, quarterHeight),
+            drawn = Draw(guard, internal(slices, k, nullptr, 0, quarterWidth, quarterHeight),
                          nullptr, false);
         }
         return drawn;
@@ -413,14 +412,13 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
         case PassKind::LinearizeDepth: {
             const GLTarget* view = target(TargetId::ViewDepth);
             slice(-1);
-            r = Draw(guard, internal(view, 0, dual ? view : nullptr, 1, width, height), nullptr,
-                     false);
+            r = Draw(guard, internal(view, 0, nullptr, 0, width, height), nullptr, false);
             const GLTarget* slices = target(TargetId::SliceDepth);
-            if (r && slices != nullptr) r = drawSlices(slices, dual ? slices : nullptr);
+            if (r && slices != nullptr) r = drawSlices(slices);
             break;
         }
         case PassKind::CoarseAO:
-            r = drawSlices(target(TargetId::SliceAO), nullptr);
+            r = drawSlices(target(TargetId::SliceAO));
             break;
         case PassKind::ReconstructNormals:
             r = Draw(guard, internal(target(TargetId::Normals), 0, nullptr, 0, width, height),
