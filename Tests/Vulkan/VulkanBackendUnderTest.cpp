@@ -5,6 +5,7 @@
 
 #include "../Conformance/BackendUnderTest.h"
 #include "RHI/Vulkan/VulkanContext.h"
+#include "RHI/Vulkan/VulkanConversions.h"
 #include "VulkanTestDevice.h"
 
 namespace hbao::testing {
@@ -20,21 +21,6 @@ VkFormat ToVulkan(OutputFormat f) {
             return VK_FORMAT_R8G8B8A8_UNORM;
     }
     return VK_FORMAT_UNDEFINED;
-}
-
-VkFormat ToVulkan(core::TargetFormat f) {
-    switch (f) {
-        case core::TargetFormat::R16F:
-            return VK_FORMAT_R16_SFLOAT;
-        case core::TargetFormat::R32F:
-            return VK_FORMAT_R32_SFLOAT;
-        case core::TargetFormat::RG16F:
-            return VK_FORMAT_R16G16_SFLOAT;
-        case core::TargetFormat::RG32F:
-            return VK_FORMAT_R32G32_SFLOAT;
-        default:
-            return VK_FORMAT_R16G16B16A16_SFLOAT;
-    }
 }
 
 class VulkanBackend final : public BackendUnderTest {
@@ -184,8 +170,8 @@ public:
     std::vector<float> ReadTarget(core::TargetId id, uint32_t layer) override {
         const vk::TargetImage* t = Target(id);
         if (t == nullptr) return {};
-        return device_.Download(t->image, ToVulkan(t->desc.format), t->desc.width, t->desc.height,
-                                layer, VK_IMAGE_LAYOUT_GENERAL);
+        return device_.Download(t->image, vk::ToVkFormat(t->desc.format), t->desc.width,
+                                t->desc.height, layer, VK_IMAGE_LAYOUT_GENERAL);
     }
     bool ReadTiles(std::vector<uint32_t>* keys, uint32_t* tileCount) override {
         const vk::TargetSet* set = vk::LastTargetSet(context_);

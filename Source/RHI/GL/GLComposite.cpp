@@ -15,23 +15,17 @@ Result ContextImpl::Draw(GLStateGuard& guard, const DrawTarget& target, const Ou
     guard.SaveDrawState();
     if (target.own) {
         gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer_);
-        GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_NONE};
-        for (int i = 0; i < 2; ++i) {
-            const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
-            const GLTarget* t = target.colour[i];
-            if (t == nullptr) {
-                gl_.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, 0, 0);
-            } else if (core::IsLayered(t->desc.id)) {
-                gl_.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, attachment, t->texture, 0,
-                                            target.layer[i]);
-                buffers[i] = attachment;
-            } else {
-                gl_.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, t->texture,
-                                         0);
-                buffers[i] = attachment;
-            }
+        const GLenum attachment = GL_COLOR_ATTACHMENT0;
+        const GLTarget* t = target.colour;
+        if (t == nullptr) {
+            gl_.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, 0, 0);
+        } else if (core::IsLayered(t->desc.id)) {
+            gl_.FramebufferTextureLayer(GL_DRAW_FRAMEBUFFER, attachment, t->texture, 0,
+                                        target.layer);
+        } else {
+            gl_.FramebufferTexture2D(GL_DRAW_FRAMEBUFFER, attachment, GL_TEXTURE_2D, t->texture, 0);
         }
-        gl_.DrawBuffers(buffers[1] == GL_NONE ? 1 : 2, buffers);
+        gl_.DrawBuffers(1, &attachment);
         const GLenum status = gl_.CheckFramebufferStatus(GL_DRAW_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
             return Fail(Status::GLResourceCreationFailed,

@@ -75,13 +75,13 @@ private:
         CachedProgram programs[core::PassPlan::kMaxPasses] = {};
         uint64_t call = 0;
     };
-    // Where a full-screen draw's result goes: an internal target (one or two layers), or the
+    // Where a full-screen draw's result goes: one layer of an internal target, or the
     // application's framebuffer with the output's blend state.
     struct DrawTarget {
         GLuint framebuffer = 0;  // 0 with own = true: the context's framebuffer
         bool own = true;
-        const GLTarget* colour[2] = {};
-        GLint layer[2] = {};
+        const GLTarget* colour = nullptr;
+        GLint layer = 0;
         GLint x = 0, y = 0;
         GLsizei width = 0, height = 0;
     };

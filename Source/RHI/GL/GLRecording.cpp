@@ -373,14 +373,11 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
                   height = static_cast<GLsizei>(setup.height);
     const GLsizei quarterWidth = static_cast<GLsizei>(setup.quarterWidth),
                   quarterHeight = static_cast<GLsizei>(setup.quarterHeight);
-    // Draw targets: an internal target (one or two layers), or the application's output.
-    const auto internal = [&](const GLTarget* a, GLint layerA, const GLTarget* b, GLint layerB,
-                              GLsizei w, GLsizei h) {
+    // Draw targets: one layer of an internal target, or the application's output.
+    const auto internal = [&](const GLTarget* colour, GLint layer, GLsizei w, GLsizei h) {
         DrawTarget t;
-        t.colour[0] = a;
-        t.colour[1] = b;
-        t.layer[0] = layerA;
-        t.layer[1] = layerB;
+        t.colour = colour;
+        t.layer = layer;
         t.width = w;
         t.height = h;
         return t;
@@ -403,8 +400,7 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
         Result drawn = Success();
         for (GLint k = 0; drawn && k < 16; ++k) {
             slice(k);
-            drawn = Draw(guard, internal(slices, k, nullptr, 0, quarterWidth, quarterHeight),
-                         nullptr, false);
+            drawn = Draw(guard, internal(slices, k, quarterWidth, quarterHeight), nullptr, false);
         }
         return drawn;
     };
@@ -412,7 +408,7 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
         case PassKind::LinearizeDepth: {
             const GLTarget* view = target(TargetId::ViewDepth);
             slice(-1);
-            r = Draw(guard, internal(view, 0, nullptr, 0, width, height), nullptr, false);
+            r = Draw(guard, internal(view, 0, width, height), nullptr, false);
             const GLTarget* slices = target(TargetId::SliceDepth);
             if (r && slices != nullptr) r = drawSlices(slices);
             break;
@@ -421,8 +417,7 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
             r = drawSlices(target(TargetId::SliceAO));
             break;
         case PassKind::ReconstructNormals:
-            r = Draw(guard, internal(target(TargetId::Normals), 0, nullptr, 0, width, height),
-                     nullptr, false);
+            r = Draw(guard, internal(target(TargetId::Normals), 0, width, height), nullptr, false);
             break;
         case PassKind::BlurX:
         case PassKind::BlurY:
@@ -434,8 +429,7 @@ Result ContextImpl::DrawPass(GLStateGuard& guard, const CallResources& call,
                 const TargetId into = pass.kind == PassKind::BlurX            ? TargetId::BlurredX
                                       : pass.kind != PassKind::ReinterleaveAO ? TargetId::FinalAO
                                                                               : TargetId::AO;
-                r = Draw(guard, internal(target(into), 0, nullptr, 0, width, height), nullptr,
-                         false);
+                r = Draw(guard, internal(target(into), 0, width, height), nullptr, false);
             }
             break;
         }
