@@ -17,7 +17,17 @@ layout(HBAO_SAMPLED(BLURRED_X)) uniform sampler2D blurredX;  // read by BlurY
 layout(HBAO_SAMPLED(SLICE_AO)) uniform sampler2DArray sliceAO;  // read by BlurX
 layout(HBAO_SAMPLED(VIEW_DEPTH)) uniform sampler2DArray viewDepth;
 #ifndef HBAO_FRAGMENT
-layout(local_size_x = HBAO_GROUP_SIZE, local_size_y = HBAO_GROUP_SIZE) in;
+// The blur's groups (HBAOShared.h says why their shape), unless a profiling candidate
+// (HBAO_PROFILE_FUSED_GROUP_X / _Y, with HBAO_PROFILE_FUSED_STRIDE for the tile's row pitch) asks
+// for another one.
+#ifdef HBAO_PROFILE_FUSED_GROUP_X
+#define HBAO_FUSED_GROUP_X HBAO_PROFILE_FUSED_GROUP_X
+#define HBAO_FUSED_GROUP_Y HBAO_PROFILE_FUSED_GROUP_Y
+#else
+#define HBAO_FUSED_GROUP_X HBAO_BLUR_GROUP_X
+#define HBAO_FUSED_GROUP_Y HBAO_BLUR_GROUP_Y
+#endif
+layout(local_size_x = HBAO_FUSED_GROUP_X, local_size_y = HBAO_FUSED_GROUP_Y) in;
 layout(HBAO_STORAGE(BLURRED_X_OUT)) uniform writeonly image2D blurredXOut;  // BlurX's result
 layout(HBAO_STORAGE(FINAL_AO_OUT)) uniform writeonly image2D finalAOOut;  // BlurY's, for a composite
 layout(std430, HBAO_TILE_BUFFER) readonly buffer TileRanges { uint tileRange[]; };
@@ -129,24 +139,36 @@ float hbaoBlurredAO(ivec2 p) {
 // for its columns over every row of the tile, then along y from that. Texels past the image edge
 // hold the edge's values, as the two-pass blur's clamped taps read them.
 #define HBAO_FUSED_APRON 4
-#define HBAO_FUSED_TILE (HBAO_GROUP_SIZE + 2 * HBAO_FUSED_APRON)
-shared float fusedDepth[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
-shared float fusedAO[HBAO_FUSED_TILE * HBAO_FUSED_TILE];
-shared float fusedX[HBAO_FUSED_TILE * HBAO_GROUP_SIZE];
+#define HBAO_FUSED_TILE_X (HBAO_FUSED_GROUP_X + 2 * HBAO_FUSED_APRON)
+#define HBAO_FUSED_TILE_Y (HBAO_FUSED_GROUP_Y + 2 * HBAO_FUSED_APRON)
+#ifdef HBAO_PROFILE_FUSED_STRIDE
+#define HBAO_FUSED_STRIDE HBAO_PROFILE_FUSED_STRIDE
+#else
+#define HBAO_FUSED_STRIDE HBAO_FUSED_TILE_X
+#endif
+shared float fusedDepth[HBAO_FUSED_STRIDE * HBAO_FUSED_TILE_Y];
+shared float fusedAO[HBAO_FUSED_STRIDE * HBAO_FUSED_TILE_Y];
+shared float fusedX[HBAO_FUSED_TILE_Y * HBAO_FUSED_GROUP_X];
 
 // The fused pass's skip, decided once for the whole group: its pixels widened by the blur
 // radius on every side reach every AO value its results depend on (the y taps read x-blurred
 // values that reach the radius across), and when every tile under that square is unoccluded all
-// of them are exactly 1, and so is every result. A group lies inside one tile and the square is
-// under two tiles across, so its four corners name every tile it touches. A group that is not
-// skipped blurs every pixel: where a pixel's own square is unoccluded its taps are all 1 and so
-// is its weighted mean, so no per-pixel test is needed.
+// of them are exactly 1, and so is every result. The square's rows and columns a tile apart, and
+// its last, name every tile it touches. A group that is not skipped blurs every pixel: where a
+// pixel's own square is unoccluded its taps are all 1 and so is its weighted mean, so no
+// per-pixel test is needed.
 bool hbaoGroupBlurSkippable(ivec2 first) {
-    ivec2 low = first - HBAO_BLUR_RADIUS, high = first + (HBAO_GROUP_SIZE - 1 + HBAO_BLUR_RADIUS);
-    return hbaoTileUnoccluded(tileRange[hbaoTileIndex(low)]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(high)]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(ivec2(low.x, high.y))]) &&
-           hbaoTileUnoccluded(tileRange[hbaoTileIndex(ivec2(high.x, low.y))]);
+    ivec2 low = first - HBAO_BLUR_RADIUS;
+    ivec2 high = first + ivec2(HBAO_FUSED_GROUP_X - 1, HBAO_FUSED_GROUP_Y - 1) + HBAO_BLUR_RADIUS;
+    const int across = (HBAO_FUSED_GROUP_X + 2 * HBAO_FUSED_APRON - 2) / HBAO_TILE_SIZE + 2;
+    const int down = (HBAO_FUSED_GROUP_Y + 2 * HBAO_FUSED_APRON - 2) / HBAO_TILE_SIZE + 2;
+    for (int j = 0; j < down; ++j) {
+        for (int i = 0; i < across; ++i) {
+            ivec2 p = min(low + HBAO_TILE_SIZE * ivec2(i, j), high);
+            if (!hbaoTileUnoccluded(tileRange[hbaoTileIndex(p)])) return false;
+        }
+    }
+    return true;
 }
 
 void hbaoFusedWrite(ivec2 p, float result) {
@@ -158,34 +180,38 @@ void hbaoFusedWrite(ivec2 p, float result) {
 }
 
 void hbaoFusedBlur() {
-    const int tile = HBAO_FUSED_TILE, group = HBAO_GROUP_SIZE, apron = HBAO_FUSED_APRON;
-    const uint threads = uint(group * group);
+    const int tileX = HBAO_FUSED_TILE_X, tileY = HBAO_FUSED_TILE_Y, stride = HBAO_FUSED_STRIDE;
+    const int groupX = HBAO_FUSED_GROUP_X, apron = HBAO_FUSED_APRON;
+    const uint threads = uint(HBAO_FUSED_GROUP_X * HBAO_FUSED_GROUP_Y);
     ivec2 size = hbaoFullSize();
+    ivec2 first = ivec2(gl_WorkGroupID.xy) * ivec2(HBAO_FUSED_GROUP_X, HBAO_FUSED_GROUP_Y);
     // The cheapest path, for sky and every other unoccluded region: no fetch, no barrier (the
     // test is the same for every invocation of the group), the result written as is.
-    if (hbaoGroupBlurSkippable(ivec2(gl_WorkGroupID.xy) * group)) {
+    if (hbaoGroupBlurSkippable(first)) {
         ivec2 p = ivec2(gl_GlobalInvocationID.xy);
         if (all(lessThan(p, size))) hbaoFusedWrite(p, 1.0);
         return;
     }
-    ivec2 origin = ivec2(gl_WorkGroupID.xy) * group - apron;
-    for (uint i = gl_LocalInvocationIndex; i < uint(tile * tile); i += threads) {
-        ivec2 t = clamp(origin + ivec2(int(i) % tile, int(i) / tile), ivec2(0), size - 1);
+    ivec2 origin = first - apron;
+    for (uint i = gl_LocalInvocationIndex; i < uint(tileX * tileY); i += threads) {
+        ivec2 local = ivec2(int(i) % tileX, int(i) / tileX);
+        ivec2 t = clamp(origin + local, ivec2(0), size - 1);
+        int at = local.y * stride + local.x;
 #ifdef HBAO_PROFILE_CONSTANT_BLUR_DEPTH
-        fusedDepth[i] = 4.0 + 1.0e-3 * float(t.x - t.y);
+        fusedDepth[at] = 4.0 + 1.0e-3 * float(t.x - t.y);
 #else
-        fusedDepth[i] = texelFetch(viewDepth, ivec3(t, 0), 0).r;
+        fusedDepth[at] = texelFetch(viewDepth, ivec3(t, 0), 0).r;
 #endif
 #ifdef HBAO_PROFILE_CONSTANT_BLUR_AO
-        fusedAO[i] = 0.5 + 1.0e-3 * float(t.x - t.y);
+        fusedAO[at] = 0.5 + 1.0e-3 * float(t.x - t.y);
 #else
-        fusedAO[i] = texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
+        fusedAO[at] = texelFetch(sliceAO, ivec3(t >> 2, (t.x & 3) + 4 * (t.y & 3)), 0).r;
 #endif
     }
     barrier();
-    for (uint i = gl_LocalInvocationIndex; i < uint(tile * group); i += threads) {
-        int row = int(i) / group, column = int(i) % group + apron;
-        int c = row * tile + column;
+    for (uint i = gl_LocalInvocationIndex; i < uint(tileY * groupX); i += threads) {
+        int row = int(i) / groupX, column = int(i) % groupX + apron;
+        int c = row * stride + column;
         float z0 = fusedDepth[c], result = 1.0;
         if (!hbaoIsSky(z0)) {
             float sharpness = hbaoSharpnessAt(z0), total = fusedAO[c], weights = 1.0;
@@ -201,22 +227,22 @@ void hbaoFusedBlur() {
             }
             result = hbaoWeightedMean(total, weights);
         }
-        fusedX[row * group + column - apron] = result;
+        fusedX[row * groupX + column - apron] = result;
     }
     barrier();
     ivec2 p = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(p, size))) return;
     int x = int(gl_LocalInvocationID.x), y = int(gl_LocalInvocationID.y) + apron;
-    float z0 = fusedDepth[y * tile + x + apron], result = 1.0;
+    float z0 = fusedDepth[y * stride + x + apron], result = 1.0;
     if (!hbaoIsSky(z0)) {
-        float sharpness = hbaoSharpnessAt(z0), total = fusedX[y * group + x], weights = 1.0;
+        float sharpness = hbaoSharpnessAt(z0), total = fusedX[y * groupX + x], weights = 1.0;
         for (int side = -1; side <= 1; side += 2) {
-            float z1 = fusedDepth[(y + side) * tile + x + apron];
+            float z1 = fusedDepth[(y + side) * stride + x + apron];
             float slope = hbaoIsSky(z1) ? 0.0 : z1 - z0;
             for (int r = 1; r <= HBAO_BLUR_RADIUS; ++r) {
-                float z = fusedDepth[(y + side * r) * tile + x + apron];
+                float z = fusedDepth[(y + side * r) * stride + x + apron];
                 float w = hbaoTapWeight(z, z0, slope, r, sharpness);
-                total += w * fusedX[(y + side * r) * group + x];
+                total += w * fusedX[(y + side * r) * groupX + x];
                 weights += w;
             }
         }

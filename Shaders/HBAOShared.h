@@ -45,6 +45,12 @@ struct uvec2 {
 // layout favours wide rows (Tests/Benchmarks/Results/pass_profile.md).
 #define HBAO_LINEARIZE_GROUP_X 32
 #define HBAO_LINEARIZE_GROUP_Y 8
+// The blur passes' groups. The one-pass blur (BlurXY) blurs along x every row of its group's
+// tile, the group's and the 2 x 4 apron rows that its y taps read: 1.5 x-blurred values a pixel
+// in 16x16 groups, 1.25 in 8x32 ones (the pass profile times both). The two-pass blur runs the
+// same module, so its groups take the same shape.
+#define HBAO_BLUR_GROUP_X 16
+#define HBAO_BLUR_GROUP_Y 16
 // The most full-resolution pixels a projected radius reaches (Source/Core/FrameSetup.h says why).
 #define HBAO_MAX_RADIUS_PIXELS 4194304.0
 #define HBAO_COARSE_GROUP_SLICES 4

@@ -6,6 +6,13 @@
 // texels there, with the nearest image pixel, so clamp-to-edge samples read the edge depth.
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#ifdef HBAO_PROFILE_COVERAGE_DONT_FLATTEN
+#extension GL_EXT_control_flow_attributes : require
+#endif
+#ifdef HBAO_PROFILE_COVERAGE_SUBGROUP
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#endif
 #include "HBAOCommon.glsl"
 #include "HBAOInputs.glsl"
 
@@ -21,6 +28,13 @@ layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 shared uint groupNearest, groupFarthest;
 // The group's counted covered pixels (low 16 bits) and those out of reach (high 16 bits).
 shared uint groupCoverage;
+// Profiling candidates (Tests/Benchmarks/PassProfile) for the count's cost: the counted row's
+// pixels added a subgroup first (one shared atomic a subgroup, not one a pixel); each counted
+// pixel's count stored in a word of its own that one invocation sums; the out-of-reach test left
+// out (an ablation: covered pixels only).
+#ifdef HBAO_PROFILE_COVERAGE_WORDS
+shared uint groupCoverageWords[HBAO_LINEARIZE_GROUP_X];
+#endif
 #ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
 // Profiling trial (Tests/Benchmarks/PassProfile): the group's view depths and a one-pixel apron
 // in shared memory, linearized once each, from which every pixel's normal is rebuilt as CoarseAO
@@ -90,6 +104,10 @@ void main() {
         groupFarthest = 0u;
         groupCoverage = 0u;
     }
+#ifdef HBAO_PROFILE_COVERAGE_WORDS
+    if (gl_LocalInvocationIndex < uint(HBAO_LINEARIZE_GROUP_X))
+        groupCoverageWords[gl_LocalInvocationIndex] = 0u;
+#endif
 #ifdef HBAO_PROFILE_LINEARIZE_SLICE_NORMALS
     for (int i = int(gl_LocalInvocationIndex); i < HBAO_APRON_X * HBAO_APRON_Y;
          i += HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y) {
@@ -133,8 +151,28 @@ void main() {
             // Coverage is counted on every 16th row (hbaoCountsCoverage), which is plenty for a
             // share: on lavapipe counting every pixel made this pass 28 % slower at 640x360.
             float stored = hbaoSliceDepth(z);
+#if defined(HBAO_PROFILE_COVERAGE_SUBGROUP)
+            if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p)) {
+                uint counted = hbaoIsSky(stored) ? 0u
+                               : hbaoOutOfReach(p, stored) ? 0x10001u : 1u;
+                uint sum = subgroupAdd(counted);
+                if (subgroupElect() && sum != 0u) atomicAdd(groupCoverage, sum);
+            }
+#elif defined(HBAO_PROFILE_COVERAGE_WORDS)
+            // One counted row a group (its rows are 8 of a multiple of 16): a word a pixel.
+            if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
+                groupCoverageWords[p.x % HBAO_LINEARIZE_GROUP_X] =
+                    hbaoOutOfReach(p, stored) ? 0x10001u : 1u;
+#elif defined(HBAO_PROFILE_COVERAGE_DONT_FLATTEN)
+            [[dont_flatten]] if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
+                atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);
+#elif defined(HBAO_PROFILE_COVERAGE_NO_REACH)
+            if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
+                atomicAdd(groupCoverage, 1u);
+#else
             if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
                 atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);
+#endif
 #endif
         }
 #ifdef HBAO_PROFILE_TRANSPOSED_SLICES
@@ -164,6 +202,13 @@ void main() {
             ivec2 q = pixel >> 2;
             imageStore(sliceDepth, ivec3(q, slice), hbaoSliceTexel(groupDepth[i], groupSecond[i]));
         }
+    }
+#endif
+#ifdef HBAO_PROFILE_COVERAGE_WORDS
+    if (gl_LocalInvocationIndex == 0u) {
+        uint sum = 0u;
+        for (int i = 0; i < HBAO_LINEARIZE_GROUP_X; ++i) sum += groupCoverageWords[i];
+        groupCoverage = sum;
     }
 #endif
     // A group lies inside one tile (Source/Core/PassPlan.cpp asserts it): one global atomic per

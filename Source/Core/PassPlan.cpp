@@ -9,8 +9,6 @@
 static_assert(HBAO_TILE_SIZE % HBAO_LINEARIZE_GROUP_X == 0 &&
                   HBAO_TILE_SIZE % HBAO_LINEARIZE_GROUP_Y == 0,
               "LinearizeDepth: each group must lie inside one tile");
-static_assert(HBAO_LINEARIZE_GROUP_X * HBAO_LINEARIZE_GROUP_Y <= HBAO_GROUP_SIZE * HBAO_GROUP_SIZE,
-              "CheckWorkgroupLimits counts the largest group as HBAO_GROUP_SIZE squared");
 static_assert(HBAO_SLICE_COUNT % HBAO_COARSE_GROUP_SLICES == 0, "CoarseAO: whole groups of slices");
 
 namespace hbao::core {
@@ -37,6 +35,26 @@ const char* PassName(PassKind kind) {
             return "Composite";
     }
     return "Unknown";
+}
+
+WorkgroupShape WorkgroupShapeOf(PassKind kind) {
+    switch (kind) {
+        case PassKind::LinearizeDepth:
+            return {HBAO_LINEARIZE_GROUP_X, HBAO_LINEARIZE_GROUP_Y, 1};
+        case PassKind::CoarseAO:
+            // 8x8 texels, one tile, of HBAO_COARSE_GROUP_SLICES slices.
+            return {HBAO_TILE_SIZE / 4, HBAO_TILE_SIZE / 4, HBAO_COARSE_GROUP_SLICES};
+        case PassKind::BlurX:
+        case PassKind::BlurY:
+        case PassKind::BlurXY:
+            return {HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y, 1};
+        case PassKind::ReconstructNormals:
+        case PassKind::ReinterleaveAO:
+        case PassKind::DebugNormals:
+        case PassKind::Composite:
+            break;
+    }
+    return {HBAO_GROUP_SIZE, HBAO_GROUP_SIZE, 1};
 }
 
 bool PassPlan::Contains(PassKind kind) const {
@@ -79,19 +97,10 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
             std::min<uint64_t>(uint64_t{4} * quarter, std::numeric_limits<uint32_t>::max()));
     };
     auto add = [&plan](PassKind kind, uint32_t w, uint32_t h, uint32_t layers) {
-        // Per-slice passes: 8x8 texels (one tile) of HBAO_COARSE_GROUP_SLICES slices a group;
-        // LinearizeDepth its own shape (HBAOShared.h says why); the rest HBAO_GROUP_SIZE squares.
-        const bool perSlice = layers > 1;
-        uint32_t across = perSlice ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE, down = across;
-        if (kind == PassKind::LinearizeDepth) {
-            across = HBAO_LINEARIZE_GROUP_X;
-            down = HBAO_LINEARIZE_GROUP_Y;
-        }
-        const uint32_t depth = perSlice ? HBAO_COARSE_GROUP_SLICES : 1;
+        const WorkgroupShape g = WorkgroupShapeOf(kind);
         plan.passes[plan.count++] = PlannedPass{
-            kind,  w,
-            h,     layers,
-            false, {DivideRoundingUp(w, across), DivideRoundingUp(h, down), layers / depth}};
+            kind,   w,     h,
+            layers, false, {DivideRoundingUp(w, g.x), DivideRoundingUp(h, g.y), layers / g.z}};
     };
 
     // Compute writes storage images with overwrite or multiply (multisampled ones where the
@@ -139,14 +148,19 @@ PassPlan BuildPassPlan(const FeatureSwitches& features, uint32_t width, uint32_t
 }
 
 Result CheckWorkgroupLimits(uint32_t maxInvocations, const uint32_t (&maxSize)[3]) {
-    constexpr uint32_t kFull = HBAO_GROUP_SIZE, kSlices = HBAO_COARSE_GROUP_SLICES;
-    constexpr uint32_t kInvocations = std::max(kFull * kFull, 8u * 8u * kSlices);
-    if (maxInvocations < kInvocations) {
+    uint32_t invocations = 0, needed[3] = {0, 0, 0};
+    for (uint32_t k = 0; k <= static_cast<uint32_t>(PassKind::Composite); ++k) {
+        const WorkgroupShape g = WorkgroupShapeOf(static_cast<PassKind>(k));
+        invocations = std::max(invocations, g.x * g.y * g.z);
+        needed[0] = std::max(needed[0], g.x);
+        needed[1] = std::max(needed[1], g.y);
+        needed[2] = std::max(needed[2], g.z);
+    }
+    if (maxInvocations < invocations) {
         return Fail(Status::MissingDeviceFeature,
                     "maxComputeWorkGroupInvocations = %u; the shaders' workgroups need %u",
-                    maxInvocations, kInvocations);
+                    maxInvocations, invocations);
     }
-    const uint32_t needed[3] = {std::max(kFull, uint32_t{HBAO_LINEARIZE_GROUP_X}), kFull, kSlices};
     for (int axis = 0; axis < 3; ++axis) {
         if (maxSize[axis] < needed[axis]) {
             return Fail(Status::MissingDeviceFeature,

@@ -71,6 +71,13 @@ TileGrid TileGridFor(uint32_t width, uint32_t height);
 // to all ones and everything after them to zero.
 uint64_t TileBufferBytes(uint32_t tileCount);
 
+// The workgroup a pass's shader declares, in threads (x, y) and slices (z): each pass's group
+// count is its extent divided by this.
+struct WorkgroupShape {
+    uint32_t x, y, z;
+};
+WorkgroupShape WorkgroupShapeOf(PassKind kind);
+
 struct PlannedPass {
     PassKind kind;
     uint32_t width;  // threads in x and y: texels of the pass's output

@@ -417,6 +417,7 @@ struct Row {
     double ms;
     double gbPerSecond;           // bytes the pass must move / time; 0 where not meaningful
     double maxDifference = -1.0;  // largest |value - as shipped| of what it writes; < 0: none
+    int coverageDiffers = -1;     // LinearizeDepth: 1 if its coverage counts differ; < 0: none
 };
 
 double MaxDifference(const std::vector<float>& a, const std::vector<float>& b) {
@@ -619,6 +620,13 @@ int main(int argc, char** argv) {
         variants[core::PassKind::LinearizeDepth] = {
             {"as shipped", PROFILE_CODE(LinearizeDepth)},
             {"coverage not counted", PROFILE_CODE(LinearizeDepth_no_coverage)},
+            {"coverage without the out-of-reach test",
+             PROFILE_CODE(LinearizeDepth_coverage_no_reach)},
+            {"candidate: coverage added a subgroup first",
+             PROFILE_CODE(LinearizeDepth_coverage_subgroup)},
+            {"candidate: coverage in a word a pixel", PROFILE_CODE(LinearizeDepth_coverage_words)},
+            {"candidate: coverage branch not flattened",
+             PROFILE_CODE(LinearizeDepth_coverage_dont_flatten)},
             {"candidate: slices stored through shared memory",
              PROFILE_CODE(LinearizeDepth_transposed)},
             // A trial: it also writes the packed slice-order normals CoarseAO's trial reads
@@ -745,6 +753,21 @@ int main(int argc, char** argv) {
         VkBuffer sliceNormals = prof.MakeBuffer(sliceNormalBytes);
         std::vector<uint32_t> linearizeNormals;
         VkDescriptorBufferInfo sliceNormalsInfo{sliceNormals, 0, VK_WHOLE_SIZE};
+        // One run of a LinearizeDepth variant with its tile buffer reset: its coverage words.
+        auto countCoverage = [&](VkPipeline p, std::vector<VkWriteDescriptorSet>& writes,
+                                 const uint32_t* g) {
+            d.Submit([&](VkCommandBuffer cb) {
+                Profiler::Barrier(cb);
+                const VkDeviceSize nearest = VkDeviceSize{plan.tileCount} * 4;
+                if (nearest > 0) vkCmdFillBuffer(cb, tiles, 0, nearest, 0xffffffffu);
+                vkCmdFillBuffer(cb, tiles, nearest, VK_WHOLE_SIZE, 0u);
+                Profiler::Barrier(cb);
+                prof.Push(cb, p, writes);
+                vkCmdDispatch(cb, g[0], g[1], g[2]);
+            });
+            const std::vector<uint32_t> words = prof.ReadBuffer(tiles, tileBytes);
+            return std::vector<uint32_t>(words.begin() + 2 * plan.tileCount, words.end());
+        };
         size_t fusedRow = SIZE_MAX;
         std::vector<float> fusedOutput;
 
@@ -770,6 +793,37 @@ int main(int argc, char** argv) {
                                 pixels * (2 + 4 + 4) / (ms * 1e-3) * 1e-9});
                 fusedRow = rows.size() - 1;
                 fusedOutput = snapshot(core::PassKind::BlurY);
+                // Other group shapes for the fused pass: taller groups share the x pass's apron
+                // rows among more pixels (1.5 x-blurred values a pixel in 16x16 groups, 1.25 in
+                // 8x32 or 16x32, 1.125 in 8x64), a tile row pitch of 20 words puts the four rows of
+                // 8 a warp reads in 8x32 groups on different shared-memory banks.
+                struct Shape {
+                    const char* name;
+                    Code code;
+                    uint32_t x, y;
+                };
+                const Shape shapes[] = {
+                    {"candidate: fused, groups of 16x16", PROFILE_CODE(BlurAO_fused_16x16), 16, 16},
+                    {"candidate: fused, groups of 8x32", PROFILE_CODE(BlurAO_fused_8x32), 8, 32},
+                    {"candidate: fused, groups of 8x32, rows 20 apart",
+                     PROFILE_CODE(BlurAO_fused_8x32_stride20), 8, 32},
+                    {"candidate: fused, groups of 16x32", PROFILE_CODE(BlurAO_fused_16x32), 16, 32},
+                    {"candidate: fused, groups of 8x64", PROFILE_CODE(BlurAO_fused_8x64), 8, 64},
+                };
+                for (const Shape& shape : shapes) {
+                    VkPipeline shaped =
+                        prof.MakePipeline(std::string("BlurXY / ") + shape.name, shape.code, sw);
+                    const uint32_t gx = (w + shape.x - 1) / shape.x,
+                                   gy = (h + shape.y - 1) / shape.y;
+                    const double shapedMs = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
+                        prof.Push(cb, shaped, writes);
+                        vkCmdDispatch(cb, gx, gy, 1);
+                    });
+                    rows.push_back({size, "BlurXY", shape.name, shapedMs,
+                                    pixels * (2 + 4 + 4) / (shapedMs * 1e-3) * 1e-9});
+                    rows.back().maxDifference =
+                        MaxDifference(snapshot(core::PassKind::BlurY), fusedOutput);
+                }
                 // The fused pass's ablations: what its loads into shared memory cost, and what
                 // its taps' weights cost.
                 const std::pair<const char*, Code> ablations[] = {
@@ -787,6 +841,7 @@ int main(int argc, char** argv) {
                 }
             }
             std::vector<float> shipped;
+            std::vector<uint32_t> shippedCoverage;
             for (const Variant& v : found->second) {
                 core::SwitchValues sw = core::PassSwitchValues(plan.features, pass);
                 if (v.adjust) v.adjust(sw);
@@ -834,6 +889,12 @@ int main(int argc, char** argv) {
                         "%s: LinearizeDepth's slice normals against CoarseAO's: %zu of %zu "
                         "packed normals differ\n",
                         size.c_str(), differ, rebuilt.size());
+                }
+                if (pass.kind == core::PassKind::LinearizeDepth) {
+                    // The coverage counters of one run from zero, against the shipped pass's.
+                    const std::vector<uint32_t> counted = countCoverage(p, writes, g);
+                    if (shippedCoverage.empty()) shippedCoverage = counted;
+                    rows.back().coverageDiffers = counted != shippedCoverage ? 1 : 0;
                 }
                 if (!v.writesTarget) continue;
                 std::vector<float> written = snapshot(pass.kind);
@@ -939,9 +1000,12 @@ int main(int argc, char** argv) {
         std::printf("%-10s %-16s %-46s %10.4f %8.0f ", r.size.c_str(), r.pass.c_str(),
                     r.variant.c_str(), r.ms, r.gbPerSecond);
         if (r.maxDifference >= 0.0)
-            std::printf("%12.3g\n", r.maxDifference);
+            std::printf("%12.3g", r.maxDifference);
         else
-            std::printf("%12s\n", "-");
+            std::printf("%12s", "-");
+        std::printf("%s\n", r.coverageDiffers > 0    ? "  coverage differs"
+                            : r.coverageDiffers == 0 ? "  coverage same"
+                                                     : "");
     }
     int failures = 0;
     if (validation) {
@@ -957,6 +1021,11 @@ int main(int argc, char** argv) {
         for (const Row& r : rows) {
             if (r.variant.rfind("candidate", 0) != 0) continue;
             const double allowed = r.pass == "BlurXY" ? 1.0 / 255.0 + 1e-6 : 0.0;
+            if (r.coverageDiffers > 0) {
+                std::fprintf(stderr, "error: %s %s / %s counts another coverage\n", r.size.c_str(),
+                             r.pass.c_str(), r.variant.c_str());
+                ++failures;
+            }
             if (!(r.maxDifference >= 0.0 && r.maxDifference <= allowed)) {
                 std::fprintf(stderr, "error: %s %s / %s differs from the shipped pass by %g\n",
                              r.size.c_str(), r.pass.c_str(), r.variant.c_str(), r.maxDifference);
@@ -973,10 +1042,11 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < rows.size(); ++i)
         std::fprintf(f,
                      "    {\"size\": \"%s\", \"pass\": \"%s\", \"variant\": \"%s\", "
-                     "\"median_ms\": %.6f, \"gb_per_s\": %.1f, \"max_difference\": %.6g}%s\n",
+                     "\"median_ms\": %.6f, \"gb_per_s\": %.1f, \"max_difference\": %.6g, "
+                     "\"coverage_differs\": %d}%s\n",
                      rows[i].size.c_str(), rows[i].pass.c_str(), rows[i].variant.c_str(),
                      rows[i].ms, rows[i].gbPerSecond, rows[i].maxDifference,
-                     i + 1 < rows.size() ? "," : "");
+                     rows[i].coverageDiffers, i + 1 < rows.size() ? "," : "");
     std::fprintf(f, "  ]\n}\n");
     std::fclose(f);
     std::printf("wrote %s\n", json.c_str());

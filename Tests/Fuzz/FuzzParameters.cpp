@@ -203,13 +203,9 @@ void CheckSetup(const hbao::core::FrameSetup& s, const hbao::OutputDesc& output)
     FUZZ_CHECK(plan.passes[plan.count - 1].writesOutput, "the last pass writes no output");
     for (uint32_t i = 0; i < plan.count; ++i) {
         const hbao::core::PlannedPass& pass = plan.passes[i];
-        const bool perSlice = pass.layers > 1;
-        // The workgroups each pass is dispatched in (PassPlan.cpp): LinearizeDepth's own shape.
-        const bool linearize = pass.kind == hbao::core::PassKind::LinearizeDepth;
-        const uint64_t side = perSlice ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE;
-        const uint64_t across = linearize ? HBAO_LINEARIZE_GROUP_X : side;
-        const uint64_t down = linearize ? HBAO_LINEARIZE_GROUP_Y : side;
-        const uint64_t slices = perSlice ? HBAO_COARSE_GROUP_SLICES : 1;
+        // The workgroups each pass is dispatched in (PassPlan.cpp).
+        const hbao::core::WorkgroupShape g = hbao::core::WorkgroupShapeOf(pass.kind);
+        const uint64_t across = g.x, down = g.y, slices = g.z;
         FUZZ_CHECK(
             pass.width > 0 && pass.height > 0 && pass.groups[0] * across >= pass.width &&
                 pass.groups[1] * down >= pass.height && pass.groups[2] * slices >= pass.layers,

@@ -40,15 +40,15 @@ TEST(PassPlan, DefaultFrameRunsTheWholeChain) {
     EXPECT_EQ(coarse->height, 90u);
     EXPECT_EQ(coarse->layers, 16u);
     // Workgroups: CoarseAO's cover one 32x32 tile of HBAO_COARSE_GROUP_SLICES slices each (the
-    // per-tile skip reads its tile from the group's x, y); full-resolution passes cover
-    // HBAO_GROUP_SIZE square pixels, enough groups for every thread.
+    // per-tile skip reads its tile from the group's x, y); the blur's cover HBAO_BLUR_GROUP_X x
+    // HBAO_BLUR_GROUP_Y pixels, enough groups for every thread.
     EXPECT_EQ(coarse->groups[0], 21u) << "ceil(161 / 8)";
     EXPECT_EQ(coarse->groups[1], 12u) << "ceil(90 / 8)";
     EXPECT_EQ(coarse->groups[2], 16u / HBAO_COARSE_GROUP_SLICES);
     const core::PlannedPass* blurX = plan.Find(PassKind::BlurX);
     ASSERT_NE(blurX, nullptr);
-    EXPECT_EQ(blurX->groups[0], (641u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
-    EXPECT_EQ(blurX->groups[1], (359u + HBAO_GROUP_SIZE - 1) / HBAO_GROUP_SIZE);
+    EXPECT_EQ(blurX->groups[0], (641u + HBAO_BLUR_GROUP_X - 1) / HBAO_BLUR_GROUP_X);
+    EXPECT_EQ(blurX->groups[1], (359u + HBAO_BLUR_GROUP_Y - 1) / HBAO_BLUR_GROUP_Y);
     EXPECT_EQ(blurX->groups[2], 1u);
     EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->groups[0],
               (644u + HBAO_LINEARIZE_GROUP_X - 1) / HBAO_LINEARIZE_GROUP_X);
@@ -95,13 +95,9 @@ TEST(PassPlan, HugeViewportsSaturateRatherThanWrap) {
     EXPECT_EQ(coarse->groups[0], 1u << 27) << "ceil(2^30 / 8)";
     for (uint32_t i = 0; i < plan.count; ++i) {
         const core::PlannedPass& pass = plan.passes[i];
-        uint64_t across = pass.layers > 1 ? HBAO_TILE_SIZE / 4 : HBAO_GROUP_SIZE, down = across;
-        if (pass.kind == PassKind::LinearizeDepth) {
-            across = HBAO_LINEARIZE_GROUP_X;
-            down = HBAO_LINEARIZE_GROUP_Y;
-        }
-        EXPECT_GE(pass.groups[0] * across, pass.width) << core::PassName(pass.kind);
-        EXPECT_GE(pass.groups[1] * down, pass.height) << core::PassName(pass.kind);
+        const core::WorkgroupShape g = core::WorkgroupShapeOf(pass.kind);
+        EXPECT_GE(uint64_t{pass.groups[0]} * g.x, pass.width) << core::PassName(pass.kind);
+        EXPECT_GE(uint64_t{pass.groups[1]} * g.y, pass.height) << core::PassName(pass.kind);
     }
     EXPECT_EQ(plan.Find(PassKind::LinearizeDepth)->width, kMax) << "4 * 2^30, saturated";
     EXPECT_EQ(plan.tileCount, kMax);
@@ -200,9 +196,11 @@ TEST(PassPlan, EveryPassHasAName) {
 // one at the limits is accepted.
 TEST(PassPlan, WorkgroupLimitsNameTheOneThatIsShort) {
     const uint32_t invocations =
-        std::max(HBAO_GROUP_SIZE * HBAO_GROUP_SIZE, 8 * 8 * HBAO_COARSE_GROUP_SLICES);
-    // LinearizeDepth's groups are the widest, the full-resolution passes' the tallest.
-    const uint32_t enough[3] = {std::max(HBAO_GROUP_SIZE, HBAO_LINEARIZE_GROUP_X), HBAO_GROUP_SIZE,
+        std::max({HBAO_GROUP_SIZE * HBAO_GROUP_SIZE, 8 * 8 * HBAO_COARSE_GROUP_SLICES,
+                  HBAO_BLUR_GROUP_X * HBAO_BLUR_GROUP_Y});
+    // LinearizeDepth's groups are the widest, the blur's the tallest.
+    const uint32_t enough[3] = {std::max(HBAO_GROUP_SIZE, HBAO_LINEARIZE_GROUP_X),
+                                std::max(HBAO_GROUP_SIZE, HBAO_BLUR_GROUP_Y),
                                 HBAO_COARSE_GROUP_SLICES};
     EXPECT_TRUE(core::CheckWorkgroupLimits(invocations, enough).Ok());
 
