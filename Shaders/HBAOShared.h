@@ -58,16 +58,12 @@ struct uvec2 {
 // tile buffer), over every 16th row (hbaoCountsCoverage): covered pixels, and covered pixels
 // no sample can reach (hbaoOutOfReach), in HBAO_COVERAGE_BANKS pairs that tiles add to in turn,
 // since every group adding to one pair serialised them (an H200 at 4K: LinearizeDepth 0.052 ->
-// 0.068 ms). Each pair has a 128-byte line of its own (HBAO_COVERAGE_BANK_STRIDE words), so that
-// the banks' atomics do not queue on one line of the GPU's cache. The backends copy the
-// HBAO_COVERAGE_WORDS words out at the end of a call for CoverageReport, which sums the banks.
+// 0.068 ms). The backends copy the HBAO_COVERAGE_WORDS words out at the end of a call for
+// CoverageReport, which sums the banks.
 #define HBAO_COVERAGE_COVERED 0
 #define HBAO_COVERAGE_OUT_OF_REACH 1
 #define HBAO_COVERAGE_BANKS 32
-#ifndef HBAO_COVERAGE_BANK_STRIDE  // a profiling ablation sets 2: the pairs side by side
-#define HBAO_COVERAGE_BANK_STRIDE 32
-#endif
-#define HBAO_COVERAGE_WORDS (HBAO_COVERAGE_BANK_STRIDE * HBAO_COVERAGE_BANKS)
+#define HBAO_COVERAGE_WORDS (2 * HBAO_COVERAGE_BANKS)
 // A pixel is out of reach when its effective radius squared is at most this share of the
 // squared distance to the nearest ray a sample can take: the margin keeps FP32 rounding from
 // claiming a pixel that a sample could just reach.

@@ -28,8 +28,8 @@ void CoverageRing::Convert(uint64_t call, const uint32_t (&words)[kWords],
     if (slot.call != call) return;
     uint64_t covered = 0, outOfReach = 0;
     for (uint32_t bank = 0; bank < HBAO_COVERAGE_BANKS; ++bank) {
-        const uint32_t c = words[HBAO_COVERAGE_BANK_STRIDE * bank + HBAO_COVERAGE_COVERED];
-        const uint32_t o = words[HBAO_COVERAGE_BANK_STRIDE * bank + HBAO_COVERAGE_OUT_OF_REACH];
+        const uint32_t c = words[2 * bank + HBAO_COVERAGE_COVERED];
+        const uint32_t o = words[2 * bank + HBAO_COVERAGE_OUT_OF_REACH];
         if (c == kUnwritten || o == kUnwritten) return;
         covered += c;
         outOfReach += o;

@@ -627,11 +627,6 @@ int main(int argc, char** argv) {
             {"candidate: coverage in a word a pixel", PROFILE_CODE(LinearizeDepth_coverage_words)},
             {"candidate: coverage branch not flattened",
              PROFILE_CODE(LinearizeDepth_coverage_dont_flatten)},
-            // What the counts' global atomics cost: none at all, and the banks side by side in
-            // two cache lines (as before they had a line each).
-            {"coverage not added to the tile buffer",
-             PROFILE_CODE(LinearizeDepth_coverage_no_global)},
-            {"coverage banks side by side", PROFILE_CODE(LinearizeDepth_coverage_banks_adjacent)},
             {"candidate: slices stored through shared memory",
              PROFILE_CODE(LinearizeDepth_transposed)},
             // A trial: it also writes the packed slice-order normals CoarseAO's trial reads
