@@ -218,6 +218,10 @@ void main() {
         atomicMin(tileRange[tile], groupNearest);
         atomicMax(tileRange[hbao.tileCount + tile], groupFarthest);
     }
+#ifdef HBAO_PROFILE_COVERAGE_NO_GLOBAL
+    // Profiling ablation: the group's counts never reach the tile buffer.
+    if (groupCoverage == 0x7fffffffu)
+#endif
     if (HBAO_RENDER_MASK == 0 && gl_LocalInvocationIndex == 0u && groupCoverage != 0u) {
         uint bank = hbaoTileIndex(p) % uint(HBAO_COVERAGE_BANKS);
         uint counters = 2u * hbao.tileCount + 2u * bank;

@@ -209,6 +209,7 @@ set(HBAO_PROFILE_VARIANTS
     "LinearizeDepth_coverage_subgroup|Shaders/LinearizeDepth.comp|HBAO_PROFILE_COVERAGE_SUBGROUP"
     "LinearizeDepth_coverage_words|Shaders/LinearizeDepth.comp|HBAO_PROFILE_COVERAGE_WORDS"
     "LinearizeDepth_coverage_dont_flatten|Shaders/LinearizeDepth.comp|HBAO_PROFILE_COVERAGE_DONT_FLATTEN"
+    "LinearizeDepth_coverage_no_global|Shaders/LinearizeDepth.comp|HBAO_PROFILE_COVERAGE_NO_GLOBAL"
     "CoarseAO|Shaders/CoarseAO.comp"
     "CoarseAO_constant_samples|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_SAMPLES"
     "CoarseAO_constant_normal|Shaders/CoarseAO.comp|HBAO_PROFILE_CONSTANT_NORMAL"

@@ -627,6 +627,9 @@ int main(int argc, char** argv) {
             {"candidate: coverage in a word a pixel", PROFILE_CODE(LinearizeDepth_coverage_words)},
             {"candidate: coverage branch not flattened",
              PROFILE_CODE(LinearizeDepth_coverage_dont_flatten)},
+            // What the counts' two global atomics a counting group cost.
+            {"coverage not added to the tile buffer",
+             PROFILE_CODE(LinearizeDepth_coverage_no_global)},
             {"candidate: slices stored through shared memory",
              PROFILE_CODE(LinearizeDepth_transposed)},
             // A trial: it also writes the packed slice-order normals CoarseAO's trial reads
