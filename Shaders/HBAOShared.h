@@ -47,8 +47,10 @@ struct uvec2 {
 #define HBAO_LINEARIZE_GROUP_Y 8
 // The blur passes' groups. The one-pass blur (BlurXY) blurs along x every row of its group's
 // tile, the group's and the 2 x 4 apron rows that its y taps read: 1.5 x-blurred values a pixel
-// in 16x16 groups, 1.25 in 8x32 ones (the pass profile times both). The two-pass blur runs the
-// same module, so its groups take the same shape.
+// in 16x16 groups, 1.25 in 8x32 ones. Even so 8x32 groups made BlurXY 5 % slower at 3840x2160 on
+// an H200, though 3 % and 4 % faster at 960x540 and 1080p
+// (Tests/Benchmarks/Results/pass_profile.md, thirteenth round). The two-pass blur runs the same
+// module, so its groups take the same shape.
 #define HBAO_BLUR_GROUP_X 16
 #define HBAO_BLUR_GROUP_Y 16
 // The most full-resolution pixels a projected radius reaches (Source/Core/FrameSetup.h says why).

@@ -28,10 +28,11 @@ layout(std430, HBAO_TILE_BUFFER) buffer TileRanges { uint tileRange[]; };
 shared uint groupNearest, groupFarthest;
 // The group's counted covered pixels (low 16 bits) and those out of reach (high 16 bits).
 shared uint groupCoverage;
-// Profiling candidates (Tests/Benchmarks/PassProfile) for the count's cost: the counted row's
-// pixels added a subgroup first (one shared atomic a subgroup, not one a pixel); each counted
-// pixel's count stored in a word of its own that one invocation sums; the out-of-reach test left
-// out (an ablation: covered pixels only).
+// Profiling variants (Tests/Benchmarks/PassProfile) for the count's cost. Candidates: the counted
+// row's pixels added a subgroup first (one shared atomic a subgroup, not one a pixel); each
+// counted pixel's count stored in a word of its own that one invocation sums; the branch marked
+// not to be flattened. Ablations: the out-of-reach test left out (covered pixels only); the
+// group's counts kept from the tile buffer (no global atomics).
 #ifdef HBAO_PROFILE_COVERAGE_WORDS
 shared uint groupCoverageWords[HBAO_LINEARIZE_GROUP_X];
 #endif
@@ -164,7 +165,8 @@ void main() {
                 groupCoverageWords[p.x % HBAO_LINEARIZE_GROUP_X] =
                     hbaoOutOfReach(p, stored) ? 0x10001u : 1u;
 #elif defined(HBAO_PROFILE_COVERAGE_DONT_FLATTEN)
-            [[dont_flatten]] if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
+            [[dont_flatten]] if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) &&
+                                 !hbaoIsSky(stored))
                 atomicAdd(groupCoverage, hbaoOutOfReach(p, stored) ? 0x10001u : 1u);
 #elif defined(HBAO_PROFILE_COVERAGE_NO_REACH)
             if (HBAO_RENDER_MASK == 0 && hbaoCountsCoverage(p) && !hbaoIsSky(stored))
