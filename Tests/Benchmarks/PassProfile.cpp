@@ -693,12 +693,14 @@ int main(int argc, char** argv) {
         };
         variants[core::PassKind::BlurY] = variants[core::PassKind::BlurX];
 
-        // Fill every target once, in plan order, so each pass reads real data.
-        d.Submit([&](VkCommandBuffer cb) {
+        // The tile buffer as each call starts it: nearest keys all ones, the rest zero.
+        auto resetTiles = [&](VkCommandBuffer cb) {
             const VkDeviceSize nearest = VkDeviceSize{plan.tileCount} * 4;
             if (nearest > 0) vkCmdFillBuffer(cb, tiles, 0, nearest, 0xffffffffu);
             vkCmdFillBuffer(cb, tiles, nearest, VK_WHOLE_SIZE, 0u);
-        });
+        };
+        // Fill every target once, in plan order, so each pass reads real data.
+        d.Submit(resetTiles);
         // The shipped variant of each pass, made once: it fills the targets and, after a pass's
         // variants, restores what the next pass reads.
         std::map<core::PassKind, VkPipeline> shippedPipelines;
@@ -761,9 +763,7 @@ int main(int argc, char** argv) {
                                  const uint32_t* g) {
             d.Submit([&](VkCommandBuffer cb) {
                 Profiler::Barrier(cb);
-                const VkDeviceSize nearest = VkDeviceSize{plan.tileCount} * 4;
-                if (nearest > 0) vkCmdFillBuffer(cb, tiles, 0, nearest, 0xffffffffu);
-                vkCmdFillBuffer(cb, tiles, nearest, VK_WHOLE_SIZE, 0u);
+                resetTiles(cb);
                 Profiler::Barrier(cb);
                 prof.Push(cb, p, writes);
                 vkCmdDispatch(cb, g[0], g[1], g[2]);
@@ -796,51 +796,45 @@ int main(int argc, char** argv) {
                                 pixels * (2 + 4 + 4) / (ms * 1e-3) * 1e-9});
                 fusedRow = rows.size() - 1;
                 fusedOutput = snapshot(core::PassKind::BlurY);
-                // Other group shapes for the fused pass: taller groups share the x pass's apron
-                // rows among more pixels (1.5 x-blurred values a pixel in 16x16 groups, 1.25 in
-                // 8x32 or 16x32, 1.125 in 8x64), a tile row pitch of 20 words puts the four rows of
-                // 8 a warp reads in 8x32 groups on different shared-memory banks.
-                struct Shape {
+                // Other group shapes for the fused pass, held to its output: taller groups share
+                // the x pass's apron rows among more pixels (1.5 x-blurred values a pixel in 16x16
+                // groups, 1.25 in 8x32 or 16x32, 1.125 in 8x64), a tile row pitch of 20 words puts
+                // the four rows of 8 a warp reads in 8x32 groups on different shared-memory banks.
+                // Then its ablations, in the shipped shape: what its loads into shared memory
+                // cost, and what its taps' weights cost.
+                struct FusedVariant {
                     const char* name;
                     Code code;
                     uint32_t x, y;
+                    bool compared;
                 };
-                const Shape shapes[] = {
-                    {"candidate: fused, groups of 16x16", PROFILE_CODE(BlurAO_fused_16x16), 16, 16},
-                    {"candidate: fused, groups of 8x32", PROFILE_CODE(BlurAO_fused_8x32), 8, 32},
+                const FusedVariant fusedVariants[] = {
+                    {"candidate: fused, groups of 8x32", PROFILE_CODE(BlurAO_fused_8x32), 8, 32,
+                     true},
                     {"candidate: fused, groups of 8x32, rows 20 apart",
-                     PROFILE_CODE(BlurAO_fused_8x32_stride20), 8, 32},
-                    {"candidate: fused, groups of 16x32", PROFILE_CODE(BlurAO_fused_16x32), 16, 32},
-                    {"candidate: fused, groups of 8x64", PROFILE_CODE(BlurAO_fused_8x64), 8, 64},
+                     PROFILE_CODE(BlurAO_fused_8x32_stride20), 8, 32, true},
+                    {"candidate: fused, groups of 16x32", PROFILE_CODE(BlurAO_fused_16x32), 16, 32,
+                     true},
+                    {"candidate: fused, groups of 8x64", PROFILE_CODE(BlurAO_fused_8x64), 8, 64,
+                     true},
+                    {"tile loads made from positions", PROFILE_CODE(BlurAO_fused_constant_loads),
+                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y, false},
+                    {"tap weights without exp2", PROFILE_CODE(BlurAO_fused_cheap_weight),
+                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y, false},
                 };
-                for (const Shape& shape : shapes) {
-                    VkPipeline shaped =
-                        prof.MakePipeline(std::string("BlurXY / ") + shape.name, shape.code, sw);
-                    const uint32_t gx = (w + shape.x - 1) / shape.x,
-                                   gy = (h + shape.y - 1) / shape.y;
-                    const double shapedMs = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
-                        prof.Push(cb, shaped, writes);
+                for (const FusedVariant& v : fusedVariants) {
+                    VkPipeline variant =
+                        prof.MakePipeline(std::string("BlurXY / ") + v.name, v.code, sw);
+                    const uint32_t gx = (w + v.x - 1) / v.x, gy = (h + v.y - 1) / v.y;
+                    const double variantMs = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
+                        prof.Push(cb, variant, writes);
                         vkCmdDispatch(cb, gx, gy, 1);
                     });
-                    rows.push_back({size, "BlurXY", shape.name, shapedMs,
-                                    pixels * (2 + 4 + 4) / (shapedMs * 1e-3) * 1e-9});
-                    rows.back().maxDifference =
-                        MaxDifference(snapshot(core::PassKind::BlurY), fusedOutput);
-                }
-                // The fused pass's ablations: what its loads into shared memory cost, and what
-                // its taps' weights cost.
-                const std::pair<const char*, Code> ablations[] = {
-                    {"tile loads made from positions", PROFILE_CODE(BlurAO_fused_constant_loads)},
-                    {"tap weights without exp2", PROFILE_CODE(BlurAO_fused_cheap_weight)}};
-                for (const auto& [what, code] : ablations) {
-                    VkPipeline ablated =
-                        prof.MakePipeline(std::string("BlurXY / ") + what, code, sw);
-                    const double ablatedMs = prof.Time(warmup, frames, [&](VkCommandBuffer cb) {
-                        prof.Push(cb, ablated, writes);
-                        vkCmdDispatch(cb, pass.groups[0], pass.groups[1], pass.groups[2]);
-                    });
-                    rows.push_back({size, "BlurXY", what, ablatedMs,
-                                    pixels * (2 + 4 + 4) / (ablatedMs * 1e-3) * 1e-9});
+                    rows.push_back({size, "BlurXY", v.name, variantMs,
+                                    pixels * (2 + 4 + 4) / (variantMs * 1e-3) * 1e-9});
+                    if (v.compared)
+                        rows.back().maxDifference =
+                            MaxDifference(snapshot(core::PassKind::BlurY), fusedOutput);
                 }
             }
             std::vector<float> shipped;
