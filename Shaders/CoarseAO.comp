@@ -7,6 +7,9 @@
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
 #extension GL_EXT_control_flow_attributes : require
 #endif
+#if defined(HBAO_PROFILE_ROLLED_DIRECTIONS) || defined(HBAO_PROFILE_ROLLED_STEPS)
+#extension GL_EXT_control_flow_attributes : require
+#endif
 #include "HBAOInputs.glsl"
 #ifndef HBAO_FRAGMENT
 #include "HBAOOutput.glsl"  // where nothing reads the slices, the pass writes the output itself
@@ -23,6 +26,7 @@
 // octahedrally into two 16-bit snorms, to a buffer in slice order and nothing else; with
 // HBAO_PROFILE_SLICE_NORMALS the pass reads its normal from there (one coherent load, not five
 // scattered full-resolution depths): what a normal written once by an earlier pass would cost.
+// HBAO_PROFILE_ROLLED_DIRECTIONS and HBAO_PROFILE_ROLLED_STEPS keep the sample loops rolled.
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 #define HBAO_GROUP_PIXELS 16
 #define HBAO_GROUP_APRON (HBAO_GROUP_PIXELS + 2)
@@ -245,10 +249,18 @@ float hbaoCoarseAO(ivec2 q, int slice) {
         }
     }
 #else
+    // Profiling candidates (Tests/Benchmarks/PassProfile): the direction loop, or both loops, kept
+    // rolled, for fewer registers (more resident warps) at the cost of the loops' own instructions.
+#if defined(HBAO_PROFILE_ROLLED_DIRECTIONS) || defined(HBAO_PROFILE_ROLLED_STEPS)
+    [[dont_unroll]]
+#endif
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {
         vec4 pair = jitter.directionPairs[d >> 1];
         vec2 direction = (d & 1) == 0 ? pair.xy : pair.zw;
         float ray = 1.0 + jitter.startOffset * stepSize;
+#ifdef HBAO_PROFILE_ROLLED_STEPS
+        [[dont_unroll]]
+#endif
         for (int step = 0; step < HBAO_STEP_COUNT; ++step, ray += stepSize) {
             vec2 sq = hbaoSampleTexel(ray, direction, shiftedCentre);
             float term = 0.0;

@@ -227,6 +227,8 @@ set(HBAO_PROFILE_VARIANTS
     "CoarseAO_slice_normals|Shaders/CoarseAO.comp|HBAO_PROFILE_SLICE_NORMALS"
     "CoarseAO_half_paired_terms|Shaders/CoarseAO.comp|HBAO_PROFILE_HALF_PAIRED_TERMS"
     "CoarseAO_double_fetch|Shaders/CoarseAO.comp|HBAO_PROFILE_DOUBLE_FETCH"
+    "CoarseAO_rolled_directions|Shaders/CoarseAO.comp|HBAO_PROFILE_ROLLED_DIRECTIONS"
+    "CoarseAO_rolled_steps|Shaders/CoarseAO.comp|HBAO_PROFILE_ROLLED_DIRECTIONS|HBAO_PROFILE_ROLLED_STEPS"
     "CoarseAO_double_fetch_twin|Shaders/CoarseAO.comp|HBAO_PROFILE_DOUBLE_FETCH|HBAO_PROFILE_DOUBLE_FETCH_TWIN"
     "BlurAO|Shaders/BlurAO.comp"
     "BlurAO_constant_depth|Shaders/BlurAO.comp|HBAO_PROFILE_CONSTANT_BLUR_DEPTH"

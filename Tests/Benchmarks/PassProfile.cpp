@@ -668,6 +668,9 @@ int main(int argc, char** argv) {
              PROFILE_CODE(CoarseAO_buffer_32x2),
              {},
              {(setup.quarterWidth + 31) / 32, (setup.quarterHeight + 1) / 2, 4}},
+            // Fewer registers, more resident warps: the sample loops kept rolled.
+            {"candidate: direction loop rolled", PROFILE_CODE(CoarseAO_rolled_directions)},
+            {"candidate: both sample loops rolled", PROFILE_CODE(CoarseAO_rolled_steps)},
             {"candidate: shared depth tile + buffer",
              PROFILE_CODE(CoarseAO_shared_buffer),
              {},
