@@ -5,9 +5,9 @@
 #include "HBAOCommon.glsl"
 #ifdef HBAO_PROFILE_HALF_PAIRED_TERMS
 #extension GL_EXT_shader_explicit_arithmetic_types_float16 : require
-#extension GL_EXT_control_flow_attributes : require
 #endif
-#if defined(HBAO_PROFILE_ROLLED_DIRECTIONS) || defined(HBAO_PROFILE_ROLLED_STEPS)
+#if defined(HBAO_PROFILE_HALF_PAIRED_TERMS) || defined(HBAO_PROFILE_ROLLED_DIRECTIONS) || \
+    defined(HBAO_PROFILE_ROLLED_STEPS)
 #extension GL_EXT_control_flow_attributes : require
 #endif
 #include "HBAOInputs.glsl"
@@ -26,7 +26,8 @@
 // octahedrally into two 16-bit snorms, to a buffer in slice order and nothing else; with
 // HBAO_PROFILE_SLICE_NORMALS the pass reads its normal from there (one coherent load, not five
 // scattered full-resolution depths): what a normal written once by an earlier pass would cost.
-// HBAO_PROFILE_ROLLED_DIRECTIONS and HBAO_PROFILE_ROLLED_STEPS keep the sample loops rolled.
+// HBAO_PROFILE_ROLLED_DIRECTIONS keeps the direction loop rolled, HBAO_PROFILE_ROLLED_STEPS the
+// step loop.
 #if defined(HBAO_PROFILE_SHARED_DEPTH) && !defined(HBAO_FRAGMENT)
 #define HBAO_GROUP_PIXELS 16
 #define HBAO_GROUP_APRON (HBAO_GROUP_PIXELS + 2)
@@ -251,7 +252,7 @@ float hbaoCoarseAO(ivec2 q, int slice) {
 #else
     // Profiling candidates (Tests/Benchmarks/PassProfile): the direction loop, or both loops, kept
     // rolled, for fewer registers (more resident warps) at the cost of the loops' own instructions.
-#if defined(HBAO_PROFILE_ROLLED_DIRECTIONS) || defined(HBAO_PROFILE_ROLLED_STEPS)
+#ifdef HBAO_PROFILE_ROLLED_DIRECTIONS
     [[dont_unroll]]
 #endif
     for (int d = 0; d < HBAO_DIRECTION_COUNT; ++d) {

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "BenchmarkViews.h"
@@ -809,21 +810,17 @@ int main(int argc, char** argv) {
                     const char* name;
                     Code code;
                     uint32_t x, y;
-                    bool compared;
                 };
                 const FusedVariant fusedVariants[] = {
-                    {"candidate: fused, groups of 8x32", PROFILE_CODE(BlurAO_fused_8x32), 8, 32,
-                     true},
+                    {"candidate: fused, groups of 8x32", PROFILE_CODE(BlurAO_fused_8x32), 8, 32},
                     {"candidate: fused, groups of 8x32, rows 20 apart",
-                     PROFILE_CODE(BlurAO_fused_8x32_stride20), 8, 32, true},
-                    {"candidate: fused, groups of 16x32", PROFILE_CODE(BlurAO_fused_16x32), 16, 32,
-                     true},
-                    {"candidate: fused, groups of 8x64", PROFILE_CODE(BlurAO_fused_8x64), 8, 64,
-                     true},
+                     PROFILE_CODE(BlurAO_fused_8x32_stride20), 8, 32},
+                    {"candidate: fused, groups of 16x32", PROFILE_CODE(BlurAO_fused_16x32), 16, 32},
+                    {"candidate: fused, groups of 8x64", PROFILE_CODE(BlurAO_fused_8x64), 8, 64},
                     {"tile loads made from positions", PROFILE_CODE(BlurAO_fused_constant_loads),
-                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y, false},
+                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y},
                     {"tap weights without exp2", PROFILE_CODE(BlurAO_fused_cheap_weight),
-                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y, false},
+                     HBAO_BLUR_GROUP_X, HBAO_BLUR_GROUP_Y},
                 };
                 for (const FusedVariant& v : fusedVariants) {
                     VkPipeline variant =
@@ -835,7 +832,8 @@ int main(int argc, char** argv) {
                     });
                     rows.push_back({size, "BlurXY", v.name, variantMs,
                                     pixels * (2 + 4 + 4) / (variantMs * 1e-3) * 1e-9});
-                    if (v.compared)
+                    // A candidate is held to the fused pass's output; an ablation by design not.
+                    if (std::string_view(v.name).rfind("candidate", 0) == 0)
                         rows.back().maxDifference =
                             MaxDifference(snapshot(core::PassKind::BlurY), fusedOutput);
                 }
